@@ -1,0 +1,120 @@
+#pragma once
+// Private to core: the pieces shared by the in-memory and the streaming voxel encoders.
+
+#include "strata/core/StackGrid.hpp"
+#include "strata/core/VoxelConversion.hpp"
+#include "strata/core/VoxelVolume.hpp"
+
+#include <cstdint>
+#include <cstring>
+#include <optional>
+#include <unordered_set>
+#include <vector>
+
+namespace strata::detail {
+
+/// Runs of one contiguous range of cells, stack after stack: run r has label[r] and ends
+/// (exclusive voxel index) at end[r]; count[c - firstCell] runs belong to cell c.
+struct ChunkRuns {
+    std::uint64_t firstCell = 0;       ///< first cell of the range
+    std::uint64_t endCell = 0;         ///< one past the last cell
+    std::vector<std::int32_t> label;   ///< raw voxel label of each run
+    std::vector<std::uint32_t> end;    ///< voxel index one past the run's top voxel
+    std::vector<std::uint32_t> count;  ///< runs per cell of the range
+};
+
+/// The set of labels seen: a bitmap for 8- and 16-bit types, a hash set for 32-bit ones.
+class LabelSet {
+  public:
+    explicit LabelSet(VoxelType type);
+    void insert(std::int32_t label) {
+        if (m_useBitmap)
+            m_bits[std::size_t(std::int64_t(label) - m_min)] = 1;
+        else
+            m_set.insert(label);
+    }
+    void merge(const LabelSet& other);
+    std::vector<std::int64_t> sorted() const;
+
+  private:
+    bool m_useBitmap;
+    std::int64_t m_min;
+    std::vector<std::uint8_t> m_bits;
+    std::unordered_set<std::int32_t> m_set;
+};
+
+/// Split [0, cellCount) into about `pieces` contiguous ranges.
+std::vector<std::pair<std::uint64_t, std::uint64_t>> splitCells(std::uint64_t cellCount,
+                                                                std::size_t pieces);
+/// Number of threads for the options (0 = all).
+unsigned threadCount(const StackBuildOptions& options);
+
+/// Turn the runs of every chunk into the final StackGrid: materials from labels (nodata ->
+/// unknown) and the legend, offsets, float tops. Consumes the chunks.
+StackGrid assembleStacks(const VoxelGeometry& geometry, VoxelType type,
+                         std::optional<std::int64_t> nodata, std::vector<ChunkRuns>& chunks,
+                         const LabelSet& labels, const Legend& legend,
+                         const StackBuildOptions& options);
+
+/// Load a voxel label of type T from raw bytes, widened to int32.
+template <class T> inline std::int32_t loadLabel(const std::uint8_t* p) {
+    T v;
+    std::memcpy(&v, p, sizeof(T));
+    return std::int32_t(v);
+}
+
+/// First index i in [0, n) with a[i] != b[i] (compared as raw bytes of `width`-byte
+/// elements), or n. Scans 32 bytes per step so equal stretches cost a few word compares.
+inline std::size_t firstDifference(const std::uint8_t* a, const std::uint8_t* b, std::size_t n,
+                                   std::size_t width) {
+    const std::size_t bytes = n * width;
+    std::size_t s = 0;
+    for (; s + 32 <= bytes; s += 32) {
+        std::uint64_t x[4], y[4];
+        std::memcpy(x, a + s, 32);
+        std::memcpy(y, b + s, 32);
+        if (((x[0] ^ y[0]) | (x[1] ^ y[1]) | (x[2] ^ y[2]) | (x[3] ^ y[3])) != 0) break;
+    }
+    for (; s < bytes; ++s)
+        if (a[s] != b[s]) return s / width;
+    return n;
+}
+
+/// Events of an x-fastest scan: a run of `label` in local cell `cell` ends below voxel `end`.
+struct SlabEvent {
+    std::uint32_t cell;
+    std::uint32_t end;
+    std::int32_t label;
+};
+
+template <class T>
+void scanSlabPair(const std::uint8_t* below, const std::uint8_t* above, std::uint64_t c0,
+                  std::uint64_t c1, std::uint32_t k, std::vector<SlabEvent>& events,
+                  LabelSet& seen) {
+    std::uint64_t c = c0;
+    while (c < c1) {
+        c += firstDifference(above + c * sizeof(T), below + c * sizeof(T), c1 - c, sizeof(T));
+        if (c >= c1) break;
+        std::int32_t label = loadLabel<T>(below + c * sizeof(T));
+        events.push_back({std::uint32_t(c - c0), k, label});
+        seen.insert(label);
+        ++c;
+    }
+}
+
+template <class T>
+void closeTopSlab(const std::uint8_t* top, std::uint32_t nz, std::optional<std::int64_t> nodata,
+                  std::uint64_t c0, std::uint64_t c1, std::vector<SlabEvent>& events,
+                  LabelSet& seen) {
+    for (auto c = c0; c < c1; ++c) {
+        std::int32_t label = loadLabel<T>(top + c * sizeof(T));
+        if (nodata && label == *nodata) continue;
+        events.push_back({std::uint32_t(c - c0), nz, label});
+        seen.insert(label);
+    }
+}
+
+/// Sort the events of one chunk by cell (stable), into runs.
+void eventsToRuns(std::vector<SlabEvent>& events, ChunkRuns& out);
+
+} // namespace strata::detail

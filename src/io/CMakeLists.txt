@@ -1,0 +1,5 @@
+# io/common: helpers shared by the NetCDF-based readers and writers (private to io).
+strata_add_layer(io_common SOURCES common/NetcdfFile.cpp common/InputLimits.cpp
+  PUBLIC_DEPS strata::core netCDF::netcdf)
+add_subdirectory(netcdf)
+add_subdirectory(voxel)

@@ -1,0 +1,66 @@
+#pragma once
+// Private to io: RAII handle and error helpers over the netCDF C API.
+
+#include <netcdf.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace strata::io {
+
+/// Throw strata::IoError ("<file>: <what>: <netCDF message>") unless status is NC_NOERR.
+void ncCheck(int status, const std::filesystem::path& file, const std::string& what);
+
+/// An open netCDF file (closed by the destructor).
+class NetcdfFile {
+  public:
+    /// Open for reading (throws IoError naming the file if missing or not netCDF).
+    static NetcdfFile openRead(const std::filesystem::path& path);
+    /// Create a NetCDF-4 file, clobbering (use an AtomicFile temp path).
+    static NetcdfFile createNetcdf4(const std::filesystem::path& path,
+                                    const std::filesystem::path& displayName);
+    NetcdfFile(NetcdfFile&& other) noexcept;
+    NetcdfFile& operator=(NetcdfFile&&) = delete;
+    NetcdfFile(const NetcdfFile&) = delete;
+    ~NetcdfFile();
+
+    /// ncid.
+    int id() const { return m_id; }
+    /// The name to use in error messages.
+    const std::filesystem::path& name() const { return m_name; }
+    /// Check a status with this file's name.
+    void check(int status, const std::string& what) const { ncCheck(status, m_name, what); }
+    /// Close now, checking for errors (the destructor closes silently).
+    void close();
+
+    /// Variable id by name, if it exists.
+    std::optional<int> findVar(const std::string& name) const;
+    /// Dimension id by name, if it exists.
+    std::optional<int> findDim(const std::string& name) const;
+    /// Length of a dimension.
+    std::size_t dimLength(int dimId) const;
+    /// Name of a dimension.
+    std::string dimName(int dimId) const;
+    /// Name of a variable.
+    std::string varName(int varId) const;
+    /// Dimension ids of a variable, slowest first.
+    std::vector<int> varDims(int varId) const;
+    /// netCDF type of a variable.
+    nc_type varType(int varId) const;
+    /// A text attribute (varId may be NC_GLOBAL), if present and of type char or string.
+    std::optional<std::string> textAttribute(int varId, const std::string& name) const;
+    /// A numeric attribute as doubles, if present and numeric.
+    std::optional<std::vector<double>> numberAttribute(int varId, const std::string& name) const;
+    /// File format (NC_FORMAT_CLASSIC, NC_FORMAT_NETCDF4, ...).
+    int format() const;
+
+  private:
+    NetcdfFile(int id, std::filesystem::path name) : m_id(id), m_name(std::move(name)) {}
+    int m_id = -1;
+    std::filesystem::path m_name;
+};
+
+} // namespace strata::io
