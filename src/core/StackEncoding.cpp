@@ -217,7 +217,7 @@ StackGrid assembleStacks(const VoxelGeometry& geometry, VoxelType type,
     offsets.set(cells, total);
     StackGrid g(geometry.grid, geometry.zBase, std::move(mapping.table), std::move(offsets),
                 std::move(material), std::move(top));
-    g.setVoxelSource(VoxelSource{dz, type, nodata});
+    g.setVoxelSource(VoxelSource{dz, geometry.nz, type, nodata});
     return g;
 }
 

@@ -47,12 +47,17 @@ void StackGrid::sample(std::span<const Point3> points, std::span<MaterialId> out
                                     : static_cast<const void*>(m_offsets.wide().data());
     const std::size_t offsetSize = narrow ? 4 : 8;
     for (std::size_t t = 0; t < n + 2 * D; ++t) {
-        if (t < n) {
-            auto c = m_grid.cellAt(points[t].x, points[t].y);
-            auto& slot = cell[t % (2 * D)];
-            slot = c ? m_grid.cellNumber(*c) : kOutside;
-            if (c)
-                __builtin_prefetch(static_cast<const char*>(offsetBase) + slot * offsetSize);
+        // Stages run oldest first: the slot the scan frees is the one the locator refills.
+        if (t >= 2 * D) {
+            std::size_t q = t - 2 * D;
+            std::size_t s = q % (2 * D);
+            if (cell[s] == kOutside) {
+                out[q] = kUnknownMaterial;
+            } else {
+                StackView v{{m_material.data() + begin[s], end[s] - begin[s]},
+                            {m_top.data() + begin[s], end[s] - begin[s]}};
+                out[q] = v.materialAt(points[q].z - m_zBase);
+            }
         }
         if (t >= D && t - D < n) {
             std::size_t s = (t - D) % (2 * D);
@@ -65,16 +70,12 @@ void StackGrid::sample(std::span<const Point3> points, std::span<MaterialId> out
                 }
             }
         }
-        if (t >= 2 * D) {
-            std::size_t q = t - 2 * D;
-            std::size_t s = q % (2 * D);
-            if (cell[s] == kOutside) {
-                out[q] = kUnknownMaterial;
-                continue;
-            }
-            StackView v{{m_material.data() + begin[s], end[s] - begin[s]},
-                        {m_top.data() + begin[s], end[s] - begin[s]}};
-            out[q] = v.materialAt(points[q].z - m_zBase);
+        if (t < n) {
+            auto c = m_grid.cellAt(points[t].x, points[t].y);
+            auto& slot = cell[t % (2 * D)];
+            slot = c ? m_grid.cellNumber(*c) : kOutside;
+            if (c)
+                __builtin_prefetch(static_cast<const char*>(offsetBase) + slot * offsetSize);
         }
     }
 }

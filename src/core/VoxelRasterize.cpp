@@ -39,6 +39,7 @@ VoxelSpec defaultVoxelSpec(const StackGrid& grid, std::optional<double> dzM) {
     VoxelSpec spec;
     if (const auto& src = grid.voxelSource(); src && !dzM) {
         spec.dz = src->dz;
+        spec.nz = src->nz;
         spec.type = src->type;
         if (src->nodata) {
             spec.nodata = *src->nodata;

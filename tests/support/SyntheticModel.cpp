@@ -69,7 +69,7 @@ VoxelVolume makeLayeredVolume(const LayeredSpec& spec) {
     const std::size_t maxRuns = L + 2 * lenses.size() + 2;
     std::vector<std::uint32_t> runEnd(std::size_t(cells) * maxRuns);
     std::vector<std::int64_t> runLabel(std::size_t(cells) * maxRuns);
-    std::vector<std::uint32_t> runCount(std::size_t(cells));
+    std::vector<std::uint32_t> runCount(static_cast<std::size_t>(cells));
 #pragma omp parallel for schedule(static)
     for (std::int64_t c = 0; c < cells; ++c) {
         double x = double(c % spec.nx), y = double(c / spec.nx);

@@ -34,6 +34,7 @@ struct PropertyColumn {
 /// How a model was voxelised at its source, so it can be written back as the same voxels.
 struct VoxelSource {
     double dz = 1.0;                    ///< voxel height, metres
+    std::uint32_t nz = 0;               ///< number of voxel layers of the source
     VoxelType type = VoxelType::UInt8;  ///< label type of the source
     std::optional<std::int64_t> nodata; ///< label of no-data voxels in the source
     friend bool operator==(const VoxelSource&, const VoxelSource&) = default;

@@ -1,0 +1,3 @@
+strata_add_gtest(core_tests
+  SOURCES Grid2DTest.cpp StackGridTest.cpp VoxelConversionTest.cpp ExtremeCasesTest.cpp
+  LIBS strata::core)

@@ -1,0 +1,1 @@
+strata_add_gtest(field_tests SOURCES HyperfieldTest.cpp LIBS strata::field)
