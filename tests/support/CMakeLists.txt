@@ -1,4 +1,9 @@
-# Deterministic synthetic models and temporary folders shared by tests and benchmarks.
-add_library(strata_test_support STATIC SyntheticModel.cpp TempDir.cpp)
+# Deterministic synthetic models, GeoTOP-layout files and temporary folders shared by tests
+# and benchmarks.
+add_library(strata_test_support STATIC SyntheticModel.cpp TempDir.cpp GeotopFile.cpp RunCommand.cpp)
 target_include_directories(strata_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(strata_test_support PUBLIC strata::core PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(strata_test_support PUBLIC strata::core PRIVATE OpenMP::OpenMP_CXX netCDF::netcdf)
+
+# Regenerates samples/geotop_sample.nc (committed; run by hand after changing the generator).
+add_executable(make_geotop_sample make_geotop_sample.cpp)
+target_link_libraries(make_geotop_sample PRIVATE strata_test_support)

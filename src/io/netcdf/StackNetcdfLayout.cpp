@@ -1,7 +1,6 @@
 #include "io/netcdf/StackNetcdfLayout.hpp"
 
 #include <cctype>
-#include <limits>
 
 namespace strata::io::stacknc {
 

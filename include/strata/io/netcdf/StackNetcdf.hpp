@@ -6,6 +6,7 @@
 #include "strata/core/StackGrid.hpp"
 #include "strata/util/Progress.hpp"
 
+#include <cstdint>
 #include <filesystem>
 
 namespace strata::io {
@@ -26,6 +27,17 @@ void writeStackNetcdf(const StackGrid& grid, const std::filesystem::path& path,
 /// attribute and what was expected) or ValueError (invalid stacks, sizes the file cannot
 /// justify). The result is validated and bit-identical to what was written.
 StackGrid readStackNetcdf(const std::filesystem::path& path);
+
+/// Options of the stack NetCDF reader.
+struct StackNetcdfReadOptions {
+    /// Largest interval count stored with 32-bit offsets (a parameter for tests only, like
+    /// StackBuildOptions::narrowOffsetLimit).
+    std::uint64_t narrowOffsetLimit = UINT32_MAX;
+};
+
+/// readStackNetcdf with options.
+StackGrid readStackNetcdf(const std::filesystem::path& path,
+                          const StackNetcdfReadOptions& options);
 
 /// True if `path` is a NetCDF file with the global attribute strata_format = "sbrt-stacks".
 bool isStackNetcdf(const std::filesystem::path& path);

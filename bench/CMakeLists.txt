@@ -1,0 +1,15 @@
+# Benchmarks (Google Benchmark, JSON with --benchmark_format=json); each compares with the
+# simplest baseline in the same run. bench/run.sh builds and runs them all.
+add_library(strata_bench_support STATIC NaiveStacks.cpp Datasets.cpp)
+target_include_directories(strata_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(strata_bench_support PUBLIC strata::core strata_test_support)
+
+add_executable(bench_build BuildBench.cpp)
+target_link_libraries(bench_build PRIVATE strata_bench_support benchmark::benchmark)
+
+add_executable(bench_sample SampleBench.cpp)
+target_link_libraries(bench_sample PRIVATE strata_bench_support benchmark::benchmark)
+
+add_executable(bench_files FileSizeBench.cpp)
+target_link_libraries(bench_files PRIVATE strata_bench_support strata::io_netcdf strata::io_voxel
+  benchmark::benchmark)

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The main job: set up, build Release, convert the bundled sample and show what came out.
+# Outputs go to out/demo/ (override with STRATA_DEMO_OUT).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+bash tools/setup-deps.sh
+cmake --preset release >/dev/null
+cmake --build --preset release --target strata -j"$(nproc)"
+strata="$root/build/release/tools/strata/strata"
+out="${STRATA_DEMO_OUT:-$root/out/demo}"
+mkdir -p "$out"
+
+echo
+echo "== strata convert: GeoTOP-style voxel NetCDF -> SBRT stack NetCDF"
+"$strata" convert samples/geotop_sample.nc "$out/sample_stacks.nc" --legend samples/geotop_lithoklasse.csv
+echo
+echo "== strata info"
+"$strata" info "$out/sample_stacks.nc"
+"$strata" info "$out/sample_stacks.nc" --json > "$out/sample_info.json"
+echo
+echo "== strata sample (points of samples/points.csv)"
+"$strata" sample "$out/sample_stacks.nc" --points samples/points.csv --out "$out/sample_points.csv"
+cat "$out/sample_points.csv"
+echo
+echo "== strata convert: stacks -> dense voxel NetCDF (for tools that want voxels)"
+"$strata" convert "$out/sample_stacks.nc" "$out/sample_voxels.nc"
+echo
+echo "Outputs in $out:"
+ls -l "$out"

@@ -1,0 +1,36 @@
+#pragma once
+// One subcommand: name, one-line summary, how it declares its options and how it runs.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+namespace strata::cli {
+
+/// Streams a command writes to.
+struct Streams {
+    std::ostream& out; ///< results
+    std::ostream& err; ///< progress, warnings
+};
+
+/// A subcommand's runner, made when its options are declared.
+using Runner = std::function<int(const Streams&)>;
+
+/// One row of the command table.
+struct Command {
+    const char* name;                           ///< e.g. "convert"
+    const char* summary;                        ///< one line for `strata --help`
+    std::function<Runner(CLI::App&)> declare;   ///< add options to the subcommand, return runner
+};
+
+/// `strata convert`.
+Runner declareConvert(CLI::App& app);
+/// `strata info`.
+Runner declareInfo(CLI::App& app);
+/// `strata sample`.
+Runner declareSample(CLI::App& app);
+
+} // namespace strata::cli

@@ -1,0 +1,95 @@
+// strata convert IN OUT: voxels (NetCDF, raw) -> stacks (NetCDF), stacks -> voxels.
+
+#include "Command.hpp"
+#include "ModelFiles.hpp"
+#include "TerminalProgress.hpp"
+
+#include "strata/core/VoxelConversion.hpp"
+#include "strata/io/netcdf/StackNetcdf.hpp"
+#include "strata/io/voxel/RawVoxels.hpp"
+#include "strata/io/voxel/VoxelNetcdf.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <ostream>
+
+namespace strata::cli {
+
+namespace {
+struct ConvertArgs {
+    std::string input, output;
+    std::optional<std::string> variable, format, inputFormat, legend;
+    std::string coords = "centre";
+    std::optional<double> dz;
+    std::string varName = "lithok";
+    int deflate = 4;
+    unsigned threads = 0;
+    bool quiet = false;
+};
+
+void writeOutput(const StackGrid& grid, const ConvertArgs& a, FileFormat out,
+                 const ProgressFn& progress) {
+    if (out == FileFormat::StackNetcdf) {
+        io::writeStackNetcdf(grid, a.output, {a.deflate, progress});
+        return;
+    }
+    auto spec = defaultVoxelSpec(grid, a.dz);
+    auto volume = toVoxels(grid, spec);
+    if (out == FileFormat::VoxelNetcdf)
+        io::writeVoxelNetcdf(volume, a.output, {a.varName, a.deflate, progress});
+    else
+        io::writeRawVoxels(volume, a.output);
+}
+} // namespace
+
+Runner declareConvert(CLI::App& app) {
+    auto a = std::make_shared<ConvertArgs>();
+    app.description(
+        "Convert a model between formats. Inputs: voxel NetCDF (GeoTOP style), raw voxels "
+        "(.json sidecar), stack NetCDF. Outputs: stack NetCDF (.nc, the default for voxel "
+        "inputs), voxel NetCDF (.nc from a stack input, or --format voxels), raw voxels "
+        "(.json). Writers replace OUT only when complete.");
+    app.add_option("IN", a->input, "input model file")->required()->check(CLI::ExistingFile);
+    app.add_option("OUT", a->output, "output file")->required();
+    app.add_option("--var", a->variable, "categorical voxel variable (default: the only "
+                                         "integer 3-D variable)");
+    app.add_option("--format", a->format, "output format: stacks, voxels, raw");
+    app.add_option("--input-format", a->inputFormat, "input format: stacks, voxels, raw");
+    app.add_option("--coords", a->coords, "voxel coordinates give cell centres or corners")
+        ->check(CLI::IsMember({"centre", "center", "corner"}));
+    app.add_option("--legend", a->legend, "legend CSV code,name[,r,g,b] naming the materials")
+        ->check(CLI::ExistingFile);
+    app.add_option("--dz", a->dz, "voxel height in metres when writing voxels from stacks "
+                                  "that do not come from voxels")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--voxel-var", a->varName, "name of the label variable in voxel output");
+    app.add_option("--deflate", a->deflate, "NetCDF deflate level, 0 = uncompressed")
+        ->check(CLI::Range(0, 9));
+    app.add_option("--threads", a->threads, "threads for encoding (0 = all cores)");
+    app.add_flag("-q,--quiet", a->quiet, "no progress display");
+    return [a](const Streams& s) {
+        auto t0 = std::chrono::steady_clock::now();
+        auto progress = terminalProgress(s.err, a->quiet);
+        auto in = detectInputFormat(a->input, a->inputFormat);
+        auto out = detectOutputFormat(a->output, a->format, in);
+        LoadOptions load;
+        load.voxel.variable = a->variable;
+        load.voxel.coords = a->coords == "corner" ? io::CoordinateMode::Corner
+                                                  : io::CoordinateMode::Centre;
+        if (a->legend) load.voxel.legendCsv = *a->legend;
+        load.threads = a->threads;
+        load.progress = progress;
+        auto grid = loadStacks(a->input, in, load);
+        writeOutput(grid, *a, out, progress);
+        endProgress(s.err, a->quiet);
+        double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (!a->quiet)
+            s.err << "strata convert: " << a->input << " (" << formatName(in) << ") -> "
+                  << a->output << " (" << formatName(out) << "): " << grid.cellCount()
+                  << " stacks, " << grid.intervalCount() << " intervals, " << seconds
+                  << " s\n";
+        return 0;
+    };
+}
+
+} // namespace strata::cli

@@ -1,0 +1,85 @@
+#include "ModelFiles.hpp"
+
+#include "strata/core/VoxelConversion.hpp"
+#include "strata/io/netcdf/StackNetcdf.hpp"
+#include "strata/io/voxel/RawVoxels.hpp"
+#include "strata/util/Error.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+namespace strata::cli {
+
+namespace {
+std::string lowerExtension(const std::filesystem::path& p) {
+    auto e = p.extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+    return e;
+}
+
+[[noreturn]] void notYet(const std::filesystem::path& path, const char* what) {
+    throw UnsupportedError(path.string() + ": " + what +
+                           " is not supported by this version of strata yet");
+}
+
+FileFormat fromExtension(const std::filesystem::path& path) {
+    auto e = lowerExtension(path);
+    if (e == ".json" || e == ".raw") return FileFormat::RawVoxels;
+    if (e == ".gml" || e == ".xml") notYet(path, "SBRT-GML");
+    if (e == ".vtu") notYet(path, "VTK output");
+    throw UnsupportedError(path.string() + ": cannot tell the format from the extension '" + e +
+                           "'; use .nc (NetCDF), .json/.raw (raw voxels) or give --format");
+}
+} // namespace
+
+const char* formatName(FileFormat format) {
+    switch (format) {
+    case FileFormat::StackNetcdf: return "stacks";
+    case FileFormat::VoxelNetcdf: return "voxels";
+    case FileFormat::RawVoxels: return "raw";
+    }
+    return "?";
+}
+
+FileFormat parseFormat(const std::string& name) {
+    for (auto f : {FileFormat::StackNetcdf, FileFormat::VoxelNetcdf, FileFormat::RawVoxels})
+        if (name == formatName(f)) return f;
+    if (name == "gml") throw UnsupportedError("--format gml: SBRT-GML is not supported yet");
+    throw ValueError("--format '" + name + "' is not one of stacks, voxels, raw");
+}
+
+FileFormat detectInputFormat(const std::filesystem::path& path,
+                             const std::optional<std::string>& format) {
+    if (format) return parseFormat(*format);
+    if (lowerExtension(path) == ".nc" || lowerExtension(path) == ".nc4")
+        return io::isStackNetcdf(path) ? FileFormat::StackNetcdf : FileFormat::VoxelNetcdf;
+    return fromExtension(path);
+}
+
+FileFormat detectOutputFormat(const std::filesystem::path& path,
+                              const std::optional<std::string>& format, FileFormat input) {
+    if (format) return parseFormat(*format);
+    if (lowerExtension(path) == ".nc" || lowerExtension(path) == ".nc4")
+        return input == FileFormat::StackNetcdf ? FileFormat::VoxelNetcdf
+                                                : FileFormat::StackNetcdf;
+    return fromExtension(path);
+}
+
+StackGrid loadStacks(const std::filesystem::path& path, FileFormat format,
+                     const LoadOptions& options) {
+    StackBuildOptions build;
+    build.threads = options.threads;
+    build.progress = options.progress;
+    switch (format) {
+    case FileFormat::StackNetcdf: return io::readStackNetcdf(path);
+    case FileFormat::VoxelNetcdf: {
+        auto voxel = options.voxel;
+        voxel.progress = options.progress;
+        return io::readVoxelNetcdfAsStacks(path, voxel, build);
+    }
+    case FileFormat::RawVoxels: return buildStacks(io::readRawVoxels(path), build);
+    }
+    throw UnsupportedError(path.string() + ": unknown format");
+}
+
+} // namespace strata::cli

@@ -1,0 +1,85 @@
+// strata sample FILE --points PTS.csv [--out OUT.csv]: f_m at points.
+
+#include "Command.hpp"
+#include "ModelFiles.hpp"
+#include "PointsCsv.hpp"
+#include "TerminalProgress.hpp"
+
+#include "strata/util/AtomicFile.hpp"
+#include "strata/util/Error.hpp"
+
+#include <fstream>
+#include <ostream>
+
+namespace strata::cli {
+
+namespace {
+struct SampleArgs {
+    std::string input, points;
+    std::optional<std::string> output, inputFormat, variable, legend;
+    bool quiet = false;
+};
+
+void samplePoints(const StackGrid& grid, PointsCsvReader& reader, std::ostream& out) {
+    out << "x,y,z,code,material\n";
+    std::vector<CsvPoint> batch;
+    std::vector<Point3> pts;
+    std::vector<MaterialId> ids;
+    constexpr std::size_t kBatch = 1 << 16;
+    while (reader.next(batch, kBatch)) {
+        pts.resize(batch.size());
+        ids.resize(batch.size());
+        for (std::size_t k = 0; k < batch.size(); ++k) pts[k] = batch[k].p;
+        grid.sample(pts, ids);
+        for (std::size_t k = 0; k < batch.size(); ++k) {
+            const auto& m = grid.materials().at(ids[k]);
+            // Unknown (outside the model or no data) reads "unknown" in both columns.
+            const std::string code = ids[k] == kUnknownMaterial ? "unknown" : m.code;
+            const std::string name = ids[k] == kUnknownMaterial ? "unknown" : m.name;
+            out << batch[k].xyzText << ',' << csvField(code) << ',' << csvField(name) << '\n';
+        }
+    }
+}
+} // namespace
+
+Runner declareSample(CLI::App& app) {
+    auto a = std::make_shared<SampleArgs>();
+    app.description("Sample the material f_m(x, y, z) at points. The points CSV has a header "
+                    "naming columns x, y, z (x, y in the model's SRS units, z in metres of its "
+                    "vertical datum). The output repeats x,y,z and adds code (the material's "
+                    "code in the source data) and material (its name); both read 'unknown' "
+                    "outside the model.");
+    app.add_option("FILE", a->input, "model file")->required()->check(CLI::ExistingFile);
+    app.add_option("--points", a->points, "CSV of points with header x,y,z")->required()
+        ->check(CLI::ExistingFile);
+    app.add_option("--out", a->output, "output CSV (default: standard output)");
+    app.add_option("--input-format", a->inputFormat, "input format: stacks, voxels, raw");
+    app.add_option("--var", a->variable, "categorical variable of a voxel NetCDF input");
+    app.add_option("--legend", a->legend, "legend CSV for a voxel input")->check(CLI::ExistingFile);
+    app.add_flag("-q,--quiet", a->quiet, "no progress display");
+    return [a](const Streams& s) {
+        auto format = detectInputFormat(a->input, a->inputFormat);
+        LoadOptions load;
+        load.voxel.variable = a->variable;
+        if (a->legend) load.voxel.legendCsv = *a->legend;
+        load.progress = terminalProgress(s.err, a->quiet);
+        auto grid = loadStacks(a->input, format, load);
+        endProgress(s.err, a->quiet);
+        PointsCsvReader reader(a->points);
+        if (!a->output) {
+            samplePoints(grid, reader, s.out);
+            return 0;
+        }
+        AtomicFile file(*a->output);
+        {
+            std::ofstream out(file.tempPath());
+            samplePoints(grid, reader, out);
+            out.flush();
+            if (!out) throw IoError(*a->output + ": write error");
+        }
+        file.commit();
+        return 0;
+    };
+}
+
+} // namespace strata::cli
