@@ -46,6 +46,7 @@ inline constexpr const char* kAttFormatVersion = "strata_format_version";
 inline constexpr const char* kAttProperty = "strata_property";
 inline constexpr const char* kAttSrsId = "srs_id";
 inline constexpr const char* kAttVoxelDz = "voxel_source_dz";
+inline constexpr const char* kAttVoxelNz = "voxel_source_nz";
 inline constexpr const char* kAttVoxelType = "voxel_source_type";
 inline constexpr const char* kAttVoxelNodata = "voxel_source_nodata";
 

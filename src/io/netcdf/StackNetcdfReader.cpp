@@ -85,12 +85,13 @@ class StackReader {
     OffsetArray readOffsets(const Grid2D& grid, std::uint64_t intervals) const;
     std::vector<int> findProperties() const;
     std::optional<VoxelSource> readVoxelSource() const;
+    std::optional<long long> integerAttribute(const char* name) const;
+    /// A whole variable of `count` values (its type and dimensions checked by requireVar, so
+    /// the bytes come back unconverted and the count matches).
     template <class T> std::vector<T> readColumn(int var, std::size_t count) const {
         std::vector<T> values(count);
-        const std::size_t start = 0;
-        // The type was checked by requireVar, so the bytes come back unconverted.
         if (count)
-            m_file.check(nc_get_vara(id(), var, &start, &count, values.data()),
+            m_file.check(nc_get_var(id(), var, values.data()),
                          "cannot read variable " + m_file.varName(var));
         return values;
     }
@@ -185,10 +186,10 @@ void StackReader::checkSizes(std::uint64_t cells, std::uint64_t intervals,
     // The decoded bytes the file must supply: stack_size (+ flags) per cell, material, top and
     // the properties per interval. HDF5-based files are compressed, classic ones are not.
     const std::uint64_t perInterval = sizeof(MaterialId) + sizeof(float) * (1 + properties);
-    const std::uint64_t bytes =
-        checkedProduct({cells, 5}, "cell arrays") +
-        checkedProduct({intervals, perInterval}, "interval arrays");
-    if (bytes < cells) valueError("array sizes overflow 64 bits");
+    const std::uint64_t cellBytes = checkedProduct({cells, 5}, "cell arrays");
+    const std::uint64_t intervalBytes = checkedProduct({intervals, perInterval}, "interval arrays");
+    if (cellBytes > UINT64_MAX - intervalBytes) valueError("array sizes overflow 64 bits");
+    const std::uint64_t bytes = cellBytes + intervalBytes;
     const int format = m_file.format();
     const bool compressed = format == NC_FORMAT_NETCDF4 || format == NC_FORMAT_NETCDF4_CLASSIC;
     const std::string what = "the stack arrays (" + std::to_string(cells) + " cells, " +
@@ -300,18 +301,27 @@ std::optional<VoxelSource> StackReader::readVoxelSource() const {
     } catch (const ValueError& e) {
         valueError(std::string("global attribute voxel_source_type: ") + e.what());
     }
-    nc_type attType = NC_NAT;
-    std::size_t len = 0;
-    if (nc_inq_att(id(), NC_GLOBAL, kAttVoxelNodata, &attType, &len) == NC_NOERR) {
-        if (!isIntegerType(attType) || len != 1)
-            layoutError("global attribute voxel_source_nodata is " + typeName(attType) +
-                        "; expected one integer");
-        long long nodata = 0;
-        m_file.check(nc_get_att_longlong(id(), NC_GLOBAL, kAttVoxelNodata, &nodata),
-                     "cannot read attribute voxel_source_nodata");
-        source.nodata = nodata;
+    if (auto nz = integerAttribute(kAttVoxelNz)) {
+        if (*nz < 0 || *nz > UINT32_MAX)
+            valueError("global attribute voxel_source_nz = " + std::to_string(*nz) +
+                       " is not a layer count 0 to 2^32 - 1");
+        source.nz = static_cast<std::uint32_t>(*nz);
     }
+    source.nodata = integerAttribute(kAttVoxelNodata);
     return source;
+}
+
+std::optional<long long> StackReader::integerAttribute(const char* name) const {
+    nc_type type = NC_NAT;
+    std::size_t len = 0;
+    if (nc_inq_att(id(), NC_GLOBAL, name, &type, &len) != NC_NOERR) return std::nullopt;
+    if (!isIntegerType(type) || len != 1)
+        layoutError("global attribute " + std::string(name) + " is " + typeName(type) +
+                    (len == 1 ? "" : " x " + std::to_string(len)) + "; expected one integer");
+    long long value = 0;
+    m_file.check(nc_get_att_longlong(id(), NC_GLOBAL, name, &value),
+                 std::string("cannot read attribute ") + name);
+    return value;
 }
 
 StackGrid StackReader::read() {

@@ -129,6 +129,7 @@ void StackWriter::defineGlobals() {
     putDouble(g, "dy", grid.dy);
     if (const auto& source = m_grid.voxelSource()) {
         putDouble(g, kAttVoxelDz, source->dz);
+        putInt(g, kAttVoxelNz, source->nz, NC_UINT);
         putText(g, kAttVoxelType, std::string(voxelTypeName(source->type)));
         if (source->nodata) putInt(g, kAttVoxelNodata, *source->nodata, NC_INT64);
     }
@@ -139,6 +140,8 @@ void StackWriter::defineGrid() {
     int dimX = defineDim(kDimX, grid.nx);
     int dimY = defineDim(kDimY, grid.ny);
     m_dimCell = defineDim(kDimCell, m_grid.cellCount());
+    // nc_def_dim takes length 0 as NC_UNLIMITED: a model without intervals gets an unlimited
+    // interval dimension holding 0 records, which readers see as length 0 all the same.
     m_dimInterval = defineDim(kDimInterval, m_grid.intervalCount());
     m_varX = defineVar(kVarX, NC_DOUBLE, {dimX});
     putText(m_varX, "standard_name", "projection_x_coordinate");

@@ -62,33 +62,65 @@ TEST(StackNetcdfBadInput, NotAStackFile) {
     expectReadError<ParseError>(dir / "plain.nc", "strata_format");
 }
 
-TEST(StackNetcdfBadInput, RenamedTopVariable) {
-    ValidFile f;
-    {
-        EditFile e(f.path);
-        ncOk(nc_redef(e.id()), "redef");
-        ncOk(nc_rename_var(e.id(), e.var("top"), "top_old"), "rename");
-        ncOk(nc_enddef(e.id()), "enddef");
+/// The CDL text of a file (ncdump), to be edited and compiled back with ncgen.
+std::string cdlOf(const std::filesystem::path& path) {
+    if (!haveProgram("ncdump") || !haveProgram("ncgen")) {
+        ADD_FAILURE() << "ncdump/ncgen not found on PATH; install netcdf-bin";
+        return {};
     }
-    expectReadError<ParseError>(f.path, "variable 'top' is missing; expected float top(interval)");
+    int status = 0;
+    std::string cdl = runCommand("ncdump '" + path.string() + "'", status);
+    EXPECT_EQ(status, 0) << cdl;
+    return cdl;
 }
 
-TEST(StackNetcdfBadInput, TopOfTheWrongTypeFromCdl) {
-    ValidFile f;
-    if (!haveProgram("ncdump") || !haveProgram("ncgen"))
-        FAIL() << "ncdump/ncgen not found on PATH; install netcdf-bin";
-    int status = 0;
-    std::string cdl = runCommand("ncdump '" + f.path.string() + "'", status);
-    ASSERT_EQ(status, 0) << cdl;
-    auto at = cdl.find("float top(interval)");
-    ASSERT_NE(at, std::string::npos) << cdl;
-    cdl.replace(at, 5, "double");
-    auto cdlPath = f.dir / "double_top.cdl", ncPath = f.dir / "double_top.nc";
+/// Compile CDL text into a NetCDF-4 file.
+void ncgen(const std::string& cdl, const std::filesystem::path& out) {
+    auto cdlPath = out;
+    cdlPath.replace_extension(".cdl");
     test::writeFile(cdlPath, cdl);
-    auto out = runCommand("ncgen -k nc4 -o '" + ncPath.string() + "' '" + cdlPath.string() + "'",
+    int status = 0;
+    auto log = runCommand("ncgen -k nc4 -o '" + out.string() + "' '" + cdlPath.string() + "'",
                           status);
-    ASSERT_EQ(status, 0) << out;
-    expectReadError<ParseError>(ncPath, "is double top(interval); expected float top(interval)");
+    ASSERT_EQ(status, 0) << log;
+}
+
+/// Replace every occurrence of `from` (which must occur) in a text.
+void replaceAll(std::string& text, const std::string& from, const std::string& to) {
+    ASSERT_NE(text.find(from), std::string::npos) << "'" << from << "' not in:\n" << text;
+    for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+        text.replace(at, from.size(), to);
+}
+
+TEST(StackNetcdfBadInput, RenamedTopVariable) {
+    ValidFile f;
+    // Renamed in CDL: nc_rename_var corrupts NetCDF-4 files (Unidata/netcdf-c#2070).
+    std::string cdl = cdlOf(f.path);
+    replaceAll(cdl, "float top(interval)", "float top_old(interval)");
+    replaceAll(cdl, "\t\ttop:", "\t\ttop_old:");
+    replaceAll(cdl, "\n top = ", "\n top_old = ");
+    auto renamed = f.dir / "renamed.nc";
+    ncgen(cdl, renamed);
+    expectReadError<ParseError>(renamed,
+                                "variable 'top' is missing; expected float top(interval)");
+}
+
+TEST(StackNetcdfBadInput, TopOfTheWrongType) {
+    ValidFile f;
+    std::string cdl = cdlOf(f.path);
+    replaceAll(cdl, "float top(interval)", "double top(interval)");
+    auto path = f.dir / "double_top.nc";
+    ncgen(cdl, path);
+    expectReadError<ParseError>(path, "is double top(interval); expected float top(interval)");
+}
+
+TEST(StackNetcdfBadInput, StackSizeOnTheWrongDimension) {
+    ValidFile f;
+    std::string cdl = cdlOf(f.path);
+    replaceAll(cdl, "int stack_size(cell)", "int stack_size(y, x)");
+    auto path = f.dir / "stack_size_2d.nc";
+    ncgen(cdl, path);
+    expectReadError<ParseError>(path, "is int stack_size(y, x); expected int stack_size(cell)");
 }
 
 TEST(StackNetcdfBadInput, MissingSampleDimensionAttribute) {

@@ -107,7 +107,10 @@ TEST(StackNetcdfRoundTrip, ZeroIntervals) {
     ASSERT_EQ(grid.intervalCount(), 0u);
     auto back = roundTrip(grid, dir / "empty.nc");
     EXPECT_EQ(back.intervalCount(), 0u);
-    EXPECT_NE(ncdump("-h", dir / "empty.nc").find("interval = 0 ;"), std::string::npos);
+    // nc_def_dim treats length 0 as NC_UNLIMITED, so an empty model has 0 records.
+    auto header = ncdump("-h", dir / "empty.nc");
+    EXPECT_NE(header.find("interval = UNLIMITED ; // (0 currently)"), std::string::npos)
+        << header;
 }
 
 TEST(StackNetcdfRoundTrip, PropertiesFlagsAndColours) {
