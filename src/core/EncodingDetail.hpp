@@ -5,8 +5,12 @@
 #include "strata/core/VoxelConversion.hpp"
 #include "strata/core/VoxelVolume.hpp"
 
+#include <bit>
 #include <cstdint>
 #include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <optional>
 #include <unordered_set>
 #include <vector>
@@ -64,16 +68,39 @@ template <class T> inline std::int32_t loadLabel(const std::uint8_t* p) {
 }
 
 /// First index i in [0, n) with a[i] != b[i] (compared as raw bytes of `width`-byte
-/// elements), or n. Scans 32 bytes per step so equal stretches cost a few word compares.
+/// elements), or n. Equal stretches cost one vector compare per 16 bytes (SSE2, part of every
+/// x86-64 CPU); elsewhere 8-byte words.
 inline std::size_t firstDifference(const std::uint8_t* a, const std::uint8_t* b, std::size_t n,
                                    std::size_t width) {
     const std::size_t bytes = n * width;
     std::size_t s = 0;
+#if defined(__SSE2__)
     for (; s + 32 <= bytes; s += 32) {
-        std::uint64_t x[4], y[4];
-        std::memcpy(x, a + s, 32);
-        std::memcpy(y, b + s, 32);
-        if (((x[0] ^ y[0]) | (x[1] ^ y[1]) | (x[2] ^ y[2]) | (x[3] ^ y[3])) != 0) break;
+        __m128i a0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + s));
+        __m128i b0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + s));
+        __m128i a1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + s + 16));
+        __m128i b1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + s + 16));
+        auto eq0 = std::uint32_t(_mm_movemask_epi8(_mm_cmpeq_epi8(a0, b0)));
+        auto eq1 = std::uint32_t(_mm_movemask_epi8(_mm_cmpeq_epi8(a1, b1)));
+        std::uint32_t diff = ~(eq0 | (eq1 << 16));
+        if (diff) return (s + std::size_t(__builtin_ctz(diff))) / width;
+    }
+    if (s + 16 <= bytes) {
+        __m128i a0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + s));
+        __m128i b0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + s));
+        auto diff = ~std::uint32_t(_mm_movemask_epi8(_mm_cmpeq_epi8(a0, b0))) & 0xFFFFu;
+        if (diff) return (s + std::size_t(__builtin_ctz(diff))) / width;
+        s += 16;
+    }
+#endif
+    if constexpr (std::endian::native == std::endian::little) {
+        for (; s + 8 <= bytes; s += 8) {
+            std::uint64_t x, y;
+            std::memcpy(&x, a + s, 8);
+            std::memcpy(&y, b + s, 8);
+            // Little-endian: the lowest set bit of x ^ y is in the first differing byte.
+            if (x != y) return (s + std::size_t(__builtin_ctzll(x ^ y) / 8)) / width;
+        }
     }
     for (; s < bytes; ++s)
         if (a[s] != b[s]) return s / width;

@@ -30,7 +30,7 @@ std::size_t leftovers(const TempDir& dir) {
 
 TEST(CliBadInputTest, missingInputIsNamed) {
     TempDir dir("bad_missing");
-    auto r = strata("convert " + q(dir / "nope.nc") + " " + q(dir / "out.nc"));
+    auto r = strataCli("convert " + q(dir / "nope.nc") + " " + q(dir / "out.nc"));
     EXPECT_NE(r.exitCode, 0);
     EXPECT_NE(r.err.find("nope.nc"), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "out.nc"));
@@ -40,7 +40,7 @@ TEST(CliBadInputTest, textFileNamedNcIsRejectedAndOldOutputKept) {
     TempDir dir("bad_text");
     writeFile(dir / "fake.nc", "this is not netcdf\n");
     writeFile(dir / "out.nc", "precious");
-    auto r = strata("convert " + q(dir / "fake.nc") + " " + q(dir / "out.nc"));
+    auto r = strataCli("convert " + q(dir / "fake.nc") + " " + q(dir / "out.nc"));
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("fake.nc"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("strata convert: error:"), std::string::npos) << r.err;
@@ -53,7 +53,7 @@ TEST(CliBadInputTest, truncatedInputFailsCleanly) {
     makeModel(dir);
     auto bytes = readFile(dir / "geotop.nc");
     writeFile(dir / "half.nc", bytes.substr(0, bytes.size() / 2));
-    auto r = strata("convert " + q(dir / "half.nc") + " " + q(dir / "out.nc"));
+    auto r = strataCli("convert " + q(dir / "half.nc") + " " + q(dir / "out.nc"));
     EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_NE(r.err.find("half.nc"), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "out.nc"));
@@ -62,14 +62,14 @@ TEST(CliBadInputTest, truncatedInputFailsCleanly) {
 TEST(CliBadInputTest, unknownExtensionAndFormatAreErrors) {
     TempDir dir("bad_ext");
     makeModel(dir);
-    auto r = strata("convert " + q(dir / "geotop.nc") + " " + q(dir / "out.xyz"));
+    auto r = strataCli("convert " + q(dir / "geotop.nc") + " " + q(dir / "out.xyz"));
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("out.xyz"), std::string::npos) << r.err;
-    auto f = strata("convert " + q(dir / "geotop.nc") + " " + q(dir / "o.nc") + " --format shapefile");
+    auto f = strataCli("convert " + q(dir / "geotop.nc") + " " + q(dir / "o.nc") + " --format shapefile");
     EXPECT_EQ(f.exitCode, 1);
     EXPECT_NE(f.err.find("shapefile"), std::string::npos) << f.err;
     // Not there yet, and says so.
-    auto g = strata("convert " + q(dir / "geotop.nc") + " " + q(dir / "out.gml"));
+    auto g = strataCli("convert " + q(dir / "geotop.nc") + " " + q(dir / "out.gml"));
     EXPECT_EQ(g.exitCode, 1);
     EXPECT_NE(g.err.find("not supported"), std::string::npos) << g.err;
 }
@@ -77,7 +77,7 @@ TEST(CliBadInputTest, unknownExtensionAndFormatAreErrors) {
 TEST(CliBadInputTest, unwritableOutputFolderIsAnError) {
     TempDir dir("bad_out");
     makeModel(dir);
-    auto r = strata("convert " + q(dir / "geotop.nc") + " " + q(dir / "no_such_dir" / "out.nc"));
+    auto r = strataCli("convert " + q(dir / "geotop.nc") + " " + q(dir / "no_such_dir" / "out.nc"));
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("no_such_dir"), std::string::npos) << r.err;
 }
@@ -85,7 +85,7 @@ TEST(CliBadInputTest, unwritableOutputFolderIsAnError) {
 TEST(CliBadInputTest, wrongVariableIsNamed) {
     TempDir dir("bad_var");
     makeModel(dir);
-    auto r = strata("convert " + q(dir / "geotop.nc") + " " + q(dir / "o.nc") + " --var strat");
+    auto r = strataCli("convert " + q(dir / "geotop.nc") + " " + q(dir / "o.nc") + " --var strat");
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("strat"), std::string::npos) << r.err;
 }
@@ -93,21 +93,21 @@ TEST(CliBadInputTest, wrongVariableIsNamed) {
 TEST(CliBadInputTest, badPointsAreReportedWithLine) {
     TempDir dir("bad_points");
     makeModel(dir);
-    ASSERT_EQ(strata("convert -q " + q(dir / "geotop.nc") + " " + q(dir / "s.nc")).exitCode, 0);
+    ASSERT_EQ(strataCli("convert -q " + q(dir / "geotop.nc") + " " + q(dir / "s.nc")).exitCode, 0);
     writeFile(dir / "p.csv", "x,y,z\n100000,450000,-40\n100000,abc,-40\n");
-    auto r = strata("sample " + q(dir / "s.nc") + " --points " + q(dir / "p.csv"));
+    auto r = strataCli("sample " + q(dir / "s.nc") + " --points " + q(dir / "p.csv"));
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("p.csv:3"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("'abc'"), std::string::npos) << r.err;
     writeFile(dir / "h.csv", "east,north,z\n1,2,3\n");
-    auto h = strata("sample " + q(dir / "s.nc") + " --points " + q(dir / "h.csv"));
+    auto h = strataCli("sample " + q(dir / "s.nc") + " --points " + q(dir / "h.csv"));
     EXPECT_EQ(h.exitCode, 1);
     EXPECT_NE(h.err.find("h.csv:1"), std::string::npos) << h.err;
     writeFile(dir / "nan.csv", "x,y,z\nnan,1,2\n");
-    EXPECT_EQ(strata("sample " + q(dir / "s.nc") + " --points " + q(dir / "nan.csv")).exitCode, 1);
+    EXPECT_EQ(strataCli("sample " + q(dir / "s.nc") + " --points " + q(dir / "nan.csv")).exitCode, 1);
     // A failed sample run leaves an existing --out untouched.
     writeFile(dir / "keep.csv", "old");
-    EXPECT_EQ(strata("sample " + q(dir / "s.nc") + " --points " + q(dir / "p.csv") + " --out " +
+    EXPECT_EQ(strataCli("sample " + q(dir / "s.nc") + " --points " + q(dir / "p.csv") + " --out " +
                      q(dir / "keep.csv")).exitCode, 1);
     EXPECT_EQ(readFile(dir / "keep.csv"), "old");
 }
@@ -115,7 +115,7 @@ TEST(CliBadInputTest, badPointsAreReportedWithLine) {
 TEST(CliBadInputTest, badUsageExitsTwo) {
     TempDir dir("bad_usage");
     makeModel(dir);
-    EXPECT_EQ(strata("convert " + q(dir / "geotop.nc")).exitCode, 2);
-    EXPECT_EQ(strata("convert " + q(dir / "geotop.nc") + " o.nc --deflate 12").exitCode, 2);
-    EXPECT_EQ(strata("sample " + q(dir / "geotop.nc")).exitCode, 2);
+    EXPECT_EQ(strataCli("convert " + q(dir / "geotop.nc")).exitCode, 2);
+    EXPECT_EQ(strataCli("convert " + q(dir / "geotop.nc") + " o.nc --deflate 12").exitCode, 2);
+    EXPECT_EQ(strataCli("sample " + q(dir / "geotop.nc")).exitCode, 2);
 }

@@ -95,16 +95,16 @@ void expectSampleMatchesVoxels(const std::string& csv, const std::vector<Point3>
 } // namespace
 
 TEST(CliTest, helpListsTheCommands) {
-    auto r = strata("--help");
+    auto r = strataCli("--help");
     EXPECT_EQ(r.exitCode, 0) << r.err;
     for (auto c : {"convert", "info", "sample"}) EXPECT_NE(r.out.find(c), std::string::npos) << c;
     for (auto c : {"convert", "info", "sample"}) {
-        auto h = strata(std::string(c) + " --help");
+        auto h = strataCli(std::string(c) + " --help");
         EXPECT_EQ(h.exitCode, 0) << c;
         EXPECT_NE(h.out.find("Usage"), std::string::npos) << h.out;
     }
-    EXPECT_EQ(strata("").exitCode, 2);
-    EXPECT_EQ(strata("frobnicate").exitCode, 2);
+    EXPECT_EQ(strataCli("").exitCode, 2);
+    EXPECT_EQ(strataCli("frobnicate").exitCode, 2);
 }
 
 TEST(CliTest, geotopFileConvertsAndSamplesLikeItsVoxels) {
@@ -112,7 +112,7 @@ TEST(CliTest, geotopFileConvertsAndSamplesLikeItsVoxels) {
     auto v = geotopVolume();
     writeGeotopFile(v, dir / "geotop.nc", {.yDescending = true});
     writeLegend(dir / "legend.csv");
-    auto r = strata("convert " + q(dir / "geotop.nc") + " " + q(dir / "stacks.nc") + " --legend " +
+    auto r = strataCli("convert " + q(dir / "geotop.nc") + " " + q(dir / "stacks.nc") + " --legend " +
                     q(dir / "legend.csv"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(io::isStackNetcdf(dir / "stacks.nc"));
@@ -124,11 +124,11 @@ TEST(CliTest, geotopFileConvertsAndSamplesLikeItsVoxels) {
     writeFile(dir / "points.csv", pointsCsv(pts));
     std::map<std::string, std::string> names = {{"0", "antropogeen"}, {"1", "veen"}, {"2", "klei"},
         {"3", "kleiig zand, leem"}, {"5", "zand fijn"}, {"6", "zand midden"}, {"7", "zand grof"}};
-    auto s = strata("sample " + q(dir / "stacks.nc") + " --points " + q(dir / "points.csv"));
+    auto s = strataCli("sample " + q(dir / "stacks.nc") + " --points " + q(dir / "points.csv"));
     ASSERT_EQ(s.exitCode, 0) << s.err;
     expectSampleMatchesVoxels(s.out, pts, v, names);
     // Sampling the voxel file directly gives the same answers, and --out writes the same CSV.
-    auto s2 = strata("sample " + q(dir / "geotop.nc") + " --legend " + q(dir / "legend.csv") +
+    auto s2 = strataCli("sample " + q(dir / "geotop.nc") + " --legend " + q(dir / "legend.csv") +
                      " --points " + q(dir / "points.csv") + " --out " + q(dir / "out.csv"));
     ASSERT_EQ(s2.exitCode, 0) << s2.err;
     EXPECT_EQ(readFile(dir / "out.csv"), s.out);
@@ -138,8 +138,8 @@ TEST(CliTest, infoJsonHasTheDocumentedKeys) {
     TempDir dir("cli_info");
     auto v = geotopVolume();
     writeGeotopFile(v, dir / "geotop.nc");
-    ASSERT_EQ(strata("convert " + q(dir / "geotop.nc") + " " + q(dir / "stacks.nc")).exitCode, 0);
-    auto r = strata("info --json " + q(dir / "stacks.nc"));
+    ASSERT_EQ(strataCli("convert " + q(dir / "geotop.nc") + " " + q(dir / "stacks.nc")).exitCode, 0);
+    auto r = strataCli("info --json " + q(dir / "stacks.nc"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     auto j = nlohmann::json::parse(r.out);
     auto g = buildStacks(v);
@@ -152,7 +152,7 @@ TEST(CliTest, infoJsonHasTheDocumentedKeys) {
     std::uint64_t sum = 0;
     for (const auto& m : j["materials"]) sum += m["intervals"].get<std::uint64_t>();
     EXPECT_EQ(sum, g.intervalCount());
-    auto text = strata("info " + q(dir / "stacks.nc"));
+    auto text = strataCli("info " + q(dir / "stacks.nc"));
     ASSERT_EQ(text.exitCode, 0);
     EXPECT_NE(text.out.find("bits/voxel"), std::string::npos);
     EXPECT_NE(text.out.find("EPSG:7415"), std::string::npos);
@@ -162,8 +162,8 @@ TEST(CliTest, stacksBackToVoxelsReproduceTheInput) {
     TempDir dir("cli_back");
     auto v = geotopVolume();
     writeGeotopFile(v, dir / "geotop.nc");
-    ASSERT_EQ(strata("convert -q " + q(dir / "geotop.nc") + " " + q(dir / "stacks.nc")).exitCode, 0);
-    auto r = strata("convert " + q(dir / "stacks.nc") + " " + q(dir / "voxels.nc"));
+    ASSERT_EQ(strataCli("convert -q " + q(dir / "geotop.nc") + " " + q(dir / "stacks.nc")).exitCode, 0);
+    auto r = strataCli("convert " + q(dir / "stacks.nc") + " " + q(dir / "voxels.nc"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     auto back = io::readVoxelNetcdf(dir / "voxels.nc");
     ASSERT_EQ(back.geometry.nz, v.geometry.nz);
@@ -174,9 +174,9 @@ TEST(CliTest, stacksBackToVoxelsReproduceTheInput) {
             for (std::uint32_t k = 0; k < v.geometry.nz; ++k)
                 ASSERT_EQ(back.label(i, j, k), v.label(i, j, k)) << i << "," << j << "," << k;
     // And raw voxels with a sidecar.
-    auto raw = strata("convert " + q(dir / "stacks.nc") + " " + q(dir / "raw.json"));
+    auto raw = strataCli("convert " + q(dir / "stacks.nc") + " " + q(dir / "raw.json"));
     ASSERT_EQ(raw.exitCode, 0) << raw.err;
-    ASSERT_EQ(strata("convert " + q(dir / "raw.json") + " " + q(dir / "again.nc")).exitCode, 0);
+    ASSERT_EQ(strataCli("convert " + q(dir / "raw.json") + " " + q(dir / "again.nc")).exitCode, 0);
     EXPECT_EQ(io::readStackNetcdf(dir / "again.nc"), io::readStackNetcdf(dir / "stacks.nc"));
 }
 
@@ -184,12 +184,12 @@ TEST(CliTest, bundledSampleConvertsAndAgreesWithItsVoxels) {
     TempDir dir("cli_sample");
     auto sample = sourceDir() / "samples" / "geotop_sample.nc";
     auto legend = sourceDir() / "samples" / "geotop_lithoklasse.csv";
-    auto r = strata("convert " + q(sample) + " " + q(dir / "s.nc") + " --legend " + q(legend));
+    auto r = strataCli("convert " + q(sample) + " " + q(dir / "s.nc") + " --legend " + q(legend));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     auto v = io::readVoxelNetcdf(sample);
     auto pts = probePoints(v);
     writeFile(dir / "points.csv", pointsCsv(pts));
-    auto s = strata("sample " + q(dir / "s.nc") + " --points " + q(dir / "points.csv"));
+    auto s = strataCli("sample " + q(dir / "s.nc") + " --points " + q(dir / "points.csv"));
     ASSERT_EQ(s.exitCode, 0) << s.err;
     std::map<std::string, std::string> names;
     for (const auto& [code, m] : io::readLegendCsv(legend)) names[std::to_string(code)] = m.name;

@@ -10,7 +10,7 @@
 namespace strata::test {
 
 /// Run the strata executable under test with a shell-quoted argument string appended.
-inline CommandResult strata(const std::string& args) {
+inline CommandResult strataCli(const std::string& args) {
     return runCommand(shellQuote(STRATA_EXE) + " " + args);
 }
 

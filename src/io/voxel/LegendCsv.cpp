@@ -15,7 +15,8 @@ namespace {
 
 std::string trimmed(const std::string& s) {
     auto b = s.find_first_not_of(" \t");
-    if (b == std::string::npos) return {};
+    if (b == std::string::npos)
+        return {};
     return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
 
@@ -46,7 +47,8 @@ std::vector<std::string> splitCsv(const std::string& line, const std::string& wh
             field += c;
         }
     }
-    if (quoted) throw ParseError(where + ": unterminated quoted field");
+    if (quoted)
+        throw ParseError(where + ": unterminated quoted field");
     fields.push_back(wasQuoted ? field : trimmed(field));
     return fields;
 }
@@ -62,26 +64,33 @@ std::uint8_t colourChannel(const std::string& text, const char* channel, const s
 
 Legend readLegendCsv(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw IoError(path.string() + ": cannot open the legend CSV");
+    if (!in)
+        throw IoError(path.string() + ": cannot open the legend CSV");
     Legend legend;
     std::map<std::int64_t, std::size_t> lineOf;
     std::string line;
     bool first = true;
     for (std::size_t number = 1; std::getline(in, line); ++number) {
-        if (number == 1 && line.starts_with("\xEF\xBB\xBF")) line.erase(0, 3);
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        if (trimmed(line).empty()) continue;
+        if (number == 1 && line.starts_with("\xEF\xBB\xBF"))
+            line.erase(0, 3);
+        if (!line.empty() && line.back() == '\r')
+            line.pop_back();
+        if (trimmed(line).empty())
+            continue;
         const std::string where = path.string() + ":" + std::to_string(number);
         auto f = splitCsv(line, where);
         bool header = first && !detail::parseInteger(f[0]);
         first = false;
-        if (header) continue;
+        if (header)
+            continue;
         if (f.size() != 2 && f.size() != 5)
             throw ParseError(where + ": expected code,name or code,name,r,g,b but found " +
                              std::to_string(f.size()) + " fields");
         auto code = detail::parseInteger(f[0]);
-        if (!code) throw ParseError(where + ": code '" + f[0] + "' is not an integer label");
-        if (f[1].empty()) throw ParseError(where + ": the name of code " + f[0] + " is empty");
+        if (!code)
+            throw ParseError(where + ": code '" + f[0] + "' is not an integer label");
+        if (f[1].empty())
+            throw ParseError(where + ": the name of code " + f[0] + " is empty");
         if (auto it = lineOf.find(*code); it != lineOf.end())
             throw ParseError(where + ": code " + std::to_string(*code) +
                              " is already defined on line " + std::to_string(it->second));
@@ -94,7 +103,8 @@ Legend readLegendCsv(const std::filesystem::path& path) {
         legend.emplace(*code, std::move(m));
         lineOf.emplace(*code, number);
     }
-    if (in.bad()) throw IoError(path.string() + ": read error");
+    if (in.bad())
+        throw IoError(path.string() + ": read error");
     return legend;
 }
 

@@ -11,14 +11,14 @@ namespace strata::io::detail {
 
 /// What a sidecar declares.
 struct RawSidecar {
-    std::filesystem::path path;         ///< the sidecar itself (for messages)
-    VoxelGeometry geometry;             ///< sizes, origin (lower corner), spacing, SRS
-    VoxelType type = VoxelType::UInt8;  ///< dtype
+    std::filesystem::path path;              ///< the sidecar itself (for messages)
+    VoxelGeometry geometry;                  ///< sizes, origin (lower corner), spacing, SRS
+    VoxelType type = VoxelType::UInt8;       ///< dtype
     VoxelOrder order = VoxelOrder::XFastest; ///< order
-    bool bigEndian = false;             ///< byte_order == "big"
-    std::optional<std::int64_t> nodata; ///< nodata
-    Legend legend;                      ///< materials
-    std::filesystem::path data;         ///< the raw file, resolved against the sidecar folder
+    bool bigEndian = false;                  ///< byte_order == "big"
+    std::optional<std::int64_t> nodata;      ///< nodata
+    Legend legend;                           ///< materials
+    std::filesystem::path data;              ///< the raw file, resolved against the sidecar folder
 };
 
 /// Parse a sidecar; throws IoError if unreadable, ParseError "<sidecar>: key 'k': problem".

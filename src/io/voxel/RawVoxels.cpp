@@ -18,20 +18,22 @@ namespace {
 
 /// Reverse the bytes of every label (labels of `size` bytes).
 void swapBytes(std::uint8_t* data, std::size_t bytes, std::size_t size) {
-    if (size == 1) return;
-    for (std::size_t p = 0; p + size <= bytes; p += size) std::reverse(data + p, data + p + size);
+    if (size == 1)
+        return;
+    for (std::size_t p = 0; p + size <= bytes; p += size)
+        std::reverse(data + p, data + p + size);
 }
 
-void readRawBytes(const std::filesystem::path& raw, const detail::RawSidecar& s,
-                  VoxelVolume& v) {
+void readRawBytes(const std::filesystem::path& raw, const detail::RawSidecar& s, VoxelVolume& v) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(raw, ec))
         throw IoError(raw.string() + ": no such raw file (named by " + s.path.string() + ")");
     const auto size = std::filesystem::file_size(raw, ec);
-    if (ec) throw IoError(raw.string() + ": cannot read the file size: " + ec.message());
+    if (ec)
+        throw IoError(raw.string() + ": cannot read the file size: " + ec.message());
     const std::string what = s.path.string() + ": nx * ny * nz";
-    const auto labels = checkedProduct({s.geometry.grid.nx, s.geometry.grid.ny, s.geometry.nz},
-                                       what.c_str());
+    const auto labels =
+        checkedProduct({s.geometry.grid.nx, s.geometry.grid.ny, s.geometry.nz}, what.c_str());
     const auto bytes = checkedProduct({labels, voxelTypeSize(s.type)}, what.c_str());
     // Checked before allocating: a sidecar must not make us reserve what the file lacks.
     if (size != bytes)
@@ -43,7 +45,8 @@ void readRawBytes(const std::filesystem::path& raw, const detail::RawSidecar& s,
                          " bytes)");
     v = VoxelVolume::allocate(s.geometry, s.type, s.order);
     std::ifstream in(raw, std::ios::binary);
-    if (!in) throw IoError(raw.string() + ": cannot open the raw file");
+    if (!in)
+        throw IoError(raw.string() + ": cannot open the raw file");
     in.read(reinterpret_cast<char*>(v.data.data()), std::streamsize(v.data.size()));
     if (std::uint64_t(in.gcount()) != bytes)
         throw IoError(raw.string() + ": read only " + std::to_string(in.gcount()) + " of " +
@@ -55,7 +58,8 @@ void readRawBytes(const std::filesystem::path& raw, const detail::RawSidecar& s,
 void writeRawBytes(const VoxelVolume& v, const std::filesystem::path& tmp,
                    const std::filesystem::path& target) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError(target.string() + ": cannot open the temporary file for writing");
+    if (!out)
+        throw IoError(target.string() + ": cannot open the temporary file for writing");
     const std::size_t size = voxelTypeSize(v.type);
     if (std::endian::native == std::endian::little || size == 1) {
         out.write(reinterpret_cast<const char*>(v.data.data()), std::streamsize(v.data.size()));
@@ -70,7 +74,8 @@ void writeRawBytes(const VoxelVolume& v, const std::filesystem::path& tmp,
         }
     }
     out.close();
-    if (!out) throw IoError(target.string() + ": write error");
+    if (!out)
+        throw IoError(target.string() + ": write error");
 }
 
 } // namespace
@@ -78,7 +83,8 @@ void writeRawBytes(const VoxelVolume& v, const std::filesystem::path& tmp,
 VoxelVolume readRawVoxels(const std::filesystem::path& path) {
     const bool isSidecar = path.extension() == ".json";
     auto sidecarPath = path;
-    if (!isSidecar) sidecarPath.replace_extension(".json");
+    if (!isSidecar)
+        sidecarPath.replace_extension(".json");
     auto s = detail::readRawSidecar(sidecarPath);
     // The raw file the user named wins over the sidecar's `data` key.
     const auto raw = isSidecar ? s.data : path;
@@ -108,7 +114,8 @@ void writeRawVoxels(const VoxelVolume& volume, const std::filesystem::path& side
         std::ofstream out(jsonOut.tempPath(), std::ios::binary | std::ios::trunc);
         out << detail::rawSidecarText(volume, raw.filename().string());
         out.close();
-        if (!out) throw IoError(json.string() + ": write error");
+        if (!out)
+            throw IoError(json.string() + ": write error");
     }
     // The raw file first: a sidecar never describes a raw file that is not there yet.
     rawOut.commit();

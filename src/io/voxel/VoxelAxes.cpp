@@ -11,6 +11,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace strata::io::detail {
@@ -18,7 +19,8 @@ namespace strata::io::detail {
 namespace {
 
 std::string lower(std::string s) {
-    for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    for (auto& c : s)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
     return s;
 }
 
@@ -32,11 +34,14 @@ std::string fmt(double v) {
 std::optional<Axis> roleOf(const NetcdfFile& file, int var, const std::string& name) {
     if (auto axis = file.textAttribute(var, "axis")) {
         auto a = lower(*axis);
-        if (a == "x") return Axis::X;
-        if (a == "y") return Axis::Y;
-        if (a == "z") return Axis::Z;
-        throw ParseError(file.name().string() + ": coordinate variable '" + name +
-                         "': axis = \"" + *axis + "\" is not a spatial axis (X, Y or Z)");
+        if (a == "x")
+            return Axis::X;
+        if (a == "y")
+            return Axis::Y;
+        if (a == "z")
+            return Axis::Z;
+        throw ParseError(file.name().string() + ": coordinate variable '" + name + "': axis = \"" +
+                         *axis + "\" is not a spatial axis (X, Y or Z)");
     }
     if (auto sn = file.textAttribute(var, "standard_name")) {
         auto s = lower(*sn);
@@ -48,8 +53,10 @@ std::optional<Axis> roleOf(const NetcdfFile& file, int var, const std::string& n
             return Axis::Z;
     }
     auto n = lower(name);
-    if (n == "x" || n == "lon" || n == "longitude" || n == "easting") return Axis::X;
-    if (n == "y" || n == "lat" || n == "latitude" || n == "northing") return Axis::Y;
+    if (n == "x" || n == "lon" || n == "longitude" || n == "easting")
+        return Axis::X;
+    if (n == "y" || n == "lat" || n == "latitude" || n == "northing")
+        return Axis::Y;
     if (n == "z" || n == "height" || n == "altitude" || n == "elevation" || n == "depth")
         return Axis::Z;
     return std::nullopt;
@@ -62,10 +69,11 @@ FileAxis describeDimension(const NetcdfFile& file, const LabelVariable& label, i
     a.length = file.dimLength(dim);
     const std::string dimName = file.dimName(dim);
     const std::string where = file.name().string() + ": variable '" + label.name + "'";
-    if (a.length == 0) throw ParseError(where + ": dimension '" + dimName + "' has length 0");
+    if (a.length == 0)
+        throw ParseError(where + ": dimension '" + dimName + "' has length 0");
     if (a.length > UINT32_MAX)
-        throw ParseError(where + ": dimension '" + dimName + "' has " +
-                         std::to_string(a.length) + " cells, more than 2^32 - 1");
+        throw ParseError(where + ": dimension '" + dimName + "' has " + std::to_string(a.length) +
+                         " cells, more than 2^32 - 1");
     auto isOver = [&](int v) { return file.varDims(v) == std::vector<int>{dim}; };
     if (auto v = file.findVar(dimName); v && isOver(*v)) {
         a.coordVar = *v;
@@ -73,11 +81,14 @@ FileAxis describeDimension(const NetcdfFile& file, const LabelVariable& label, i
         int nvars = 0;
         file.check(nc_inq_nvars(file.id(), &nvars), "cannot list the variables");
         for (int id = 0; id < nvars && a.coordVar < 0; ++id)
-            if (isOver(id) && file.textAttribute(id, "axis")) a.coordVar = id;
+            if (isOver(id) && file.textAttribute(id, "axis"))
+                a.coordVar = id;
     }
     if (a.coordVar < 0)
-        throw ParseError(where + ": dimension '" + dimName + "' has no coordinate variable (a "
-                         "1-D variable '" + dimName + "(" + dimName + ")' of cell centres)");
+        throw ParseError(where + ": dimension '" + dimName +
+                         "' has no coordinate variable (a "
+                         "1-D variable '" +
+                         dimName + "(" + dimName + ")' of cell centres)");
     a.coordName = file.varName(a.coordVar);
     auto role = roleOf(file, a.coordVar, a.coordName);
     if (!role)
@@ -95,9 +106,11 @@ std::vector<double> readValues(const NetcdfFile& file, int var, const std::strin
         throw ParseError(file.name().string() + ": coordinate variable '" + name +
                          "' is not numeric");
     std::string what = "coordinate variable '" + name + "'";
+    std::size_t width = 8;
+    file.check(nc_inq_type(file.id(), t, nullptr, &width), "cannot read the type of " + what);
     try {
-        checkDecodedSize(file.name(), checkedProduct({count, 8}, what.c_str()), compressed,
-                         what.c_str());
+        // The stored width, not the decoded one: float coordinates take 4 bytes in the file.
+        checkDecodedSize(file.name(), std::uint64_t(count) * width, compressed, what.c_str());
     } catch (const ValueError& e) {
         throw ParseError(e.what());
     }
@@ -108,8 +121,10 @@ std::vector<double> readValues(const NetcdfFile& file, int var, const std::strin
 
 /// Relative rounding of the storage type of a coordinate variable.
 double storageEpsilon(nc_type t) {
-    if (t == NC_FLOAT) return double(FLT_EPSILON);
-    if (t == NC_DOUBLE) return DBL_EPSILON;
+    if (t == NC_FLOAT)
+        return double(FLT_EPSILON);
+    if (t == NC_DOUBLE)
+        return DBL_EPSILON;
     return 0.0;
 }
 
@@ -119,13 +134,23 @@ struct AxisFit {
     bool descending = false;
 };
 
+/// The `resolution` attribute of a coordinate variable (number, or text such as "100 m").
+std::optional<double> declaredResolution(const NetcdfFile& file, const FileAxis& a) {
+    if (auto n = file.numberAttribute(a.coordVar, "resolution"); n && n->size() == 1)
+        return std::fabs(n->front());
+    if (auto t = file.textAttribute(a.coordVar, "resolution"))
+        return std::fabs(std::strtod(t->c_str(), nullptr));
+    return std::nullopt;
+}
+
 /// Cell size of a one-cell axis from its bounds variable or resolution attribute.
 AxisFit fitSingle(const NetcdfFile& file, const FileAxis& a, double value, double sign,
                   CoordinateMode mode, bool compressed) {
     const std::string where = file.name().string() + ": coordinate variable '" + a.coordName + "'";
     if (auto bounds = file.textAttribute(a.coordVar, "bounds")) {
         auto bv = file.findVar(*bounds);
-        if (!bv) throw ParseError(where + ": bounds = \"" + *bounds + "\" names no variable");
+        if (!bv)
+            throw ParseError(where + ": bounds = \"" + *bounds + "\" names no variable");
         auto b = readValues(file, *bv, *bounds, 2, compressed);
         double lo = std::min(sign * b[0], sign * b[1]), hi = std::max(sign * b[0], sign * b[1]);
         if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi))
@@ -133,14 +158,10 @@ AxisFit fitSingle(const NetcdfFile& file, const FileAxis& a, double value, doubl
                              ", " + fmt(b[1]) + ", not an interval of positive width");
         return {lo, hi - lo, false};
     }
-    std::optional<double> res;
-    if (auto n = file.numberAttribute(a.coordVar, "resolution"); n && n->size() == 1)
-        res = std::fabs(n->front());
-    else if (auto t = file.textAttribute(a.coordVar, "resolution"))
-        res = std::fabs(std::strtod(t->c_str(), nullptr));
+    auto res = declaredResolution(file, a);
     if (!res)
         throw ParseError(where + " has a single value, so its cell size is unknown; add a "
-                         "'resolution' attribute or a 'bounds' variable to it");
+                                 "'resolution' attribute or a 'bounds' variable to it");
     if (!(*res > 0.0) || !std::isfinite(*res))
         throw ParseError(where + ": resolution " + fmt(*res) + " is not a positive cell size");
     return {mode == CoordinateMode::Centre ? value - *res / 2 : value, *res, false};
@@ -156,11 +177,12 @@ AxisFit fitAxis(const NetcdfFile& file, const FileAxis& a, std::vector<double> v
         sign = -1.0;
     for (std::size_t i = 0; i < v.size(); ++i) {
         if (!std::isfinite(v[i]))
-            throw ParseError(where + ": value at index " + std::to_string(i) + " is " +
-                             fmt(v[i]) + "; coordinates must be finite");
+            throw ParseError(where + ": value at index " + std::to_string(i) + " is " + fmt(v[i]) +
+                             "; coordinates must be finite");
         v[i] *= sign;
     }
-    if (v.size() == 1) return fitSingle(file, a, v[0], sign, mode, compressed);
+    if (v.size() == 1)
+        return fitSingle(file, a, v[0], sign, mode, compressed);
     const std::size_t n = v.size();
     const double step = (v[n - 1] - v[0]) / double(n - 1);
     const bool descending = step < 0;
@@ -171,43 +193,57 @@ AxisFit fitAxis(const NetcdfFile& file, const FileAxis& a, std::vector<double> v
                              "); coordinates must strictly increase or decrease");
     double maxAbs = std::max(std::fabs(v[0]), std::fabs(v[n - 1]));
     // The storage type's rounding of large coordinates must not count as irregular spacing.
-    const double tol = std::max(1e-6 * std::fabs(step),
-                                4.0 * storageEpsilon(file.varType(a.coordVar)) * maxAbs);
+    const double tol =
+        std::max(1e-6 * std::fabs(step), 4.0 * storageEpsilon(file.varType(a.coordVar)) * maxAbs);
     for (std::size_t i = 1; i < n; ++i)
         if (std::fabs((v[i] - v[i - 1]) - step) > tol)
             throw ParseError(where + " has irregular spacing at index " + std::to_string(i) +
                              ": step " + fmt(v[i] - v[i - 1]) + " but the mean step is " +
                              fmt(step) + " (tolerance " + fmt(tol) +
                              "); a voxel model needs a regular grid");
-    const double spacing = std::fabs(step);
+    // A declared resolution that agrees with the coordinates is exact where the mean step
+    // carries the rounding of large coordinates (1e7 m origins with 0.1 m cells).
+    double spacing = std::fabs(step);
+    if (auto res = declaredResolution(file, a); res && std::fabs(*res - spacing) <= tol)
+        spacing = *res;
     const double low = std::min(v[0], v[n - 1]);
     return {mode == CoordinateMode::Centre ? low - spacing / 2 : low, spacing, descending};
 }
 
 /// Refuse label arrays the file cannot hold before anything is allocated.
-void checkLabelBytes(const NetcdfFile& file, const LabelVariable& label,
-                     const std::vector<int>& dims, bool compressed) {
+void checkLabelBytes(const NetcdfFile& file, const ClassicHeader& header,
+                     const LabelVariable& label, const std::vector<int>& dims, bool compressed) {
     const std::string what = "variable '" + label.name + "'";
+    const std::string where = file.name().string() + ": " + what;
     try {
         std::uint64_t labels = 1;
         for (int d : dims)
-            labels = checkedProduct({labels, file.dimLength(d)}, (file.name().string() + ": " +
-                                                                   what).c_str());
-        auto bytes = checkedProduct({labels, voxelTypeSize(label.type)}, what.c_str());
+            labels = checkedProduct({labels, file.dimLength(d)}, where.c_str());
+        auto bytes = checkedProduct({labels, voxelTypeSize(label.type)}, where.c_str());
         checkDecodedSize(file.name(), bytes, compressed, what.c_str());
     } catch (const ValueError& e) {
         throw ParseError(e.what());
     }
+    if (header.status != ClassicHeader::Status::Valid)
+        return;
+    // netCDF zero-fills reads past the end of a classic file: check its extent ourselves.
+    std::error_code ec;
+    auto size = std::filesystem::file_size(file.name(), ec);
+    if (!ec && header.dataEnd > size)
+        throw ParseError(file.name().string() + ": the file is truncated: its header declares " +
+                         std::to_string(header.dataEnd) + " bytes of data but the file has only " +
+                         std::to_string(size));
 }
 
 } // namespace
 
-std::array<FileAxis, 3> readAxes(const NetcdfFile& file, const LabelVariable& variable,
-                                 CoordinateMode mode, VoxelGeometry& geometry) {
+std::array<FileAxis, 3> readAxes(const NetcdfFile& file, const ClassicHeader& header,
+                                 const LabelVariable& variable, CoordinateMode mode,
+                                 VoxelGeometry& geometry) {
     const int format = file.format();
     const bool compressed = format == NC_FORMAT_NETCDF4 || format == NC_FORMAT_NETCDF4_CLASSIC;
     auto dimIds = file.varDims(variable.id);
-    checkLabelBytes(file, variable, dimIds, compressed);
+    checkLabelBytes(file, header, variable, dimIds, compressed);
     std::array<FileAxis, 3> dims;
     for (std::size_t p = 0; p < 3; ++p) {
         dims[p] = describeDimension(file, variable, dimIds[p]);
@@ -215,8 +251,8 @@ std::array<FileAxis, 3> readAxes(const NetcdfFile& file, const LabelVariable& va
             if (dims[q].role == dims[p].role)
                 throw ParseError(file.name().string() + ": variable '" + variable.name +
                                  "': coordinate variables '" + dims[q].coordName + "' and '" +
-                                 dims[p].coordName + "' are both the " +
-                                 axisName(dims[p].role) + " axis");
+                                 dims[p].coordName + "' are both the " + axisName(dims[p].role) +
+                                 " axis");
     }
     for (auto& a : dims) {
         auto values = readValues(file, a.coordVar, a.coordName, a.length, compressed);
@@ -224,12 +260,15 @@ std::array<FileAxis, 3> readAxes(const NetcdfFile& file, const LabelVariable& va
         a.descending = fit.descending;
         const auto n = std::uint32_t(a.length);
         switch (a.role) {
-        case Axis::X: geometry.grid.x0 = fit.origin, geometry.grid.dx = fit.spacing,
-                      geometry.grid.nx = n; break;
-        case Axis::Y: geometry.grid.y0 = fit.origin, geometry.grid.dy = fit.spacing,
-                      geometry.grid.ny = n; break;
-        case Axis::Z: geometry.zBase = fit.origin, geometry.dz = fit.spacing, geometry.nz = n;
-                      break;
+        case Axis::X:
+            geometry.grid.x0 = fit.origin, geometry.grid.dx = fit.spacing, geometry.grid.nx = n;
+            break;
+        case Axis::Y:
+            geometry.grid.y0 = fit.origin, geometry.grid.dy = fit.spacing, geometry.grid.ny = n;
+            break;
+        case Axis::Z:
+            geometry.zBase = fit.origin, geometry.dz = fit.spacing, geometry.nz = n;
+            break;
         }
     }
     return dims;

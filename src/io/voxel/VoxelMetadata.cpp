@@ -17,7 +17,8 @@ namespace {
 
 std::string trim(std::string_view s) {
     auto b = s.find_first_not_of(" \t\r\n");
-    if (b == std::string_view::npos) return {};
+    if (b == std::string_view::npos)
+        return {};
     auto e = s.find_last_not_of(" \t\r\n");
     return std::string(s.substr(b, e - b + 1));
 }
@@ -35,10 +36,13 @@ bool containsEpsg(const std::string& s) {
 /// "7415", "EPSG:7415", "urn:ogc:def:crs:EPSG::7415" -> "EPSG:7415"; anything else as is.
 std::string normaliseEpsg(const std::string& text) {
     auto t = trim(text);
-    if (parseInteger(t)) return "EPSG:" + t;
-    if (!containsEpsg(t)) return t;
+    if (parseInteger(t))
+        return "EPSG:" + t;
+    if (!containsEpsg(t))
+        return t;
     auto e = t.find_last_not_of("0123456789");
-    if (e == std::string::npos || e + 1 == t.size()) return t;
+    if (e == std::string::npos || e + 1 == t.size())
+        return t;
     return "EPSG:" + t.substr(e + 1);
 }
 
@@ -46,18 +50,23 @@ std::string normaliseEpsg(const std::string& text) {
 /// it last).
 std::optional<std::string> epsgFromWkt(const std::string& wkt) {
     auto p = wkt.rfind("\"EPSG\"");
-    if (p == std::string::npos) return std::nullopt;
+    if (p == std::string::npos)
+        return std::nullopt;
     p += 6;
-    while (p < wkt.size() && (wkt[p] == ' ' || wkt[p] == ',' || wkt[p] == '"')) ++p;
+    while (p < wkt.size() && (wkt[p] == ' ' || wkt[p] == ',' || wkt[p] == '"'))
+        ++p;
     auto e = p;
-    while (e < wkt.size() && std::isdigit(static_cast<unsigned char>(wkt[e]))) ++e;
-    if (e == p) return std::nullopt;
+    while (e < wkt.size() && std::isdigit(static_cast<unsigned char>(wkt[e])))
+        ++e;
+    if (e == p)
+        return std::nullopt;
     return "EPSG:" + wkt.substr(p, e - p);
 }
 
 /// An EPSG-like attribute given as text or as a number.
 std::optional<std::string> epsgAttribute(const NetcdfFile& file, int var, const std::string& name) {
-    if (auto t = file.textAttribute(var, name); t && !trim(*t).empty()) return normaliseEpsg(*t);
+    if (auto t = file.textAttribute(var, name); t && !trim(*t).empty())
+        return normaliseEpsg(*t);
     if (auto n = file.numberAttribute(var, name); n && n->size() == 1 && n->front() > 0)
         return "EPSG:" + std::to_string(std::llround(n->front()));
     return std::nullopt;
@@ -65,26 +74,33 @@ std::optional<std::string> epsgAttribute(const NetcdfFile& file, int var, const 
 
 std::string srsFromCrsVariable(const NetcdfFile& file, int var) {
     for (const char* name : {"epsg_code", "epsg", "EPSG"})
-        if (auto s = epsgAttribute(file, var, name)) return *s;
+        if (auto s = epsgAttribute(file, var, name))
+            return *s;
     std::optional<std::string> wkt;
     for (const char* name : {"crs_wkt", "spatial_ref"})
-        if (!wkt) wkt = file.textAttribute(var, name);
+        if (!wkt)
+            wkt = file.textAttribute(var, name);
     if (wkt)
-        if (auto s = epsgFromWkt(*wkt)) return *s;
-    if (auto id = file.textAttribute(var, "srs_id"); id && !trim(*id).empty()) return trim(*id);
+        if (auto s = epsgFromWkt(*wkt))
+            return *s;
+    if (auto id = file.textAttribute(var, "srs_id"); id && !trim(*id).empty())
+        return trim(*id);
     if (wkt) {
         // Without an authority code, the CRS name (first quoted string) identifies it.
         auto b = wkt->find('"'), e = b == std::string::npos ? b : wkt->find('"', b + 1);
-        if (e != std::string::npos && e > b + 1) return wkt->substr(b + 1, e - b - 1);
+        if (e != std::string::npos && e > b + 1)
+            return wkt->substr(b + 1, e - b - 1);
     }
-    if (auto g = file.textAttribute(var, "grid_mapping_name")) return trim(*g);
+    if (auto g = file.textAttribute(var, "grid_mapping_name"))
+        return trim(*g);
     return {};
 }
 
 std::vector<std::string> words(const std::string& text) {
     std::istringstream in(text);
     std::vector<std::string> out;
-    for (std::string w; in >> w;) out.push_back(w);
+    for (std::string w; in >> w;)
+        out.push_back(w);
     return out;
 }
 
@@ -93,28 +109,33 @@ std::optional<std::vector<std::string>> stringArray(const NetcdfFile& file, int 
                                                     const char* name) {
     nc_type t = NC_NAT;
     std::size_t len = 0;
-    if (nc_inq_att(file.id(), var, name, &t, &len) != NC_NOERR || t != NC_STRING) return {};
+    if (nc_inq_att(file.id(), var, name, &t, &len) != NC_NOERR || t != NC_STRING)
+        return {};
     std::vector<char*> raw(len, nullptr);
     file.check(nc_get_att_string(file.id(), var, name, raw.data()),
                std::string("cannot read attribute ") + name);
     std::vector<std::string> out;
-    for (char* s : raw) out.emplace_back(s ? s : "");
+    for (char* s : raw)
+        out.emplace_back(s ? s : "");
     nc_free_string(len, raw.data());
     return out;
 }
 
 std::optional<Rgb> parseHexColour(const std::string& s) {
-    if (s.size() != 7 || s[0] != '#') return std::nullopt;
+    if (s.size() != 7 || s[0] != '#')
+        return std::nullopt;
     unsigned v = 0;
     auto r = std::from_chars(s.data() + 1, s.data() + 7, v, 16);
-    if (r.ec != std::errc() || r.ptr != s.data() + 7) return std::nullopt;
+    if (r.ec != std::errc() || r.ptr != s.data() + 7)
+        return std::nullopt;
     return Rgb{std::uint8_t(v >> 16), std::uint8_t(v >> 8), std::uint8_t(v)};
 }
 
 Legend flagLegend(const NetcdfFile& file, const LabelVariable& v) {
     auto values = file.numberAttribute(v.id, "flag_values");
     auto meanings = file.textAttribute(v.id, "flag_meanings");
-    if (!values || !meanings) return {};
+    if (!values || !meanings)
+        return {};
     const std::string where = file.name().string() + ": variable '" + v.name + "': ";
     auto names = words(*meanings);
     if (names.size() != values->size())
@@ -123,9 +144,11 @@ Legend flagLegend(const NetcdfFile& file, const LabelVariable& v) {
                          " values");
     // Our writer keeps the exact names (flag_meanings cannot hold spaces or punctuation).
     auto exact = stringArray(file, v.id, "material_names");
-    if (exact && exact->size() != names.size()) exact.reset();
+    if (exact && exact->size() != names.size())
+        exact.reset();
     std::vector<std::string> colours;
-    if (auto c = file.textAttribute(v.id, "flag_colors")) colours = words(*c);
+    if (auto c = file.textAttribute(v.id, "flag_colors"))
+        colours = words(*c);
     if (!colours.empty() && colours.size() != names.size())
         throw ParseError(where + "flag_colors has " + std::to_string(colours.size()) +
                          " entries but flag_values has " + std::to_string(values->size()));
@@ -133,13 +156,14 @@ Legend flagLegend(const NetcdfFile& file, const LabelVariable& v) {
     for (std::size_t k = 0; k < names.size(); ++k) {
         double code = (*values)[k];
         if (code != std::floor(code) || std::fabs(code) > 9.2e18)
-            throw ParseError(where + "flag_values[" + std::to_string(k) + "] = " +
-                             std::to_string(code) + " is not an integer label");
+            throw ParseError(where + "flag_values[" + std::to_string(k) +
+                             "] = " + std::to_string(code) + " is not an integer label");
         Material m;
         m.code = std::to_string(std::int64_t(code));
         m.name = exact ? (*exact)[k] : names[k];
         if (!exact)
-            for (auto& c : m.name) c = c == '_' ? ' ' : c;
+            for (auto& c : m.name)
+                c = c == '_' ? ' ' : c;
         if (!colours.empty() && colours[k] != "none") {
             m.colour = parseHexColour(colours[k]);
             if (!m.colour)
@@ -155,10 +179,12 @@ Legend flagLegend(const NetcdfFile& file, const LabelVariable& v) {
 
 std::optional<std::int64_t> parseInteger(std::string_view text) {
     auto t = trim(text);
-    if (!t.empty() && t[0] == '+') t.erase(0, 1);
+    if (!t.empty() && t[0] == '+')
+        t.erase(0, 1);
     std::int64_t v = 0;
     auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size()) return std::nullopt;
+    if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
+        return std::nullopt;
     return v;
 }
 
@@ -168,7 +194,8 @@ std::string readSrs(const NetcdfFile& file, const LabelVariable& variable,
         // CF also allows "crs: x y"; the first word names the grid mapping variable.
         auto ws = words(*gm);
         std::string name = ws.empty() ? "" : ws.front();
-        if (!name.empty() && name.back() == ':') name.pop_back();
+        if (!name.empty() && name.back() == ':')
+            name.pop_back();
         auto v = file.findVar(name);
         if (!v)
             throw ParseError(file.name().string() + ": variable '" + variable.name +
@@ -177,20 +204,21 @@ std::string readSrs(const NetcdfFile& file, const LabelVariable& variable,
     }
     for (const char* name : {"crs", "spatial_ref"})
         if (auto v = file.findVar(name))
-            if (auto s = srsFromCrsVariable(file, *v); !s.empty()) return s;
+            if (auto s = srsFromCrsVariable(file, *v); !s.empty())
+                return s;
     // GeoTOP: epsg = "7415" on each coordinate variable.
     std::optional<std::string> horizontal, vertical;
     std::string horizontalName;
     for (const auto& a : dims) {
         auto s = epsgAttribute(file, a.coordVar, "epsg");
-        if (!s) continue;
+        if (!s)
+            continue;
         if (a.role == Axis::Z) {
             vertical = s;
         } else if (horizontal && *horizontal != *s) {
-            throw ParseError(file.name().string() + ": coordinate variables '" +
-                             horizontalName + "' and '" + a.coordName +
-                             "' have different epsg attributes (" + *horizontal + ", " + *s +
-                             ")");
+            throw ParseError(file.name().string() + ": coordinate variables '" + horizontalName +
+                             "' and '" + a.coordName + "' have different epsg attributes (" +
+                             *horizontal + ", " + *s + ")");
         } else {
             horizontal = s, horizontalName = a.coordName;
         }
@@ -202,11 +230,12 @@ std::optional<std::int64_t> readNodata(const NetcdfFile& file, const LabelVariab
     auto [lo, hi] = voxelTypeRange(variable.type);
     for (const char* name : {"_FillValue", "missing_value"}) {
         auto n = file.numberAttribute(variable.id, name);
-        if (!n || n->empty()) continue;
+        if (!n || n->empty())
+            continue;
         double v = n->front();
         if (v != std::floor(v) || v < double(lo) || v > double(hi))
-            throw ParseError(file.name().string() + ": variable '" + variable.name + "': " +
-                             name + " = " + std::to_string(v) + " is not a label of type " +
+            throw ParseError(file.name().string() + ": variable '" + variable.name + "': " + name +
+                             " = " + std::to_string(v) + " is not a label of type " +
                              std::string(voxelTypeName(variable.type)));
         return std::int64_t(v);
     }
@@ -216,7 +245,8 @@ std::optional<std::int64_t> readNodata(const NetcdfFile& file, const LabelVariab
 Legend readFileLegend(const NetcdfFile& file, const LabelVariable& variable,
                       const std::optional<std::filesystem::path>& legendCsv) {
     Legend legend = flagLegend(file, variable);
-    if (!legendCsv) return legend;
+    if (!legendCsv)
+        return legend;
     // The file's names win; the CSV adds colours and the labels the file does not describe.
     for (auto& [code, material] : readLegendCsv(*legendCsv)) {
         auto it = legend.find(code);
@@ -228,10 +258,19 @@ Legend readFileLegend(const NetcdfFile& file, const LabelVariable& variable,
     return legend;
 }
 
-VoxelFileLayout inspectVoxelFile(const NetcdfFile& file, const VoxelNetcdfReadOptions& options) {
+NetcdfFile openVoxelFile(const std::filesystem::path& path, ClassicHeader& header) {
+    header = inspectClassicHeader(path);
+    if (header.status == ClassicHeader::Status::Invalid)
+        throw ParseError(path.string() + ": the classic NetCDF header is damaged (" +
+                         header.problem + "): the file is truncated or not NetCDF");
+    return NetcdfFile::openRead(path);
+}
+
+VoxelFileLayout inspectVoxelFile(const NetcdfFile& file, const ClassicHeader& header,
+                                 const VoxelNetcdfReadOptions& options) {
     VoxelFileLayout layout;
     layout.variable = findLabelVariable(file, options.variable);
-    layout.dims = readAxes(file, layout.variable, options.coords, layout.geometry);
+    layout.dims = readAxes(file, header, layout.variable, options.coords, layout.geometry);
     layout.geometry.grid.srs = readSrs(file, layout.variable, layout.dims);
     try {
         layout.geometry.validate();

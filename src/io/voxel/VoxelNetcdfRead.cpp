@@ -45,13 +45,13 @@ Scatter scatterFor(const VoxelFileLayout& layout, const std::array<std::int64_t,
 /// Copy `count` slices of the slowest dimension, starting at file index `first`, from a
 /// file-ordered buffer to their places in `dst`.
 template <std::size_t N>
-void scatterSlices(const std::uint8_t* src, std::size_t first, std::size_t count,
-                   const Scatter& s, std::size_t n1, std::size_t n2, std::uint8_t* dst) {
+void scatterSlices(const std::uint8_t* src, std::size_t first, std::size_t count, const Scatter& s,
+                   std::size_t n1, std::size_t n2, std::uint8_t* dst) {
     for (std::size_t a0 = first; a0 < first + count; ++a0)
         for (std::size_t a1 = 0; a1 < n1; ++a1) {
             const std::uint8_t* row = src + ((a0 - first) * n1 + a1) * n2 * N;
-            std::int64_t at = s.origin + std::int64_t(a0) * s.stride[0] +
-                              std::int64_t(a1) * s.stride[1];
+            std::int64_t at =
+                s.origin + std::int64_t(a0) * s.stride[0] + std::int64_t(a1) * s.stride[1];
             for (std::size_t a2 = 0; a2 < n2; ++a2, at += s.stride[2])
                 std::memcpy(dst + std::size_t(at) * N, row + a2 * N, N);
         }
@@ -60,9 +60,15 @@ void scatterSlices(const std::uint8_t* src, std::size_t first, std::size_t count
 void scatter(std::size_t size, const std::uint8_t* src, std::size_t first, std::size_t count,
              const Scatter& s, std::size_t n1, std::size_t n2, std::uint8_t* dst) {
     switch (size) {
-    case 1: scatterSlices<1>(src, first, count, s, n1, n2, dst); break;
-    case 2: scatterSlices<2>(src, first, count, s, n1, n2, dst); break;
-    default: scatterSlices<4>(src, first, count, s, n1, n2, dst); break;
+    case 1:
+        scatterSlices<1>(src, first, count, s, n1, n2, dst);
+        break;
+    case 2:
+        scatterSlices<2>(src, first, count, s, n1, n2, dst);
+        break;
+    default:
+        scatterSlices<4>(src, first, count, s, n1, n2, dst);
+        break;
     }
 }
 
@@ -162,17 +168,20 @@ StackGrid encodeSlabs(const NetcdfFile& file, const VoxelFileLayout& layout,
 
 VoxelVolume readVoxelNetcdf(const std::filesystem::path& path,
                             const VoxelNetcdfReadOptions& options) {
-    auto file = NetcdfFile::openRead(path);
-    auto layout = detail::inspectVoxelFile(file, options);
+    detail::ClassicHeader header;
+    auto file = detail::openVoxelFile(path, header);
+    auto layout = detail::inspectVoxelFile(file, header, options);
     return readVolume(file, layout, options.progress);
 }
 
 StackGrid readVoxelNetcdfAsStacks(const std::filesystem::path& path,
                                   const VoxelNetcdfReadOptions& options,
                                   const StackBuildOptions& build) {
-    auto file = NetcdfFile::openRead(path);
-    auto layout = detail::inspectVoxelFile(file, options);
-    if (layout.dims[0].role == Axis::Z) return encodeSlabs(file, layout, options.progress, build);
+    detail::ClassicHeader header;
+    auto file = detail::openVoxelFile(path, header);
+    auto layout = detail::inspectVoxelFile(file, header, options);
+    if (layout.dims[0].role == Axis::Z)
+        return encodeSlabs(file, layout, options.progress, build);
     VoxelVolume volume = readVolume(file, layout, options.progress);
     file.close();
     return buildStacks(volume, build);

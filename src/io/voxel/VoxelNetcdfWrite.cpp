@@ -38,13 +38,15 @@ std::string flagMeaning(const Material& m, std::int64_t code) {
     for (auto& c : s) {
         bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
                   c == '_' || c == '-' || c == '.' || c == '+' || c == '@';
-        if (!ok) c = '_';
+        if (!ok)
+            c = '_';
     }
     return s;
 }
 
 std::string hexColour(const std::optional<Rgb>& c) {
-    if (!c) return "none";
+    if (!c)
+        return "none";
     char buf[8];
     std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c->r, c->g, c->b);
     return buf;
@@ -64,7 +66,8 @@ void defineCoordinate(const NetcdfFile& f, Ids& ids, Axis axis, double resolutio
     putText(f, var, "long_name", longNames[a]);
     putText(f, var, "units", "m");
     putText(f, var, "axis", axis == Axis::X ? "X" : axis == Axis::Y ? "Y" : "Z");
-    if (axis == Axis::Z) putText(f, var, "positive", "up");
+    if (axis == Axis::Z)
+        putText(f, var, "positive", "up");
     // The cell size, so that an axis of one cell still has a geometry.
     f.check(nc_put_att_double(f.id(), var, "resolution", NC_DOUBLE, 1, &resolution),
             "cannot write attribute resolution");
@@ -77,14 +80,16 @@ void defineLegend(const NetcdfFile& f, int var, const VoxelVolume& v) {
     std::vector<const char*> names;
     bool anyColour = false;
     for (const auto& [code, material] : v.legend) {
-        if (code < lo || code > hi) continue; // not a label this type can hold
+        if (code < lo || code > hi)
+            continue; // not a label this type can hold
         codes.push_back(code);
         meanings += (meanings.empty() ? "" : " ") + flagMeaning(material, code);
         colours += (colours.empty() ? "" : " ") + hexColour(material.colour);
         names.push_back(material.name.c_str());
         anyColour = anyColour || material.colour.has_value();
     }
-    if (codes.empty()) return;
+    if (codes.empty())
+        return;
     const nc_type t = detail::netcdfType(v.type);
     f.check(nc_put_att_longlong(f.id(), var, "flag_values", t, codes.size(), codes.data()),
             "cannot write attribute flag_values");
@@ -92,7 +97,8 @@ void defineLegend(const NetcdfFile& f, int var, const VoxelVolume& v) {
     // flag_meanings cannot hold spaces or punctuation: keep the exact names beside it.
     f.check(nc_put_att_string(f.id(), var, "material_names", names.size(), names.data()),
             "cannot write attribute material_names");
-    if (anyColour) putText(f, var, "flag_colors", colours);
+    if (anyColour)
+        putText(f, var, "flag_colors", colours);
 }
 
 std::size_t bandSlabs(const VoxelVolume& v, std::size_t chunk[3]) {
@@ -100,7 +106,8 @@ std::size_t bandSlabs(const VoxelVolume& v, std::size_t chunk[3]) {
     const std::size_t size = voxelTypeSize(v.type);
     chunk[2] = std::min<std::size_t>(g.grid.nx, 128);
     chunk[1] = std::min<std::size_t>(g.grid.ny, 128);
-    std::size_t cz = std::max<std::size_t>(1, (std::size_t(1) << 20) / (chunk[1] * chunk[2] * size));
+    std::size_t cz =
+        std::max<std::size_t>(1, (std::size_t(1) << 20) / (chunk[1] * chunk[2] * size));
     const std::size_t slabBytes = std::size_t(g.grid.cellCount()) * size;
     cz = std::min(cz, std::max<std::size_t>(1, kMaxBandBytes / slabBytes));
     chunk[0] = std::min<std::size_t>(cz, g.nz);
@@ -124,7 +131,8 @@ void defineLabels(const NetcdfFile& f, Ids& ids, const VoxelVolume& v,
         f.check(nc_def_var_fill(f.id(), ids.labels, NC_NOFILL, nullptr), "cannot set fill mode");
     }
     putText(f, ids.labels, "long_name", "material label");
-    if (hasCrs) putText(f, ids.labels, "grid_mapping", "crs");
+    if (hasCrs)
+        putText(f, ids.labels, "grid_mapping", "crs");
     defineLegend(f, ids.labels, v);
 }
 
@@ -141,7 +149,8 @@ void defineCrs(const NetcdfFile& f, const std::string& srs) {
 void writeCoordinates(const NetcdfFile& f, const Ids& ids, const VoxelGeometry& g) {
     auto centres = [](double origin, double step, std::size_t n) {
         std::vector<double> c(n);
-        for (std::size_t i = 0; i < n; ++i) c[i] = origin + (double(i) + 0.5) * step;
+        for (std::size_t i = 0; i < n; ++i)
+            c[i] = origin + (double(i) + 0.5) * step;
         return c;
     };
     auto x = centres(g.grid.x0, g.grid.dx, g.grid.nx);
@@ -174,9 +183,12 @@ void writeLabels(const NetcdfFile& f, const Ids& ids, const VoxelVolume& v, std:
         const std::size_t count = std::min(band, nz - k0);
         const std::uint8_t* src = v.data.data() + k0 * slabBytes;
         if (zFastest) {
-            if (size == 1) transposeBand<1>(v, k0, count, buffer.data());
-            else if (size == 2) transposeBand<2>(v, k0, count, buffer.data());
-            else transposeBand<4>(v, k0, count, buffer.data());
+            if (size == 1)
+                transposeBand<1>(v, k0, count, buffer.data());
+            else if (size == 2)
+                transposeBand<2>(v, k0, count, buffer.data());
+            else
+                transposeBand<4>(v, k0, count, buffer.data());
             src = buffer.data();
         }
         const std::size_t start[3] = {k0, 0, 0};
@@ -231,7 +243,8 @@ void writeVoxelNetcdf(const VoxelVolume& volume, const std::filesystem::path& pa
         const std::size_t band = bandSlabs(volume, chunk);
         const bool hasCrs = !g.grid.srs.empty();
         defineLabels(f, ids, volume, options, chunk, hasCrs);
-        if (hasCrs) defineCrs(f, g.grid.srs);
+        if (hasCrs)
+            defineCrs(f, g.grid.srs);
         putText(f, NC_GLOBAL, "Conventions", "CF-1.8");
         putText(f, NC_GLOBAL, "source", "Strata voxel model");
         f.check(nc_enddef(f.id()), "cannot finish the header");

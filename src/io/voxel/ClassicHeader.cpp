@@ -1,0 +1,212 @@
+// A bounds-checked walk over a classic NetCDF header (the CDF-1/2/5 grammar of the NetCDF
+// file format specification), computing where the variables' data end.
+
+#include "io/voxel/ClassicHeader.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <vector>
+
+namespace strata::io::detail {
+
+namespace {
+
+constexpr std::size_t kMaxHeaderBytes = std::size_t(4) << 20;
+constexpr std::uint32_t kDimensionTag = 0x0A, kVariableTag = 0x0B, kAttributeTag = 0x0C;
+
+/// Thrown inside the walk; `pastRead` = it ran past the bytes read (not a proof of damage
+/// unless they are the whole file).
+struct BadHeader {
+    bool pastRead = false;
+    std::string problem;
+};
+
+class HeaderCursor {
+  public:
+    HeaderCursor(std::vector<std::uint8_t> bytes, int version)
+        : m_bytes(std::move(bytes)), m_version(version) {}
+
+    std::uint64_t be(std::size_t n) {
+        need(n);
+        std::uint64_t v = 0;
+        for (std::size_t i = 0; i < n; ++i)
+            v = (v << 8) | m_bytes[m_pos + i];
+        m_pos += n;
+        return v;
+    }
+    std::uint64_t u32() { return be(4); }
+    /// NON_NEG: 64-bit in CDF-5, else 32-bit.
+    std::uint64_t count() { return be(m_version == 5 ? 8 : 4); }
+    /// OFFSET: 32-bit in CDF-1, else 64-bit.
+    std::uint64_t offset() { return be(m_version == 1 ? 4 : 8); }
+    void skip(std::uint64_t n) {
+        const std::uint64_t padded = (n + 3) / 4 * 4;
+        if (padded < n)
+            throw BadHeader{false, "a length overflows"};
+        need(padded);
+        m_pos += std::size_t(padded);
+    }
+    void skipName() { skip(count()); }
+    /// Skip an attribute list (ABSENT or NC_ATTRIBUTE nelems [attr ...]).
+    void skipAttributes() {
+        const auto tag = u32();
+        const auto n = count();
+        if (tag != kAttributeTag && !(tag == 0 && n == 0))
+            throw BadHeader{false, "an attribute list has tag " + std::to_string(tag)};
+        needItems(n, 2 * countBytes() + 4);
+        for (std::uint64_t a = 0; a < n; ++a) {
+            skipName();
+            const auto width = typeSize(u32());
+            const auto values = count();
+            if (values > UINT64_MAX / width)
+                throw BadHeader{false, "an attribute length overflows"};
+            skip(values * width);
+        }
+    }
+    static std::uint64_t typeSize(std::uint64_t type) {
+        switch (type) {
+        case 1:
+        case 2:
+        case 7:
+            return 1; // byte, char, ubyte
+        case 3:
+        case 8:
+            return 2; // short, ushort
+        case 4:
+        case 5:
+        case 9:
+            return 4; // int, float, uint
+        case 6:
+        case 10:
+        case 11:
+            return 8; // double, int64, uint64
+        default:
+            throw BadHeader{false, "unknown type " + std::to_string(type)};
+        }
+    }
+
+    /// A list of `n` entries of at least `minBytes` each must fit in the rest of the header
+    /// (netCDF allocates for `n` before reading them).
+    void needItems(std::uint64_t n, std::uint64_t minBytes) const {
+        if (n > (m_bytes.size() - m_pos) / minBytes)
+            throw BadHeader{true, "a list of " + std::to_string(n) + " entries runs past the end"};
+    }
+    /// Bytes of a NON_NEG count.
+    std::uint64_t countBytes() const { return m_version == 5 ? 8 : 4; }
+
+  private:
+    void need(std::uint64_t n) const {
+        if (n > m_bytes.size() - m_pos)
+            throw BadHeader{true, "the header ends early"};
+    }
+    std::vector<std::uint8_t> m_bytes;
+    std::size_t m_pos = 0;
+    int m_version = 1;
+};
+
+std::uint64_t times(std::uint64_t a, std::uint64_t b) {
+    if (b != 0 && a > UINT64_MAX / b)
+        throw BadHeader{false, "a variable size overflows 64 bits"};
+    return a * b;
+}
+
+std::vector<std::uint64_t> readDims(HeaderCursor& h) {
+    const auto tag = h.u32();
+    const auto n = h.count();
+    if (tag != kDimensionTag && !(tag == 0 && n == 0))
+        throw BadHeader{false, "the dimension list has tag " + std::to_string(tag)};
+    h.needItems(n, 2 * h.countBytes());
+    std::vector<std::uint64_t> dims;
+    for (std::uint64_t d = 0; d < n; ++d) {
+        h.skipName();
+        dims.push_back(h.count());
+    }
+    return dims;
+}
+
+std::uint64_t dataEnd(HeaderCursor& h) {
+    std::uint64_t numrecs = h.count();
+    if (numrecs == 0xFFFFFFFFu)
+        numrecs = 0; // STREAMING: the record count is not known
+    const auto dims = readDims(h);
+    h.skipAttributes();
+    const auto tag = h.u32();
+    const auto n = h.count();
+    if (tag != kVariableTag && !(tag == 0 && n == 0))
+        throw BadHeader{false, "the variable list has tag " + std::to_string(tag)};
+    h.needItems(n, 4 * h.countBytes() + 8);
+    struct Var {
+        std::uint64_t begin, size;
+        bool record;
+    };
+    std::vector<Var> vars;
+    std::uint64_t recordSize = 0;
+    for (std::uint64_t v = 0; v < n; ++v) {
+        h.skipName();
+        const auto rank = h.count();
+        h.needItems(rank, h.countBytes());
+        std::uint64_t labels = 1;
+        bool record = false;
+        for (std::uint64_t r = 0; r < rank; ++r) {
+            const auto id = h.count();
+            if (id >= dims.size())
+                throw BadHeader{false, "a variable uses dimension id " + std::to_string(id)};
+            if (dims[id] == 0 && r == 0)
+                record = true; // the unlimited dimension
+            else
+                labels = times(labels, dims[id]);
+        }
+        h.skipAttributes();
+        const auto width = HeaderCursor::typeSize(h.u32());
+        h.count(); // vsize: recomputed, it saturates for large CDF-1/2 variables
+        const auto begin = h.offset();
+        const auto bytes = times(labels, width);
+        vars.push_back({begin, bytes, record});
+        if (record)
+            recordSize += (bytes + 3) / 4 * 4;
+    }
+    std::uint64_t end = 0;
+    for (const auto& v : vars) {
+        std::uint64_t e = v.begin;
+        if (!v.record)
+            e = v.begin + v.size;
+        else if (numrecs > 0)
+            e = v.begin + times(numrecs - 1, recordSize) + v.size;
+        if (e < v.begin)
+            throw BadHeader{false, "a variable ends past 2^64 bytes"};
+        end = std::max(end, e);
+    }
+    return end;
+}
+
+} // namespace
+
+ClassicHeader inspectClassicHeader(const std::filesystem::path& path) {
+    ClassicHeader out;
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        return out;
+    std::vector<std::uint8_t> bytes(kMaxHeaderBytes);
+    in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()));
+    bytes.resize(std::size_t(in.gcount()));
+    const bool wholeFile = in.eof();
+    if (bytes.size() < 4 || bytes[0] != 'C' || bytes[1] != 'D' || bytes[2] != 'F')
+        return out;
+    const int version = bytes[3];
+    if (version != 1 && version != 2 && version != 5)
+        return out;
+    HeaderCursor h(std::vector<std::uint8_t>(bytes.begin() + 4, bytes.end()), version);
+    try {
+        out.dataEnd = dataEnd(h);
+        out.status = ClassicHeader::Status::Valid;
+    } catch (const BadHeader& e) {
+        // Only a header running past the end of the file is proof of damage; anything else
+        // the netCDF library judges itself.
+        out.status = e.pastRead && wholeFile ? ClassicHeader::Status::Invalid
+                                             : ClassicHeader::Status::Unchecked;
+        out.problem = e.problem;
+    }
+    return out;
+}
+
+} // namespace strata::io::detail
