@@ -107,6 +107,35 @@ inline std::size_t firstDifference(const std::uint8_t* a, const std::uint8_t* b,
     return n;
 }
 
+/// Length of the run of equal elements at the start of `p` (n elements of type T, n >= 1):
+/// the first index whose element differs from p[0], or n. Compares 32 bytes per step against
+/// the broadcast first element, so a run costs one load per 16 bytes.
+template <class T> inline std::size_t runLength(const std::uint8_t* p, std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+    std::size_t s = sizeof(T);
+#if defined(__SSE2__)
+    T first;
+    std::memcpy(&first, p, sizeof(T));
+    __m128i pattern;
+    if constexpr (sizeof(T) == 1) pattern = _mm_set1_epi8(char(first));
+    else if constexpr (sizeof(T) == 2) pattern = _mm_set1_epi16(short(first));
+    else pattern = _mm_set1_epi32(int(first));
+    for (; s + 32 <= bytes; s += 32) {
+        __m128i a0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + s));
+        __m128i a1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + s + 16));
+        auto eq0 = std::uint32_t(_mm_movemask_epi8(_mm_cmpeq_epi8(a0, pattern)));
+        auto eq1 = std::uint32_t(_mm_movemask_epi8(_mm_cmpeq_epi8(a1, pattern)));
+        std::uint32_t diff = ~(eq0 | (eq1 << 16));
+        // s stays a multiple of sizeof(T) only in element units; the byte found is inside
+        // the first differing element.
+        if (diff) return (s + std::size_t(__builtin_ctz(diff))) / sizeof(T);
+    }
+#endif
+    for (; s < bytes; s += sizeof(T))
+        if (std::memcmp(p + s, p, sizeof(T)) != 0) return s / sizeof(T);
+    return n;
+}
+
 /// Events of an x-fastest scan: a run of `label` in local cell `cell` ends below voxel `end`.
 struct SlabEvent {
     std::uint32_t cell;

@@ -105,14 +105,16 @@ void encodeColumns(const VoxelVolume& v, ChunkRuns& out, LabelSet& seen) {
     const bool hasNodata = v.nodata.has_value();
     const std::int32_t nodata = hasNodata ? std::int32_t(*v.nodata) : 0;
     out.count.assign(out.endCell - out.firstCell, 0);
+    // Layered models have a few dozen runs per column at most: reserve so that push_back
+    // rarely reallocates.
+    out.label.reserve((out.endCell - out.firstCell) * 24);
+    out.end.reserve((out.endCell - out.firstCell) * 24);
     for (auto c = out.firstCell; c < out.endCell; ++c) {
         const std::uint8_t* col = v.data.data() + c * nz * sizeof(T);
         std::uint32_t k0 = 0, runs = 0;
         while (k0 < nz) {
-            std::uint32_t k1 = k0 + 1;
-            if (k1 < nz)
-                k1 += std::uint32_t(firstDifference(col + k1 * sizeof(T), col + k0 * sizeof(T),
-                                                    nz - k1, sizeof(T)));
+            std::uint32_t k1 =
+                k0 + std::uint32_t(runLength<T>(col + std::size_t(k0) * sizeof(T), nz - k0));
             std::int32_t label = loadLabel<T>(col + k0 * sizeof(T));
             if (!(k1 == nz && hasNodata && label == nodata)) {
                 out.label.push_back(label);

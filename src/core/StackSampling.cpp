@@ -29,7 +29,10 @@ MaterialId StackView::materialAt(double h) const {
 MaterialId StackGrid::sample(const Point3& p) const {
     auto c = m_grid.cellAt(p.x, p.y);
     if (!c) return kUnknownMaterial;
-    return stack(*c).materialAt(p.z - m_zBase);
+    auto s = stack(*c);
+    // Fetch the materials while the tops are scanned: two cache misses overlap.
+    __builtin_prefetch(s.material.data());
+    return s.materialAt(p.z - m_zBase);
 }
 
 void StackGrid::sample(std::span<const Point3> points, std::span<MaterialId> out) const {
