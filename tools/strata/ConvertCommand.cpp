@@ -44,7 +44,7 @@ void writeOutput(const StackGrid& grid, const ConvertArgs& a, FileFormat out,
 
 Runner declareConvert(CLI::App& app) {
     auto a = std::make_shared<ConvertArgs>();
-    app.description(
+    app.footer(
         "Convert a model between formats. Inputs: voxel NetCDF (GeoTOP style), raw voxels "
         "(.json sidecar), stack NetCDF. Outputs: stack NetCDF (.nc, the default for voxel "
         "inputs), voxel NetCDF (.nc from a stack input, or --format voxels), raw voxels "

@@ -115,7 +115,7 @@ void printText(const nlohmann::ordered_json& j, std::ostream& out) {
 
 Runner declareInfo(CLI::App& app) {
     auto a = std::make_shared<InfoArgs>();
-    app.description("Describe a model: grid, SRS, materials with interval counts, number of "
+    app.footer("Describe a model: grid, SRS, materials with interval counts, number of "
                     "stacks and intervals, stack sizes, bytes and bits per voxel.");
     app.add_option("FILE", a->input, "model file (stack or voxel NetCDF, raw voxels)")
         ->required()->check(CLI::ExistingFile);

@@ -44,7 +44,7 @@ void samplePoints(const StackGrid& grid, PointsCsvReader& reader, std::ostream& 
 
 Runner declareSample(CLI::App& app) {
     auto a = std::make_shared<SampleArgs>();
-    app.description("Sample the material f_m(x, y, z) at points. The points CSV has a header "
+    app.footer("Sample the material f_m(x, y, z) at points. The points CSV has a header "
                     "naming columns x, y, z (x, y in the model's SRS units, z in metres of its "
                     "vertical datum). The output repeats x,y,z and adds code (the material's "
                     "code in the source data) and material (its name); both read 'unknown' "

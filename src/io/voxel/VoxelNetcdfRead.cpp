@@ -72,10 +72,19 @@ void scatter(std::size_t size, const std::uint8_t* src, std::size_t first, std::
     }
 }
 
-std::size_t batchSlices(const VoxelFileLayout& layout) {
+/// Slices per read: about kBatchBytes, rounded up to whole chunks along the slowest
+/// dimension, because a read that cuts a compressed chunk makes the next read inflate it
+/// again (a z-band of chunks rarely fits HDF5's chunk cache).
+std::size_t batchSlices(const NetcdfFile& file, const VoxelFileLayout& layout) {
     const std::size_t sliceBytes = layout.sliceLabels() * voxelTypeSize(layout.variable.type);
-    return std::clamp<std::size_t>(kBatchBytes / std::max<std::size_t>(sliceBytes, 1), 1,
-                                   layout.dims[0].length);
+    std::size_t batch = std::max<std::size_t>(kBatchBytes / std::max<std::size_t>(sliceBytes, 1), 1);
+    int storage = NC_CONTIGUOUS;
+    std::size_t chunks[NC_MAX_VAR_DIMS] = {};
+    if (file.format() == NC_FORMAT_NETCDF4 &&
+        nc_inq_var_chunking(file.id(), layout.variable.id, &storage, chunks) == NC_NOERR &&
+        storage == NC_CHUNKED && chunks[0] > 0)
+        batch = (batch + chunks[0] - 1) / chunks[0] * chunks[0];
+    return std::min(batch, layout.dims[0].length);
 }
 
 /// Read `count` slices of the slowest dimension from `first` into `out`.
@@ -99,7 +108,7 @@ void readLabels(const NetcdfFile& file, const VoxelFileLayout& layout,
     // Same order and no flips: the file bytes are the volume bytes.
     const bool direct = s.origin == 0 && s.stride[2] == 1 && s.stride[1] == std::int64_t(n2) &&
                         s.stride[0] == std::int64_t(n1 * n2);
-    const std::size_t batch = batchSlices(layout);
+    const std::size_t batch = batchSlices(file, layout);
     std::vector<std::uint8_t> buffer(direct ? 0 : batch * n1 * n2 * size);
     for (std::size_t a0 = 0; a0 < n0; a0 += batch) {
         const std::size_t count = std::min(batch, n0 - a0);
@@ -142,7 +151,7 @@ StackGrid encodeSlabs(const NetcdfFile& file, const VoxelFileLayout& layout,
     const Scatter s = scatterFor(layout, {1, std::int64_t(g.grid.nx), 0});
     const bool reorder = d[1].role != Axis::Y || d[1].descending || d[2].descending;
     const bool zDown = d[0].descending;
-    const std::size_t batch = batchSlices(layout);
+    const std::size_t batch = batchSlices(file, layout);
     std::vector<std::uint8_t> buffer(batch * slabBytes), slab(reorder ? slabBytes : 0);
     for (std::size_t done = 0; done < nz;) {
         const std::size_t count = std::min(batch, nz - done);
