@@ -195,3 +195,20 @@ TEST(CliTest, bundledSampleConvertsAndAgreesWithItsVoxels) {
     for (const auto& [code, m] : io::readLegendCsv(legend)) names[std::to_string(code)] = m.name;
     expectSampleMatchesVoxels(s.out, pts, v, names);
 }
+
+TEST(CliTest, gdalReadsTheStackFileWithoutStrata) {
+    TempDir dir("cli_gdal");
+    auto v = geotopVolume();
+    writeGeotopFile(v, dir / "geotop.nc");
+    ASSERT_EQ(strataCli("convert -q " + q(dir / "geotop.nc") + " " + q(dir / "stacks.nc")).exitCode, 0);
+    auto r = runCommand("gdalmdiminfo " + q(dir / "stacks.nc"));
+    ASSERT_EQ(r.exitCode, 0) << "gdalmdiminfo (Debian package gdal-bin) must be installed: "
+                             << r.err;
+    auto j = nlohmann::json::parse(r.out);
+    const auto& arrays = j.at("arrays");
+    for (auto name : {"stack_size", "material", "top", "x", "y", "material_name"})
+        EXPECT_TRUE(arrays.contains(name)) << name;
+    EXPECT_EQ(arrays.at("stack_size").at("attributes").at("sample_dimension"), "interval");
+    auto g = buildStacks(v);
+    EXPECT_EQ(arrays.at("top").at("dimension_size")[0].get<std::uint64_t>(), g.intervalCount());
+}
