@@ -26,6 +26,11 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(netCDF REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(LibXml2 REQUIRED)
+find_package(GDAL CONFIG REQUIRED)
+# Debian ships GeographicLib's find module outside CMake's default module path.
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(tools)

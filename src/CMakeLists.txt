@@ -1,4 +1,6 @@
 add_subdirectory(util)
 add_subdirectory(core)
 add_subdirectory(field)
+add_subdirectory(srs)
+add_subdirectory(model)
 add_subdirectory(io)

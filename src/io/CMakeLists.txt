@@ -3,3 +3,7 @@ strata_add_layer(io_common SOURCES common/NetcdfFile.cpp common/InputLimits.cpp
   PUBLIC_DEPS strata::core netCDF::netcdf)
 add_subdirectory(netcdf)
 add_subdirectory(voxel)
+add_subdirectory(gml)
+add_subdirectory(vtk)
+add_subdirectory(borehole)
+add_subdirectory(raster)
