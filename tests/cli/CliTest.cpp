@@ -212,3 +212,16 @@ TEST(CliTest, gdalReadsTheStackFileWithoutStrata) {
     auto g = buildStacks(v);
     EXPECT_EQ(arrays.at("top").at("dimension_size")[0].get<std::uint64_t>(), g.intervalCount());
 }
+
+TEST(CliTest, convertWritesVtuForParaView) {
+    TempDir dir("cli_vtu");
+    auto v = geotopVolume();
+    writeGeotopFile(v, dir / "geotop.nc");
+    auto r = strataCli("convert " + q(dir / "geotop.nc") + " " + q(dir / "m.vtu"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto head = readFile(dir / "m.vtu").substr(0, 200);
+    EXPECT_NE(head.find("<VTKFile type=\"UnstructuredGrid\""), std::string::npos) << head;
+    auto bad = strataCli("info " + q(dir / "m.vtu"));
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.err.find("export format"), std::string::npos) << bad.err;
+}

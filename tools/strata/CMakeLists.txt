@@ -4,7 +4,7 @@ add_library(strata_cli STATIC
   ConvertCommand.cpp InfoCommand.cpp SampleCommand.cpp)
 target_include_directories(strata_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_cli PUBLIC strata::options strata::core strata::field
-  strata::io_netcdf strata::io_voxel PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+  strata::io_netcdf strata::io_voxel strata::io_vtk PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(strata main.cpp)
 target_link_libraries(strata PRIVATE strata_cli)

@@ -8,6 +8,7 @@
 #include "strata/io/netcdf/StackNetcdf.hpp"
 #include "strata/io/voxel/RawVoxels.hpp"
 #include "strata/io/voxel/VoxelNetcdf.hpp"
+#include "strata/io/vtk/VtuExport.hpp"
 
 #include <chrono>
 #include <filesystem>
@@ -33,6 +34,10 @@ void writeOutput(const StackGrid& grid, const ConvertArgs& a, FileFormat out,
         io::writeStackNetcdf(grid, a.output, {a.deflate, progress});
         return;
     }
+    if (out == FileFormat::Vtu) {
+        io::writeVtu(grid, a.output);
+        return;
+    }
     auto spec = defaultVoxelSpec(grid, a.dz);
     auto volume = toVoxels(grid, spec);
     if (out == FileFormat::VoxelNetcdf)
@@ -48,12 +53,13 @@ Runner declareConvert(CLI::App& app) {
         "Convert a model between formats. Inputs: voxel NetCDF (GeoTOP style), raw voxels "
         "(.json sidecar), stack NetCDF. Outputs: stack NetCDF (.nc, the default for voxel "
         "inputs), voxel NetCDF (.nc from a stack input, or --format voxels), raw voxels "
-        "(.json). Writers replace OUT only when complete.");
+        "(.json), VTK unstructured grid of hexahedra for ParaView (.vtu). Writers replace OUT "
+        "only when complete.");
     app.add_option("IN", a->input, "input model file")->required()->check(CLI::ExistingFile);
     app.add_option("OUT", a->output, "output file")->required();
     app.add_option("--var", a->variable, "categorical voxel variable (default: the only "
                                          "integer 3-D variable)");
-    app.add_option("--format", a->format, "output format: stacks, voxels, raw");
+    app.add_option("--format", a->format, "output format: stacks, voxels, raw, vtu");
     app.add_option("--input-format", a->inputFormat, "input format: stacks, voxels, raw");
     app.add_option("--coords", a->coords, "voxel coordinates give cell centres or corners")
         ->check(CLI::IsMember({"centre", "center", "corner"}));

@@ -26,7 +26,7 @@ FileFormat fromExtension(const std::filesystem::path& path) {
     auto e = lowerExtension(path);
     if (e == ".json" || e == ".raw") return FileFormat::RawVoxels;
     if (e == ".gml" || e == ".xml") notYet(path, "SBRT-GML");
-    if (e == ".vtu") notYet(path, "VTK output");
+    if (e == ".vtu") return FileFormat::Vtu;
     throw UnsupportedError(path.string() + ": cannot tell the format from the extension '" + e +
                            "'; use .nc (NetCDF), .json/.raw (raw voxels) or give --format");
 }
@@ -37,23 +37,29 @@ const char* formatName(FileFormat format) {
     case FileFormat::StackNetcdf: return "stacks";
     case FileFormat::VoxelNetcdf: return "voxels";
     case FileFormat::RawVoxels: return "raw";
+    case FileFormat::Vtu: return "vtu";
     }
     return "?";
 }
 
 FileFormat parseFormat(const std::string& name) {
-    for (auto f : {FileFormat::StackNetcdf, FileFormat::VoxelNetcdf, FileFormat::RawVoxels})
+    for (auto f : {FileFormat::StackNetcdf, FileFormat::VoxelNetcdf, FileFormat::RawVoxels,
+                   FileFormat::Vtu})
         if (name == formatName(f)) return f;
     if (name == "gml") throw UnsupportedError("--format gml: SBRT-GML is not supported yet");
-    throw ValueError("--format '" + name + "' is not one of stacks, voxels, raw");
+    throw ValueError("--format '" + name + "' is not one of stacks, voxels, raw, vtu");
 }
 
 FileFormat detectInputFormat(const std::filesystem::path& path,
                              const std::optional<std::string>& format) {
-    if (format) return parseFormat(*format);
-    if (lowerExtension(path) == ".nc" || lowerExtension(path) == ".nc4")
-        return io::isStackNetcdf(path) ? FileFormat::StackNetcdf : FileFormat::VoxelNetcdf;
-    return fromExtension(path);
+    auto f = format ? parseFormat(*format)
+             : (lowerExtension(path) == ".nc" || lowerExtension(path) == ".nc4")
+                 ? (io::isStackNetcdf(path) ? FileFormat::StackNetcdf : FileFormat::VoxelNetcdf)
+                 : fromExtension(path);
+    if (f == FileFormat::Vtu)
+        throw UnsupportedError(path.string() + ": VTK files are an export format; strata "
+                               "writes them but does not read them");
+    return f;
 }
 
 FileFormat detectOutputFormat(const std::filesystem::path& path,
@@ -78,6 +84,7 @@ StackGrid loadStacks(const std::filesystem::path& path, FileFormat format,
         return io::readVoxelNetcdfAsStacks(path, voxel, build);
     }
     case FileFormat::RawVoxels: return buildStacks(io::readRawVoxels(path), build);
+    case FileFormat::Vtu: break;
     }
     throw UnsupportedError(path.string() + ": unknown format");
 }

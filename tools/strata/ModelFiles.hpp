@@ -16,6 +16,7 @@ enum class FileFormat {
     StackNetcdf, ///< SBRT stacks, NetCDF-4/CF ragged arrays ("stacks")
     VoxelNetcdf, ///< dense CF voxel NetCDF, GeoTOP style ("voxels")
     RawVoxels,   ///< raw labels + JSON sidecar ("raw")
+    Vtu,         ///< VTK XML unstructured grid of hexahedra, output only ("vtu")
 };
 
 /// The --format name of a format.
