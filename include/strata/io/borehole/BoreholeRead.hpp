@@ -1,0 +1,129 @@
+#pragma once
+/// @file BoreholeRead.hpp
+/// @brief Borehole logs from CSV tables and AGS 4.0 / 3.1 files into a field::BoreholeSet
+/// (thesis 3.3: each vertical hole is a stack of units at one (x, y)).
+///
+/// What every reader guarantees for the set it returns:
+/// - holes in file order; each hole's intervals sorted top to bottom, depths in metres below
+///   the collar (feet are converted), collar elevations in metres;
+/// - zero-thickness intervals are kept (a real log may record a unit as present but too thin
+///   to measure; the layer-cake builder drops them);
+/// - gaps between intervals stay gaps (the builder makes them unknown); an empty unit code
+///   means an interval of unknown material;
+/// - overlapping intervals within one hole are a ParseError naming the file and line, the
+///   hole and both depth ranges;
+/// - two holes at the same position are not an error here (the builder has a rule for them);
+/// - `units` maps every non-empty unit code used by an interval to Material{name, code}.
+/// Only vertical holes are supported: inclination / dip columns (CSV) or HOLE_INCL /
+/// HORN_INCL (AGS) that say otherwise are rejected. Errors are ParseError "<file>:<line>:
+/// <problem>" for bad content, IoError for unreadable files, ValueError for values outside
+/// their domain (e.g. latitude 91 degrees).
+
+#include "strata/field/BoreholeLog.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace strata::io {
+
+/// File formats holding borehole logs.
+enum class BoreholeFormat {
+    Csv,  ///< collars and intervals as CSV (one file with all columns, or two files)
+    Ags4, ///< AGS 4.x: quoted CSV with "GROUP" / "HEADING" / "UNIT" / "TYPE" / "DATA" rows
+    Ags3, ///< AGS 3.x: quoted CSV with "**GROUP" / "*HEADING" / "<UNITS>" / "<CONT>" lines
+};
+
+/// Unit of a length column.
+enum class LengthUnit {
+    Metre, ///< metres
+    Foot,  ///< international feet (0.3048 m)
+};
+
+/// Which AGS GEOL column names the unit of an interval.
+enum class AgsUnitSource {
+    StratigraphyThenLegend, ///< GEOL_GEOL when filled on that row, else GEOL_LEG (default)
+    Stratigraphy,           ///< GEOL_GEOL only (rows without it are unknown)
+    Legend,                 ///< GEOL_LEG only (rows without it are unknown)
+};
+
+/// CSV column names; an empty field means "try the defaults listed". Names match ignoring
+/// case and surrounding blanks, with inner blanks and '-' read as '_' ("Hole ID" = hole_id).
+/// A name given here must exist in the header.
+struct BoreholeCsvColumns {
+    /// Hole id; defaults id, hole_id, holeid, loca_id, borehole, borehole_id, bh_id, hole.
+    std::string id;
+    /// Collar x (SRS units); defaults x, easting, east, easting_m, loca_nate, hole_nate.
+    std::string x;
+    /// Collar y (SRS units); defaults y, northing, north, northing_m, loca_natn, hole_natn.
+    std::string y;
+    /// Collar elevation; defaults z, elevation, elev, elevation_m, ground_level,
+    /// ground_level_m, collar_z, gl, rl, loca_gl, hole_gl.
+    std::string z;
+    /// Collar latitude, degrees (used when there is no x/y column); defaults lat, latitude.
+    std::string lat;
+    /// Collar longitude, degrees; defaults lon, long, longitude, lng.
+    std::string lon;
+    /// Per-row SRS identifier; defaults srs, crs, epsg.
+    std::string srs;
+    /// Interval top depth below the collar; defaults from, top, top_depth, top_depth_m,
+    /// depth_from, from_m, geol_top.
+    std::string from;
+    /// Interval base depth below the collar; defaults to, base, bottom, base_depth,
+    /// base_depth_m, depth_to, to_m, geol_base.
+    std::string to;
+    /// Unit code; defaults lithology, unit, legend_code, geology, lith, geol_leg, formation,
+    /// code.
+    std::string unit;
+    /// Unit name; defaults legend_name, unit_name, lithology_name, geology_name, name.
+    std::string unitName;
+    /// Hole inclination, degrees (0 from vertical or +-90 from horizontal = vertical);
+    /// defaults inclination, incl, inc.
+    std::string inclination;
+    /// Hole dip, degrees from horizontal (+-90 = vertical); defaults dip.
+    std::string dip;
+    /// Hole azimuth, degrees (meaningless for vertical holes, so only recognised and
+    /// ignored); defaults azimuth, azi, bearing.
+    std::string azimuth;
+};
+
+/// Options of the borehole readers.
+struct BoreholeReadOptions {
+    std::optional<BoreholeFormat> format; ///< force a format; default: detectBoreholeFormat()
+    /// SRS of the collar x, y. Empty: the CSV srs column; else "OGC:CRS84" for lat/lon
+    /// collars (x = longitude, y = latitude), "EPSG:27700" (British National Grid) for AGS,
+    /// empty for CSV x/y. A CSV srs column that disagrees with a given SRS is an error.
+    std::string srs;
+    LengthUnit depthUnit = LengthUnit::Metre;     ///< unit of CSV from/to depths
+    LengthUnit elevationUnit = LengthUnit::Metre; ///< unit of CSV collar elevations
+    BoreholeCsvColumns columns;                   ///< CSV column names
+    char delimiter = '\0'; ///< CSV field separator; '\0' = detect from the header (, ; tab)
+    AgsUnitSource agsUnit = AgsUnitSource::StratigraphyThenLegend; ///< AGS unit column
+    /// A hole counts as vertical if its inclination / dip is within this many degrees of
+    /// vertical (degrees, >= 0).
+    double verticalToleranceDeg = 1.0;
+    /// Unit legend CSVs (see readUnitLegendCsv); names found there replace the file's names,
+    /// the first table naming a code wins.
+    std::vector<std::filesystem::path> legendCsvs;
+};
+
+/// The format of a borehole file: Ags4 if a row starts with the field "GROUP", Ags3 if a
+/// line starts with a "**NAME" field, Csv otherwise (reads at most the first 64 KiB).
+/// Throws IoError if the file cannot be read.
+BoreholeFormat detectBoreholeFormat(const std::filesystem::path& path);
+
+/// Read one borehole file: an AGS 4 / AGS 3 file, or a CSV file with both collar and
+/// interval columns (collar values repeated on every row of a hole, rows without from/to
+/// only place the collar).
+field::BoreholeSet readBoreholes(const std::filesystem::path& path,
+                                 const BoreholeReadOptions& options = {});
+
+/// Read a collars CSV (id, x, y, z or lat, lon, elevation) and an intervals CSV (id, from,
+/// to, unit[, name]). A collar without intervals is kept with an empty log; an interval
+/// whose hole has no collar is a ParseError.
+field::BoreholeSet readBoreholes(const std::filesystem::path& collarsPath,
+                                 const std::filesystem::path& intervalsPath,
+                                 const BoreholeReadOptions& options = {});
+
+} // namespace strata::io

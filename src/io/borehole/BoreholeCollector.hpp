@@ -1,0 +1,70 @@
+#pragma once
+// Private to io/borehole: the checks every borehole reader shares (unique ids, depth
+// ranges, vertical holes, overlaps, unit names) and the assembly of a BoreholeSet.
+
+#include "strata/field/BoreholeLog.hpp"
+#include "strata/io/borehole/UnitLegend.hpp"
+
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace strata::io::detail {
+
+/// Metres per international foot.
+inline constexpr double kMetresPerFoot = 0.3048;
+
+/// Depths closer than this are the same depth (metres): logs give centimetres, and feet
+/// conversions leave rounding noise far below it.
+inline constexpr double kDepthTolM = 1e-6;
+
+/// How an orientation value measures the angle of a hole.
+enum class Orientation {
+    Inclination,    ///< 0 from vertical or +-90 from horizontal both mean vertical (CSV)
+    FromHorizontal, ///< dip / AGS HOLE_INCL, HORN_INCL: +-90 means vertical
+};
+
+/// Throw ParseError "<where>: borehole '<id>' is inclined ..." unless `valueDeg` says the
+/// hole is vertical within `toleranceDeg`.
+void checkVertical(double valueDeg, Orientation kind, const char* column, double toleranceDeg,
+                   const std::string& holeId, const std::string& where);
+
+/// Collects collars and intervals in any order and assembles a checked BoreholeSet.
+class BoreholeCollector {
+  public:
+    /// Start a set in this SRS.
+    explicit BoreholeCollector(std::string srs) { m_set.srs = std::move(srs); }
+    /// Replace the SRS (known only after all rows were read).
+    void setSrs(std::string srs) { m_set.srs = std::move(srs); }
+
+    /// Add a hole (its `source` is "file:line"); ParseError if its id was already added.
+    void addCollar(field::Borehole hole);
+    /// True if a collar with this id was added.
+    bool hasCollar(const std::string& id) const { return m_index.contains(id); }
+    /// The collar with this id (must exist).
+    const field::Borehole& collar(const std::string& id) const;
+    /// Add an interval of a hole (depths in metres, `source` "file:line"); ParseError for a
+    /// negative top or a base above the top. The hole must be added before finish().
+    void addInterval(const std::string& holeId, field::LogInterval interval);
+    /// Give a unit code a name, unless it already has one (the first name wins).
+    void nameUnit(const std::string& code, const std::string& name);
+
+    /// Attach intervals to holes, sort them, check overlaps, and name the units used (the
+    /// legends first, then the names given, else the code). ParseError for an interval of
+    /// a hole that has no collar, naming `collarFile`.
+    field::BoreholeSet finish(const std::vector<UnitLegend>& legends,
+                              const std::string& collarFile);
+
+  private:
+    field::BoreholeSet m_set;
+    std::map<std::string, std::size_t> m_index;
+    std::map<std::string, std::vector<field::LogInterval>> m_intervals;
+    std::vector<std::string> m_intervalOrder; // hole ids in first-seen order, for messages
+    std::map<std::string, std::string> m_names;
+};
+
+/// Read the legend CSVs of the options.
+std::vector<UnitLegend> readLegends(const std::vector<std::filesystem::path>& paths);
+
+} // namespace strata::io::detail
