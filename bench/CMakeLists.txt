@@ -13,3 +13,8 @@ target_link_libraries(bench_sample PRIVATE strata_bench_support benchmark::bench
 add_executable(bench_files FileSizeBench.cpp)
 target_link_libraries(bench_files PRIVATE strata_bench_support strata::io_netcdf strata::io_voxel
   benchmark::benchmark)
+
+# SBRT-GML write/read throughput and bytes per interval, both encodings, against the stack NetCDF.
+add_executable(bench_gml GmlBench.cpp)
+target_link_libraries(bench_gml PRIVATE strata_bench_support strata::io_gml strata::io_netcdf
+  benchmark::benchmark)

@@ -23,6 +23,13 @@ echo "== strata sample (points of samples/points.csv)"
 "$strata" sample "$out/sample_stacks.nc" --points samples/points.csv --out "$out/sample_points.csv"
 cat "$out/sample_points.csv"
 echo
+echo "== strata convert: stacks -> SBRT-GML (compact encoding) and offline validation"
+"$strata" convert "$out/sample_stacks.nc" "$out/sample.gml"
+"$strata" validate "$out/sample.gml"
+echo
+echo "== strata convert: stacks -> VTK unstructured grid for ParaView"
+"$strata" convert "$out/sample_stacks.nc" "$out/sample.vtu"
+echo
 echo "== strata convert: stacks -> dense voxel NetCDF (for tools that want voxels)"
 "$strata" convert "$out/sample_stacks.nc" "$out/sample_voxels.nc"
 echo

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Set up, build and run every test: Release, then AddressSanitizer + UBSan (build/asan).
+# Set up, build and run every test: Release, then AddressSanitizer + UBSan (build/asan), then
+# the GML reader's libFuzzer target for a bounded 60 s (clang, build/fuzz).
 # Exits non-zero on any failure.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -14,3 +15,7 @@ echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 cmake --preset asan
 cmake --build --preset asan -j"$jobs"
 ctest --preset asan -j"$jobs"
+echo "== libFuzzer on the SBRT-GML reader for 60 s (clang, ASan + UBSan)"
+cmake --preset fuzz
+cmake --build --preset fuzz -j"$jobs" --target gml_reader_fuzz
+ctest --preset fuzz -R gml_fuzz_60s

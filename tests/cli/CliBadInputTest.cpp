@@ -68,10 +68,6 @@ TEST(CliBadInputTest, unknownExtensionAndFormatAreErrors) {
     auto f = strataCli("convert " + q(dir / "geotop.nc") + " " + q(dir / "o.nc") + " --format shapefile");
     EXPECT_EQ(f.exitCode, 1);
     EXPECT_NE(f.err.find("shapefile"), std::string::npos) << f.err;
-    // Not there yet, and says so.
-    auto g = strataCli("convert " + q(dir / "geotop.nc") + " " + q(dir / "out.gml"));
-    EXPECT_EQ(g.exitCode, 1);
-    EXPECT_NE(g.err.find("not supported"), std::string::npos) << g.err;
 }
 
 TEST(CliBadInputTest, unwritableOutputFolderIsAnError) {

@@ -12,10 +12,12 @@ namespace {
 // The one explicit table of subcommands (no self-registration).
 const std::vector<Command>& commandTable() {
     static const std::vector<Command> table = {
-        {"convert", "Convert between voxel models (NetCDF, raw) and SBRT stack files (NetCDF)",
+        {"convert", "Convert between voxel models (NetCDF, raw), SBRT stacks (NetCDF, GML) and VTK",
          declareConvert},
         {"info", "Describe a model: grid, SRS, materials, stack statistics, memory", declareInfo},
         {"sample", "Look up the material at points read from a CSV file", declareSample},
+        {"validate", "Validate a GML file offline against the ADE, CIS 1.1 and GML 3.2.1 "
+                     "schemas, then check its consistency", declareValidate},
     };
     return table;
 }

@@ -32,5 +32,7 @@ Runner declareConvert(CLI::App& app);
 Runner declareInfo(CLI::App& app);
 /// `strata sample`.
 Runner declareSample(CLI::App& app);
+/// `strata validate`.
+Runner declareValidate(CLI::App& app);
 
 } // namespace strata::cli

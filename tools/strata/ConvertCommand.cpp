@@ -5,6 +5,7 @@
 #include "TerminalProgress.hpp"
 
 #include "strata/core/VoxelConversion.hpp"
+#include "strata/io/gml/StackGml.hpp"
 #include "strata/io/netcdf/StackNetcdf.hpp"
 #include "strata/io/voxel/RawVoxels.hpp"
 #include "strata/io/voxel/VoxelNetcdf.hpp"
@@ -24,6 +25,9 @@ struct ConvertArgs {
     std::optional<double> dz;
     std::string varName = "lithok";
     int deflate = 4;
+    std::string gmlEncoding = "compact";
+    std::uint32_t tile = 64;
+    bool keepAllMaterials = false;
     unsigned threads = 0;
     bool quiet = false;
 };
@@ -36,6 +40,15 @@ void writeOutput(const StackGrid& grid, const ConvertArgs& a, FileFormat out,
     }
     if (out == FileFormat::Vtu) {
         io::writeVtu(grid, a.output);
+        return;
+    }
+    if (out == FileFormat::Gml) {
+        io::GmlWriteOptions gml;
+        gml.encoding = io::parseGmlEncoding(a.gmlEncoding);
+        gml.tileSize = a.tile;
+        gml.keepAllMaterials = a.keepAllMaterials;
+        gml.progress = progress;
+        io::writeGml(grid, a.output, gml);
         return;
     }
     auto spec = defaultVoxelSpec(grid, a.dz);
@@ -51,7 +64,7 @@ Runner declareConvert(CLI::App& app) {
     auto a = std::make_shared<ConvertArgs>();
     app.footer(
         "Convert a model between formats. Inputs: voxel NetCDF (GeoTOP style), raw voxels "
-        "(.json sidecar), stack NetCDF. Outputs: stack NetCDF (.nc, the default for voxel "
+        "(.json sidecar), stack NetCDF, SBRT-GML (.gml). Outputs: SBRT-GML (.gml), stack NetCDF (.nc, the default for voxel "
         "inputs), voxel NetCDF (.nc from a stack input, or --format voxels), raw voxels "
         "(.json), VTK unstructured grid of hexahedra for ParaView (.vtu). Writers replace OUT "
         "only when complete.");
@@ -59,8 +72,8 @@ Runner declareConvert(CLI::App& app) {
     app.add_option("OUT", a->output, "output file")->required();
     app.add_option("--var", a->variable, "categorical voxel variable (default: the only "
                                          "integer 3-D variable)");
-    app.add_option("--format", a->format, "output format: stacks, voxels, raw, vtu");
-    app.add_option("--input-format", a->inputFormat, "input format: stacks, voxels, raw");
+    app.add_option("--format", a->format, "output format: stacks, voxels, raw, vtu, gml");
+    app.add_option("--input-format", a->inputFormat, "input format: stacks, voxels, raw, gml");
     app.add_option("--coords", a->coords, "voxel coordinates give cell centres or corners")
         ->check(CLI::IsMember({"centre", "center", "corner"}));
     app.add_option("--legend", a->legend, "legend CSV code,name[,r,g,b] naming the materials")
@@ -71,6 +84,12 @@ Runner declareConvert(CLI::App& app) {
     app.add_option("--voxel-var", a->varName, "name of the label variable in voxel output");
     app.add_option("--deflate", a->deflate, "NetCDF deflate level, 0 = uncompressed")
         ->check(CLI::Range(0, 9));
+    app.add_option("--gml-encoding", a->gmlEncoding, "SBRT-GML encoding: compact (tiles of "
+                   "compact interval lists, the default) or standard (CIS elements only)")
+        ->check(CLI::IsMember({"compact", "standard"}));
+    app.add_option("--tile", a->tile, "compact GML: cells per tile side")->check(CLI::Range(1, 4096));
+    app.add_flag("--keep-all-materials", a->keepAllMaterials,
+                 "GML: write every material of the table, not only those the intervals use");
     app.add_option("--threads", a->threads, "threads for encoding (0 = all cores)");
     app.add_flag("-q,--quiet", a->quiet, "no progress display");
     return [a](const Streams& s) {

@@ -117,11 +117,11 @@ Runner declareInfo(CLI::App& app) {
     auto a = std::make_shared<InfoArgs>();
     app.footer("Describe a model: grid, SRS, materials with interval counts, number of "
                     "stacks and intervals, stack sizes, bytes and bits per voxel.");
-    app.add_option("FILE", a->input, "model file (stack or voxel NetCDF, raw voxels)")
+    app.add_option("FILE", a->input, "model file (stack or voxel NetCDF, SBRT-GML, raw voxels)")
         ->required()->check(CLI::ExistingFile);
     app.add_flag("--json", a->json, "machine-readable output (keys stacks, intervals, "
                                     "materials, total_bytes, bits_per_voxel, ...)");
-    app.add_option("--input-format", a->inputFormat, "input format: stacks, voxels, raw");
+    app.add_option("--input-format", a->inputFormat, "input format: stacks, voxels, raw, gml");
     app.add_option("--var", a->variable, "categorical variable of a voxel NetCDF input");
     app.add_option("--legend", a->legend, "legend CSV for a voxel input")->check(CLI::ExistingFile);
     app.add_flag("-q,--quiet", a->quiet, "no progress display");

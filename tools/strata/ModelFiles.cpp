@@ -1,6 +1,7 @@
 #include "ModelFiles.hpp"
 
 #include "strata/core/VoxelConversion.hpp"
+#include "strata/io/gml/StackGml.hpp"
 #include "strata/io/netcdf/StackNetcdf.hpp"
 #include "strata/io/voxel/RawVoxels.hpp"
 #include "strata/util/Error.hpp"
@@ -17,18 +18,14 @@ std::string lowerExtension(const std::filesystem::path& p) {
     return e;
 }
 
-[[noreturn]] void notYet(const std::filesystem::path& path, const char* what) {
-    throw UnsupportedError(path.string() + ": " + what +
-                           " is not supported by this version of strata yet");
-}
-
 FileFormat fromExtension(const std::filesystem::path& path) {
     auto e = lowerExtension(path);
     if (e == ".json" || e == ".raw") return FileFormat::RawVoxels;
-    if (e == ".gml" || e == ".xml") notYet(path, "SBRT-GML");
+    if (e == ".gml" || e == ".xml") return FileFormat::Gml;
     if (e == ".vtu") return FileFormat::Vtu;
     throw UnsupportedError(path.string() + ": cannot tell the format from the extension '" + e +
-                           "'; use .nc (NetCDF), .json/.raw (raw voxels) or give --format");
+                           "'; use .nc (NetCDF), .gml (SBRT-GML), .json/.raw (raw voxels), .vtu (VTK, output "
+                           "only) or give --format");
 }
 } // namespace
 
@@ -38,16 +35,16 @@ const char* formatName(FileFormat format) {
     case FileFormat::VoxelNetcdf: return "voxels";
     case FileFormat::RawVoxels: return "raw";
     case FileFormat::Vtu: return "vtu";
+    case FileFormat::Gml: return "gml";
     }
     return "?";
 }
 
 FileFormat parseFormat(const std::string& name) {
     for (auto f : {FileFormat::StackNetcdf, FileFormat::VoxelNetcdf, FileFormat::RawVoxels,
-                   FileFormat::Vtu})
+                   FileFormat::Vtu, FileFormat::Gml})
         if (name == formatName(f)) return f;
-    if (name == "gml") throw UnsupportedError("--format gml: SBRT-GML is not supported yet");
-    throw ValueError("--format '" + name + "' is not one of stacks, voxels, raw, vtu");
+    throw ValueError("--format '" + name + "' is not one of stacks, voxels, raw, vtu, gml");
 }
 
 FileFormat detectInputFormat(const std::filesystem::path& path,
@@ -84,6 +81,11 @@ StackGrid loadStacks(const std::filesystem::path& path, FileFormat format,
         return io::readVoxelNetcdfAsStacks(path, voxel, build);
     }
     case FileFormat::RawVoxels: return buildStacks(io::readRawVoxels(path), build);
+    case FileFormat::Gml: {
+        io::GmlReadOptions gml;
+        gml.progress = options.progress;
+        return io::readGml(path, gml);
+    }
     case FileFormat::Vtu: break;
     }
     throw UnsupportedError(path.string() + ": unknown format");

@@ -17,6 +17,7 @@ enum class FileFormat {
     VoxelNetcdf, ///< dense CF voxel NetCDF, GeoTOP style ("voxels")
     RawVoxels,   ///< raw labels + JSON sidecar ("raw")
     Vtu,         ///< VTK XML unstructured grid of hexahedra, output only ("vtu")
+    Gml,         ///< SBRT-GML, an OGC CIS 1.1 coverage with the Strata ADE ("gml")
 };
 
 /// The --format name of a format.

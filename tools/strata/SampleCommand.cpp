@@ -53,7 +53,7 @@ Runner declareSample(CLI::App& app) {
     app.add_option("--points", a->points, "CSV of points with header x,y,z")->required()
         ->check(CLI::ExistingFile);
     app.add_option("--out", a->output, "output CSV (default: standard output)");
-    app.add_option("--input-format", a->inputFormat, "input format: stacks, voxels, raw");
+    app.add_option("--input-format", a->inputFormat, "input format: stacks, voxels, raw, gml");
     app.add_option("--var", a->variable, "categorical variable of a voxel NetCDF input");
     app.add_option("--legend", a->legend, "legend CSV for a voxel input")->check(CLI::ExistingFile);
     app.add_flag("-q,--quiet", a->quiet, "no progress display");

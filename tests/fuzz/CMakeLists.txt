@@ -1,0 +1,24 @@
+# libFuzzer target of the SBRT-GML reader (added by tests/io/gml when STRATA_FUZZ=ON).
+# Needs clang: configure a separate build with CXX=clang++ -DSTRATA_FUZZ=ON (and
+# -DSTRATA_SANITIZE=ON for ASan/UBSan), build the target gml_reader_fuzz and run the ctest
+# test gml_fuzz_60s: 60 s of fuzzing from the seed corpus here (valid and broken documents).
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "STRATA_FUZZ=ON needs clang (configure with CXX=clang++); this build uses "
+                      "${CMAKE_CXX_COMPILER_ID}")
+endif()
+# Coverage feedback needs the code under test instrumented, not only the harness.
+target_compile_options(strata_options INTERFACE -fsanitize=fuzzer-no-link)
+
+add_executable(gml_reader_fuzz GmlReaderFuzz.cpp)
+target_include_directories(gml_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(gml_reader_fuzz PRIVATE strata::io_gml LibXml2::LibXml2)
+target_link_options(gml_reader_fuzz PRIVATE -fsanitize=fuzzer)
+
+# New inputs go to a corpus in the build tree; the checked-in seeds are only read.
+set(STRATA_FUZZ_WORK ${CMAKE_CURRENT_BINARY_DIR}/corpus)
+file(MAKE_DIRECTORY ${STRATA_FUZZ_WORK})
+add_test(NAME gml_fuzz_60s
+  COMMAND gml_reader_fuzz -max_total_time=60 -timeout=10 -rss_limit_mb=2048 -max_len=65536
+    -dict=${CMAKE_CURRENT_SOURCE_DIR}/gml.dict ${STRATA_FUZZ_WORK}
+    ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+set_tests_properties(gml_fuzz_60s PROPERTIES TIMEOUT 180)
