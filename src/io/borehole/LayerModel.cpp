@@ -263,4 +263,16 @@ StackGrid readLayerModel(const std::filesystem::path& path, const LayerModelRead
     return out;
 }
 
+bool isLayerModelNetcdf(const std::filesystem::path& path) {
+    try {
+        auto file = NetcdfFile::openRead(path);
+        auto top = file.findVar("top");
+        if (!top || file.varDims(*top).size() != 2) return false;
+        for (const char* name : {"bot", "botm", "bottom", "thickness"})
+            if (auto v = file.findVar(name); v && file.varDims(*v).size() == 3) return true;
+    } catch (const std::exception&) {
+    }
+    return false;
+}
+
 } // namespace strata::io

@@ -7,6 +7,6 @@ strata_add_layer(io_gml
     GmlReadThesis.cpp GmlSchemaFind.cpp GmlValidate.cpp GmlCrs.cpp NumberText.cpp XmlOut.cpp
     XmlIn.cpp XmlLocation.cpp Libxml.cpp
   PUBLIC_DEPS strata::core
-  PRIVATE_DEPS LibXml2::LibXml2)
+  PRIVATE_DEPS LibXml2::LibXml2 strata::srs)
 # The default place of schema/ (and of ../shared/ogc-schemas) for findGmlSchemas.
 target_compile_definitions(strata_io_gml PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

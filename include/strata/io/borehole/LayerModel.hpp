@@ -49,6 +49,10 @@ struct LayerModelReadOptions {
     std::vector<std::filesystem::path> legendCsvs;
 };
 
+/// True if `path` is a NetCDF file that looks like a layer model: a 2-D `top` variable and a
+/// 3-D `bot`/`botm`/`bottom` or `thickness` variable. Never throws (false if unreadable).
+bool isLayerModelNetcdf(const std::filesystem::path& path);
+
 /// Read a layer model into a canonical StackGrid. The grid comes from the x / y
 /// cell-centre coordinate variables (either may descend; one-cell axes take their size from
 /// the delr / delc attributes); z_base is the deepest finite bottom; materials are the units
