@@ -14,6 +14,15 @@ add_executable(bench_files FileSizeBench.cpp)
 target_link_libraries(bench_files PRIVATE strata_bench_support strata::io_netcdf strata::io_voxel
   benchmark::benchmark)
 
+# Interpolators (model layer): error against run time; --export feeds gdal_grid_compare.sh.
+add_executable(bench_interpolation InterpolationBench.cpp InterpolationData.cpp
+  InterpolationExport.cpp)
+target_link_libraries(bench_interpolation PRIVATE strata_bench_support strata::model
+  benchmark::benchmark OpenMP::OpenMP_CXX)
+target_include_directories(bench_interpolation PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(bench_interpolation PRIVATE
+  STRATA_REAL_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data/real")
+
 # SBRT-GML write/read throughput and bytes per interval, both encodings, against the stack NetCDF.
 add_executable(bench_gml GmlBench.cpp)
 target_link_libraries(bench_gml PRIVATE strata_bench_support strata::io_gml strata::io_netcdf

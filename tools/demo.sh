@@ -12,6 +12,14 @@ out="${STRATA_DEMO_OUT:-$root/out/demo}"
 mkdir -p "$out"
 
 echo
+echo "== strata convert: 40 borehole logs -> layer-cake model (kriging), with its leave-one-out error"
+"$strata" convert samples/boreholes/collars.csv "$out/boreholes_stacks.nc" \
+  --intervals samples/boreholes/intervals.csv --cell 100 --interp kriging --interp idw \
+  --report --report-json "$out/boreholes_loocv.json"
+"$strata" convert "$out/boreholes_stacks.nc" "$out/boreholes.gml"
+"$strata" validate "$out/boreholes.gml"
+"$strata" info "$out/boreholes_stacks.nc"
+echo
 echo "== strata convert: GeoTOP-style voxel NetCDF -> SBRT stack NetCDF"
 "$strata" convert samples/geotop_sample.nc "$out/sample_stacks.nc" --legend samples/geotop_lithoklasse.csv
 echo

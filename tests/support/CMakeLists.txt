@@ -4,6 +4,7 @@ add_library(strata_test_support STATIC SyntheticModel.cpp TempDir.cpp GeotopFile
 target_include_directories(strata_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(strata_test_support PUBLIC strata::core PRIVATE OpenMP::OpenMP_CXX netCDF::netcdf)
 
-# Regenerates samples/geotop_sample.nc (committed; run by hand after changing the generator).
-add_executable(make_geotop_sample make_geotop_sample.cpp)
-target_link_libraries(make_geotop_sample PRIVATE strata_test_support)
+# Regenerates samples/ (committed; run by hand after changing the generator):
+#   build/release/tests/support/make_samples samples
+add_executable(make_samples make_samples.cpp)
+target_link_libraries(make_samples PRIVATE strata_test_support)

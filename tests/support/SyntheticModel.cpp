@@ -25,6 +25,45 @@ struct Lens {
     std::int64_t label;
 };
 
+/// The random ingredients of a model, derived from the spec alone.
+struct LayeredField {
+    std::vector<std::int64_t> palette;
+    std::uint32_t L = 1;
+    std::vector<std::vector<Wave>> waves;
+    std::vector<Lens> lenses;
+};
+
+LayeredField makeField(const LayeredSpec& spec) {
+    LayeredField fld;
+    auto& palette = fld.palette;
+    palette = spec.palette;
+    if (palette.empty())
+        for (int k = 1; k <= 9; ++k) palette.push_back(k);
+    std::uint64_t seed = spec.seed * 7919 + 17;
+    const std::uint32_t L = fld.L = std::max<std::uint32_t>(1, spec.layers);
+    auto& waves = fld.waves;
+    waves.resize(L);
+    for (auto& w : waves)
+        for (int m = 0; m < 3; ++m)
+            w.push_back({2 * std::numbers::pi * (0.5 + 2 * uniform(seed)) / spec.nx,
+                         2 * std::numbers::pi * (0.5 + 2 * uniform(seed)) / spec.ny,
+                         2 * std::numbers::pi * uniform(seed), 0.04 + 0.05 * uniform(seed)});
+    for (std::uint32_t l = 0; l < spec.lenses; ++l)
+        fld.lenses.push_back({uniform(seed) * spec.nx, uniform(seed) * spec.ny,
+                              (0.05 + 0.2 * uniform(seed)) * spec.nx,
+                              (0.05 + 0.2 * uniform(seed)) * spec.ny, (0.1 + 0.6 * uniform(seed)),
+                              0.01 + 0.02 * uniform(seed), palette[(l * 5 + 3) % palette.size()]});
+    return fld;
+}
+
+/// Top of formation l at column (x, y) in cell units, as a fraction of nz, given the one below.
+double formationTop(const LayeredField& fld, std::uint32_t l, double x, double y, double prev) {
+    double f = 0.9 * double(l + 1) / double(fld.L);
+    for (const auto& w : fld.waves[l]) f += w.amp * std::sin(w.kx * x + w.ky * y + w.phase);
+    if (l + 1 == fld.L) return std::clamp(f, std::max(prev, 0.6), 0.97);
+    return std::clamp(f, prev, 1.0);
+}
+
 void store(std::uint8_t* p, VoxelType t, std::int64_t v) {
     switch (t) {
     case VoxelType::Int8: *p = std::uint8_t(std::int8_t(v)); break;
@@ -44,23 +83,10 @@ VoxelVolume makeLayeredVolume(const LayeredSpec& spec) {
     g.nz = spec.nz;
     auto v = VoxelVolume::allocate(g, spec.type, spec.order);
     v.nodata = spec.nodata;
-    std::vector<std::int64_t> palette = spec.palette;
-    if (palette.empty())
-        for (int k = 1; k <= 9; ++k) palette.push_back(k);
-    std::uint64_t seed = spec.seed * 7919 + 17;
-    const std::uint32_t L = std::max<std::uint32_t>(1, spec.layers);
-    std::vector<std::vector<Wave>> waves(L);
-    for (auto& w : waves)
-        for (int m = 0; m < 3; ++m)
-            w.push_back({2 * std::numbers::pi * (0.5 + 2 * uniform(seed)) / spec.nx,
-                         2 * std::numbers::pi * (0.5 + 2 * uniform(seed)) / spec.ny,
-                         2 * std::numbers::pi * uniform(seed), 0.04 + 0.05 * uniform(seed)});
-    std::vector<Lens> lenses;
-    for (std::uint32_t l = 0; l < spec.lenses; ++l)
-        lenses.push_back({uniform(seed) * spec.nx, uniform(seed) * spec.ny,
-                          (0.05 + 0.2 * uniform(seed)) * spec.nx,
-                          (0.05 + 0.2 * uniform(seed)) * spec.ny, (0.1 + 0.6 * uniform(seed)),
-                          0.01 + 0.02 * uniform(seed), palette[(l * 5 + 3) % palette.size()]});
+    const auto fld = makeField(spec);
+    const auto& palette = fld.palette;
+    const auto& lenses = fld.lenses;
+    const std::uint32_t L = fld.L;
     const std::int64_t air = spec.nodata ? *spec.nodata : palette[L % palette.size()];
     const std::uint32_t nz = spec.nz;
     const std::size_t width = voxelTypeSize(spec.type);
@@ -78,10 +104,7 @@ VoxelVolume makeLayeredVolume(const LayeredSpec& spec) {
         std::uint32_t n = 0;
         double prev = 0.0;
         for (std::uint32_t l = 0; l < L; ++l) {
-            double f = 0.9 * double(l + 1) / double(L);
-            for (const auto& w : waves[l]) f += w.amp * std::sin(w.kx * x + w.ky * y + w.phase);
-            double b = std::clamp(f, prev, 1.0);
-            if (l + 1 == L) b = std::clamp(f, std::max(prev, 0.6), 0.97);
+            double b = formationTop(fld, l, x, y, prev);
             prev = b;
             auto end = std::uint32_t(std::lround(b * nz));
             std::int64_t label = palette[l % palette.size()];
@@ -129,6 +152,18 @@ VoxelVolume makeLayeredVolume(const LayeredSpec& spec) {
         }
     }
     return v;
+}
+
+std::vector<std::uint32_t> formationTops(const LayeredSpec& spec, std::uint32_t i,
+                                         std::uint32_t j) {
+    const auto fld = makeField(spec);
+    std::vector<std::uint32_t> tops;
+    double prev = 0.0;
+    for (std::uint32_t l = 0; l < fld.L; ++l) {
+        prev = formationTop(fld, l, double(i), double(j), prev);
+        tops.push_back(std::uint32_t(std::lround(prev * spec.nz)));
+    }
+    return tops;
 }
 
 LayeredSpec thesisDataset(char name) {

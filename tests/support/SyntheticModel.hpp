@@ -30,6 +30,11 @@ struct LayeredSpec {
 /// Build the volume (parallel; same spec, same bytes).
 VoxelVolume makeLayeredVolume(const LayeredSpec& spec);
 
+/// Top voxel index (exclusive) of each formation, bottom first, in column (i, j): the
+/// horizons of makeLayeredVolume without its lenses (what a borehole log would name).
+std::vector<std::uint32_t> formationTops(const LayeredSpec& spec, std::uint32_t i,
+                                         std::uint32_t j);
+
 /// Thesis dataset sizes (table 3.1): A 200x250x320, B 400x500x400, C 800x1000x800, uint8.
 LayeredSpec thesisDataset(char name);
 

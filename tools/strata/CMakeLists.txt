@@ -1,10 +1,11 @@
 # The commands live in a library so tests could drive them in process; main.cpp is tiny.
 add_library(strata_cli STATIC
   Cli.cpp ModelFiles.cpp PointsCsv.cpp TerminalProgress.cpp
-  ConvertCommand.cpp InfoCommand.cpp SampleCommand.cpp ValidateCommand.cpp)
+  ConvertCommand.cpp InfoCommand.cpp SampleCommand.cpp ValidateCommand.cpp BoreholeModel.cpp)
 target_include_directories(strata_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_cli PUBLIC strata::options strata::core strata::field
-  strata::io_netcdf strata::io_voxel strata::io_vtk strata::io_gml PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+  strata::io_netcdf strata::io_voxel strata::io_vtk strata::io_gml strata::io_borehole strata::io_raster
+  strata::model strata::srs PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(strata main.cpp)
 target_link_libraries(strata PRIVATE strata_cli)

@@ -1,5 +1,6 @@
 // strata convert IN OUT: voxels (NetCDF, raw) -> stacks (NetCDF), stacks -> voxels.
 
+#include "BoreholeModel.hpp"
 #include "Command.hpp"
 #include "ModelFiles.hpp"
 #include "TerminalProgress.hpp"
@@ -30,6 +31,7 @@ struct ConvertArgs {
     bool keepAllMaterials = false;
     unsigned threads = 0;
     bool quiet = false;
+    BoreholeArgs boreholes;
 };
 
 void writeOutput(const StackGrid& grid, const ConvertArgs& a, FileFormat out,
@@ -64,7 +66,8 @@ Runner declareConvert(CLI::App& app) {
     auto a = std::make_shared<ConvertArgs>();
     app.footer(
         "Convert a model between formats. Inputs: voxel NetCDF (GeoTOP style), raw voxels "
-        "(.json sidecar), stack NetCDF, SBRT-GML (.gml). Outputs: SBRT-GML (.gml), stack NetCDF (.nc, the default for voxel "
+        "(.json sidecar), stack NetCDF, SBRT-GML (.gml), borehole logs (.csv, .ags: a "
+        "layer-cake model is interpolated), layer models (NetCDF top/bot grids). Outputs: SBRT-GML (.gml), stack NetCDF (.nc, the default for voxel "
         "inputs), voxel NetCDF (.nc from a stack input, or --format voxels), raw voxels "
         "(.json), VTK unstructured grid of hexahedra for ParaView (.vtu). Writers replace OUT "
         "only when complete.");
@@ -73,7 +76,8 @@ Runner declareConvert(CLI::App& app) {
     app.add_option("--var", a->variable, "categorical voxel variable (default: the only "
                                          "integer 3-D variable)");
     app.add_option("--format", a->format, "output format: stacks, voxels, raw, vtu, gml");
-    app.add_option("--input-format", a->inputFormat, "input format: stacks, voxels, raw, gml");
+    app.add_option("--input-format", a->inputFormat, "input format: stacks, voxels, raw, gml, "
+                   "boreholes, layers");
     app.add_option("--coords", a->coords, "voxel coordinates give cell centres or corners")
         ->check(CLI::IsMember({"centre", "center", "corner"}));
     app.add_option("--legend", a->legend, "legend CSV code,name[,r,g,b] naming the materials")
@@ -92,6 +96,7 @@ Runner declareConvert(CLI::App& app) {
                  "GML: write every material of the table, not only those the intervals use");
     app.add_option("--threads", a->threads, "threads for encoding (0 = all cores)");
     app.add_flag("-q,--quiet", a->quiet, "no progress display");
+    declareBoreholeOptions(app, a->boreholes);
     return [a](const Streams& s) {
         auto t0 = std::chrono::steady_clock::now();
         auto progress = terminalProgress(s.err, a->quiet);
@@ -104,7 +109,9 @@ Runner declareConvert(CLI::App& app) {
         if (a->legend) load.voxel.legendCsv = *a->legend;
         load.threads = a->threads;
         load.progress = progress;
-        auto grid = loadStacks(a->input, in, load);
+        for (const auto& l : a->boreholes.legends) load.legends.push_back(l);
+        auto grid = in == FileFormat::Boreholes ? buildBoreholeModel(a->input, a->boreholes, s)
+                                                : loadStacks(a->input, in, load);
         writeOutput(grid, *a, out, progress);
         endProgress(s.err, a->quiet);
         double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

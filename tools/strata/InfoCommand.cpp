@@ -84,7 +84,10 @@ void printText(const nlohmann::ordered_json& j, std::ostream& out) {
     out << "extent:      x " << g["x0"] << " .. " << g["x1"] << ", y " << g["y0"] << " .. "
         << g["y1"] << "\n";
     out << "srs:         " << (j["srs"].is_null() ? "(none)" : j["srs"].get<std::string>()) << "\n";
-    out << "heights:     z_base " << j["z_base"] << " m, highest top " << j["z_top"] << " m\n";
+    char heights[128];
+    std::snprintf(heights, sizeof heights, "heights:     z_base %.3f m, highest top %.3f m\n",
+                  j["z_base"].get<double>(), j["z_top"].get<double>());
+    out << heights;
     out << "stacks:      " << j["stacks"] << " (" << j["non_empty_stacks"] << " not empty)\n";
     out << "intervals:   " << j["intervals"] << " (max " << j["max_stack_size"] << ", mean "
         << j["mean_stack_size"].get<double>() << " per stack)\n";

@@ -1,6 +1,7 @@
 #include "ModelFiles.hpp"
 
 #include "strata/core/VoxelConversion.hpp"
+#include "strata/io/borehole/LayerModel.hpp"
 #include "strata/io/gml/StackGml.hpp"
 #include "strata/io/netcdf/StackNetcdf.hpp"
 #include "strata/io/voxel/RawVoxels.hpp"
@@ -23,6 +24,7 @@ FileFormat fromExtension(const std::filesystem::path& path) {
     if (e == ".json" || e == ".raw") return FileFormat::RawVoxels;
     if (e == ".gml" || e == ".xml") return FileFormat::Gml;
     if (e == ".vtu") return FileFormat::Vtu;
+    if (e == ".csv" || e == ".ags" || e == ".txt") return FileFormat::Boreholes;
     throw UnsupportedError(path.string() + ": cannot tell the format from the extension '" + e +
                            "'; use .nc (NetCDF), .gml (SBRT-GML), .json/.raw (raw voxels), .vtu (VTK, output "
                            "only) or give --format");
@@ -36,22 +38,28 @@ const char* formatName(FileFormat format) {
     case FileFormat::RawVoxels: return "raw";
     case FileFormat::Vtu: return "vtu";
     case FileFormat::Gml: return "gml";
+    case FileFormat::Boreholes: return "boreholes";
+    case FileFormat::LayerModel: return "layers";
     }
     return "?";
 }
 
 FileFormat parseFormat(const std::string& name) {
     for (auto f : {FileFormat::StackNetcdf, FileFormat::VoxelNetcdf, FileFormat::RawVoxels,
-                   FileFormat::Vtu, FileFormat::Gml})
+                   FileFormat::Vtu, FileFormat::Gml, FileFormat::Boreholes,
+                   FileFormat::LayerModel})
         if (name == formatName(f)) return f;
-    throw ValueError("--format '" + name + "' is not one of stacks, voxels, raw, vtu, gml");
+    throw ValueError("--format '" + name +
+                     "' is not one of stacks, voxels, raw, vtu, gml, boreholes, layers");
 }
 
 FileFormat detectInputFormat(const std::filesystem::path& path,
                              const std::optional<std::string>& format) {
     auto f = format ? parseFormat(*format)
              : (lowerExtension(path) == ".nc" || lowerExtension(path) == ".nc4")
-                 ? (io::isStackNetcdf(path) ? FileFormat::StackNetcdf : FileFormat::VoxelNetcdf)
+                 ? (io::isStackNetcdf(path)         ? FileFormat::StackNetcdf
+                    : io::isLayerModelNetcdf(path) ? FileFormat::LayerModel
+                                                   : FileFormat::VoxelNetcdf)
                  : fromExtension(path);
     if (f == FileFormat::Vtu)
         throw UnsupportedError(path.string() + ": VTK files are an export format; strata "
@@ -61,11 +69,15 @@ FileFormat detectInputFormat(const std::filesystem::path& path,
 
 FileFormat detectOutputFormat(const std::filesystem::path& path,
                               const std::optional<std::string>& format, FileFormat input) {
-    if (format) return parseFormat(*format);
-    if (lowerExtension(path) == ".nc" || lowerExtension(path) == ".nc4")
-        return input == FileFormat::StackNetcdf ? FileFormat::VoxelNetcdf
-                                                : FileFormat::StackNetcdf;
-    return fromExtension(path);
+    auto f = format ? parseFormat(*format)
+             : (lowerExtension(path) == ".nc" || lowerExtension(path) == ".nc4")
+                 ? (input == FileFormat::StackNetcdf ? FileFormat::VoxelNetcdf
+                                                     : FileFormat::StackNetcdf)
+                 : fromExtension(path);
+    if (f == FileFormat::Boreholes || f == FileFormat::LayerModel)
+        throw UnsupportedError(path.string() + ": " + formatName(f) +
+                               " files are inputs only; write stacks (.nc), .gml or voxels");
+    return f;
 }
 
 StackGrid loadStacks(const std::filesystem::path& path, FileFormat format,
@@ -86,6 +98,14 @@ StackGrid loadStacks(const std::filesystem::path& path, FileFormat format,
         gml.progress = options.progress;
         return io::readGml(path, gml);
     }
+    case FileFormat::LayerModel: {
+        io::LayerModelReadOptions layers;
+        for (const auto& l : options.legends) layers.legendCsvs.emplace_back(l);
+        return io::readLayerModel(path, layers);
+    }
+    case FileFormat::Boreholes:
+        throw UnsupportedError(path.string() + ": borehole logs become a model through "
+                               "'strata convert' (layer-cake interpolation), not directly");
     case FileFormat::Vtu: break;
     }
     throw UnsupportedError(path.string() + ": unknown format");

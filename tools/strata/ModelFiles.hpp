@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace strata::cli {
 
@@ -18,6 +19,8 @@ enum class FileFormat {
     RawVoxels,   ///< raw labels + JSON sidecar ("raw")
     Vtu,         ///< VTK XML unstructured grid of hexahedra, output only ("vtu")
     Gml,         ///< SBRT-GML, an OGC CIS 1.1 coverage with the Strata ADE ("gml")
+    Boreholes,   ///< borehole logs, CSV or AGS 4.0 / 3.1, input only ("boreholes")
+    LayerModel,  ///< per-unit top/bottom grids in NetCDF (REGIS, nlmod), input only ("layers")
 };
 
 /// The --format name of a format.
@@ -37,6 +40,7 @@ FileFormat detectOutputFormat(const std::filesystem::path& path,
 struct LoadOptions {
     io::VoxelNetcdfReadOptions voxel; ///< variable, coordinates, legend CSV
     unsigned threads = 0;             ///< encoder threads, 0 = all cores
+    std::vector<std::string> legends; ///< unit legend CSVs of a layer model
     ProgressFn progress;              ///< progress callback
 };
 

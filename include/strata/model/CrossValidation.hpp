@@ -1,0 +1,47 @@
+#pragma once
+/// @file CrossValidation.hpp
+/// @brief Error against run time of the layer-cake interpolators: leave-one-out
+/// cross-validation (LOOCV) of every horizon's elevation at the boreholes.
+
+#include "strata/model/LayerCake.hpp"
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace strata::model {
+
+/// LOOCV error of one horizon under one interpolator.
+struct CrossValidationRecord {
+    std::string interpolator; ///< "nearest", "idw" or "kriging"
+    std::string horizon;      ///< "top" (ground surface) or "base:CODE" (base of unit CODE)
+    std::size_t count = 0;    ///< boreholes at which the horizon is known and was predicted
+    double rmseM = 0.0;       ///< root mean square error of the elevation, metres
+    double maxM = 0.0;        ///< largest absolute error of the elevation, metres
+    /// Wall time of this row's own variable (the top surface, or the unit's thickness or depth):
+    /// k-d tree, variogram fit and all folds, seconds. An interpolator's rows sum to its total.
+    double seconds = 0.0;
+};
+
+/// For each interpolator kind: hold out each borehole in turn, predict the top surface and
+/// every unit's thickness (or depth, per options.method) at it from the others, stack them
+/// exactly as buildLayerCake does (clamps included), and compare each horizon's predicted elevation
+/// with the logged one, at every borehole where that horizon is known (see HolePicks). Uses the
+/// same boreholes as buildLayerCake with the same options (same-cell rule applied), one k-d tree
+/// per variable (each fold skips the held-out point in the search), folds in parallel. Kriging fits
+/// its variogram once on all points, not per fold (standard practice, slightly optimistic). With a
+/// top surface callback, "top" compares it with the collars instead (no folds). Horizons known at
+/// fewer than 2 boreholes get no record. Throws as buildLayerCake does. Cost per kind: O(holes x
+/// units x query), about the cost of building a grid of holes cells.
+std::vector<CrossValidationRecord> crossValidate(const field::BoreholeSet& set,
+                                                 const LayerCakeOptions& options,
+                                                 std::span<const InterpolatorKind> kinds);
+
+/// The records as an aligned text table with a header line, one row per record.
+std::string formatCrossValidationTable(std::span<const CrossValidationRecord> records);
+
+/// The records as a JSON array of objects {interpolator, horizon, count, rmse_m, max_m,
+/// seconds}, numbers in shortest round-trip form, one object per line.
+std::string formatCrossValidationJson(std::span<const CrossValidationRecord> records);
+
+} // namespace strata::model

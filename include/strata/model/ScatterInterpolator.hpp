@@ -1,0 +1,94 @@
+#pragma once
+/// @file ScatterInterpolator.hpp
+/// @brief Interpolation of scattered 2-D data (thickness or elevation at boreholes): nearest
+/// neighbour, inverse distance weighting and ordinary kriging, all on one k-d tree.
+
+#include "strata/model/KdTree.hpp"
+#include "strata/model/Variogram.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace strata::model {
+
+/// Interpolation method.
+enum class InterpolatorKind {
+    Nearest, ///< value of the nearest point: exact, discontinuous, O(log n) per query
+    Idw,     ///< inverse distance weighting over the k nearest within the search radius
+    Kriging, ///< ordinary kriging over the k nearest with a variogram fitted to the data
+};
+
+/// Lower-case name of a method: "nearest", "idw", "kriging".
+std::string_view interpolatorName(InterpolatorKind kind);
+/// The method named "nearest", "idw" or "kriging" (case-sensitive), or nothing.
+std::optional<InterpolatorKind> parseInterpolatorKind(std::string_view name);
+
+/// How to interpolate.
+struct InterpolatorOptions {
+    InterpolatorKind kind = InterpolatorKind::Idw; ///< method
+    double idwPower = 2.0;                         ///< IDW distance exponent, > 0 (2 = Shepard)
+    std::uint32_t neighbours = 12; ///< k nearest points used by IDW and kriging, >= 1
+    /// Only points closer than this are used by IDW and kriging, metres; 0 = no limit. Where
+    /// none is that close the nearest point's value is used (never NaN, never a hole).
+    double searchRadiusM = 0.0;
+    VariogramModel variogram = VariogramModel::Auto; ///< kriging model family
+};
+
+/// Interpolates one variable given at scattered points. Built once (k-d tree, variogram fit),
+/// then queried from any number of threads. Points are in metres relative to a local origin.
+///
+/// Exactness: nearest and IDW return the data value at a data point (distance below 1e-9 m);
+/// kriging does too (gamma(0) = 0, the nugget acts just above 0). Callers that predict at cell
+/// centres enforce exactness at data cells themselves.
+///
+/// Kriging robustness: the ordinary kriging system (k + 1 unknowns, covariance form) is solved
+/// by Gaussian elimination with partial pivoting after adding a ridge of 1e-10 x sill to the
+/// diagonal; if a pivot is still below 1e-12 of the largest entry (duplicate or nearly
+/// coincident points with no nugget, a degenerate fit) the ridge is raised to 1e-6 then 1e-3 of
+/// the sill, and if that fails or a weight is not finite the point falls back to IDW. Constant
+/// data return the constant. The result is never NaN for finite input.
+///
+/// Accuracy (bench_interpolation, 400 points on a smooth surface of about 40 m relief over
+/// 5 km, 12 neighbours): leave-one-out RMSE nearest 1.14 m, IDW 0.90 m, kriging 0.35 m
+/// (gdal_grid's best, linear, 0.51 m). IDW and kriging run in double precision on coordinates
+/// relative to the origin, so northings near 1e7 m cost nothing (gdal_grid's invdist, in
+/// float32, is off by up to 2.6 cm there).
+class ScatterInterpolator {
+  public:
+    /// Build from points and their values (same length, >= 1 point, all finite; throws
+    /// ValueError otherwise). Kriging fits its variogram here: O(min(n, 2000)^2).
+    ScatterInterpolator(std::vector<Point2> points, std::vector<double> values,
+                        const InterpolatorOptions& options);
+
+    /// Value at (x, y), metres relative to the origin of the points. Cost: one k-d tree query
+    /// plus O(k) (IDW) or O(k^3) (kriging).
+    double predict(double x, double y) const { return predictExcluding(x, y, KdTree::kNoExclude); }
+    /// Value at (x, y) as if point `exclude` were not in the data (leave-one-out); NaN if it was
+    /// the only point.
+    double predictExcluding(double x, double y, std::uint32_t exclude) const;
+
+    /// Number of data points.
+    std::size_t size() const { return m_values.size(); }
+    /// The data values in input order.
+    const std::vector<double>& values() const { return m_values; }
+    /// The fitted variogram (kriging only).
+    const std::optional<Variogram>& variogram() const { return m_variogram; }
+    /// The options used.
+    const InterpolatorOptions& options() const { return m_options; }
+    /// The k-d tree over the points.
+    const KdTree& tree() const { return m_tree; }
+
+  private:
+    double idw(double x, double y, const std::vector<Neighbour>& near) const;
+    double krige(double x, double y, const std::vector<Neighbour>& near) const;
+
+    KdTree m_tree;
+    std::vector<double> m_values;
+    InterpolatorOptions m_options;
+    std::optional<Variogram> m_variogram;
+    bool m_isConstant = false;
+};
+
+} // namespace strata::model

@@ -1,0 +1,29 @@
+#pragma once
+/// @file TopSurface.hpp
+/// @brief The top surface a layer-cake model hangs from, when it is not interpolated from the
+/// collars: a DEM as a callable or as a plain grid of heights.
+
+#include "strata/core/Grid2D.hpp"
+
+#include <functional>
+#include <vector>
+
+namespace strata::model {
+
+/// Ground height at a world point (x, y in the SRS units of the boreholes), metres above the
+/// vertical datum; NaN where there is no value. Called from one thread only.
+using SurfaceFunction = std::function<double(double xM, double yM)>;
+
+/// A raster of heights on cell centres (e.g. a DEM read by io/raster).
+struct SurfaceGrid {
+    Grid2D grid;                  ///< georeferencing (same SRS as the boreholes)
+    std::vector<double> heightsM; ///< grid.cellCount() heights, row-major (i fastest), NaN = none
+};
+
+/// A SurfaceFunction sampling `surface` bilinearly between cell centres (exact at centres),
+/// clamped to the edge half-cells; where one of the four centres has no value the nearest
+/// valid one of them is used; NaN outside the grid or if all four lack a value. Throws
+/// ValueError if the grid is invalid or the heights have the wrong size.
+SurfaceFunction surfaceFromGrid(SurfaceGrid surface);
+
+} // namespace strata::model

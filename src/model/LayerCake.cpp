@@ -1,0 +1,227 @@
+#include "strata/model/LayerCake.hpp"
+
+#include "LayerData.hpp"
+
+#include "strata/core/StackGridBuilder.hpp"
+#include "strata/util/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+
+namespace strata::model {
+
+namespace {
+using detail::PreparedData;
+using detail::PreparedHole;
+
+// Appends intervals bottom-up in canonical form: zero-thickness (after float rounding)
+// intervals vanish and equal neighbours merge, so no canonicalize pass is needed.
+struct StackOut {
+    double zBase = 0.0;
+    std::vector<MaterialId> material;
+    std::vector<float> top;
+
+    void push(MaterialId id, double topElevationM) {
+        auto t = static_cast<float>(topElevationM - zBase);
+        if (!(t > (top.empty() ? 0.0f : top.back())))
+            return;
+        if (!material.empty() && material.back() == id)
+            top.back() = t;
+        else
+            material.push_back(id), top.push_back(t);
+    }
+    void finish() { // unknown above the last top is implied: drop trailing unknown intervals
+        while (!material.empty() && material.back() == kUnknownMaterial)
+            material.pop_back(), top.pop_back();
+    }
+};
+
+// Everything the per-cell loop needs, built once.
+struct Cake {
+    const PreparedData* data = nullptr;
+    HorizonMethod method = HorizonMethod::Thickness;
+    std::optional<ScatterInterpolator> top;
+    std::vector<std::optional<ScatterInterpolator>> unit; // units 0 .. cakeUnits - 2
+
+    // Horizon elevations e_0 (surface) .. e_K (= z_base) at a point relative to the origin;
+    // unit k spans (e_{k+1}, e_k]. `hole` overrides the values with the hole's own.
+    void horizons(double x, double y, double surface, const PreparedHole* hole,
+                  std::vector<double>& e) const {
+        auto K = data->cakeUnits;
+        e.assign(K + 1, data->zBase);
+        double top0 = hole                     ? hole->hole->collarZ
+                      : std::isfinite(surface) ? surface
+                                               : top->predict(x, y);
+        e[0] = std::max(top0, data->zBase);
+        double depth = 0.0; // of the base of the unit above, metres below top0
+        for (std::size_t k = 0; k + 1 < K; ++k) {
+            double next = depth; // a unit no hole reaches has no thickness
+            if (unit[k])
+                next = detail::stepDown(method, depth, unit[k]->predict(x, y));
+            if (hole && hole->picks.isKnown(k))
+                next = hole->picks.baseDepthM(k);
+            else if (hole && std::int64_t(k) == hole->picks.deepestUnit)
+                next = std::max(next, hole->picks.bottomDepthM);
+            depth = next;
+            e[k + 1] = std::max(data->zBase, top0 - depth);
+        }
+    }
+
+    void cakeStack(const std::vector<double>& e, double clipM, StackOut& out) const {
+        for (std::size_t k = data->cakeUnits; k-- > 0;)
+            out.push(data->unitMaterial[k], std::min(e[k], clipM));
+    }
+
+    // A borehole's cell: the model below its last interval, its log (gaps unknown) above.
+    StackOut holeStack(const PreparedHole& p, double x, double y) const {
+        const auto& h = *p.hole;
+        std::vector<double> e;
+        horizons(x, y, NAN, &p, e);
+        StackOut out{data->zBase, {}, {}};
+        double current = h.collarZ - p.totalDepthM;
+        cakeStack(e, current, out);
+        std::vector<const field::LogInterval*> ivs;
+        for (const auto& iv : h.intervals)
+            if (iv.baseDepthM > iv.topDepthM)
+                ivs.push_back(&iv);
+        std::sort(ivs.begin(), ivs.end(),
+                  [](auto* a, auto* b) { return a->topDepthM < b->topDepthM; });
+        for (auto it = ivs.rbegin(); it != ivs.rend(); ++it) {
+            const auto& iv = **it;
+            if (h.collarZ - iv.baseDepthM > current)
+                out.push(kUnknownMaterial, h.collarZ - iv.baseDepthM);
+            auto m = iv.unit.empty() ? kUnknownMaterial : data->codeMaterial.at(iv.unit);
+            out.push(m, h.collarZ - iv.topDepthM);
+            current = h.collarZ - iv.topDepthM;
+        }
+        out.finish();
+        return out;
+    }
+};
+
+Cake makeCake(const PreparedData& d, const LayerCakeOptions& options,
+              std::vector<VariableFit>& fits) {
+    const auto& io = options.interpolator;
+    Cake cake;
+    cake.data = &d;
+    cake.method = options.method;
+    auto add = [&](detail::VariableData v) -> std::optional<ScatterInterpolator> {
+        if (v.points.empty()) {
+            fits.push_back({v.name, 0, false, std::nullopt});
+            return std::nullopt;
+        }
+        ScatterInterpolator s(std::move(v.points), std::move(v.values), io);
+        fits.push_back({v.name, s.size(), v.isLowerBound, s.variogram()});
+        return s;
+    };
+    cake.top = add(detail::topData(d));
+    for (std::size_t k = 0; k + 1 < d.cakeUnits; ++k)
+        cake.unit.push_back(add(detail::horizonData(d, k, options.method)));
+    return cake;
+}
+} // namespace
+
+std::string_view horizonMethodName(HorizonMethod method) {
+    return method == HorizonMethod::Depth ? "depth" : "thickness";
+}
+
+Grid2D gridForBoreholes(const field::BoreholeSet& set, double cellSizeM, double marginM) {
+    if (set.holes.empty())
+        throw ValueError("grid: the borehole set is empty");
+    if (!(cellSizeM > 0.0) || !std::isfinite(cellSizeM))
+        throw ValueError("grid: cell size " + std::to_string(cellSizeM) + " m is not > 0");
+    if (!(marginM >= 0.0) || !std::isfinite(marginM))
+        throw ValueError("grid: margin " + std::to_string(marginM) + " m is not >= 0");
+    double minX = INFINITY, maxX = -INFINITY, minY = INFINITY, maxY = -INFINITY;
+    for (const auto& h : set.holes) {
+        if (!std::isfinite(h.x) || !std::isfinite(h.y))
+            throw ValueError("grid: borehole " + h.id + " has a non-finite collar position");
+        minX = std::min(minX, h.x), maxX = std::max(maxX, h.x);
+        minY = std::min(minY, h.y), maxY = std::max(maxY, h.y);
+    }
+    Grid2D g;
+    g.dx = g.dy = cellSizeM;
+    g.srs = set.srs;
+    // Snapping the origin to whole cells makes grids of one site line up across runs.
+    g.x0 = std::floor((minX - marginM) / cellSizeM) * cellSizeM;
+    g.y0 = std::floor((minY - marginM) / cellSizeM) * cellSizeM;
+    double nx = std::max(1.0, std::ceil((maxX + marginM - g.x0) / cellSizeM));
+    double ny = std::max(1.0, std::ceil((maxY + marginM - g.y0) / cellSizeM));
+    if (nx * ny > 1e9)
+        throw ValueError("grid: " + std::to_string(nx) + " x " + std::to_string(ny) + " cells of " +
+                         std::to_string(cellSizeM) +
+                         " m exceed 1e9 cells; choose a larger cell size");
+    g.nx = static_cast<std::uint32_t>(nx);
+    g.ny = static_cast<std::uint32_t>(ny);
+    return g;
+}
+
+LayerCakeResult buildLayerCake(const field::BoreholeSet& set, const LayerCakeOptions& options) {
+    auto d = detail::prepare(set, options);
+    LayerCakeResult result;
+    auto cake = makeCake(d, options, result.fits);
+    const auto& g = d.grid;
+    auto ncells = g.cellCount();
+    std::vector<double> surface(ncells, NAN);
+    if (options.topSurface) // serially: the callback need not be thread-safe
+        for (std::uint64_t c = 0; c < ncells; ++c) {
+            auto ij = g.cellIndex(c);
+            surface[c] = options.topSurface(g.centreX(ij.i), g.centreY(ij.j));
+        }
+    std::vector<std::int64_t> holeOf(ncells, -1);
+    for (std::size_t k = 0; k < d.holes.size(); ++k)
+        if (d.holes[k].cell)
+            holeOf[*d.holes[k].cell] = std::int64_t(k);
+
+    auto K = d.cakeUnits;
+    std::vector<MaterialId> slotMaterial(ncells * K);
+    std::vector<float> slotTop(ncells * K);
+    std::vector<std::uint32_t> slotCount(ncells);
+    // Small grids run serially: on a loaded machine waking threads costs milliseconds.
+#pragma omp parallel if (ncells * K >= 16384)
+    {
+        std::vector<double> e;
+        StackOut out{d.zBase, {}, {}};
+#pragma omp for schedule(dynamic, 256)
+        for (std::int64_t c = 0; c < std::int64_t(ncells); ++c) {
+            if (holeOf[std::size_t(c)] >= 0)
+                continue;
+            auto ij = g.cellIndex(std::uint64_t(c));
+            cake.horizons((ij.i + 0.5) * g.dx, (ij.j + 0.5) * g.dy, surface[std::size_t(c)],
+                          nullptr, e);
+            out.material.clear(), out.top.clear();
+            cake.cakeStack(e, INFINITY, out);
+            out.finish();
+            auto base = std::size_t(c) * K;
+            std::copy(out.material.begin(), out.material.end(),
+                      slotMaterial.begin() + std::ptrdiff_t(base));
+            std::copy(out.top.begin(), out.top.end(), slotTop.begin() + std::ptrdiff_t(base));
+            slotCount[std::size_t(c)] = std::uint32_t(out.material.size());
+        }
+    }
+    StackGridBuilder builder(g, d.zBase, d.materials);
+    std::vector<std::uint8_t> flags(ncells, 0);
+    for (std::uint64_t c = 0; c < ncells; ++c) {
+        if (holeOf[c] >= 0) {
+            auto ij = g.cellIndex(c);
+            auto s = cake.holeStack(d.holes[std::size_t(holeOf[c])], (ij.i + 0.5) * g.dx,
+                                    (ij.j + 0.5) * g.dy);
+            builder.appendStack(s.material, s.top);
+            flags[c] = kCellFlagBorehole;
+            continue;
+        }
+        builder.appendStack({slotMaterial.data() + c * K, slotCount[c]},
+                            {slotTop.data() + c * K, slotCount[c]});
+    }
+    result.grid = builder.finish();
+    result.grid.setCellFlags(std::move(flags));
+    result.column = d.column;
+    result.warnings = std::move(d.warnings);
+    for (const auto& p : d.holes)
+        result.boreholesUsed.push_back(p.hole->id);
+    return result;
+}
+
+} // namespace strata::model

@@ -1,0 +1,179 @@
+#include "strata/model/ScatterInterpolator.hpp"
+
+#include "strata/util/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace strata::model {
+
+std::string_view interpolatorName(InterpolatorKind kind) {
+    switch (kind) {
+    case InterpolatorKind::Nearest:
+        return "nearest";
+    case InterpolatorKind::Idw:
+        return "idw";
+    case InterpolatorKind::Kriging:
+        return "kriging";
+    }
+    return "?";
+}
+
+std::optional<InterpolatorKind> parseInterpolatorKind(std::string_view name) {
+    for (auto k : {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging})
+        if (interpolatorName(k) == name)
+            return k;
+    return std::nullopt;
+}
+
+namespace {
+// Below this distance a query coincides with a data point and takes its value, metres^2.
+constexpr double kCoincident2 = 1e-18;
+
+// Solve the dense system a x = b in place (row-major, size m) by Gaussian elimination with
+// partial pivoting; false if a pivot is below `tol` times the largest entry of a.
+bool solveInPlace(std::vector<double>& a, std::vector<double>& b, std::size_t m, double tol) {
+    double scale = 0.0;
+    for (double v : a)
+        scale = std::max(scale, std::abs(v));
+    if (!(scale > 0.0))
+        return false;
+    for (std::size_t c = 0; c < m; ++c) {
+        std::size_t piv = c;
+        for (std::size_t r = c + 1; r < m; ++r)
+            if (std::abs(a[r * m + c]) > std::abs(a[piv * m + c]))
+                piv = r;
+        if (!(std::abs(a[piv * m + c]) > tol * scale))
+            return false;
+        if (piv != c) {
+            for (std::size_t k = 0; k < m; ++k)
+                std::swap(a[c * m + k], a[piv * m + k]);
+            std::swap(b[c], b[piv]);
+        }
+        for (std::size_t r = c + 1; r < m; ++r) {
+            double f = a[r * m + c] / a[c * m + c];
+            if (f == 0.0)
+                continue;
+            for (std::size_t k = c; k < m; ++k)
+                a[r * m + k] -= f * a[c * m + k];
+            b[r] -= f * b[c];
+        }
+    }
+    for (std::size_t c = m; c-- > 0;) {
+        double s = b[c];
+        for (std::size_t k = c + 1; k < m; ++k)
+            s -= a[c * m + k] * b[k];
+        b[c] = s / a[c * m + c];
+    }
+    return true;
+}
+} // namespace
+
+ScatterInterpolator::ScatterInterpolator(std::vector<Point2> points, std::vector<double> values,
+                                         const InterpolatorOptions& options)
+    : m_tree(points), m_values(std::move(values)), m_options(options) {
+    if (m_values.empty())
+        throw ValueError("interpolator: no data points");
+    if (m_values.size() != points.size())
+        throw ValueError("interpolator: " + std::to_string(points.size()) + " points but " +
+                         std::to_string(m_values.size()) + " values");
+    for (std::size_t i = 0; i < m_values.size(); ++i)
+        if (!std::isfinite(m_values[i]))
+            throw ValueError("interpolator: value " + std::to_string(i) + " is not finite");
+    if (!(options.idwPower > 0.0))
+        throw ValueError("interpolator: IDW power " + std::to_string(options.idwPower) +
+                         " is not > 0");
+    if (!(options.searchRadiusM >= 0.0))
+        throw ValueError("interpolator: search radius " + std::to_string(options.searchRadiusM) +
+                         " m is not >= 0");
+    m_options.neighbours = std::max<std::uint32_t>(options.neighbours, 1);
+    auto [lo, hi] = std::minmax_element(m_values.begin(), m_values.end());
+    m_isConstant = *lo == *hi;
+    if (options.kind == InterpolatorKind::Kriging && !m_isConstant) {
+        VariogramOptions vo;
+        vo.model = options.variogram;
+        m_variogram = fitVariogram(points, m_values, vo);
+    }
+}
+
+double ScatterInterpolator::predictExcluding(double x, double y, std::uint32_t exclude) const {
+    if (m_values.size() == 1 && exclude == 0)
+        return std::numeric_limits<double>::quiet_NaN();
+    if (m_isConstant)
+        return m_values.front();
+    NeighbourQuery q;
+    q.exclude = exclude;
+    if (m_options.kind == InterpolatorKind::Nearest) {
+        q.k = 1;
+    } else {
+        q.k = m_options.neighbours;
+        if (m_options.searchRadiusM > 0.0)
+            q.maxDistM = m_options.searchRadiusM;
+    }
+    auto near = m_tree.nearest(x, y, q).neighbours;
+    if (near.empty()) { // nothing within the search radius: the nearest point decides
+        q.k = 1;
+        q.maxDistM = std::numeric_limits<double>::infinity();
+        near = m_tree.nearest(x, y, q).neighbours;
+        if (near.empty())
+            return std::numeric_limits<double>::quiet_NaN(); // non-finite query
+    }
+    if (near.size() == 1 || near.front().dist2 < kCoincident2)
+        return m_values[near.front().index];
+    if (m_options.kind == InterpolatorKind::Kriging)
+        return krige(x, y, near);
+    return idw(x, y, near);
+}
+
+double ScatterInterpolator::idw(double, double, const std::vector<Neighbour>& near) const {
+    double sw = 0.0, swz = 0.0;
+    double half = 0.5 * m_options.idwPower;
+    // Distances relative to the nearest keep the weights in range for any power and scale.
+    double d0 = near.front().dist2;
+    for (const auto& n : near) {
+        double w = std::pow(d0 / n.dist2, half);
+        sw += w, swz += w * m_values[n.index];
+    }
+    return swz / sw;
+}
+
+double ScatterInterpolator::krige(double x, double y, const std::vector<Neighbour>& near) const {
+    const auto& vg = *m_variogram;
+    double sill = vg.sill();
+    if (!(sill > 0.0))
+        return idw(x, y, near);
+    std::size_t n = near.size(), m = n + 1;
+    thread_local std::vector<double> a, b, base;
+    base.assign(m * m, 0.0);
+    // Covariances divided by the sill: entries of order 1 next to the Lagrange row of ones.
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto& pi = m_tree.point(near[i].index);
+        base[i * m + i] = 1.0;
+        for (std::size_t j = i + 1; j < n; ++j) {
+            const auto& pj = m_tree.point(near[j].index);
+            double c = vg.covariance(std::hypot(pi.x - pj.x, pi.y - pj.y)) / sill;
+            base[i * m + j] = base[j * m + i] = c;
+        }
+        base[i * m + n] = base[n * m + i] = 1.0;
+    }
+    for (double ridge : {1e-10, 1e-6, 1e-3}) {
+        a = base;
+        b.assign(m, 1.0);
+        for (std::size_t i = 0; i < n; ++i) {
+            a[i * m + i] += ridge;
+            b[i] = vg.covariance(std::sqrt(near[i].dist2)) / sill;
+        }
+        if (!solveInPlace(a, b, m, 1e-12))
+            continue;
+        double z = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+            z += b[i] * m_values[near[i].index];
+        if (std::isfinite(z))
+            return z;
+    }
+    return idw(x, y, near);
+}
+
+} // namespace strata::model

@@ -1,0 +1,40 @@
+#pragma once
+// strata convert from borehole logs (CSV, AGS): reading, reprojection, the layer-cake
+// builder, warnings and the cross-validation report.
+
+#include "Command.hpp"
+
+#include "strata/core/StackGrid.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace strata::cli {
+
+/// The borehole options of `strata convert`.
+struct BoreholeArgs {
+    std::optional<std::string> intervals;   ///< intervals CSV when IN is the collars CSV
+    std::optional<std::string> stratColumn; ///< file of unit codes, top to bottom
+    double cellSizeM = 10.0;                ///< grid cell size, metres
+    std::optional<double> marginM;          ///< margin around the holes, metres
+    std::optional<double> zBaseM;           ///< model base, metres above datum
+    std::vector<std::string> interp;        ///< interpolators; the first builds the model
+    std::string horizons = "thickness";     ///< interpolate unit thicknesses or base depths
+    bool report = false;                    ///< print the LOOCV table
+    std::optional<std::string> reportJson;  ///< write the LOOCV records as JSON
+    bool strictOrder = false;               ///< contradictions are errors
+    std::string srs;                        ///< SRS of the collars (override)
+    std::optional<std::string> gridSrs;     ///< reproject collars to this SRS first
+    std::string depthUnit = "m";            ///< CSV depth unit: m or ft
+    std::optional<std::string> dem;         ///< top surface raster
+    std::vector<std::string> legends;       ///< unit legend CSVs
+};
+
+/// Add the borehole options to the convert subcommand.
+void declareBoreholeOptions(CLI::App& app, BoreholeArgs& args);
+
+/// Read borehole logs and build the layer-cake model; warnings and the report go to `s`.
+StackGrid buildBoreholeModel(const std::string& input, const BoreholeArgs& args, const Streams& s);
+
+} // namespace strata::cli
