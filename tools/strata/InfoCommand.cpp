@@ -1,8 +1,7 @@
 // strata info FILE [--json]: what a model holds and what it costs in memory.
 
 #include "Command.hpp"
-#include "ModelFiles.hpp"
-#include "TerminalProgress.hpp"
+#include "ModelInput.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -13,10 +12,8 @@ namespace strata::cli {
 
 namespace {
 struct InfoArgs {
-    std::string input;
-    std::optional<std::string> inputFormat, variable, legend;
+    ModelInputArgs model;
     bool json = false;
-    bool quiet = false;
 };
 
 std::string hexColour(const std::optional<Rgb>& c) {
@@ -120,23 +117,13 @@ Runner declareInfo(CLI::App& app) {
     auto a = std::make_shared<InfoArgs>();
     app.footer("Describe a model: grid, SRS, materials with interval counts, number of "
                     "stacks and intervals, stack sizes, bytes and bits per voxel.");
-    app.add_option("FILE", a->input, "model file (stack or voxel NetCDF, SBRT-GML, raw voxels)")
-        ->required()->check(CLI::ExistingFile);
+    declareModelInput(app, a->model);
     app.add_flag("--json", a->json, "machine-readable output (keys stacks, intervals, "
                                     "materials, total_bytes, bits_per_voxel, ...)");
-    app.add_option("--input-format", a->inputFormat, "input format: stacks, voxels, raw, gml");
-    app.add_option("--var", a->variable, "categorical variable of a voxel NetCDF input");
-    app.add_option("--legend", a->legend, "legend CSV for a voxel input")->check(CLI::ExistingFile);
-    app.add_flag("-q,--quiet", a->quiet, "no progress display");
     return [a](const Streams& s) {
-        auto format = detectInputFormat(a->input, a->inputFormat);
-        LoadOptions load;
-        load.voxel.variable = a->variable;
-        if (a->legend) load.voxel.legendCsv = *a->legend;
-        load.progress = terminalProgress(s.err, a->quiet);
-        auto grid = loadStacks(a->input, format, load);
-        endProgress(s.err, a->quiet);
-        auto j = describe(grid, a->input, format);
+        FileFormat format;
+        auto grid = loadModelInput(a->model, s, format);
+        auto j = describe(grid, a->model.input, format);
         if (a->json)
             s.out << j.dump(2) << "\n";
         else

@@ -1,5 +1,6 @@
 #include "PointsCsv.hpp"
 
+#include "strata/util/CsvLine.hpp"
 #include "strata/util/Error.hpp"
 
 #include <algorithm>
@@ -9,32 +10,6 @@
 namespace strata::cli {
 
 namespace {
-std::vector<std::string> splitCsv(const std::string& line) {
-    std::vector<std::string> out(1);
-    bool quoted = false;
-    for (std::size_t k = 0; k < line.size(); ++k) {
-        char c = line[k];
-        if (quoted) {
-            if (c == '"' && k + 1 < line.size() && line[k + 1] == '"') out.back() += '"', ++k;
-            else if (c == '"') quoted = false;
-            else out.back() += c;
-        } else if (c == '"') {
-            quoted = true;
-        } else if (c == ',') {
-            out.emplace_back();
-        } else {
-            out.back() += c;
-        }
-    }
-    return out;
-}
-
-std::string trim(std::string s) {
-    auto notSpace = [](unsigned char c) { return !std::isspace(c); };
-    s.erase(s.begin(), std::find_if(s.begin(), s.end(), notSpace));
-    s.erase(std::find_if(s.rbegin(), s.rend(), notSpace).base(), s.end());
-    return s;
-}
 
 std::string lower(std::string s) {
     std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -49,11 +24,11 @@ PointsCsvReader::PointsCsvReader(const std::filesystem::path& path) : m_path(pat
         throw ParseError(path.string() + ":1: empty file; expected a header line x,y,z");
     m_line = 1;
     if (header.size() >= 3 && header.compare(0, 3, "\xEF\xBB\xBF") == 0) header.erase(0, 3);
-    auto names = splitCsv(header);
+    auto names = splitCsvLine(header, ',', path.string() + ":1");
     m_columns = names.size();
     bool found[3] = {false, false, false};
     for (std::size_t k = 0; k < names.size(); ++k) {
-        auto n = lower(trim(names[k]));
+        auto n = lower(trimBlanks(names[k]));
         if (n == "x") m_x = k, found[0] = true;
         if (n == "y") m_y = k, found[1] = true;
         if (n == "z") m_z = k, found[2] = true;
@@ -71,9 +46,9 @@ bool PointsCsvReader::next(std::vector<CsvPoint>& batch, std::size_t max) {
     while (batch.size() < max && std::getline(m_in, line)) {
         ++m_line;
         if (!line.empty() && line.back() == '\r') line.pop_back();
-        if (trim(line).empty()) continue;
-        auto fields = splitCsv(line);
+        if (trimBlanks(line).empty()) continue;
         auto where = m_path.string() + ":" + std::to_string(m_line) + ": ";
+        auto fields = splitCsvLine(line, ',', where.substr(0, where.size() - 2));
         if (fields.size() != m_columns)
             throw ParseError(where + std::to_string(fields.size()) + " fields, the header has " +
                              std::to_string(m_columns));
@@ -82,7 +57,7 @@ bool PointsCsvReader::next(std::vector<CsvPoint>& batch, std::size_t max) {
         std::size_t col[3] = {m_x, m_y, m_z};
         const char* axis[3] = {"x", "y", "z"};
         for (int a = 0; a < 3; ++a) {
-            auto f = trim(fields[col[a]]);
+            auto f = trimBlanks(fields[col[a]]);
             auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), *dst[a]);
             if (ec != std::errc() || ptr != f.data() + f.size() || !std::isfinite(*dst[a]))
                 throw ParseError(where + "column '" + axis[a] + "': '" + f +

@@ -1,9 +1,8 @@
 // strata sample FILE --points PTS.csv [--out OUT.csv]: f_m at points.
 
 #include "Command.hpp"
-#include "ModelFiles.hpp"
+#include "ModelInput.hpp"
 #include "PointsCsv.hpp"
-#include "TerminalProgress.hpp"
 
 #include "strata/util/AtomicFile.hpp"
 #include "strata/util/Error.hpp"
@@ -15,9 +14,9 @@ namespace strata::cli {
 
 namespace {
 struct SampleArgs {
-    std::string input, points;
-    std::optional<std::string> output, inputFormat, variable, legend;
-    bool quiet = false;
+    ModelInputArgs model;
+    std::string points;
+    std::optional<std::string> output;
 };
 
 void samplePoints(const StackGrid& grid, PointsCsvReader& reader, std::ostream& out) {
@@ -49,22 +48,13 @@ Runner declareSample(CLI::App& app) {
                     "vertical datum). The output repeats x,y,z and adds code (the material's "
                     "code in the source data) and material (its name); both read 'unknown' "
                     "outside the model.");
-    app.add_option("FILE", a->input, "model file")->required()->check(CLI::ExistingFile);
+    declareModelInput(app, a->model);
     app.add_option("--points", a->points, "CSV of points with header x,y,z")->required()
         ->check(CLI::ExistingFile);
     app.add_option("--out", a->output, "output CSV (default: standard output)");
-    app.add_option("--input-format", a->inputFormat, "input format: stacks, voxels, raw, gml");
-    app.add_option("--var", a->variable, "categorical variable of a voxel NetCDF input");
-    app.add_option("--legend", a->legend, "legend CSV for a voxel input")->check(CLI::ExistingFile);
-    app.add_flag("-q,--quiet", a->quiet, "no progress display");
     return [a](const Streams& s) {
-        auto format = detectInputFormat(a->input, a->inputFormat);
-        LoadOptions load;
-        load.voxel.variable = a->variable;
-        if (a->legend) load.voxel.legendCsv = *a->legend;
-        load.progress = terminalProgress(s.err, a->quiet);
-        auto grid = loadStacks(a->input, format, load);
-        endProgress(s.err, a->quiet);
+        FileFormat format;
+        auto grid = loadModelInput(a->model, s, format);
         PointsCsvReader reader(a->points);
         if (!a->output) {
             samplePoints(grid, reader, s.out);

@@ -1,5 +1,6 @@
 #include "io/borehole/TextTable.hpp"
 
+#include "strata/util/CsvLine.hpp"
 #include "strata/util/Error.hpp"
 
 #include <cctype>
@@ -37,36 +38,7 @@ std::vector<TextLine> readTextLines(const std::filesystem::path& path) {
 
 std::vector<std::string> splitFields(std::string_view line, char delimiter,
                                      const std::string& where) {
-    std::vector<std::string> fields;
-    std::string field;
-    bool quoted = false, wasQuoted = false;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-        char c = line[i];
-        if (quoted) {
-            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-                field += '"';
-                ++i;
-            } else if (c == '"') {
-                quoted = false;
-            } else {
-                field += c;
-            }
-        } else if (c == '"' && trim(field).empty() && !wasQuoted) {
-            quoted = wasQuoted = true;
-            field.clear();
-        } else if (c == delimiter) {
-            fields.push_back(wasQuoted ? field : trim(field));
-            field.clear();
-            wasQuoted = false;
-        } else if (!wasQuoted || (c != ' ' && c != '\t')) {
-            // Text after a closing quote is kept (lenient), blanks after it are not.
-            field += c;
-        }
-    }
-    if (quoted)
-        throw ParseError(where + ": unterminated quoted field");
-    fields.push_back(wasQuoted ? field : trim(field));
-    return fields;
+    return splitCsvLine(line, delimiter, where);
 }
 
 char detectDelimiter(std::string_view header) {
@@ -112,12 +84,7 @@ std::string lower(std::string_view text) {
     return s;
 }
 
-std::string trim(std::string_view text) {
-    auto b = text.find_first_not_of(" \t");
-    if (b == std::string_view::npos)
-        return {};
-    return std::string(text.substr(b, text.find_last_not_of(" \t") - b + 1));
-}
+std::string trim(std::string_view text) { return trimBlanks(text); }
 
 std::string normalName(std::string_view text) {
     std::string s = lower(trim(text));

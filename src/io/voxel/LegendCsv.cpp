@@ -3,6 +3,7 @@
 #include "io/voxel/VoxelNetcdfLayout.hpp"
 
 #include "strata/io/voxel/VoxelNetcdf.hpp"
+#include "strata/util/CsvLine.hpp"
 #include "strata/util/Error.hpp"
 
 #include <fstream>
@@ -13,44 +14,11 @@ namespace strata::io {
 
 namespace {
 
-std::string trimmed(const std::string& s) {
-    auto b = s.find_first_not_of(" \t");
-    if (b == std::string::npos)
-        return {};
-    return s.substr(b, s.find_last_not_of(" \t") - b + 1);
-}
+std::string trimmed(const std::string& s) { return trimBlanks(s); }
 
 /// Split one line into fields; double quotes protect commas, "" is a literal quote.
 std::vector<std::string> splitCsv(const std::string& line, const std::string& where) {
-    std::vector<std::string> fields;
-    std::string field;
-    bool quoted = false, wasQuoted = false;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-        char c = line[i];
-        if (quoted) {
-            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-                field += '"';
-                ++i;
-            } else if (c == '"') {
-                quoted = false;
-            } else {
-                field += c;
-            }
-        } else if (c == '"' && trimmed(field).empty()) {
-            quoted = wasQuoted = true;
-            field.clear();
-        } else if (c == ',') {
-            fields.push_back(wasQuoted ? field : trimmed(field));
-            field.clear();
-            wasQuoted = false;
-        } else {
-            field += c;
-        }
-    }
-    if (quoted)
-        throw ParseError(where + ": unterminated quoted field");
-    fields.push_back(wasQuoted ? field : trimmed(field));
-    return fields;
+    return splitCsvLine(line, ',', where);
 }
 
 std::uint8_t colourChannel(const std::string& text, const char* channel, const std::string& where) {
