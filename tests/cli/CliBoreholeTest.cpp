@@ -95,3 +95,49 @@ TEST(CliBoreholeTest, layerModelNetcdfBecomesStacks) {
     EXPECT_LE(g.maxStackSize(), 21u);
     EXPECT_GE(g.maxStackSize(), 20u);
 }
+
+TEST(CliBoreholeTest, latLongCollarsAreReprojectedToTheGridSrs) {
+    TempDir dir("cli_gridsrs");
+    // Three holes near Utrecht (5.1 E, 52.1 N): UTM zone 31N.
+    writeFile(dir / "logs.csv", "id,lat,lon,z,from,to,unit\n"
+                                "A,52.100,5.100,2,0,4,sand\nA,52.100,5.100,2,4,9,clay\n"
+                                "B,52.101,5.102,3,0,5,sand\nB,52.101,5.102,3,5,8,clay\n"
+                                "C,52.102,5.100,1,0,3,sand\nC,52.102,5.100,1,3,7,clay\n");
+    auto r = strataCli("convert -q " + q(dir / "logs.csv") + " " + q(dir / "m.nc") +
+                       " --cell 25 --grid-srs EPSG:32631");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto g = io::readStackNetcdf(dir / "m.nc");
+    EXPECT_EQ(g.grid().srs, "EPSG:32631");
+    // 5.1 E is 2.1 degrees east of zone 31's central meridian (3 E): at 52.1 N that is
+    // 2.1 x 111.3 km x cos 52.1 = 144 km east of the false easting of 500 km.
+    EXPECT_NEAR(g.grid().x0, 643700.0, 1000.0);
+    EXPECT_NEAR(g.grid().y0, 5774000.0, 3000.0);
+    // About 140 m across: a handful of 25 m cells, not a degree-sized grid.
+    EXPECT_LT(g.grid().nx, 20u);
+    auto bad = strataCli("convert -q " + q(dir / "logs.csv") + " " + q(dir / "x.nc") +
+                         " --grid-srs EPSG:28992");
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.err.find("28992"), std::string::npos) << bad.err;
+}
+
+TEST(CliBoreholeTest, demGivesTheTopSurfaceAwayFromTheHoles) {
+    TempDir dir("cli_dem");
+    writeFile(dir / "logs.csv", "id,x,y,z,from,to,unit\n"
+                                "A,10,10,5,0,4,sand\nA,10,10,5,4,9,clay\n"
+                                "B,90,90,5,0,5,sand\nB,90,90,5,5,8,clay\n");
+    // A DEM at 7 m everywhere over 0-100 m.
+    std::string asc = "ncols 10\nnrows 10\nxllcorner 0\nyllcorner 0\ncellsize 10\n";
+    for (int row = 0; row < 10; ++row) asc += "7 7 7 7 7 7 7 7 7 7\n";
+    writeFile(dir / "dem.asc", asc);
+    auto r = strataCli("convert -q " + q(dir / "logs.csv") + " " + q(dir / "m.nc") +
+                       " --cell 10 --margin 0 --dem " + q(dir / "dem.asc"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto g = io::readStackNetcdf(dir / "m.nc");
+    // A cell far from both holes hangs from the DEM; the holes' cells from their collars.
+    auto mid = g.stackAt(50, 45);
+    ASSERT_TRUE(mid && mid->size() > 0);
+    EXPECT_NEAR(g.zBase() + mid->top[mid->size() - 1], 7.0, 1e-3);
+    auto a = g.stackAt(10, 10);
+    ASSERT_TRUE(a && a->size() > 0);
+    EXPECT_NEAR(g.zBase() + a->top[a->size() - 1], 5.0, 1e-3);
+}
