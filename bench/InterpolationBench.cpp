@@ -1,10 +1,10 @@
 // Error against run time of the layer-cake interpolators (issue 4): nearest neighbour (the
-// baseline), IDW and ordinary kriging on 400 scattered points of a known smooth surface at
-// northings near 1e7 m, gridded on 250 x 250 cells (error against the truth) and
-// cross-validated leave-one-out in one process; the full layer-cake build and its LOOCV (both
-// horizon methods) on a synthetic three-unit site and on the real East India Dock logs.
-// Counters: grid_rmse_m / grid_max_m against the truth, loocv_rmse_m, seconds_per_fold,
-// rmse_m:<horizon>. Run with --benchmark_format=json for machine-readable output.
+// baseline), IDW, ordinary kriging and auto (the best of the three by LOOCV per variable) on 400
+// scattered points of a known smooth surface at northings near 1e7 m, gridded on 250 x 250 cells
+// (error against the truth) and cross-validated leave-one-out in one process; the full layer-cake
+// build and its LOOCV (both horizon methods) on a synthetic three-unit site and on the real East
+// India Dock logs. Counters: grid_rmse_m / grid_max_m against the truth, loocv_rmse_m,
+// seconds_per_fold, rmse_m:<horizon>. Run with --benchmark_format=json for machine-readable output.
 // `bench_interpolation --export DIR` instead writes the points, the truth and our results for
 // bench/gdal_grid_compare.sh, which runs gdal_grid on the same points and grid.
 
@@ -111,7 +111,8 @@ void registerAll() {
     const std::pair<const char*, InterpolatorKind> kinds[] = {
         {"nearest", InterpolatorKind::Nearest},
         {"idw", InterpolatorKind::Idw},
-        {"kriging", InterpolatorKind::Kriging}};
+        {"kriging", InterpolatorKind::Kriging},
+        {"auto", InterpolatorKind::Auto}};
     for (auto [name, kind] : kinds) {
         std::string n = name;
         benchmark::RegisterBenchmark(("GridSynthetic/" + n).c_str(), gridSynthetic, kind)

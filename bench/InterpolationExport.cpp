@@ -4,8 +4,9 @@
 //                   ours.json (grid error against the truth and LOOCV, with run times)
 //   DIR/site/, DIR/real/  one points file per horizon (elevations at the boreholes where the
 //                   horizon is known), grid.txt, horizons.txt, ours.json and ours_depth.json
-//                   (our LOOCV records, thickness and depth methods), ours_crossing.txt (cells
-//                   of our model where horizons cross: 0 expected)
+//                   (our LOOCV records, thickness and depth methods, auto included),
+//                   ours_crossing.txt (cells of our kriging and auto models where horizons
+//                   cross: 0 expected)
 
 #include "InterpolationData.hpp"
 
@@ -85,8 +86,8 @@ void exportSynthetic(const fs::path& dir) {
     }
     writeText(dir / "truth.txt", cellValues(c.grid, truth));
     std::string json = "{";
-    for (auto kind :
-         {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging}) {
+    for (auto kind : {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging,
+                      InterpolatorKind::Auto}) {
         auto name = std::string(model::interpolatorName(kind));
         auto run = gridValues(c, kind);
         auto ge = gridError(c, run.values);
@@ -127,13 +128,19 @@ void exportLayerCake(const fs::path& dir, const field::BoreholeSet& set, double 
     depth.method = model::HorizonMethod::Depth;
     auto r = model::buildLayerCake(set, o);
     auto rd = model::buildLayerCake(set, depth);
+    auto autoThick = o, autoDepth = depth;
+    autoThick.interpolator.kind = autoDepth.interpolator.kind = InterpolatorKind::Auto;
+    auto ra = model::buildLayerCake(set, autoThick);
+    auto rad = model::buildLayerCake(set, autoDepth);
     writeGrid(dir, r.grid.grid());
-    writeText(dir / "ours_crossing.txt", std::to_string(crossingCells(r.grid)) + " (thickness), " +
-                                             std::to_string(crossingCells(rd.grid)) +
-                                             " (depth) of " + std::to_string(r.grid.cellCount()) +
-                                             "\n");
+    writeText(dir / "ours_crossing.txt",
+              std::to_string(crossingCells(r.grid)) + " (kriging, thickness), " +
+                  std::to_string(crossingCells(rd.grid)) + " (kriging, depth), " +
+                  std::to_string(crossingCells(ra.grid)) + " (auto, thickness), " +
+                  std::to_string(crossingCells(rad.grid)) + " (auto, depth) of " +
+                  std::to_string(r.grid.cellCount()) + "\n");
     InterpolatorKind kinds[] = {InterpolatorKind::Nearest, InterpolatorKind::Idw,
-                                InterpolatorKind::Kriging};
+                                InterpolatorKind::Kriging, InterpolatorKind::Auto};
     writeText(dir / "ours.json",
               model::formatCrossValidationJson(model::crossValidate(set, o, kinds)));
     writeText(dir / "ours_depth.json",

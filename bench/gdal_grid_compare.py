@@ -7,8 +7,10 @@ and prints run times and errors side by side:
   synthetic/  grid error against the known truth, value differences to ours, LOOCV per fold;
   site/ real/ per-horizon LOOCV of gdal_grid against ours (ours stacks thicknesses, gdal grids
               each horizon's elevation on its own), and cells where gdal's horizons cross.
-gdal_grid's LOOCV runs one process per fold: the held-out point is removed with -where and
-the value is gridded on a 1 x 1 cell centred on it. Standard library only.
+"auto" is ours choosing per variable the interpolator with the lowest LOOCV (like picking
+gdal's best method per horizon, slightly optimistic). gdal_grid's LOOCV runs one process per
+fold: the held-out point is removed with -where and the value is gridded on a 1 x 1 cell
+centred on it. Standard library only.
 """
 import json
 import math
@@ -113,7 +115,7 @@ def synthetic(root, tmp):
           "origin (%g, %g)" % (len(points), nx, ny, dx, x0, y0))
     print("%-22s %10s %10s %9s %10s %10s %12s" % ("method", "grid_rmse", "grid_max", "grid_s",
                                                   "loocv_rmse", "loocv_max", "s_per_fold"))
-    for name in ("nearest", "idw", "kriging"):
+    for name in ("nearest", "idw", "kriging", "auto"):
         o = ours[name]
         print("%-22s %10.4f %10.4f %9.4f %10.4f %10.4f %12.2e" % (
             "strata " + name, o["grid_rmse_m"], o["grid_max_m"], o["grid_seconds"],
@@ -155,7 +157,7 @@ def layer_cake(root, label, tmp):
     horizons = [line.split() for line in open(os.path.join(d, "horizons.txt"))]
     ours = {"thickness": records(os.path.join(d, "ours.json")),
             "depth": records(os.path.join(d, "ours_depth.json"))}
-    ours_names = ("nearest", "idw", "kriging")
+    ours_names = ("nearest", "idw", "kriging", "auto")
     print("\n== %s: %d horizons, %d x %d cells of %g m; LOOCV rmse of each horizon's "
           "elevation, metres" % (label, len(horizons), nx, ny, dx))
     head = "%-10s %4s |" % ("horizon", "n") + "".join(" %11s" % n for n, _ in METHODS)
@@ -187,20 +189,24 @@ def layer_cake(root, label, tmp):
     ours_folds = sum(r["count"] for r in ours["thickness"].values())
     print("seconds per fold: gdal_grid %.2e (one process per fold), strata %.2e (all folds in "
           "one process)" % (gdal_seconds / max(gdal_folds, 1), ours_seconds / max(ours_folds, 1)))
-    print("best gdal_grid method per horizon against strata kriging:")
-    wins = {"thickness": 0, "depth": 0}
+    print("best gdal_grid method per horizon against strata kriging and auto (its choice for "
+          "the horizon's own variable):")
+    ranked = [(k, m) for k in ("kriging", "auto") for m in ("thickness", "depth")]
+    wins = {km: 0 for km in ranked}
     for hname, horizon, count in horizons:
         r, name = min(best[horizon])
         line = "  %-10s gdal %-12s %8.3f" % (horizon, name, r)
-        for method in ("thickness", "depth"):
-            k = ours[method].get(("kriging", horizon))
-            if k:
-                wins[method] += k["rmse_m"] <= r
-                line += "   kriging/%s %8.3f" % (method, k["rmse_m"])
+        for kind, method in ranked:
+            o = ours[method].get((kind, horizon))
+            if o:
+                wins[(kind, method)] += o["rmse_m"] <= r
+                chosen = o.get("chosen", kind) if kind == "auto" else ""
+                line += "   %s/%s %8.3f%s" % (kind, method, o["rmse_m"],
+                                             " (%s)" % chosen if chosen else "")
         print(line)
-    for method in ("thickness", "depth"):
-        print("strata kriging (%s) at or below gdal's best on %d of %d horizons" % (
-            method, wins[method], len(horizons)))
+    for kind, method in ranked:
+        print("strata %s (%s) at or below gdal's best on %d of %d horizons" % (
+            kind, method, wins[(kind, method)], len(horizons)))
     for name, _ in METHODS:
         g = grids[name]
         crossing = sum(1 for key in g[0] if any(g[k + 1][key] > g[k][key] + 1e-3

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <span>
 
 namespace strata::model {
 
@@ -36,73 +37,144 @@ struct ErrorSum {
         sum2 += err * err;
         max = std::max(max, std::abs(err));
     }
+    double rmse() const { return count ? std::sqrt(sum2 / double(count)) : NAN; }
 };
 
-std::vector<CrossValidationRecord> crossValidateKind(const detail::PreparedData& d,
-                                                     const LayerCakeOptions& options,
-                                                     InterpolatorKind kind) {
+constexpr InterpolatorKind kSingleKinds[] = {InterpolatorKind::Nearest, InterpolatorKind::Idw,
+                                             InterpolatorKind::Kriging};
+
+// The kinds tried for a variable: the one asked for, or (auto) all three, simplest first so
+// that a strict comparison leaves ties with the simpler one.
+std::span<const InterpolatorKind> candidates(const InterpolatorKind& kind) {
+    if (kind == InterpolatorKind::Auto)
+        return kSingleKinds;
+    return {&kind, 1};
+}
+
+// True if `e` beats `best` (none yet = nullptr): a lower RMSE, strictly.
+bool beats(const ErrorSum& e, const ErrorSum* best) { return !best || e.rmse() < best->rmse(); }
+
+// LOOCV of every horizon, each variable interpolated with options.interpolator.kind, or (auto)
+// greedily top-down with the kind that gives its horizon the lowest LOOCV RMSE given the
+// choices above; the stacking (clamps included) is exactly buildLayerCake's.
+detail::KindChoice evaluate(const detail::PreparedData& d, const LayerCakeOptions& options,
+                            std::vector<ErrorSum>* errors) {
+    auto kind = options.interpolator.kind;
     auto io = options.interpolator;
-    io.kind = kind;
     auto n = d.holes.size();
     auto K = d.cakeUnits;
-    std::vector<double> top(n, NAN);
-    std::vector<double> seconds(K, 0.0);
+    detail::KindChoice out;
+    out.kinds.assign(K, candidates(kind).front());
+    out.seconds.assign(K, 0.0);
+    std::vector<ErrorSum> err(K);
     auto t0 = Clock::now();
     auto topVar = detail::topData(d);
+    std::vector<double> surface(n, NAN);
+    auto topKinds = candidates(kind);
+    InterpolatorKind topChoice{};
     if (options.topSurface) {
         for (std::size_t h = 0; h < n; ++h)
-            top[h] = options.topSurface(d.holes[h].hole->x, d.holes[h].hole->y);
-        // Where the surface has no value the build falls back to the collars; so does this.
+            surface[h] = options.topSurface(d.holes[h].hole->x, d.holes[h].hole->y);
+        // The surface is what the horizons are compared with, whatever the kind; the collar
+        // interpolation only fills its holes, so auto picks it by its own LOOCV.
+        if (kind == InterpolatorKind::Auto) {
+            topChoice = chooseInterpolator(topVar.points, topVar.values, io);
+            topKinds = {&topChoice, 1};
+        }
+    }
+    // top0[h]: the surface elevation predicted at hole h, NaN where there is none.
+    std::vector<double> top0(n, NAN);
+    for (auto c : topKinds) {
+        auto top = surface;
         if (std::any_of(top.begin(), top.end(), [](double v) { return !std::isfinite(v); })) {
+            // Where the surface has no value the build falls back to the collars; so does this.
             std::vector<double> loo(n, NAN);
+            io.kind = c;
             leaveOneOut(topVar, io, loo);
             for (std::size_t h = 0; h < n; ++h)
                 if (!std::isfinite(top[h]))
                     top[h] = loo[h];
         }
-    } else {
-        leaveOneOut(topVar, io, top);
+        ErrorSum e;
+        for (std::size_t h = 0; h < n; ++h)
+            if (std::isfinite(top[h]))
+                e.add(std::max(top[h], d.zBase) - d.holes[h].hole->collarZ);
+        if (beats(e, c == topKinds.front() ? nullptr : &err[0])) {
+            out.kinds[0] = c, err[0] = e;
+            for (std::size_t h = 0; h < n; ++h)
+                top0[h] = std::isfinite(top[h]) ? std::max(top[h], d.zBase) : NAN;
+        }
     }
-    seconds[0] = secondsSince(t0);
-    // unit[k][h]: LOO prediction of unit k's thickness or depth at hole h (where known).
-    std::vector<std::vector<double>> unit(K, std::vector<double>(n, NAN));
-    std::vector<bool> usable(K, false);
+    out.seconds[0] = secondsSince(t0);
+    // depth[h]: predicted depth of the base of the unit above at hole h, metres below top0.
+    std::vector<double> depth(n, 0.0), pred(n), bestPred(n);
+    std::vector<bool> alive(n);
+    for (std::size_t h = 0; h < n; ++h)
+        alive[h] = std::isfinite(top0[h]);
     for (std::size_t k = 0; k + 1 < K; ++k) {
         auto t1 = Clock::now();
         auto v = detail::horizonData(d, k, options.method);
-        if (!v.points.empty() && !v.isLowerBound) {
-            leaveOneOut(v, io, unit[k]);
-            usable[k] = true;
-        }
-        seconds[k + 1] = secondsSince(t1);
-    }
-    std::vector<ErrorSum> err(K);
-    for (std::size_t h = 0; h < n; ++h) {
-        const auto& p = d.holes[h];
-        if (!std::isfinite(top[h]))
+        if (v.isLowerBound && kind == InterpolatorKind::Auto) // no horizon to judge by
+            out.kinds[k + 1] = chooseInterpolator(v.points, v.values, io);
+        if (v.points.empty() || v.isLowerBound) { // no hole knows this horizon
+            out.seconds[k + 1] = secondsSince(t1);
             continue;
-        double top0 = std::max(top[h], d.zBase);
-        err[0].add(top0 - p.hole->collarZ);
-        double depth = 0.0;
-        for (std::size_t k = 0; k + 1 < K && p.picks.isKnown(k) && usable[k]; ++k) {
-            if (!std::isfinite(unit[k][h]))
-                break;
-            depth = detail::stepDown(options.method, depth, unit[k][h]);
-            double e = std::max(d.zBase, top0 - depth);
-            err[k + 1].add(e - (p.hole->collarZ - p.picks.baseDepthM(k)));
         }
+        for (auto c : candidates(kind)) {
+            std::fill(pred.begin(), pred.end(), NAN);
+            io.kind = c;
+            leaveOneOut(v, io, pred);
+            ErrorSum e;
+            for (std::size_t h = 0; h < n; ++h) {
+                const auto& p = d.holes[h];
+                if (!alive[h] || !p.picks.isKnown(k) || !std::isfinite(pred[h]))
+                    continue;
+                double z = std::max(d.zBase,
+                                    top0[h] - detail::stepDown(options.method, depth[h], pred[h]));
+                e.add(z - (p.hole->collarZ - p.picks.baseDepthM(k)));
+            }
+            if (beats(e, c == candidates(kind).front() ? nullptr : &err[k + 1])) {
+                out.kinds[k + 1] = c, err[k + 1] = e;
+                bestPred.swap(pred);
+            }
+        }
+        // Holes that do not know unit k know no deeper horizon: their chain ends here.
+        for (std::size_t h = 0; h < n; ++h) {
+            if (!alive[h] || !d.holes[h].picks.isKnown(k) || !std::isfinite(bestPred[h]))
+                alive[h] = false;
+            else
+                depth[h] = detail::stepDown(options.method, depth[h], bestPred[h]);
+        }
+        out.seconds[k + 1] = secondsSince(t1);
     }
+    if (errors)
+        *errors = std::move(err);
+    return out;
+}
+
+std::vector<CrossValidationRecord> crossValidateKind(const detail::PreparedData& d,
+                                                     const LayerCakeOptions& options,
+                                                     InterpolatorKind kind) {
+    auto o = options;
+    o.interpolator.kind = kind;
+    std::vector<ErrorSum> err;
+    auto choice = evaluate(d, o, &err);
     std::vector<CrossValidationRecord> out;
-    for (std::size_t k = 0; k < K; ++k) {
+    for (std::size_t k = 0; k < d.cakeUnits; ++k) {
         if (err[k].count < 2)
             continue;
         out.push_back({std::string(interpolatorName(kind)),
                        k == 0 ? "top" : "base:" + d.column.units[k - 1], err[k].count,
-                       std::sqrt(err[k].sum2 / double(err[k].count)), err[k].max, seconds[k]});
+                       err[k].rmse(), err[k].max, choice.seconds[k],
+                       std::string(interpolatorName(choice.kinds[k]))});
     }
     return out;
 }
 } // namespace
+
+detail::KindChoice detail::chooseKinds(const PreparedData& data, const LayerCakeOptions& options) {
+    return evaluate(data, options, nullptr);
+}
 
 std::vector<CrossValidationRecord> crossValidate(const field::BoreholeSet& set,
                                                  const LayerCakeOptions& options,

@@ -51,8 +51,11 @@ std::string formatCrossValidationTable(std::span<const CrossValidationRecord> re
     std::vector<std::vector<std::string>> rows{
         {"interpolator", "horizon", "n", "rmse_m", "max_m", "seconds"}};
     for (const auto& r : records)
-        rows.push_back({r.interpolator, r.horizon, std::to_string(r.count), fixed(r.rmseM, 3),
-                        fixed(r.maxM, 3), fixed(r.seconds, 4)});
+        rows.push_back({r.chosen.empty() || r.chosen == r.interpolator
+                            ? r.interpolator
+                            : r.interpolator + ":" + r.chosen,
+                        r.horizon, std::to_string(r.count), fixed(r.rmseM, 3), fixed(r.maxM, 3),
+                        fixed(r.seconds, 4)});
     std::vector<std::size_t> width(rows.front().size(), 0);
     for (const auto& row : rows)
         for (std::size_t c = 0; c < row.size(); ++c)
@@ -74,7 +77,11 @@ std::string formatCrossValidationJson(std::span<const CrossValidationRecord> rec
                "{\"interpolator\": " + jsonString(r.interpolator) +
                ", \"horizon\": " + jsonString(r.horizon) +
                ", \"count\": " + std::to_string(r.count) + ", \"rmse_m\": " + number(r.rmseM) +
-               ", \"max_m\": " + number(r.maxM) + ", \"seconds\": " + number(r.seconds) + "}";
+               ", \"max_m\": " + number(r.maxM) + ", \"seconds\": " + number(r.seconds) +
+               (r.chosen.empty() || r.chosen == r.interpolator
+                    ? ""
+                    : ", \"chosen\": " + jsonString(r.chosen)) +
+               "}";
     }
     return out + (records.empty() ? "]\n" : "\n]\n");
 }

@@ -103,22 +103,26 @@ struct Cake {
 
 Cake makeCake(const PreparedData& d, const LayerCakeOptions& options,
               std::vector<VariableFit>& fits) {
-    const auto& io = options.interpolator;
+    auto io = options.interpolator;
+    std::vector<InterpolatorKind> kinds(d.cakeUnits, io.kind);
+    if (io.kind == InterpolatorKind::Auto)
+        kinds = detail::chooseKinds(d, options).kinds;
     Cake cake;
     cake.data = &d;
     cake.method = options.method;
-    auto add = [&](detail::VariableData v) -> std::optional<ScatterInterpolator> {
+    auto add = [&](detail::VariableData v, InterpolatorKind kind) {
+        io.kind = kind;
         if (v.points.empty()) {
-            fits.push_back({v.name, 0, false, std::nullopt});
-            return std::nullopt;
+            fits.push_back({v.name, 0, false, std::nullopt, kind});
+            return std::optional<ScatterInterpolator>();
         }
         ScatterInterpolator s(std::move(v.points), std::move(v.values), io);
-        fits.push_back({v.name, s.size(), v.isLowerBound, s.variogram()});
-        return s;
+        fits.push_back({v.name, s.size(), v.isLowerBound, s.variogram(), kind});
+        return std::optional<ScatterInterpolator>(std::move(s));
     };
-    cake.top = add(detail::topData(d));
+    cake.top = add(detail::topData(d), kinds[0]);
     for (std::size_t k = 0; k + 1 < d.cakeUnits; ++k)
-        cake.unit.push_back(add(detail::horizonData(d, k, options.method)));
+        cake.unit.push_back(add(detail::horizonData(d, k, options.method), kinds[k + 1]));
     return cake;
 }
 } // namespace

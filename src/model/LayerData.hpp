@@ -54,6 +54,17 @@ VariableData topData(const PreparedData& data);
 /// through it, or (if none) the minima of the holes ending in it; empty if no hole reaches it.
 VariableData horizonData(const PreparedData& data, std::size_t k, HorizonMethod method);
 
+/// The interpolator of every variable (top, then units 0 .. cakeUnits - 2) and the seconds
+/// spent choosing it (LOOCV of each kind tried).
+struct KindChoice {
+    std::vector<InterpolatorKind> kinds;
+    std::vector<double> seconds;
+};
+
+/// options.interpolator.kind for every variable, or (Auto) the greedy top-down choice by each
+/// horizon's LOOCV RMSE that crossValidate reports (see CrossValidation.cpp).
+KindChoice chooseKinds(const PreparedData& data, const LayerCakeOptions& options);
+
 /// Depth of the base of unit k below the top, metres, from the one above (`aboveM`) and the
 /// interpolated thickness or depth: the one clamping rule of builder and cross-validation.
 inline double stepDown(HorizonMethod method, double aboveM, double predictedM) {

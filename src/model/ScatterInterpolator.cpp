@@ -17,12 +17,15 @@ std::string_view interpolatorName(InterpolatorKind kind) {
         return "idw";
     case InterpolatorKind::Kriging:
         return "kriging";
+    case InterpolatorKind::Auto:
+        return "auto";
     }
     return "?";
 }
 
 std::optional<InterpolatorKind> parseInterpolatorKind(std::string_view name) {
-    for (auto k : {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging})
+    for (auto k : {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging,
+                   InterpolatorKind::Auto})
         if (interpolatorName(k) == name)
             return k;
     return std::nullopt;
@@ -89,9 +92,11 @@ ScatterInterpolator::ScatterInterpolator(std::vector<Point2> points, std::vector
         throw ValueError("interpolator: search radius " + std::to_string(options.searchRadiusM) +
                          " m is not >= 0");
     m_options.neighbours = std::max<std::uint32_t>(options.neighbours, 1);
+    if (options.kind == InterpolatorKind::Auto)
+        m_options.kind = chooseInterpolator(points, m_values, m_options);
     auto [lo, hi] = std::minmax_element(m_values.begin(), m_values.end());
     m_isConstant = *lo == *hi;
-    if (options.kind == InterpolatorKind::Kriging && !m_isConstant) {
+    if (m_options.kind == InterpolatorKind::Kriging && !m_isConstant) {
         VariogramOptions vo;
         vo.model = options.variogram;
         m_variogram = fitVariogram(points, m_values, vo);
@@ -174,6 +179,41 @@ double ScatterInterpolator::krige(double x, double y, const std::vector<Neighbou
             return z;
     }
     return idw(x, y, near);
+}
+
+double leaveOneOutRmse(const std::vector<Point2>& points, const std::vector<double>& values,
+                       const InterpolatorOptions& options) {
+    if (options.kind == InterpolatorKind::Auto)
+        throw ValueError("leaveOneOutRmse: needs a single interpolator, not auto");
+    if (points.size() < 2 || points.size() != values.size())
+        return std::numeric_limits<double>::quiet_NaN();
+    ScatterInterpolator s(points, values, options);
+    auto n = std::int64_t(points.size());
+    double sum2 = 0.0;
+    // Small sets run serially: waking threads costs more than a few hundred folds.
+#pragma omp parallel for reduction(+ : sum2) schedule(dynamic, 16) if (n >= 256)
+    for (std::int64_t i = 0; i < n; ++i) {
+        const auto& p = points[std::size_t(i)];
+        double e = s.predictExcluding(p.x, p.y, std::uint32_t(i)) - values[std::size_t(i)];
+        sum2 += e * e;
+    }
+    return std::sqrt(sum2 / double(n));
+}
+
+InterpolatorKind chooseInterpolator(const std::vector<Point2>& points,
+                                    const std::vector<double>& values,
+                                    const InterpolatorOptions& options) {
+    auto best = InterpolatorKind::Nearest;
+    double bestRmse = std::numeric_limits<double>::infinity();
+    for (auto kind :
+         {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging}) {
+        auto o = options;
+        o.kind = kind;
+        double r = leaveOneOutRmse(points, values, o);
+        if (r < bestRmse) // strictly: ties stay with the simpler kind tried first
+            best = kind, bestRmse = r;
+    }
+    return best;
 }
 
 } // namespace strata::model

@@ -112,16 +112,20 @@ TEST(CrossValidationTest, horizonsKnownAtFewerThanTwoHolesHaveNoRecord) {
 }
 
 TEST(CrossValidationTest, tableAndJsonFormats) {
-    std::vector<CrossValidationRecord> rs{{"idw", "top", 31, 0.125, 0.5, 0.0015},
-                                          {"kriging", "base:\"X\"", 9, 2.0, 3.25, 1.0}};
+    std::vector<CrossValidationRecord> rs{{"idw", "top", 31, 0.125, 0.5, 0.0015, ""},
+                                          {"kriging", "base:\"X\"", 9, 2.0, 3.25, 1.0, "kriging"},
+                                          {"auto", "top", 31, 0.1, 0.5, 0.01, "nearest"}};
     EXPECT_EQ(formatCrossValidationJson(rs),
               "[\n {\"interpolator\": \"idw\", \"horizon\": \"top\", \"count\": 31, "
               "\"rmse_m\": 0.125, \"max_m\": 0.5, \"seconds\": 0.0015},\n"
               " {\"interpolator\": \"kriging\", \"horizon\": \"base:\\\"X\\\"\", \"count\": 9, "
-              "\"rmse_m\": 2, \"max_m\": 3.25, \"seconds\": 1}\n]\n");
+              "\"rmse_m\": 2, \"max_m\": 3.25, \"seconds\": 1},\n"
+              " {\"interpolator\": \"auto\", \"horizon\": \"top\", \"count\": 31, "
+              "\"rmse_m\": 0.1, \"max_m\": 0.5, \"seconds\": 0.01, \"chosen\": \"nearest\"}\n]\n");
     EXPECT_EQ(formatCrossValidationJson({}), "[]\n");
     EXPECT_EQ(formatCrossValidationTable(rs),
               "interpolator  horizon    n  rmse_m  max_m  seconds\n"
               "idw           top       31   0.125  0.500   0.0015\n"
-              "kriging       base:\"X\"   9   2.000  3.250   1.0000\n");
+              "kriging       base:\"X\"   9   2.000  3.250   1.0000\n"
+              "auto:nearest  top       31   0.100  0.500   0.0100\n");
 }

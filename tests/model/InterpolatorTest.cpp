@@ -146,7 +146,47 @@ TEST(InterpolatorTest, rejectsBadInput) {
 TEST(InterpolatorTest, namesRoundTrip) {
     for (auto kind : kAll)
         EXPECT_EQ(parseInterpolatorKind(interpolatorName(kind)), kind);
+    EXPECT_EQ(parseInterpolatorKind("auto"), InterpolatorKind::Auto);
+    EXPECT_EQ(interpolatorName(InterpolatorKind::Auto), "auto");
     EXPECT_FALSE(parseInterpolatorKind("linear"));
+    EXPECT_FALSE(parseInterpolatorKind("Auto"));
+}
+
+// Points in pairs 1 m apart sharing a value, independent from pair to pair (like a borehole
+// re-drilled beside itself): the nearest point is the twin and predicts exactly, IDW and
+// kriging blend in unrelated values. On a smooth surface kriging wins (see above).
+TEST(InterpolatorTest, autoPicksTheKindWithTheLowestLeaveOneOutError) {
+    auto smoothData = sample(300, 2);
+    Data pairs;
+    std::mt19937_64 rng(4);
+    std::uniform_real_distribution<double> u(0.0, 1000.0);
+    for (std::size_t k = 0; k < 150; ++k) {
+        double x = u(rng), y = u(rng), z = u(rng) / 100.0;
+        pairs.points.push_back({x, y}), pairs.points.push_back({x + 1.0, y});
+        pairs.values.push_back(z), pairs.values.push_back(z);
+    }
+    for (const auto* d : {&pairs, &smoothData}) {
+        double rmse[3];
+        for (std::size_t k = 0; k < 3; ++k)
+            rmse[k] = leaveOneOutRmse(d->points, d->values, opts(kAll[k]));
+        auto best = std::size_t(std::min_element(rmse, rmse + 3) - rmse);
+        auto chosen = chooseInterpolator(d->points, d->values, opts(InterpolatorKind::Idw));
+        EXPECT_EQ(chosen, kAll[best]);
+        ScatterInterpolator s(d->points, d->values, opts(InterpolatorKind::Auto));
+        EXPECT_EQ(s.options().kind, chosen);
+        EXPECT_DOUBLE_EQ(s.predict(d->points[3].x, d->points[3].y), d->values[3]); // exact
+    }
+    EXPECT_EQ(leaveOneOutRmse(pairs.points, pairs.values, opts(InterpolatorKind::Nearest)), 0.0);
+    EXPECT_EQ(chooseInterpolator(pairs.points, pairs.values, {}), InterpolatorKind::Nearest);
+    EXPECT_EQ(chooseInterpolator(smoothData.points, smoothData.values, {}),
+              InterpolatorKind::Kriging);
+    // Constant data and a single point cannot tell the kinds apart: the simplest is kept.
+    std::vector<double> flat(pairs.values.size(), 4.0);
+    EXPECT_EQ(chooseInterpolator(pairs.points, flat, {}), InterpolatorKind::Nearest);
+    EXPECT_EQ(chooseInterpolator({{0, 0}}, {1.0}, {}), InterpolatorKind::Nearest);
+    EXPECT_TRUE(std::isnan(leaveOneOutRmse({{0, 0}}, {1.0}, {})));
+    EXPECT_THROW(leaveOneOutRmse(pairs.points, pairs.values, opts(InterpolatorKind::Auto)),
+                 ValueError);
 }
 
 TEST(VariogramTest, fitRecoversATheoreticalModel) {

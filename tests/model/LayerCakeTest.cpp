@@ -1,4 +1,5 @@
 #include "strata/model/LayerCake.hpp"
+#include "strata/model/CrossValidation.hpp"
 #include "strata/model/HolePicks.hpp"
 #include "strata/util/Error.hpp"
 
@@ -7,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 using namespace strata;
 using namespace strata::model;
@@ -63,6 +65,55 @@ TEST(LayerCakeTest, everyInterpolatorHonoursTheLogsAndNeverCrossesHorizons) {
                                           [](auto& w) { return w.kind == WarningKind::SameCell; })),
             set.holes.size());
     }
+}
+
+// Holes in pairs 5 m apart with the same collar elevation but unrelated from pair to pair
+// (nearest wins the top's LOOCV: it predicts the twin exactly) over smooth unit thicknesses
+// (kriging wins): auto picks per variable, records the choice, and keeps every invariant.
+TEST(LayerCakeTest, autoChoosesPerVariableAndHonoursTheLogs) {
+    test::SyntheticTruth t{500000.0, 5700000.0};
+    auto set = test::syntheticSet(100, 6, t.x0, t.y0, 500.0);
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(0.0, 20.0);
+    for (std::size_t k = 0, n = set.holes.size(); k < n; ++k) {
+        auto& h = set.holes[k];
+        h.collarZ = 10.0 + u(rng);
+        double x = h.x + 5.0, a = t.thicknessA(x, h.y), b = t.thicknessB(x, h.y);
+        std::vector<test::Iv> ivs{{a, a + b, "B"}, {a + b, a + b + 4.0, "C"}};
+        if (a > 0)
+            ivs.insert(ivs.begin(), {0.0, a, "A"});
+        set.holes.push_back(test::hole(h.id + "b", x, h.y, h.collarZ, ivs));
+    }
+    InterpolatorKind kinds[] = {InterpolatorKind::Nearest, InterpolatorKind::Idw,
+                                InterpolatorKind::Kriging, InterpolatorKind::Auto};
+    for (auto method : {HorizonMethod::Thickness, HorizonMethod::Depth}) {
+        SCOPED_TRACE(std::string(horizonMethodName(method)));
+        auto o = optionsFor(InterpolatorKind::Auto, 2.5);
+        o.method = method;
+        auto r = buildLayerCake(set, o);
+        test::expectHorizonsNeverCross(r);
+        test::expectExactAtBoreholes(r, set);
+        ASSERT_EQ(r.fits.size(), 3u);
+        EXPECT_EQ(r.fits[0].chosen, InterpolatorKind::Nearest);
+        EXPECT_EQ(r.fits[1].chosen, InterpolatorKind::Kriging);
+        EXPECT_EQ(r.fits[2].chosen, InterpolatorKind::Kriging);
+        EXPECT_TRUE(r.fits[1].variogram); // the fit of the chosen kind
+        auto rs = crossValidate(set, o, kinds);
+        ASSERT_EQ(rs.size(), 12u);
+        for (std::size_t h = 0; h < 3; ++h) { // records by kind, then horizon
+            const auto& a = rs[9 + h];
+            EXPECT_EQ(a.interpolator, "auto");
+            EXPECT_EQ(a.chosen, interpolatorName(r.fits[h].chosen)) << a.horizon;
+            // Here each variable's best kind is also best along every path above it.
+            for (std::size_t k = 0; k < 3; ++k)
+                EXPECT_LE(a.rmseM, rs[3 * k + h].rmseM)
+                    << a.horizon << " " << rs[3 * k].interpolator;
+        }
+    }
+    // A fixed kind is recorded as such.
+    auto r = buildLayerCake(set, optionsFor(InterpolatorKind::Idw, 25.0));
+    for (const auto& f : r.fits)
+        EXPECT_EQ(f.chosen, InterpolatorKind::Idw);
 }
 
 TEST(LayerCakeTest, depthMethodAlsoHonoursTheLogsAndNeverCrossesHorizons) {

@@ -13,7 +13,7 @@ namespace strata::model {
 
 /// LOOCV error of one horizon under one interpolator.
 struct CrossValidationRecord {
-    std::string interpolator; ///< "nearest", "idw" or "kriging"
+    std::string interpolator; ///< "nearest", "idw", "kriging" or "auto"
     std::string horizon;      ///< "top" (ground surface) or "base:CODE" (base of unit CODE)
     std::size_t count = 0;    ///< boreholes at which the horizon is known and was predicted
     double rmseM = 0.0;       ///< root mean square error of the elevation, metres
@@ -21,6 +21,9 @@ struct CrossValidationRecord {
     /// Wall time of this row's own variable (the top surface, or the unit's thickness or depth):
     /// k-d tree, variogram fit and all folds, seconds. An interpolator's rows sum to its total.
     double seconds = 0.0;
+    /// The kind that interpolated this horizon's own variable: `interpolator`, or for "auto"
+    /// the one it chose ("nearest", "idw" or "kriging"); empty = same as `interpolator`.
+    std::string chosen;
 };
 
 /// For each interpolator kind: hold out each borehole in turn, predict the top surface and
@@ -33,15 +36,24 @@ struct CrossValidationRecord {
 /// top surface callback, "top" compares it with the collars instead (no folds). Horizons known at
 /// fewer than 2 boreholes get no record. Throws as buildLayerCake does. Cost per kind: O(holes x
 /// units x query), about the cost of building a grid of holes cells.
+///
+/// Auto: the records are those of the kinds buildLayerCake chooses (greedily top-down, for
+/// each variable the kind whose horizon gets the lowest LOOCV RMSE given the choices above,
+/// see LayerCakeOptions::interpolator), and their seconds include trying all three. The choice
+/// has seen every fold, so these errors are slightly optimistic, as is comparing against the
+/// best of several gdal_grid methods per horizon; with a top surface callback the collar
+/// interpolation (which only fills its gaps) is chosen by its own LOOCV.
 std::vector<CrossValidationRecord> crossValidate(const field::BoreholeSet& set,
                                                  const LayerCakeOptions& options,
                                                  std::span<const InterpolatorKind> kinds);
 
-/// The records as an aligned text table with a header line, one row per record.
+/// The records as an aligned text table with a header line, one row per record; auto rows name
+/// their choice as "auto:kriging".
 std::string formatCrossValidationTable(std::span<const CrossValidationRecord> records);
 
 /// The records as a JSON array of objects {interpolator, horizon, count, rmse_m, max_m,
-/// seconds}, numbers in shortest round-trip form, one object per line.
+/// seconds}, plus "chosen" where it differs from the interpolator (auto), numbers in shortest
+/// round-trip form, one object per line.
 std::string formatCrossValidationJson(std::span<const CrossValidationRecord> records);
 
 } // namespace strata::model

@@ -42,7 +42,12 @@ struct LayerCakeOptions {
     std::optional<Grid2D> grid;
     /// Base of the model, metres above the datum; default the deepest logged depth.
     std::optional<double> zBaseM;
-    /// Interpolation of the thicknesses (or depths) and of the collar surface.
+    /// Interpolation of the thicknesses (or depths) and of the collar surface. Auto picks, for
+    /// each variable top-down, the kind (nearest, IDW, kriging) whose horizon elevation has the
+    /// lowest LOOCV RMSE at the boreholes that know it, given the choices above (the error
+    /// crossValidate reports, clamps included; ties to the simpler kind); a variable no hole
+    /// passes through (minima only) by its own LOOCV. Costs the LOOCV of all three kinds,
+    /// about three extra builds of holes cells. VariableFit::chosen records each choice.
     InterpolatorOptions interpolator;
     /// Interpolate thicknesses (the default) or depths below the top.
     HorizonMethod method = HorizonMethod::Thickness;
@@ -59,6 +64,8 @@ struct VariableFit {
     std::size_t points = 0;             ///< boreholes giving a value
     bool isLowerBound = false;          ///< only holes ending inside the unit: values are minima
     std::optional<Variogram> variogram; ///< kriging only
+    /// The kind used: options.interpolator.kind, or what Auto chose (never Auto).
+    InterpolatorKind chosen = InterpolatorKind::Idw;
 };
 
 /// A built model, with what the user should know about it.

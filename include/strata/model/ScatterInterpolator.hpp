@@ -18,11 +18,14 @@ enum class InterpolatorKind {
     Nearest, ///< value of the nearest point: exact, discontinuous, O(log n) per query
     Idw,     ///< inverse distance weighting over the k nearest within the search radius
     Kriging, ///< ordinary kriging over the k nearest with a variogram fitted to the data
+    /// Per variable, whichever of the three has the lowest leave-one-out RMSE (ties to the
+    /// simpler: nearest, then IDW, then kriging); see chooseInterpolator and buildLayerCake.
+    Auto,
 };
 
-/// Lower-case name of a method: "nearest", "idw", "kriging".
+/// Lower-case name of a method: "nearest", "idw", "kriging", "auto".
 std::string_view interpolatorName(InterpolatorKind kind);
-/// The method named "nearest", "idw" or "kriging" (case-sensitive), or nothing.
+/// The method named "nearest", "idw", "kriging" or "auto" (case-sensitive), or nothing.
 std::optional<InterpolatorKind> parseInterpolatorKind(std::string_view name);
 
 /// How to interpolate.
@@ -58,7 +61,8 @@ struct InterpolatorOptions {
 class ScatterInterpolator {
   public:
     /// Build from points and their values (same length, >= 1 point, all finite; throws
-    /// ValueError otherwise). Kriging fits its variogram here: O(min(n, 2000)^2).
+    /// ValueError otherwise). Kriging fits its variogram here: O(min(n, 2000)^2). Auto runs
+    /// chooseInterpolator first and builds the kind it picks (options().kind says which).
     ScatterInterpolator(std::vector<Point2> points, std::vector<double> values,
                         const InterpolatorOptions& options);
 
@@ -90,5 +94,19 @@ class ScatterInterpolator {
     std::optional<Variogram> m_variogram;
     bool m_isConstant = false;
 };
+
+/// Leave-one-out RMSE of one kind (not Auto) on the points themselves, metres (units of the
+/// values); NaN for fewer than 2 points. Kriging fits its variogram once on all points.
+double leaveOneOutRmse(const std::vector<Point2>& points, const std::vector<double>& values,
+                       const InterpolatorOptions& options);
+
+/// The kind among nearest, IDW and kriging with the lowest leave-one-out RMSE on the points
+/// (options.kind is ignored). Ties, and sets too small to tell (< 2 points), go to the simpler
+/// method (nearest, then IDW, then kriging): it costs less and is no worse on these data. The
+/// choice sees every point, so its LOOCV is slightly optimistic. Cost: three LOOCV passes,
+/// O(n (log n + k^3)) plus the variogram fit.
+InterpolatorKind chooseInterpolator(const std::vector<Point2>& points,
+                                    const std::vector<double>& values,
+                                    const InterpolatorOptions& options);
 
 } // namespace strata::model
