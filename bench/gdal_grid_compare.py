@@ -7,10 +7,11 @@ and prints run times and errors side by side:
   synthetic/  grid error against the known truth, value differences to ours, LOOCV per fold;
   site/ real/ per-horizon LOOCV of gdal_grid against ours (ours stacks thicknesses, gdal grids
               each horizon's elevation on its own), and cells where gdal's horizons cross.
-"auto" is ours choosing per variable the interpolator with the lowest LOOCV (like picking
-gdal's best method per horizon, slightly optimistic). gdal_grid's LOOCV runs one process per
-fold: the held-out point is removed with -where and the value is gridded on a 1 x 1 cell
-centred on it. Standard library only.
+"auto" is ours choosing per variable the interpolator, and per unit thickness or depth, with
+the lowest LOOCV (like picking gdal's best method per horizon, slightly optimistic); its
+"thickness" and "depth" columns differ only in the method that breaks ties. gdal_grid's LOOCV
+runs one process per fold: the held-out point is removed with -where and the value is gridded
+on a 1 x 1 cell centred on it. Standard library only.
 """
 import json
 import math
@@ -190,7 +191,7 @@ def layer_cake(root, label, tmp):
     print("seconds per fold: gdal_grid %.2e (one process per fold), strata %.2e (all folds in "
           "one process)" % (gdal_seconds / max(gdal_folds, 1), ours_seconds / max(ours_folds, 1)))
     print("best gdal_grid method per horizon against strata kriging and auto (its choice for "
-          "the horizon's own variable):")
+          "the horizon's own variable: kind/method):")
     ranked = [(k, m) for k in ("kriging", "auto") for m in ("thickness", "depth")]
     wins = {km: 0 for km in ranked}
     for hname, horizon, count in horizons:
@@ -200,7 +201,8 @@ def layer_cake(root, label, tmp):
             o = ours[method].get((kind, horizon))
             if o:
                 wins[(kind, method)] += o["rmse_m"] <= r
-                chosen = o.get("chosen", kind) if kind == "auto" else ""
+                chosen = ("/".join(filter(None, (o.get("chosen", kind), o.get("method"))))
+                          if kind == "auto" else "")
                 line += "   %s/%s %8.3f%s" % (kind, method, o["rmse_m"],
                                              " (%s)" % chosen if chosen else "")
         print(line)

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <span>
+#include <vector>
 
 namespace strata::model {
 
@@ -51,12 +52,22 @@ std::span<const InterpolatorKind> candidates(const InterpolatorKind& kind) {
     return {&kind, 1};
 }
 
+// The formulations tried for a unit's base: options.method, or (auto) also the other one, the
+// given one first so that ties stay with it.
+std::vector<HorizonMethod> methodCandidates(const LayerCakeOptions& options) {
+    auto m = options.method;
+    if (options.interpolator.kind != InterpolatorKind::Auto)
+        return {m};
+    return {m, m == HorizonMethod::Thickness ? HorizonMethod::Depth : HorizonMethod::Thickness};
+}
+
 // True if `e` beats `best` (none yet = nullptr): a lower RMSE, strictly.
 bool beats(const ErrorSum& e, const ErrorSum* best) { return !best || e.rmse() < best->rmse(); }
 
-// LOOCV of every horizon, each variable interpolated with options.interpolator.kind, or (auto)
-// greedily top-down with the kind that gives its horizon the lowest LOOCV RMSE given the
-// choices above; the stacking (clamps included) is exactly buildLayerCake's.
+// LOOCV of every horizon, each variable interpolated with options.interpolator.kind and
+// options.method, or (auto) greedily top-down with the kind and method (thickness or depth of
+// the unit's base) that give its horizon the lowest LOOCV RMSE given the choices above; the
+// stacking (clamps included) is exactly buildLayerCake's.
 detail::KindChoice evaluate(const detail::PreparedData& d, const LayerCakeOptions& options,
                             std::vector<ErrorSum>* errors) {
     auto kind = options.interpolator.kind;
@@ -65,6 +76,7 @@ detail::KindChoice evaluate(const detail::PreparedData& d, const LayerCakeOption
     auto K = d.cakeUnits;
     detail::KindChoice out;
     out.kinds.assign(K, candidates(kind).front());
+    out.methods.assign(K, options.method);
     out.seconds.assign(K, 0.0);
     std::vector<ErrorSum> err(K);
     auto t0 = Clock::now();
@@ -120,22 +132,27 @@ detail::KindChoice evaluate(const detail::PreparedData& d, const LayerCakeOption
             out.seconds[k + 1] = secondsSince(t1);
             continue;
         }
-        for (auto c : candidates(kind)) {
-            std::fill(pred.begin(), pred.end(), NAN);
-            io.kind = c;
-            leaveOneOut(v, io, pred);
-            ErrorSum e;
-            for (std::size_t h = 0; h < n; ++h) {
-                const auto& p = d.holes[h];
-                if (!alive[h] || !p.picks.isKnown(k) || !std::isfinite(pred[h]))
-                    continue;
-                double z = std::max(d.zBase,
-                                    top0[h] - detail::stepDown(options.method, depth[h], pred[h]));
-                e.add(z - (p.hole->collarZ - p.picks.baseDepthM(k)));
-            }
-            if (beats(e, c == candidates(kind).front() ? nullptr : &err[k + 1])) {
-                out.kinds[k + 1] = c, err[k + 1] = e;
-                bestPred.swap(pred);
+        bool first = true;
+        for (auto m : methodCandidates(options)) {
+            if (m != options.method) // the same holes, other values
+                v = detail::horizonData(d, k, m);
+            for (auto c : candidates(kind)) {
+                std::fill(pred.begin(), pred.end(), NAN);
+                io.kind = c;
+                leaveOneOut(v, io, pred);
+                ErrorSum e;
+                for (std::size_t h = 0; h < n; ++h) {
+                    const auto& p = d.holes[h];
+                    if (!alive[h] || !p.picks.isKnown(k) || !std::isfinite(pred[h]))
+                        continue;
+                    double z = std::max(d.zBase, top0[h] - detail::stepDown(m, depth[h], pred[h]));
+                    e.add(z - (p.hole->collarZ - p.picks.baseDepthM(k)));
+                }
+                if (beats(e, first ? nullptr : &err[k + 1])) {
+                    out.kinds[k + 1] = c, out.methods[k + 1] = m, err[k + 1] = e;
+                    bestPred.swap(pred);
+                }
+                first = false;
             }
         }
         // Holes that do not know unit k know no deeper horizon: their chain ends here.
@@ -143,7 +160,7 @@ detail::KindChoice evaluate(const detail::PreparedData& d, const LayerCakeOption
             if (!alive[h] || !d.holes[h].picks.isKnown(k) || !std::isfinite(bestPred[h]))
                 alive[h] = false;
             else
-                depth[h] = detail::stepDown(options.method, depth[h], bestPred[h]);
+                depth[h] = detail::stepDown(out.methods[k + 1], depth[h], bestPred[h]);
         }
         out.seconds[k + 1] = secondsSince(t1);
     }
@@ -166,7 +183,8 @@ std::vector<CrossValidationRecord> crossValidateKind(const detail::PreparedData&
         out.push_back({std::string(interpolatorName(kind)),
                        k == 0 ? "top" : "base:" + d.column.units[k - 1], err[k].count,
                        err[k].rmse(), err[k].max, choice.seconds[k],
-                       std::string(interpolatorName(choice.kinds[k]))});
+                       std::string(interpolatorName(choice.kinds[k])),
+                       k == 0 ? std::string() : std::string(horizonMethodName(choice.methods[k]))});
     }
     return out;
 }

@@ -40,6 +40,11 @@ std::string jsonString(const std::string& s) {
     return out + "\"";
 }
 
+// An auto record: the kind (and method) it chose are shown.
+bool isChoice(const CrossValidationRecord& r) {
+    return !r.chosen.empty() && r.chosen != r.interpolator;
+}
+
 std::string pad(std::string s, std::size_t width, bool right) {
     if (s.size() >= width)
         return s;
@@ -51,9 +56,9 @@ std::string formatCrossValidationTable(std::span<const CrossValidationRecord> re
     std::vector<std::vector<std::string>> rows{
         {"interpolator", "horizon", "n", "rmse_m", "max_m", "seconds"}};
     for (const auto& r : records)
-        rows.push_back({r.chosen.empty() || r.chosen == r.interpolator
-                            ? r.interpolator
-                            : r.interpolator + ":" + r.chosen,
+        rows.push_back({!isChoice(r) ? r.interpolator
+                                     : r.interpolator + ":" + r.chosen +
+                                           (r.method.empty() ? "" : "/" + r.method),
                         r.horizon, std::to_string(r.count), fixed(r.rmseM, 3), fixed(r.maxM, 3),
                         fixed(r.seconds, 4)});
     std::vector<std::size_t> width(rows.front().size(), 0);
@@ -73,15 +78,15 @@ std::string formatCrossValidationJson(std::span<const CrossValidationRecord> rec
     std::string out = "[";
     for (std::size_t k = 0; k < records.size(); ++k) {
         const auto& r = records[k];
-        out += std::string(k ? ",\n " : "\n ") +
-               "{\"interpolator\": " + jsonString(r.interpolator) +
-               ", \"horizon\": " + jsonString(r.horizon) +
-               ", \"count\": " + std::to_string(r.count) + ", \"rmse_m\": " + number(r.rmseM) +
-               ", \"max_m\": " + number(r.maxM) + ", \"seconds\": " + number(r.seconds) +
-               (r.chosen.empty() || r.chosen == r.interpolator
-                    ? ""
-                    : ", \"chosen\": " + jsonString(r.chosen)) +
-               "}";
+        out +=
+            std::string(k ? ",\n " : "\n ") + "{\"interpolator\": " + jsonString(r.interpolator) +
+            ", \"horizon\": " + jsonString(r.horizon) + ", \"count\": " + std::to_string(r.count) +
+            ", \"rmse_m\": " + number(r.rmseM) + ", \"max_m\": " + number(r.maxM) +
+            ", \"seconds\": " + number(r.seconds) +
+            (!isChoice(r) ? ""
+                          : ", \"chosen\": " + jsonString(r.chosen) +
+                                (r.method.empty() ? "" : ", \"method\": " + jsonString(r.method))) +
+            "}";
     }
     return out + (records.empty() ? "]\n" : "\n]\n");
 }

@@ -41,9 +41,9 @@ struct StackOut {
 // Everything the per-cell loop needs, built once.
 struct Cake {
     const PreparedData* data = nullptr;
-    HorizonMethod method = HorizonMethod::Thickness;
     std::optional<ScatterInterpolator> top;
     std::vector<std::optional<ScatterInterpolator>> unit; // units 0 .. cakeUnits - 2
+    std::vector<HorizonMethod> method;                    // what unit[k] interpolates
 
     // Horizon elevations e_0 (surface) .. e_K (= z_base) at a point relative to the origin;
     // unit k spans (e_{k+1}, e_k]. `hole` overrides the values with the hole's own.
@@ -59,7 +59,7 @@ struct Cake {
         for (std::size_t k = 0; k + 1 < K; ++k) {
             double next = depth; // a unit no hole reaches has no thickness
             if (unit[k])
-                next = detail::stepDown(method, depth, unit[k]->predict(x, y));
+                next = detail::stepDown(method[k], depth, unit[k]->predict(x, y));
             if (hole && hole->picks.isKnown(k))
                 next = hole->picks.baseDepthM(k);
             else if (hole && std::int64_t(k) == hole->picks.deepestUnit)
@@ -104,25 +104,30 @@ struct Cake {
 Cake makeCake(const PreparedData& d, const LayerCakeOptions& options,
               std::vector<VariableFit>& fits) {
     auto io = options.interpolator;
-    std::vector<InterpolatorKind> kinds(d.cakeUnits, io.kind);
+    detail::KindChoice choice{std::vector<InterpolatorKind>(d.cakeUnits, io.kind),
+                              std::vector<HorizonMethod>(d.cakeUnits, options.method),
+                              {}};
     if (io.kind == InterpolatorKind::Auto)
-        kinds = detail::chooseKinds(d, options).kinds;
+        choice = detail::chooseKinds(d, options);
     Cake cake;
     cake.data = &d;
-    cake.method = options.method;
-    auto add = [&](detail::VariableData v, InterpolatorKind kind) {
+    auto add = [&](detail::VariableData v, std::size_t var) {
+        auto kind = choice.kinds[var];
+        auto method = choice.methods[var];
         io.kind = kind;
         if (v.points.empty()) {
-            fits.push_back({v.name, 0, false, std::nullopt, kind});
+            fits.push_back({v.name, 0, false, std::nullopt, kind, method});
             return std::optional<ScatterInterpolator>();
         }
         ScatterInterpolator s(std::move(v.points), std::move(v.values), io);
-        fits.push_back({v.name, s.size(), v.isLowerBound, s.variogram(), kind});
+        fits.push_back({v.name, s.size(), v.isLowerBound, s.variogram(), kind, method});
         return std::optional<ScatterInterpolator>(std::move(s));
     };
-    cake.top = add(detail::topData(d), kinds[0]);
-    for (std::size_t k = 0; k + 1 < d.cakeUnits; ++k)
-        cake.unit.push_back(add(detail::horizonData(d, k, options.method), kinds[k + 1]));
+    cake.top = add(detail::topData(d), 0);
+    for (std::size_t k = 0; k + 1 < d.cakeUnits; ++k) {
+        cake.method.push_back(choice.methods[k + 1]);
+        cake.unit.push_back(add(detail::horizonData(d, k, choice.methods[k + 1]), k + 1));
+    }
     return cake;
 }
 } // namespace

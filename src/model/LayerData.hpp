@@ -54,15 +54,17 @@ VariableData topData(const PreparedData& data);
 /// through it, or (if none) the minima of the holes ending in it; empty if no hole reaches it.
 VariableData horizonData(const PreparedData& data, std::size_t k, HorizonMethod method);
 
-/// The interpolator of every variable (top, then units 0 .. cakeUnits - 2) and the seconds
-/// spent choosing it (LOOCV of each kind tried).
+/// The interpolator and formulation of every variable (top, then units 0 .. cakeUnits - 2) and
+/// the seconds spent choosing them (LOOCV of each kind and method tried).
 struct KindChoice {
     std::vector<InterpolatorKind> kinds;
+    std::vector<HorizonMethod> methods; // methods[0] (the top) is options.method
     std::vector<double> seconds;
 };
 
-/// options.interpolator.kind for every variable, or (Auto) the greedy top-down choice by each
-/// horizon's LOOCV RMSE that crossValidate reports (see CrossValidation.cpp).
+/// options.interpolator.kind and options.method for every variable, or (Auto) the greedy
+/// top-down choice of kind and method by each horizon's LOOCV RMSE that crossValidate reports
+/// (see CrossValidation.cpp).
 KindChoice chooseKinds(const PreparedData& data, const LayerCakeOptions& options);
 
 /// Depth of the base of unit k below the top, metres, from the one above (`aboveM`) and the

@@ -112,20 +112,26 @@ TEST(CrossValidationTest, horizonsKnownAtFewerThanTwoHolesHaveNoRecord) {
 }
 
 TEST(CrossValidationTest, tableAndJsonFormats) {
-    std::vector<CrossValidationRecord> rs{{"idw", "top", 31, 0.125, 0.5, 0.0015, ""},
-                                          {"kriging", "base:\"X\"", 9, 2.0, 3.25, 1.0, "kriging"},
-                                          {"auto", "top", 31, 0.1, 0.5, 0.01, "nearest"}};
+    std::vector<CrossValidationRecord> rs{
+        {"idw", "top", 31, 0.125, 0.5, 0.0015, "", ""},
+        {"kriging", "base:\"X\"", 9, 2.0, 3.25, 1.0, "kriging", "thickness"},
+        {"auto", "top", 31, 0.1, 0.5, 0.01, "nearest", ""},
+        {"auto", "base:Y", 9, 1.5, 2.0, 0.02, "kriging", "depth"}};
     EXPECT_EQ(formatCrossValidationJson(rs),
               "[\n {\"interpolator\": \"idw\", \"horizon\": \"top\", \"count\": 31, "
               "\"rmse_m\": 0.125, \"max_m\": 0.5, \"seconds\": 0.0015},\n"
               " {\"interpolator\": \"kriging\", \"horizon\": \"base:\\\"X\\\"\", \"count\": 9, "
               "\"rmse_m\": 2, \"max_m\": 3.25, \"seconds\": 1},\n"
               " {\"interpolator\": \"auto\", \"horizon\": \"top\", \"count\": 31, "
-              "\"rmse_m\": 0.1, \"max_m\": 0.5, \"seconds\": 0.01, \"chosen\": \"nearest\"}\n]\n");
+              "\"rmse_m\": 0.1, \"max_m\": 0.5, \"seconds\": 0.01, \"chosen\": \"nearest\"},\n"
+              " {\"interpolator\": \"auto\", \"horizon\": \"base:Y\", \"count\": 9, "
+              "\"rmse_m\": 1.5, \"max_m\": 2, \"seconds\": 0.02, \"chosen\": \"kriging\", "
+              "\"method\": \"depth\"}\n]\n");
     EXPECT_EQ(formatCrossValidationJson({}), "[]\n");
     EXPECT_EQ(formatCrossValidationTable(rs),
-              "interpolator  horizon    n  rmse_m  max_m  seconds\n"
-              "idw           top       31   0.125  0.500   0.0015\n"
-              "kriging       base:\"X\"   9   2.000  3.250   1.0000\n"
-              "auto:nearest  top       31   0.100  0.500   0.0100\n");
+              "interpolator        horizon    n  rmse_m  max_m  seconds\n"
+              "idw                 top       31   0.125  0.500   0.0015\n"
+              "kriging             base:\"X\"   9   2.000  3.250   1.0000\n"
+              "auto:nearest        top       31   0.100  0.500   0.0100\n"
+              "auto:kriging/depth  base:Y     9   1.500  2.000   0.0200\n");
 }

@@ -104,22 +104,40 @@ TEST(LayerCakeTest, autoChoosesPerVariableAndHonoursTheLogs) {
             const auto& a = rs[9 + h];
             EXPECT_EQ(a.interpolator, "auto");
             EXPECT_EQ(a.chosen, interpolatorName(r.fits[h].chosen)) << a.horizon;
+            // Each unit's base also by thickness or depth, the same choice in both.
+            EXPECT_EQ(a.method, h == 0 ? "" : horizonMethodName(r.fits[h].method)) << a.horizon;
+            if (h > 0) {
+                EXPECT_EQ(r.fits[h].variable, std::string(horizonMethodName(r.fits[h].method)) +
+                                                  ":" + r.column.units[h - 1]);
+            }
             // Here each variable's best kind is also best along every path above it.
             for (std::size_t k = 0; k < 3; ++k)
                 EXPECT_LE(a.rmseM, rs[3 * k + h].rmseM)
                     << a.horizon << " " << rs[3 * k].interpolator;
         }
     }
-    // A fixed kind is recorded as such.
-    auto r = buildLayerCake(set, optionsFor(InterpolatorKind::Idw, 25.0));
-    for (const auto& f : r.fits)
-        EXPECT_EQ(f.chosen, InterpolatorKind::Idw);
+    // A fixed kind is recorded as such, and so is the fixed method.
+    for (auto method : {HorizonMethod::Thickness, HorizonMethod::Depth}) {
+        auto o = optionsFor(InterpolatorKind::Idw, 25.0);
+        o.method = method;
+        auto r = buildLayerCake(set, o);
+        for (const auto& f : r.fits) {
+            EXPECT_EQ(f.chosen, InterpolatorKind::Idw);
+            EXPECT_EQ(f.method, method);
+        }
+        InterpolatorKind idw[] = {InterpolatorKind::Idw};
+        for (const auto& a : crossValidate(set, o, idw))
+            EXPECT_EQ(a.method, a.horizon == "top" ? "" : horizonMethodName(method));
+    }
 }
 
 TEST(LayerCakeTest, depthMethodAlsoHonoursTheLogsAndNeverCrossesHorizons) {
     auto set = test::withShallowHoles(test::syntheticSet(150, 15));
+    // Auto mixes thicknesses and depths per unit; its first unit is a tie (the thickness of the
+    // first unit is the depth of its base), which stays with the method asked for.
     for (auto method : {HorizonMethod::Thickness, HorizonMethod::Depth})
-        for (auto kind : kAll) {
+        for (auto kind : {InterpolatorKind::Nearest, InterpolatorKind::Idw,
+                          InterpolatorKind::Kriging, InterpolatorKind::Auto}) {
             auto o = optionsFor(kind, 25.0);
             o.method = method;
             auto r = buildLayerCake(set, o);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,17 @@ inline void expectExactAtBoreholes(const LayerCakeResult& r, const field::Boreho
         ++checked;
     }
     EXPECT_GT(checked, 0u);
+}
+
+/// The fit of each horizon's own variable by the horizon's name in crossValidate records:
+/// "top", and "base:CODE" for "thickness:CODE" or "depth:CODE".
+inline std::map<std::string, const VariableFit*> fitsByHorizon(const LayerCakeResult& r) {
+    std::map<std::string, const VariableFit*> out;
+    for (const auto& f : r.fits) {
+        auto colon = f.variable.find(':');
+        out[colon == std::string::npos ? f.variable : "base:" + f.variable.substr(colon + 1)] = &f;
+    }
+    return out;
 }
 
 } // namespace strata::model::test

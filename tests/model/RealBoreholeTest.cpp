@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
+#include <map>
 
 using namespace strata;
 using namespace strata::model;
@@ -113,8 +115,78 @@ TEST(RealBoreholeTest, eastIndiaDockAutoIsNeverWorseThanASingleKind) {
         auto r = buildLayerCake(set, o);
         test::expectHorizonsNeverCross(r);
         test::expectExactAtBoreholes(r, set);
-        for (const auto& f : r.fits)
+        // One fit per variable (top first), one record per horizon known at >= 2 holes.
+        auto fits = test::fitsByHorizon(r);
+        for (std::size_t h = 0; h < rows; ++h) {
+            const auto& a = rs[3 * rows + h];
+            ASSERT_TRUE(fits.count(a.horizon)) << a.horizon;
+            const auto& f = *fits.at(a.horizon);
             EXPECT_NE(f.chosen, InterpolatorKind::Auto) << f.variable;
-        EXPECT_EQ(interpolatorName(r.fits.front().chosen), rs[3 * rows].chosen);
+            EXPECT_EQ(interpolatorName(f.chosen), a.chosen) << a.horizon;
+            EXPECT_EQ(h == 0 ? "" : horizonMethodName(f.method), a.method) << a.horizon;
+        }
+    }
+}
+
+// Auto also chooses per unit between the thickness and the depth of its base: thickness wins
+// the shallow horizons (base:104, base:105), depth the deep ones (base:404, base:201), whatever
+// options.method says; that only breaks ties (base:509, the first unit, where both are equal).
+// Against auto without that choice (the previous bench run, out/bench/gdal_compare, 3 decimals)
+// no horizon is worse, and auto is now clearly below gdal_grid's best method per horizon on 13
+// of 15 (not on top and base:509, within 1 mm of it); it was 10 (thickness) and 11 (depth).
+TEST(RealBoreholeTest, eastIndiaDockAutoChoosesThicknessOrDepthPerUnit) {
+    if (!std::filesystem::exists(dataDir() + "/collars.csv"))
+        FAIL() << "the real test data (shared/data/real beside the checkout) is missing: expected "
+               << dataDir();
+    auto set = test::readFlatCsvBoreholes(dataDir());
+    const std::map<std::string, std::array<double, 3>> previous{
+        // horizon: auto thickness, auto depth (kind only), best gdal_grid method
+        {"top", {0.112, 0.112, 0.112}},      {"base:509", {0.102, 0.102, 0.101}},
+        {"base:104", {0.114, 0.118, 0.118}}, {"base:105", {0.120, 0.125, 0.124}},
+        {"base:102", {5.549, 5.533, 6.031}}, {"base:504", {5.520, 5.512, 6.030}},
+        {"base:211", {6.086, 6.064, 6.620}}, {"base:404", {5.153, 3.494, 3.878}},
+        {"base:430", {5.170, 3.467, 3.848}}, {"base:201", {5.549, 3.827, 4.480}},
+        {"base:207", {6.672, 6.483, 7.344}}, {"base:502", {6.661, 6.479, 7.337}},
+        {"base:520", {6.649, 6.488, 7.311}}, {"base:412", {6.512, 6.545, 7.418}},
+        {"base:403", {7.030, 7.105, 8.166}}};
+    InterpolatorKind kinds[] = {InterpolatorKind::Auto};
+    for (auto method : {HorizonMethod::Thickness, HorizonMethod::Depth}) {
+        SCOPED_TRACE(std::string(horizonMethodName(method)));
+        LayerCakeOptions o;
+        o.method = method;
+        auto rs = crossValidate(set, o, kinds);
+        ASSERT_EQ(rs.size(), previous.size());
+        std::map<std::string, std::string> chose;
+        std::size_t notWorse = 0, belowGdal = 0;
+        for (const auto& a : rs) {
+            chose[a.horizon] = a.method;
+            const auto& p = previous.at(a.horizon);
+            notWorse += a.rmseM <= p[method == HorizonMethod::Depth] + 5e-4;
+            belowGdal += a.rmseM < p[2] - 5e-4;
+        }
+        EXPECT_EQ(notWorse, rs.size());
+        EXPECT_EQ(belowGdal, 13u);
+        EXPECT_EQ(chose["top"], "");
+        EXPECT_EQ(chose["base:509"], horizonMethodName(method)); // a tie
+        EXPECT_EQ(chose["base:104"], "thickness");
+        EXPECT_EQ(chose["base:105"], "thickness");
+        EXPECT_EQ(chose["base:404"], "depth");
+        EXPECT_EQ(chose["base:201"], "depth");
+        // The model uses the same choices, each variable named by its method, and keeps every
+        // invariant with thicknesses and depths mixed.
+        o.interpolator.kind = InterpolatorKind::Auto;
+        auto r = buildLayerCake(set, o);
+        test::expectHorizonsNeverCross(r);
+        test::expectExactAtBoreholes(r, set);
+        auto fits = test::fitsByHorizon(r);
+        for (const auto& a : rs) {
+            ASSERT_TRUE(fits.count(a.horizon)) << a.horizon;
+            const auto& f = *fits.at(a.horizon);
+            EXPECT_EQ(interpolatorName(f.chosen), a.chosen) << a.horizon;
+            if (a.horizon == "top")
+                continue;
+            EXPECT_EQ(horizonMethodName(f.method), a.method) << a.horizon;
+            EXPECT_EQ(f.variable, a.method + ":" + a.horizon.substr(5));
+        }
     }
 }

@@ -24,6 +24,9 @@ struct CrossValidationRecord {
     /// The kind that interpolated this horizon's own variable: `interpolator`, or for "auto"
     /// the one it chose ("nearest", "idw" or "kriging"); empty = same as `interpolator`.
     std::string chosen;
+    /// What the unit's variable holds, "thickness" or "depth": options.method, or for "auto"
+    /// the one it chose; empty for "top".
+    std::string method;
 };
 
 /// For each interpolator kind: hold out each borehole in turn, predict the top surface and
@@ -37,9 +40,10 @@ struct CrossValidationRecord {
 /// fewer than 2 boreholes get no record. Throws as buildLayerCake does. Cost per kind: O(holes x
 /// units x query), about the cost of building a grid of holes cells.
 ///
-/// Auto: the records are those of the kinds buildLayerCake chooses (greedily top-down, for
-/// each variable the kind whose horizon gets the lowest LOOCV RMSE given the choices above,
-/// see LayerCakeOptions::interpolator), and their seconds include trying all three. The choice
+/// Auto: the records are those of the kinds and methods buildLayerCake chooses (greedily
+/// top-down, for each variable the kind, and for each unit also thickness or depth, whose
+/// horizon gets the lowest LOOCV RMSE given the choices above, see
+/// LayerCakeOptions::interpolator), and their seconds include trying all of them. The choice
 /// has seen every fold, so these errors are slightly optimistic, as is comparing against the
 /// best of several gdal_grid methods per horizon; with a top surface callback the collar
 /// interpolation (which only fills its gaps) is chosen by its own LOOCV.
@@ -48,12 +52,12 @@ std::vector<CrossValidationRecord> crossValidate(const field::BoreholeSet& set,
                                                  std::span<const InterpolatorKind> kinds);
 
 /// The records as an aligned text table with a header line, one row per record; auto rows name
-/// their choice as "auto:kriging".
+/// their choice as "auto:kriging" (top) or "auto:kriging/depth" (a unit's base).
 std::string formatCrossValidationTable(std::span<const CrossValidationRecord> records);
 
 /// The records as a JSON array of objects {interpolator, horizon, count, rmse_m, max_m,
-/// seconds}, plus "chosen" where it differs from the interpolator (auto), numbers in shortest
-/// round-trip form, one object per line.
+/// seconds}, plus "chosen" where it differs from the interpolator (auto) and then "method" if
+/// set, numbers in shortest round-trip form, one object per line.
 std::string formatCrossValidationJson(std::span<const CrossValidationRecord> records);
 
 } // namespace strata::model

@@ -43,13 +43,17 @@ struct LayerCakeOptions {
     /// Base of the model, metres above the datum; default the deepest logged depth.
     std::optional<double> zBaseM;
     /// Interpolation of the thicknesses (or depths) and of the collar surface. Auto picks, for
-    /// each variable top-down, the kind (nearest, IDW, kriging) whose horizon elevation has the
-    /// lowest LOOCV RMSE at the boreholes that know it, given the choices above (the error
-    /// crossValidate reports, clamps included; ties to the simpler kind); a variable no hole
-    /// passes through (minima only) by its own LOOCV. Costs the LOOCV of all three kinds,
-    /// about three extra builds of holes cells. VariableFit::chosen records each choice.
+    /// each variable top-down, the kind (nearest, IDW, kriging) and, for each unit's base, the
+    /// method (thickness or depth, see `method`) whose horizon elevation has the lowest LOOCV
+    /// RMSE at the boreholes that know it, given the choices above (the error crossValidate
+    /// reports, clamps included; ties to `method`, then to the simpler kind); a variable no hole
+    /// passes through (minima only) by its own LOOCV, with `method`. Costs the LOOCV of all
+    /// three kinds for the top and of six (kind, method) pairs per unit, about six extra builds
+    /// of holes cells. VariableFit::chosen and VariableFit::method record each choice.
     InterpolatorOptions interpolator;
-    /// Interpolate thicknesses (the default) or depths below the top.
+    /// Interpolate thicknesses (the default) or depths below the top. With Auto this is only
+    /// the starting point and tie-breaker: each unit's base uses whichever of the two
+    /// predicts its horizon better (see `interpolator`).
     HorizonMethod method = HorizonMethod::Thickness;
     /// Given or inferred stratigraphic column, strict order.
     ColumnOptions column;
@@ -66,6 +70,9 @@ struct VariableFit {
     std::optional<Variogram> variogram; ///< kriging only
     /// The kind used: options.interpolator.kind, or what Auto chose (never Auto).
     InterpolatorKind chosen = InterpolatorKind::Idw;
+    /// What a unit's variable holds: options.method, or what Auto chose (matches `variable`'s
+    /// prefix); options.method for "top".
+    HorizonMethod method = HorizonMethod::Thickness;
 };
 
 /// A built model, with what the user should know about it.
@@ -86,12 +93,13 @@ Grid2D gridForBoreholes(const field::BoreholeSet& set, double cellSizeM, double 
 ///
 /// Column: options.column, else inferred (see inferColumn). Each hole gives every unit's
 /// thickness down to the unit it ends in (see HolePicks). Each unit's thickness (or the depth of
-/// its base, see HorizonMethod) is interpolated from the holes that pass through it (thickness
-/// 0 where the hole shows it absent, so units pinch out); a unit no hole passes through uses the
-/// minima of the holes ending in it; the lowest unit fills down to the base. Units are stacked
-/// down from the top surface with every thickness clamped to >= 0 and every horizon to
-/// >= z_base, so horizons never cross and every stack is valid by construction. Interpolation
-/// runs in coordinates relative to the grid origin and in parallel over cells.
+/// its base, see HorizonMethod; with Auto chosen per unit) is interpolated from the holes that
+/// pass through it (thickness 0 where the hole shows it absent, so units pinch out); a unit no
+/// hole passes through uses the minima of the holes ending in it; the lowest unit fills down to
+/// the base. Units are stacked down from the top surface with every thickness clamped to >= 0
+/// (a depth to >= the base of the unit above) and every horizon to >= z_base, so horizons never
+/// cross and every stack is valid by construction. Interpolation runs in coordinates relative
+/// to the grid origin and in parallel over cells.
 ///
 /// Exactness: in each borehole's cell the surface is its collar, the thicknesses are its own,
 /// and the stack equals its log down to its last interval (gaps as unknown, repeated units as
