@@ -42,13 +42,15 @@ struct ErrorSum {
 };
 
 constexpr InterpolatorKind kSingleKinds[] = {InterpolatorKind::Nearest, InterpolatorKind::Idw,
-                                             InterpolatorKind::Kriging};
+                                             InterpolatorKind::Kriging, InterpolatorKind::Linear};
 
-// The kinds tried for a variable: the one asked for, or (auto) all three, simplest first so
-// that a strict comparison leaves ties with the simpler one.
-std::span<const InterpolatorKind> candidates(const InterpolatorKind& kind) {
+// The kinds tried for a variable of `points` points: the one asked for, or (auto) all four
+// (linear only up to kLinearAutoMaxPoints), simplest first so that a strict comparison leaves
+// ties with the kind tried first.
+std::span<const InterpolatorKind> candidates(const InterpolatorKind& kind, std::size_t points) {
     if (kind == InterpolatorKind::Auto)
-        return kSingleKinds;
+        return std::span<const InterpolatorKind>(kSingleKinds)
+            .first(points <= kLinearAutoMaxPoints ? 4 : 3);
     return {&kind, 1};
 }
 
@@ -75,14 +77,14 @@ detail::KindChoice evaluate(const detail::PreparedData& d, const LayerCakeOption
     auto n = d.holes.size();
     auto K = d.cakeUnits;
     detail::KindChoice out;
-    out.kinds.assign(K, candidates(kind).front());
+    out.kinds.assign(K, candidates(kind, 0).front());
     out.methods.assign(K, options.method);
     out.seconds.assign(K, 0.0);
     std::vector<ErrorSum> err(K);
     auto t0 = Clock::now();
     auto topVar = detail::topData(d);
     std::vector<double> surface(n, NAN);
-    auto topKinds = candidates(kind);
+    auto topKinds = candidates(kind, topVar.points.size());
     InterpolatorKind topChoice{};
     if (options.topSurface) {
         for (std::size_t h = 0; h < n; ++h)
@@ -136,7 +138,7 @@ detail::KindChoice evaluate(const detail::PreparedData& d, const LayerCakeOption
         for (auto m : methodCandidates(options)) {
             if (m != options.method) // the same holes, other values
                 v = detail::horizonData(d, k, m);
-            for (auto c : candidates(kind)) {
+            for (auto c : candidates(kind, v.points.size())) {
                 std::fill(pred.begin(), pred.end(), NAN);
                 io.kind = c;
                 leaveOneOut(v, io, pred);

@@ -1,5 +1,7 @@
 #include "strata/model/ScatterInterpolator.hpp"
 
+#include "DelaunayTriangulation.hpp"
+
 #include "strata/util/Error.hpp"
 
 #include <algorithm>
@@ -17,6 +19,8 @@ std::string_view interpolatorName(InterpolatorKind kind) {
         return "idw";
     case InterpolatorKind::Kriging:
         return "kriging";
+    case InterpolatorKind::Linear:
+        return "linear";
     case InterpolatorKind::Auto:
         return "auto";
     }
@@ -25,7 +29,7 @@ std::string_view interpolatorName(InterpolatorKind kind) {
 
 std::optional<InterpolatorKind> parseInterpolatorKind(std::string_view name) {
     for (auto k : {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging,
-                   InterpolatorKind::Auto})
+                   InterpolatorKind::Linear, InterpolatorKind::Auto})
         if (interpolatorName(k) == name)
             return k;
     return std::nullopt;
@@ -101,6 +105,30 @@ ScatterInterpolator::ScatterInterpolator(std::vector<Point2> points, std::vector
         vo.model = options.variogram;
         m_variogram = fitVariogram(points, m_values, vo);
     }
+    if (m_options.kind == InterpolatorKind::Linear && !m_isConstant) {
+        // One vertex per position: the lowest index there; its next duplicate takes over when
+        // it is held out.
+        auto n = std::uint32_t(points.size());
+        std::vector<std::uint32_t> ids;
+        m_twin.assign(n, KdTree::kNoExclude);
+        std::vector<std::uint32_t> rep(n);
+        NeighbourQuery q;
+        q.k = 4;
+        for (std::uint32_t i = 0; i < n; ++i) {
+            rep[i] = i;
+            for (const auto& nb : m_tree.nearest(points[i].x, points[i].y, q).neighbours)
+                if (nb.index < i && nb.dist2 < kCoincident2) {
+                    rep[i] = rep[nb.index];
+                    break;
+                }
+            if (rep[i] == i)
+                ids.push_back(i);
+            else if (m_twin[rep[i]] == KdTree::kNoExclude)
+                m_twin[rep[i]] = i;
+        }
+        m_triangulation = std::make_shared<const detail::DelaunayTriangulation>(points, ids, true);
+        m_points = std::move(points);
+    }
 }
 
 double ScatterInterpolator::predictExcluding(double x, double y, std::uint32_t exclude) const {
@@ -110,7 +138,7 @@ double ScatterInterpolator::predictExcluding(double x, double y, std::uint32_t e
         return m_values.front();
     NeighbourQuery q;
     q.exclude = exclude;
-    if (m_options.kind == InterpolatorKind::Nearest) {
+    if (m_options.kind == InterpolatorKind::Nearest || m_options.kind == InterpolatorKind::Linear) {
         q.k = 1;
     } else {
         q.k = m_options.neighbours;
@@ -125,11 +153,41 @@ double ScatterInterpolator::predictExcluding(double x, double y, std::uint32_t e
         if (near.empty())
             return std::numeric_limits<double>::quiet_NaN(); // non-finite query
     }
-    if (near.size() == 1 || near.front().dist2 < kCoincident2)
+    if (near.front().dist2 < kCoincident2)
+        return m_values[near.front().index];
+    if (m_options.kind == InterpolatorKind::Linear) // the nearest decides outside the hull
+        return linear(x, y, exclude, m_values[near.front().index]);
+    if (near.size() == 1)
         return m_values[near.front().index];
     if (m_options.kind == InterpolatorKind::Kriging)
         return krige(x, y, near);
     return idw(x, y, near);
+}
+
+double ScatterInterpolator::linear(double x, double y, std::uint32_t exclude,
+                                   double nearestValue) const {
+    const auto& tri = *m_triangulation;
+    // The value at a vertex (the lowest index at its position, or its twin if that is out).
+    auto value = [&](std::uint32_t v) { return m_values[v == exclude ? m_twin[v] : v]; };
+    auto blend = [&](const detail::DelaunayTriangulation::Location& l) {
+        double z = 0.0;
+        for (std::size_t k = 0; k < 3; ++k)
+            z += l.weight[k] * value(l.vertex[k]);
+        return std::isfinite(z) ? z : nearestValue;
+    };
+    bool removed = exclude < m_twin.size() && m_twin[exclude] == KdTree::kNoExclude &&
+                   !tri.neighbours(exclude).empty();
+    auto l = tri.locate(x, y);
+    if (!removed) // the excluded point, if any, is not a vertex of its own
+        return l ? blend(*l) : nearestValue;
+    if (!l) // outside the hull with the point, so outside without it
+        return nearestValue;
+    if (std::find(l->vertex.begin(), l->vertex.end(), exclude) == l->vertex.end())
+        return blend(*l); // a triangle that does not touch the point stays without it
+    auto around = tri.neighbours(exclude);
+    detail::DelaunayTriangulation local(m_points, around, false);
+    auto m = local.locate(x, y);
+    return m ? blend(*m) : nearestValue;
 }
 
 double ScatterInterpolator::idw(double, double, const std::vector<Neighbour>& near) const {
@@ -205,8 +263,10 @@ InterpolatorKind chooseInterpolator(const std::vector<Point2>& points,
                                     const InterpolatorOptions& options) {
     auto best = InterpolatorKind::Nearest;
     double bestRmse = std::numeric_limits<double>::infinity();
-    for (auto kind :
-         {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging}) {
+    for (auto kind : {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging,
+                      InterpolatorKind::Linear}) {
+        if (kind == InterpolatorKind::Linear && points.size() > kLinearAutoMaxPoints)
+            continue;
         auto o = options;
         o.kind = kind;
         double r = leaveOneOutRmse(points, values, o);

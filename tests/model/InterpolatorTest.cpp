@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -148,7 +149,9 @@ TEST(InterpolatorTest, namesRoundTrip) {
         EXPECT_EQ(parseInterpolatorKind(interpolatorName(kind)), kind);
     EXPECT_EQ(parseInterpolatorKind("auto"), InterpolatorKind::Auto);
     EXPECT_EQ(interpolatorName(InterpolatorKind::Auto), "auto");
-    EXPECT_FALSE(parseInterpolatorKind("linear"));
+    EXPECT_EQ(parseInterpolatorKind("linear"), InterpolatorKind::Linear);
+    EXPECT_EQ(interpolatorName(InterpolatorKind::Linear), "linear");
+    EXPECT_FALSE(parseInterpolatorKind("Linear"));
     EXPECT_FALSE(parseInterpolatorKind("Auto"));
 }
 
@@ -187,6 +190,156 @@ TEST(InterpolatorTest, autoPicksTheKindWithTheLowestLeaveOneOutError) {
     EXPECT_TRUE(std::isnan(leaveOneOutRmse({{0, 0}}, {1.0}, {})));
     EXPECT_THROW(leaveOneOutRmse(pairs.points, pairs.values, opts(InterpolatorKind::Auto)),
                  ValueError);
+}
+
+// Any triangulation reproduces a plane: linear is exact on one inside the hull, at any offset
+// of the origin (the points here sit near a UTM northing of 1e7 m).
+TEST(LinearInterpolatorTest, exactOnAPlaneAndAtDataPoints) {
+    auto d = sample(300, 5);
+    auto plane = [](double x, double y) { return 12.0 + 0.02 * x - 0.035 * y; };
+    for (auto offset : {0.0, 1e7}) {
+        Data p = d;
+        for (std::size_t k = 0; k < p.points.size(); ++k) {
+            p.points[k].y += offset;
+            p.values[k] = plane(p.points[k].x, p.points[k].y - offset);
+        }
+        ScatterInterpolator s(p.points, p.values, opts(InterpolatorKind::Linear));
+        EXPECT_EQ(s.options().kind, InterpolatorKind::Linear);
+        for (std::size_t k = 0; k < p.points.size(); ++k)
+            ASSERT_EQ(s.predict(p.points[k].x, p.points[k].y), p.values[k]);
+        std::mt19937_64 rng(6);
+        std::uniform_real_distribution<double> u(150.0, 850.0);
+        for (int k = 0; k < 2000; ++k) {
+            double x = u(rng), y = u(rng);
+            ASSERT_NEAR(s.predict(x, y + offset), plane(x, y), 1e-9) << x << " " << y;
+        }
+        // Exact at the data on a non-planar surface too.
+        ScatterInterpolator t(d.points, d.values, opts(InterpolatorKind::Linear));
+        for (std::size_t k = 0; k < d.points.size(); ++k)
+            ASSERT_EQ(t.predict(d.points[k].x, d.points[k].y), d.values[k]);
+    }
+}
+
+TEST(LinearInterpolatorTest, barycentricInsideNearestOutsideTheHull) {
+    ScatterInterpolator s({{0, 0}, {100, 0}, {0, 100}}, {0.0, 10.0, 20.0},
+                          opts(InterpolatorKind::Linear));
+    EXPECT_NEAR(s.predict(25, 25), 0.25 * 10.0 + 0.25 * 20.0, 1e-12);
+    EXPECT_NEAR(s.predict(50, 0), 5.0, 1e-12); // on an edge
+    EXPECT_EQ(s.predict(200, -5), 10.0);       // outside: the nearest point
+    EXPECT_EQ(s.predict(-30, -30), 0.0);
+    EXPECT_EQ(s.predict(-1, 150), 20.0);
+    EXPECT_EQ(s.predict(70, 90), 20.0); // beyond the hypotenuse, nearer (0, 100) than (100, 0)
+}
+
+TEST(LinearInterpolatorTest, collinearDuplicateAndTooFewPointsNeverGiveNaN) {
+    Data line;
+    for (int k = 0; k < 40; ++k) {
+        line.points.push_back({10.0 * k, 3.0 * k});
+        line.values.push_back(std::sin(k * 0.3) * 4.0);
+    }
+    ScatterInterpolator l(line.points, line.values, opts(InterpolatorKind::Linear));
+    ScatterInterpolator nn(line.points, line.values, opts(InterpolatorKind::Nearest));
+    for (double x = -200; x <= 600; x += 17)
+        for (double y = -200; y <= 400; y += 23)
+            ASSERT_EQ(l.predict(x, y), nn.predict(x, y)) << x << " " << y; // nearest fallback
+    // Every position twice, with different values: the lowest index wins there, like nearest.
+    Data dup;
+    for (int k = 0; k < 30; ++k) {
+        dup.points.push_back({double(k % 6) * 50.0, double(k / 6) * 50.0 + (k % 2) * 7.0});
+        dup.points.push_back(dup.points.back());
+        dup.values.push_back(k * 0.5);
+        dup.values.push_back(k * 0.5 + 0.25);
+    }
+    ScatterInterpolator s(dup.points, dup.values, opts(InterpolatorKind::Linear));
+    for (double x = -20; x < 300; x += 13)
+        for (double y = -20; y < 250; y += 11)
+            ASSERT_TRUE(std::isfinite(s.predict(x, y)));
+    for (std::size_t k = 0; k < dup.points.size(); ++k) {
+        const auto& p = dup.points[k];
+        EXPECT_EQ(s.predict(p.x, p.y), dup.values[k & ~std::size_t(1)]);
+        // Holding one out leaves its twin, which then decides there.
+        EXPECT_EQ(s.predictExcluding(p.x, p.y, std::uint32_t(k)), dup.values[k ^ 1]);
+    }
+    ScatterInterpolator two({{0, 0}, {10, 0}}, {1.0, 3.0}, opts(InterpolatorKind::Linear));
+    EXPECT_EQ(two.predict(2, 5), 1.0);
+    EXPECT_EQ(two.predictExcluding(2, 5, 0), 3.0);
+    ScatterInterpolator same({{5, 5}, {5, 5}, {5, 5}}, {1.0, 2.0, 3.0},
+                             opts(InterpolatorKind::Linear));
+    EXPECT_EQ(same.predict(0, 0), 1.0);
+    EXPECT_EQ(same.predictExcluding(0, 0, 0), 2.0);
+}
+
+// Leave-one-out answers as if the triangulation had been rebuilt without the held-out point.
+TEST(LinearInterpolatorTest, leaveOneOutEqualsRebuildingWithoutThePoint) {
+    auto d = sample(120, 7);
+    ScatterInterpolator s(d.points, d.values, opts(InterpolatorKind::Linear));
+    double sum2 = 0.0;
+    for (std::size_t i = 0; i < d.points.size(); ++i) {
+        auto p = d.points;
+        auto v = d.values;
+        p.erase(p.begin() + std::ptrdiff_t(i)), v.erase(v.begin() + std::ptrdiff_t(i));
+        ScatterInterpolator without(p, v, opts(InterpolatorKind::Linear));
+        const auto& q = d.points[i];
+        double loo = s.predictExcluding(q.x, q.y, std::uint32_t(i));
+        ASSERT_TRUE(std::isfinite(loo));
+        EXPECT_NEAR(loo, without.predict(q.x, q.y), 1e-9) << i;
+        EXPECT_NE(loo, d.values[i]);
+        sum2 += (loo - d.values[i]) * (loo - d.values[i]);
+        // Elsewhere too: a probe near the held-out point and one far from it.
+        for (auto [x, y] : {std::pair{q.x + 3.0, q.y - 2.0}, std::pair{500.0, 500.0}})
+            EXPECT_NEAR(s.predictExcluding(x, y, std::uint32_t(i)), without.predict(x, y), 1e-9);
+    }
+    EXPECT_NEAR(leaveOneOutRmse(d.points, d.values, opts(InterpolatorKind::Linear)),
+                std::sqrt(sum2 / double(d.points.size())), 1e-12);
+    Data c{{{0, 0}, {100, 0}, {0, 100}, {100, 100}, {50, 50}}, {0, 0, 0, 0, 10}};
+    ScatterInterpolator t(c.points, c.values, opts(InterpolatorKind::Linear));
+    EXPECT_EQ(t.predict(50, 50), 10.0);
+    EXPECT_LT(std::abs(t.predictExcluding(50, 50, 4)), 1e-9);
+}
+
+// A plane sampled inside a square frame of points (held-out hull points lie on its straight
+// edges, each corner has a twin 0.5 m inside): linear's leave-one-out error is that of the
+// corners only, well below kriging's, so auto takes linear, tried last.
+TEST(LinearInterpolatorTest, autoTriesLinearLastAndOnlyForAtMost2000Points) {
+    auto framedPlane = [](std::size_t n, std::uint64_t seed) {
+        auto d = sample(n, seed);
+        for (int k = 0; k < 20; ++k)
+            for (auto p : {Point2{50.0 * k, 0}, Point2{1000 - 50.0 * k, 1000},
+                           Point2{0, 1000 - 50.0 * k}, Point2{1000, 50.0 * k}})
+                d.points.push_back(p);
+        for (auto p :
+             {Point2{0.5, 0.5}, Point2{999.5, 0.5}, Point2{0.5, 999.5}, Point2{999.5, 999.5}})
+            d.points.push_back(p);
+        d.values.resize(d.points.size());
+        for (std::size_t k = 0; k < d.points.size(); ++k)
+            d.values[k] = 12.0 + 0.02 * d.points[k].x - 0.035 * d.points[k].y;
+        return d;
+    };
+    auto d = framedPlane(300, 8);
+    double rmse[4];
+    for (std::size_t k = 0; k < 4; ++k) {
+        auto kind = k < 3 ? kAll[k] : InterpolatorKind::Linear;
+        rmse[k] = leaveOneOutRmse(d.points, d.values, opts(kind));
+    }
+    EXPECT_LT(rmse[3], *std::min_element(rmse, rmse + 3));
+    EXPECT_EQ(chooseInterpolator(d.points, d.values, {}), InterpolatorKind::Linear);
+    ScatterInterpolator a(d.points, d.values, opts(InterpolatorKind::Auto));
+    EXPECT_EQ(a.options().kind, InterpolatorKind::Linear);
+    // Ties (constant data) stay with nearest.
+    std::vector<double> flat(d.values.size(), 4.0);
+    EXPECT_EQ(chooseInterpolator(d.points, flat, {}), InterpolatorKind::Nearest);
+    // Beyond kLinearAutoMaxPoints linear is not tried, even where it would win.
+    auto big = framedPlane(kLinearAutoMaxPoints + 1, 9);
+    double bigLinear = leaveOneOutRmse(big.points, big.values, opts(InterpolatorKind::Linear));
+    double bigBest = INFINITY;
+    auto bigKind = InterpolatorKind::Nearest;
+    for (auto kind : kAll) {
+        double r = leaveOneOutRmse(big.points, big.values, opts(kind));
+        if (r < bigBest)
+            bigBest = r, bigKind = kind;
+    }
+    EXPECT_LT(bigLinear, bigBest);
+    EXPECT_EQ(chooseInterpolator(big.points, big.values, {}), bigKind);
 }
 
 TEST(VariogramTest, fitRecoversATheoreticalModel) {

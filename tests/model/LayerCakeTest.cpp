@@ -69,7 +69,8 @@ TEST(LayerCakeTest, everyInterpolatorHonoursTheLogsAndNeverCrossesHorizons) {
 
 // Holes in pairs 5 m apart with the same collar elevation but unrelated from pair to pair
 // (nearest wins the top's LOOCV: it predicts the twin exactly) over smooth unit thicknesses
-// (kriging wins): auto picks per variable, records the choice, and keeps every invariant.
+// (kriging wins the deeper unit; linear wins unit A, whose thickness pinches out along a kink):
+// auto picks per variable, records the choice, and keeps every invariant.
 TEST(LayerCakeTest, autoChoosesPerVariableAndHonoursTheLogs) {
     test::SyntheticTruth t{500000.0, 5700000.0};
     auto set = test::syntheticSet(100, 6, t.x0, t.y0, 500.0);
@@ -95,9 +96,10 @@ TEST(LayerCakeTest, autoChoosesPerVariableAndHonoursTheLogs) {
         test::expectExactAtBoreholes(r, set);
         ASSERT_EQ(r.fits.size(), 3u);
         EXPECT_EQ(r.fits[0].chosen, InterpolatorKind::Nearest);
-        EXPECT_EQ(r.fits[1].chosen, InterpolatorKind::Kriging);
+        EXPECT_EQ(r.fits[1].chosen, InterpolatorKind::Linear);
         EXPECT_EQ(r.fits[2].chosen, InterpolatorKind::Kriging);
-        EXPECT_TRUE(r.fits[1].variogram); // the fit of the chosen kind
+        EXPECT_FALSE(r.fits[1].variogram); // the fit of the chosen kind
+        EXPECT_TRUE(r.fits[2].variogram);
         auto rs = crossValidate(set, o, kinds);
         ASSERT_EQ(rs.size(), 12u);
         for (std::size_t h = 0; h < 3; ++h) { // records by kind, then horizon

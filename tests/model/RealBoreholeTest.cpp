@@ -25,8 +25,8 @@ TEST(RealBoreholeTest, eastIndiaDockBuildsWithDefaultOptions) {
                << dataDir();
     auto set = test::readFlatCsvBoreholes(dataDir());
     ASSERT_EQ(set.holes.size(), 31u);
-    for (auto kind :
-         {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging}) {
+    for (auto kind : {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging,
+                      InterpolatorKind::Linear}) {
         LayerCakeOptions o;
         o.interpolator.kind = kind;
         auto r = buildLayerCake(set, o);
@@ -58,7 +58,7 @@ TEST(RealBoreholeTest, eastIndiaDockCrossValidates) {
                << dataDir();
     auto set = test::readFlatCsvBoreholes(dataDir());
     InterpolatorKind kinds[] = {InterpolatorKind::Nearest, InterpolatorKind::Idw,
-                                InterpolatorKind::Kriging};
+                                InterpolatorKind::Kriging, InterpolatorKind::Linear};
     auto rs = crossValidate(set, {}, kinds);
     ASSERT_FALSE(rs.empty());
     for (const auto& r : rs) {
@@ -69,8 +69,9 @@ TEST(RealBoreholeTest, eastIndiaDockCrossValidates) {
 
 // Auto picks per variable the kind with the lowest LOOCV of its horizon, greedily top-down.
 // The top surface is shared by every horizon, so no choice can beat each single kind on each
-// horizon: here idw is best for "top" (0.112 m against kriging's 0.119) but kriging's top and
-// thickness errors cancel at base:509 (0.096 m against 0.102 for the best kind on the idw top).
+// horizon: here idw is best for "top" (0.112 m against kriging's 0.119 and linear's 0.126) but
+// kriging's top and thickness errors cancel at base:509 (0.096 m against 0.102 for the best kind
+// on the idw top; linear throughout gives 0.101, as gdal_grid's linear does).
 // What holds: "top" is never worse than any kind, every horizon stays within 7 % of the best
 // single kind, and on average over the horizons auto beats each single kind.
 TEST(RealBoreholeTest, eastIndiaDockAutoIsNeverWorseThanASingleKind) {
@@ -79,37 +80,40 @@ TEST(RealBoreholeTest, eastIndiaDockAutoIsNeverWorseThanASingleKind) {
                << dataDir();
     auto set = test::readFlatCsvBoreholes(dataDir());
     InterpolatorKind kinds[] = {InterpolatorKind::Nearest, InterpolatorKind::Idw,
-                                InterpolatorKind::Kriging, InterpolatorKind::Auto};
+                                InterpolatorKind::Kriging, InterpolatorKind::Linear,
+                                InterpolatorKind::Auto};
     for (auto method : {HorizonMethod::Thickness, HorizonMethod::Depth}) {
         SCOPED_TRACE(std::string(horizonMethodName(method)));
         LayerCakeOptions o;
         o.method = method;
         auto rs = crossValidate(set, o, kinds);
-        ASSERT_EQ(rs.size() % 4, 0u);
-        auto rows = rs.size() / 4; // records by kind, then horizon
+        ASSERT_EQ(rs.size() % 5, 0u);
+        auto rows = rs.size() / 5; // records by kind, then horizon
         ASSERT_EQ(rows, 15u);
-        double mean[4] = {};
+        double mean[5] = {};
         for (std::size_t h = 0; h < rows; ++h) {
-            const auto& a = rs[3 * rows + h];
+            const auto& a = rs[4 * rows + h];
             ASSERT_EQ(a.interpolator, "auto");
             EXPECT_NE(a.chosen, "auto") << a.horizon;
             double best = INFINITY;
-            for (std::size_t k = 0; k < 4; ++k) {
+            for (std::size_t k = 0; k < 5; ++k) {
                 const auto& r = rs[k * rows + h];
                 ASSERT_EQ(r.horizon, a.horizon);
                 EXPECT_EQ(r.count, a.count) << a.horizon;
                 mean[k] += r.rmseM / double(rows);
-                if (k < 3)
+                if (k < 4)
                     best = std::min(best, r.rmseM);
             }
             if (a.horizon == "top") {
                 EXPECT_EQ(a.rmseM, best);
                 EXPECT_EQ(a.chosen, "idw");
+                // The collars alone: linear gives what gdal_grid -a linear gives on them.
+                EXPECT_NEAR(rs[3 * rows + h].rmseM, 0.126, 5e-4);
             }
             EXPECT_LE(a.rmseM, 1.07 * best) << a.horizon << " auto (" << a.chosen << ")";
         }
-        for (std::size_t k = 0; k < 3; ++k)
-            EXPECT_LT(mean[3], mean[k]) << rs[k * rows].interpolator;
+        for (std::size_t k = 0; k < 4; ++k)
+            EXPECT_LT(mean[4], mean[k]) << rs[k * rows].interpolator;
         // The model built with auto uses the same choices and keeps every invariant.
         o.interpolator.kind = InterpolatorKind::Auto;
         auto r = buildLayerCake(set, o);
@@ -118,7 +122,7 @@ TEST(RealBoreholeTest, eastIndiaDockAutoIsNeverWorseThanASingleKind) {
         // One fit per variable (top first), one record per horizon known at >= 2 holes.
         auto fits = test::fitsByHorizon(r);
         for (std::size_t h = 0; h < rows; ++h) {
-            const auto& a = rs[3 * rows + h];
+            const auto& a = rs[4 * rows + h];
             ASSERT_TRUE(fits.count(a.horizon)) << a.horizon;
             const auto& f = *fits.at(a.horizon);
             EXPECT_NE(f.chosen, InterpolatorKind::Auto) << f.variable;
@@ -134,6 +138,9 @@ TEST(RealBoreholeTest, eastIndiaDockAutoIsNeverWorseThanASingleKind) {
 // Against auto without that choice (the previous bench run, out/bench/gdal_compare, 3 decimals)
 // no horizon is worse, and auto is now clearly below gdal_grid's best method per horizon on 13
 // of 15 (not on top and base:509, within 1 mm of it); it was 10 (thickness) and 11 (depth).
+// Linear among auto's kinds keeps that count at 13 (on the idw top no kind reaches gdal's
+// 0.101 at base:509) but wins base:105, base:502 and base:403 (0.120, 6.184 and 6.521 m,
+// against 0.120-0.125, 6.48-6.66 and 7.03-7.11 m before), whatever options.method says.
 TEST(RealBoreholeTest, eastIndiaDockAutoChoosesThicknessOrDepthPerUnit) {
     if (!std::filesystem::exists(dataDir() + "/collars.csv"))
         FAIL() << "the real test data (shared/data/real beside the checkout) is missing: expected "
@@ -156,10 +163,11 @@ TEST(RealBoreholeTest, eastIndiaDockAutoChoosesThicknessOrDepthPerUnit) {
         o.method = method;
         auto rs = crossValidate(set, o, kinds);
         ASSERT_EQ(rs.size(), previous.size());
-        std::map<std::string, std::string> chose;
+        std::map<std::string, std::string> chose, kind;
         std::size_t notWorse = 0, belowGdal = 0;
         for (const auto& a : rs) {
             chose[a.horizon] = a.method;
+            kind[a.horizon] = a.chosen;
             const auto& p = previous.at(a.horizon);
             notWorse += a.rmseM <= p[method == HorizonMethod::Depth] + 5e-4;
             belowGdal += a.rmseM < p[2] - 5e-4;
@@ -172,6 +180,10 @@ TEST(RealBoreholeTest, eastIndiaDockAutoChoosesThicknessOrDepthPerUnit) {
         EXPECT_EQ(chose["base:105"], "thickness");
         EXPECT_EQ(chose["base:404"], "depth");
         EXPECT_EQ(chose["base:201"], "depth");
+        EXPECT_EQ(kind["top"], "idw");
+        EXPECT_EQ(kind["base:509"], "idw");
+        for (const char* h : {"base:105", "base:502", "base:403"})
+            EXPECT_EQ(kind[h], "linear") << h;
         // The model uses the same choices, each variable named by its method, and keeps every
         // invariant with thicknesses and depths mixed.
         o.interpolator.kind = InterpolatorKind::Auto;

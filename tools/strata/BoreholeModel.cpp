@@ -25,10 +25,11 @@ void declareBoreholeOptions(CLI::App& app, BoreholeArgs& a) {
                    "cell)")->check(CLI::NonNegativeNumber)->group(group);
     app.add_option("--z-base", a.zBaseM, "base of the model, metres above datum (default the "
                    "deepest logged depth)")->group(group);
-    app.add_option("--interp", a.interp, "interpolator: nearest, idw, kriging or auto (per variable "
-                   "the one with the lowest leave-one-out error; several "
-                   "allowed; the first builds the model)")
-        ->check(CLI::IsMember({"nearest", "idw", "kriging", "auto"}))->group(group);
+    app.add_option("--interp", a.interp,
+                   "interpolator: nearest, idw, kriging, linear (Delaunay) or auto (per variable "
+                   "the one with the lowest leave-one-out error); several allowed, the first "
+                   "builds the model")
+        ->check(CLI::IsMember({"nearest", "idw", "kriging", "linear", "auto"}))->group(group);
     app.add_option("--horizons", a.horizons, "what is interpolated below the top surface: "
                    "thickness (each unit's thickness, the default) or depth (each unit's base "
                    "below the top, from the holes that reach it)")

@@ -1,31 +1,51 @@
 #pragma once
 /// @file ScatterInterpolator.hpp
 /// @brief Interpolation of scattered 2-D data (thickness or elevation at boreholes): nearest
-/// neighbour, inverse distance weighting and ordinary kriging, all on one k-d tree.
+/// neighbour, inverse distance weighting, ordinary kriging (all on one k-d tree) and linear
+/// interpolation on a Delaunay triangulation.
 
 #include "strata/model/KdTree.hpp"
 #include "strata/model/Variogram.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string_view>
 #include <vector>
 
 namespace strata::model {
 
+namespace detail {
+class DelaunayTriangulation;
+}
+
 /// Interpolation method.
 enum class InterpolatorKind {
     Nearest, ///< value of the nearest point: exact, discontinuous, O(log n) per query
     Idw,     ///< inverse distance weighting over the k nearest within the search radius
     Kriging, ///< ordinary kriging over the k nearest with a variogram fitted to the data
-    /// Per variable, whichever of the three has the lowest leave-one-out RMSE (ties to the
-    /// simpler: nearest, then IDW, then kriging); see chooseInterpolator and buildLayerCake.
+    /// Barycentric interpolation in the Delaunay triangle containing the query (gdal_grid's
+    /// `-a linear`); outside the convex hull (and for fewer than 3 distinct or collinear
+    /// points) the value of the nearest data point. Exact at data points, continuous inside
+    /// the hull. Duplicate positions are collapsed: the lowest index gives the value there,
+    /// as nearest does. Neighbours and search radius do not apply. Build O(n^2) (naive
+    /// Bowyer-Watson), query O(1) on average.
+    Linear,
+    /// Per variable, whichever kind has the lowest leave-one-out RMSE (ties to the one tried
+    /// first: nearest, IDW, kriging, then linear, which is tried only for at most
+    /// kLinearAutoMaxPoints points); see chooseInterpolator and buildLayerCake.
     Auto,
 };
 
-/// Lower-case name of a method: "nearest", "idw", "kriging", "auto".
+/// Auto tries linear only for variables with at most this many points: its triangulation is
+/// built in O(n^2) once per variable and kind tried (leave-one-out itself re-triangulates only
+/// the held-out point's neighbours, O(1) per fold on average).
+inline constexpr std::size_t kLinearAutoMaxPoints = 2000;
+
+/// Lower-case name of a method: "nearest", "idw", "kriging", "linear", "auto".
 std::string_view interpolatorName(InterpolatorKind kind);
-/// The method named "nearest", "idw", "kriging" or "auto" (case-sensitive), or nothing.
+/// The method named "nearest", "idw", "kriging", "linear" or "auto" (case-sensitive), or
+/// nothing.
 std::optional<InterpolatorKind> parseInterpolatorKind(std::string_view name);
 
 /// How to interpolate.
@@ -42,7 +62,8 @@ struct InterpolatorOptions {
 /// Interpolates one variable given at scattered points. Built once (k-d tree, variogram fit),
 /// then queried from any number of threads. Points are in metres relative to a local origin.
 ///
-/// Exactness: nearest and IDW return the data value at a data point (distance below 1e-9 m);
+/// Exactness: nearest, IDW and linear return the data value at a data point (distance below
+/// 1e-9 m);
 /// kriging does too (gamma(0) = 0, the nugget acts just above 0). Callers that predict at cell
 /// centres enforce exactness at data cells themselves.
 ///
@@ -70,7 +91,9 @@ class ScatterInterpolator {
     /// plus O(k) (IDW) or O(k^3) (kriging).
     double predict(double x, double y) const { return predictExcluding(x, y, KdTree::kNoExclude); }
     /// Value at (x, y) as if point `exclude` were not in the data (leave-one-out); NaN if it was
-    /// the only point.
+    /// the only point. Linear answers from the triangulation without that point: where the
+    /// query lies in a triangle touching it, the triangle comes from the Delaunay
+    /// triangulation of its neighbours (the same as re-triangulating all the others there).
     double predictExcluding(double x, double y, std::uint32_t exclude) const;
 
     /// Number of data points.
@@ -87,12 +110,18 @@ class ScatterInterpolator {
   private:
     double idw(double x, double y, const std::vector<Neighbour>& near) const;
     double krige(double x, double y, const std::vector<Neighbour>& near) const;
+    double linear(double x, double y, std::uint32_t exclude, double nearestValue) const;
 
     KdTree m_tree;
     std::vector<double> m_values;
     InterpolatorOptions m_options;
     std::optional<Variogram> m_variogram;
     bool m_isConstant = false;
+    // Linear only: the points, the triangulation of one point per position, and for each
+    // position kept its next duplicate (kNoExclude if none), used when it is held out.
+    std::vector<Point2> m_points;
+    std::shared_ptr<const detail::DelaunayTriangulation> m_triangulation;
+    std::vector<std::uint32_t> m_twin;
 };
 
 /// Leave-one-out RMSE of one kind (not Auto) on the points themselves, metres (units of the
@@ -100,11 +129,11 @@ class ScatterInterpolator {
 double leaveOneOutRmse(const std::vector<Point2>& points, const std::vector<double>& values,
                        const InterpolatorOptions& options);
 
-/// The kind among nearest, IDW and kriging with the lowest leave-one-out RMSE on the points
-/// (options.kind is ignored). Ties, and sets too small to tell (< 2 points), go to the simpler
-/// method (nearest, then IDW, then kriging): it costs less and is no worse on these data. The
-/// choice sees every point, so its LOOCV is slightly optimistic. Cost: three LOOCV passes,
-/// O(n (log n + k^3)) plus the variogram fit.
+/// The kind among nearest, IDW, kriging and (for at most kLinearAutoMaxPoints points) linear
+/// with the lowest leave-one-out RMSE on the points (options.kind is ignored). Ties, and sets
+/// too small to tell (< 2 points), go to the kind tried first (nearest, then IDW, kriging,
+/// linear). The choice sees every point, so its LOOCV is slightly optimistic. Cost: three or
+/// four LOOCV passes, O(n (log n + k^3)) plus the variogram fit and the O(n^2) triangulation.
 InterpolatorKind chooseInterpolator(const std::vector<Point2>& points,
                                     const std::vector<double>& values,
                                     const InterpolatorOptions& options);
