@@ -13,17 +13,10 @@
 using namespace strata;
 using namespace strata::model;
 using strata::model::test::hole;
+using strata::model::test::kAll;
+using strata::model::test::optionsFor;
 
 namespace {
-constexpr InterpolatorKind kAll[] = {InterpolatorKind::Nearest, InterpolatorKind::Idw,
-                                     InterpolatorKind::Kriging};
-
-LayerCakeOptions optionsFor(InterpolatorKind kind, double cellM) {
-    LayerCakeOptions o;
-    o.cellSizeM = cellM;
-    o.interpolator.kind = kind;
-    return o;
-}
 
 std::size_t countKind(const LayerCakeResult& r, WarningKind kind) {
     return std::size_t(std::count_if(r.warnings.begin(), r.warnings.end(),

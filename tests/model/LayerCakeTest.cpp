@@ -13,17 +13,10 @@
 using namespace strata;
 using namespace strata::model;
 using strata::model::test::hole;
+using strata::model::test::kAll;
+using strata::model::test::optionsFor;
 
 namespace {
-constexpr InterpolatorKind kAll[] = {InterpolatorKind::Nearest, InterpolatorKind::Idw,
-                                     InterpolatorKind::Kriging};
-
-LayerCakeOptions optionsFor(InterpolatorKind kind, double cellM) {
-    LayerCakeOptions o;
-    o.cellSizeM = cellM;
-    o.interpolator.kind = kind;
-    return o;
-}
 
 // Height of the top of the highest interval of material `id` in a stack, metres above z_base.
 std::optional<float> topOf(const StackView& s, MaterialId id) {

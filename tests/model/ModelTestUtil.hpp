@@ -13,6 +13,18 @@
 
 namespace strata::model::test {
 
+/// The three fixed interpolators, simplest first.
+inline constexpr InterpolatorKind kAll[] = {InterpolatorKind::Nearest, InterpolatorKind::Idw,
+                                            InterpolatorKind::Kriging};
+
+/// Default layer-cake options with one interpolator and a cell size in metres.
+inline LayerCakeOptions optionsFor(InterpolatorKind kind, double cellM) {
+    LayerCakeOptions o;
+    o.cellSizeM = cellM;
+    o.interpolator.kind = kind;
+    return o;
+}
+
 /// Every stack valid and canonical, and outside borehole cells the materials strictly follow
 /// the column downwards (ids 1.. top to bottom): no horizon crosses another.
 inline void expectHorizonsNeverCross(const LayerCakeResult& r) {
