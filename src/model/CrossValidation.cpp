@@ -41,35 +41,35 @@ struct ErrorSum {
     double rmse() const { return count ? std::sqrt(sum2 / double(count)) : NAN; }
 };
 
-constexpr InterpolatorKind kSingleKinds[] = {InterpolatorKind::Nearest, InterpolatorKind::Idw,
-                                             InterpolatorKind::Kriging, InterpolatorKind::Linear};
-
-// The kinds tried for a variable of `points` points: the one asked for, or (auto) all four
-// (linear only up to kLinearAutoMaxPoints), simplest first so that a strict comparison leaves
-// ties with the kind tried first.
-std::span<const InterpolatorKind> candidates(const InterpolatorKind& kind, std::size_t points) {
+// The kinds tried for a variable of `points` points: the one asked for, or (auto) those of
+// autoCandidates, simplest first so that a strict comparison leaves ties with the kind tried
+// first.
+std::vector<InterpolatorKind> candidates(InterpolatorKind kind, std::size_t points) {
     if (kind == InterpolatorKind::Auto)
-        return std::span<const InterpolatorKind>(kSingleKinds)
-            .first(points <= kLinearAutoMaxPoints ? 4 : 3);
-    return {&kind, 1};
+        return autoCandidates(points);
+    return {kind};
 }
 
-// The formulations tried for a unit's base: options.method, or (auto) also the other one, the
-// given one first so that ties stay with it.
+// The formulations tried for a unit's base: options.method, or (auto) all three, the given one
+// first so that ties stay with it.
 std::vector<HorizonMethod> methodCandidates(const LayerCakeOptions& options) {
     auto m = options.method;
     if (options.interpolator.kind != InterpolatorKind::Auto)
         return {m};
-    return {m, m == HorizonMethod::Thickness ? HorizonMethod::Depth : HorizonMethod::Thickness};
+    std::vector<HorizonMethod> out{m};
+    for (auto other : {HorizonMethod::Thickness, HorizonMethod::Depth, HorizonMethod::Elevation})
+        if (other != m)
+            out.push_back(other);
+    return out;
 }
 
 // True if `e` beats `best` (none yet = nullptr): a lower RMSE, strictly.
 bool beats(const ErrorSum& e, const ErrorSum* best) { return !best || e.rmse() < best->rmse(); }
 
 // LOOCV of every horizon, each variable interpolated with options.interpolator.kind and
-// options.method, or (auto) greedily top-down with the kind and method (thickness or depth of
-// the unit's base) that give its horizon the lowest LOOCV RMSE given the choices above; the
-// stacking (clamps included) is exactly buildLayerCake's.
+// options.method, or (auto) greedily top-down with the kind and method (thickness, depth or
+// elevation of the unit's base) that give its horizon the lowest LOOCV RMSE given the choices
+// above; the stacking (clamps included) is exactly buildLayerCake's.
 detail::KindChoice evaluate(const detail::PreparedData& d, const LayerCakeOptions& options,
                             std::vector<ErrorSum>* errors) {
     auto kind = options.interpolator.kind;
@@ -93,7 +93,7 @@ detail::KindChoice evaluate(const detail::PreparedData& d, const LayerCakeOption
         // interpolation only fills its holes, so auto picks it by its own LOOCV.
         if (kind == InterpolatorKind::Auto) {
             topChoice = chooseInterpolator(topVar.points, topVar.values, io);
-            topKinds = {&topChoice, 1};
+            topKinds = {topChoice};
         }
     }
     // top0[h]: the surface elevation predicted at hole h, NaN where there is none.
@@ -147,7 +147,8 @@ detail::KindChoice evaluate(const detail::PreparedData& d, const LayerCakeOption
                     const auto& p = d.holes[h];
                     if (!alive[h] || !p.picks.isKnown(k) || !std::isfinite(pred[h]))
                         continue;
-                    double z = std::max(d.zBase, top0[h] - detail::stepDown(m, depth[h], pred[h]));
+                    double z = std::max(d.zBase,
+                                        top0[h] - detail::stepDown(m, depth[h], pred[h], top0[h]));
                     e.add(z - (p.hole->collarZ - p.picks.baseDepthM(k)));
                 }
                 if (beats(e, first ? nullptr : &err[k + 1])) {
@@ -162,7 +163,7 @@ detail::KindChoice evaluate(const detail::PreparedData& d, const LayerCakeOption
             if (!alive[h] || !d.holes[h].picks.isKnown(k) || !std::isfinite(bestPred[h]))
                 alive[h] = false;
             else
-                depth[h] = detail::stepDown(out.methods[k + 1], depth[h], bestPred[h]);
+                depth[h] = detail::stepDown(out.methods[k + 1], depth[h], bestPred[h], top0[h]);
         }
         out.seconds[k + 1] = secondsSince(t1);
     }

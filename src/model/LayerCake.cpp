@@ -59,7 +59,7 @@ struct Cake {
         for (std::size_t k = 0; k + 1 < K; ++k) {
             double next = depth; // a unit no hole reaches has no thickness
             if (unit[k])
-                next = detail::stepDown(method[k], depth, unit[k]->predict(x, y));
+                next = detail::stepDown(method[k], depth, unit[k]->predict(x, y), top0);
             if (hole && hole->picks.isKnown(k))
                 next = hole->picks.baseDepthM(k);
             else if (hole && std::int64_t(k) == hole->picks.deepestUnit)
@@ -133,7 +133,15 @@ Cake makeCake(const PreparedData& d, const LayerCakeOptions& options,
 } // namespace
 
 std::string_view horizonMethodName(HorizonMethod method) {
-    return method == HorizonMethod::Depth ? "depth" : "thickness";
+    switch (method) {
+    case HorizonMethod::Thickness:
+        return "thickness";
+    case HorizonMethod::Depth:
+        return "depth";
+    case HorizonMethod::Elevation:
+        return "elevation";
+    }
+    return "?";
 }
 
 Grid2D gridForBoreholes(const field::BoreholeSet& set, double cellSizeM, double marginM) {

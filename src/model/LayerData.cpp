@@ -217,8 +217,7 @@ VariableData topData(const PreparedData& data) {
 
 VariableData horizonData(const PreparedData& data, std::size_t unit, HorizonMethod method) {
     VariableData v;
-    bool depth = method == HorizonMethod::Depth;
-    v.name = std::string(depth ? "depth:" : "thickness:") + data.column.units[unit];
+    v.name = std::string(horizonMethodName(method)) + ":" + data.column.units[unit];
     auto collect = [&](bool lowerBounds) {
         for (std::size_t k = 0; k < data.holes.size(); ++k) {
             const auto& p = data.holes[k].picks;
@@ -226,9 +225,11 @@ VariableData horizonData(const PreparedData& data, std::size_t unit, HorizonMeth
             if (!use)
                 continue;
             v.points.push_back(data.holes[k].rel);
-            v.values.push_back(!depth        ? p.thicknessM[unit]
-                               : lowerBounds ? p.bottomDepthM
-                                             : p.baseDepthM(unit));
+            double depth = lowerBounds ? p.bottomDepthM : p.baseDepthM(unit);
+            const auto& collar = data.holes[k].hole->collarZ;
+            v.values.push_back(method == HorizonMethod::Thickness ? p.thicknessM[unit]
+                               : method == HorizonMethod::Depth   ? depth
+                                                                  : collar - depth);
             v.hole.push_back(std::uint32_t(k));
         }
     };

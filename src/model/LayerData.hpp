@@ -25,7 +25,7 @@ struct PreparedHole {
 
 /// Scattered values of one variable: the holes that give it and their values.
 struct VariableData {
-    std::string name;                // "top", "thickness:CODE" or "depth:CODE"
+    std::string name;                // "top", "thickness:CODE", "depth:CODE", "elevation:CODE"
     std::vector<Point2> points;      // relative to the grid origin
     std::vector<double> values;      // metres (elevation, thickness or depth)
     std::vector<std::uint32_t> hole; // index into PreparedData::holes
@@ -50,7 +50,8 @@ PreparedData prepare(const field::BoreholeSet& set, const LayerCakeOptions& opti
 /// Collar elevations of every kept hole.
 VariableData topData(const PreparedData& data);
 
-/// Thickness of column unit k (or the depth of its base below the collar): holes that pass
+/// Thickness of column unit k (or the depth of its base below the collar, or its elevation):
+/// holes that pass
 /// through it, or (if none) the minima of the holes ending in it; empty if no hole reaches it.
 VariableData horizonData(const PreparedData& data, std::size_t k, HorizonMethod method);
 
@@ -67,11 +68,19 @@ struct KindChoice {
 /// (see CrossValidation.cpp).
 KindChoice chooseKinds(const PreparedData& data, const LayerCakeOptions& options);
 
-/// Depth of the base of unit k below the top, metres, from the one above (`aboveM`) and the
-/// interpolated thickness or depth: the one clamping rule of builder and cross-validation.
-inline double stepDown(HorizonMethod method, double aboveM, double predictedM) {
-    return method == HorizonMethod::Thickness ? aboveM + std::max(0.0, predictedM)
-                                              : std::max(aboveM, predictedM);
+/// Depth of the base of unit k below the top (at elevation `topM`), metres, from the one above
+/// (`aboveM`) and the interpolated thickness, depth or elevation: the one clamping rule of
+/// builder and cross-validation.
+inline double stepDown(HorizonMethod method, double aboveM, double predictedM, double topM) {
+    switch (method) {
+    case HorizonMethod::Thickness:
+        return aboveM + std::max(0.0, predictedM);
+    case HorizonMethod::Depth:
+        return std::max(aboveM, predictedM);
+    case HorizonMethod::Elevation:
+        break;
+    }
+    return std::max(aboveM, topM - predictedM);
 }
 
 } // namespace strata::model::detail

@@ -21,6 +21,8 @@ std::string_view interpolatorName(InterpolatorKind kind) {
         return "kriging";
     case InterpolatorKind::Linear:
         return "linear";
+    case InterpolatorKind::UniversalKriging:
+        return "universal-kriging";
     case InterpolatorKind::Auto:
         return "auto";
     }
@@ -29,7 +31,8 @@ std::string_view interpolatorName(InterpolatorKind kind) {
 
 std::optional<InterpolatorKind> parseInterpolatorKind(std::string_view name) {
     for (auto k : {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging,
-                   InterpolatorKind::Linear, InterpolatorKind::Auto})
+                   InterpolatorKind::Linear, InterpolatorKind::UniversalKriging,
+                   InterpolatorKind::Auto})
         if (interpolatorName(k) == name)
             return k;
     return std::nullopt;
@@ -76,6 +79,50 @@ bool solveInPlace(std::vector<double>& a, std::vector<double>& b, std::size_t m,
     }
     return true;
 }
+
+// Residuals of the least-squares plane z = a + b x + c y through the points (of the mean
+// where the points are fewer than 3 or collinear): what universal kriging's variogram sees.
+std::vector<double> planeResiduals(const std::vector<Point2>& points,
+                                   const std::vector<double>& values) {
+    auto n = double(points.size());
+    double mx = 0, my = 0, mz = 0;
+    for (std::size_t i = 0; i < points.size(); ++i)
+        mx += points[i].x, my += points[i].y, mz += values[i];
+    mx /= n, my /= n, mz /= n;
+    double sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        double dx = points[i].x - mx, dy = points[i].y - my, dz = values[i] - mz;
+        sxx += dx * dx, sxy += dx * dy, syy += dy * dy, sxz += dx * dz, syz += dy * dz;
+    }
+    double det = sxx * syy - sxy * sxy;
+    double b = 0, c = 0;
+    if (det > 1e-9 * (sxx + syy) * (sxx + syy)) // not collinear
+        b = (sxz * syy - syz * sxy) / det, c = (syz * sxx - sxz * sxy) / det;
+    std::vector<double> r(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+        r[i] = values[i] - mz - b * (points[i].x - mx) - c * (points[i].y - my);
+    return r;
+}
+
+// True if the neighbours span a plane well enough to estimate a linear drift from them: at
+// least 3, and the smaller principal spread at least 1e-3 of the larger (a scale-free test).
+bool spreadsInTwoDimensions(const KdTree& tree, const std::vector<Neighbour>& near) {
+    if (near.size() < 3)
+        return false;
+    double mx = 0, my = 0;
+    for (const auto& n : near)
+        mx += tree.point(n.index).x, my += tree.point(n.index).y;
+    mx /= double(near.size()), my /= double(near.size());
+    double sxx = 0, sxy = 0, syy = 0;
+    for (const auto& n : near) {
+        double dx = tree.point(n.index).x - mx, dy = tree.point(n.index).y - my;
+        sxx += dx * dx, sxy += dx * dy, syy += dy * dy;
+    }
+    double tr = sxx + syy, det = sxx * syy - sxy * sxy;
+    double disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+    double big = 0.5 * tr + disc, small = 0.5 * tr - disc;
+    return big > 0.0 && small > 1e-6 * big; // eigenvalues of the spread, squared lengths
+}
 } // namespace
 
 ScatterInterpolator::ScatterInterpolator(std::vector<Point2> points, std::vector<double> values,
@@ -96,6 +143,7 @@ ScatterInterpolator::ScatterInterpolator(std::vector<Point2> points, std::vector
         throw ValueError("interpolator: search radius " + std::to_string(options.searchRadiusM) +
                          " m is not >= 0");
     m_options.neighbours = std::max<std::uint32_t>(options.neighbours, 1);
+    m_options.driftNeighbours = std::max<std::uint32_t>(options.driftNeighbours, 1);
     if (options.kind == InterpolatorKind::Auto)
         m_options.kind = chooseInterpolator(points, m_values, m_options);
     auto [lo, hi] = std::minmax_element(m_values.begin(), m_values.end());
@@ -104,6 +152,17 @@ ScatterInterpolator::ScatterInterpolator(std::vector<Point2> points, std::vector
         VariogramOptions vo;
         vo.model = options.variogram;
         m_variogram = fitVariogram(points, m_values, vo);
+    }
+    if (m_options.kind == InterpolatorKind::UniversalKriging && !m_isConstant) {
+        VariogramOptions vo;
+        vo.model = options.variogram;
+        m_variogram = fitVariogram(points, planeResiduals(points, m_values), vo);
+        if (!(m_variogram->sill() > 0.0)) { // the data are a plane: any variogram reproduces it
+            auto fallback = fitVariogram(points, m_values, vo);
+            m_variogram = fallback.sill() > 0.0
+                              ? fallback
+                              : Variogram{VariogramModel::Exponential, 0.0, 1.0, 1.0, 0.0, true};
+        }
     }
     if (m_options.kind == InterpolatorKind::Linear && !m_isConstant) {
         // One vertex per position: the lowest index there; its next duplicate takes over when
@@ -141,7 +200,8 @@ double ScatterInterpolator::predictExcluding(double x, double y, std::uint32_t e
     if (m_options.kind == InterpolatorKind::Nearest || m_options.kind == InterpolatorKind::Linear) {
         q.k = 1;
     } else {
-        q.k = m_options.neighbours;
+        q.k = m_options.kind == InterpolatorKind::UniversalKriging ? m_options.driftNeighbours
+                                                                   : m_options.neighbours;
         if (m_options.searchRadiusM > 0.0)
             q.maxDistM = m_options.searchRadiusM;
     }
@@ -160,7 +220,9 @@ double ScatterInterpolator::predictExcluding(double x, double y, std::uint32_t e
     if (near.size() == 1)
         return m_values[near.front().index];
     if (m_options.kind == InterpolatorKind::Kriging)
-        return krige(x, y, near);
+        return krige(x, y, near, false);
+    if (m_options.kind == InterpolatorKind::UniversalKriging)
+        return krige(x, y, near, spreadsInTwoDimensions(m_tree, near));
     return idw(x, y, near);
 }
 
@@ -202,15 +264,19 @@ double ScatterInterpolator::idw(double, double, const std::vector<Neighbour>& ne
     return swz / sw;
 }
 
-double ScatterInterpolator::krige(double x, double y, const std::vector<Neighbour>& near) const {
+double ScatterInterpolator::krige(double x, double y, const std::vector<Neighbour>& near,
+                                  bool drift) const {
     const auto& vg = *m_variogram;
     double sill = vg.sill();
     if (!(sill > 0.0))
         return idw(x, y, near);
-    std::size_t n = near.size(), m = n + 1;
+    // Unknowns: n weights, then one Lagrange multiplier per drift term (1, and with a drift
+    // the x and y offsets from the query, scaled by the farthest neighbour to order 1).
+    std::size_t n = near.size(), terms = drift ? 3 : 1, m = n + terms;
+    double scale = std::sqrt(near.back().dist2);
     thread_local std::vector<double> a, b, base;
     base.assign(m * m, 0.0);
-    // Covariances divided by the sill: entries of order 1 next to the Lagrange row of ones.
+    // Covariances divided by the sill: entries of order 1 next to the drift rows.
     for (std::size_t i = 0; i < n; ++i) {
         const auto& pi = m_tree.point(near[i].index);
         base[i * m + i] = 1.0;
@@ -220,10 +286,16 @@ double ScatterInterpolator::krige(double x, double y, const std::vector<Neighbou
             base[i * m + j] = base[j * m + i] = c;
         }
         base[i * m + n] = base[n * m + i] = 1.0;
+        if (drift) {
+            double fx = (pi.x - x) / scale, fy = (pi.y - y) / scale;
+            base[i * m + n + 1] = base[(n + 1) * m + i] = fx;
+            base[i * m + n + 2] = base[(n + 2) * m + i] = fy;
+        }
     }
     for (double ridge : {1e-10, 1e-6, 1e-3}) {
         a = base;
-        b.assign(m, 1.0);
+        b.assign(m, 0.0);
+        b[n] = 1.0; // the weights sum to 1; the drift at the query is (0, 0)
         for (std::size_t i = 0; i < n; ++i) {
             a[i * m + i] += ridge;
             b[i] = vg.covariance(std::sqrt(near[i].dist2)) / sill;
@@ -236,7 +308,7 @@ double ScatterInterpolator::krige(double x, double y, const std::vector<Neighbou
         if (std::isfinite(z))
             return z;
     }
-    return idw(x, y, near);
+    return drift ? krige(x, y, near, false) : idw(x, y, near);
 }
 
 double leaveOneOutRmse(const std::vector<Point2>& points, const std::vector<double>& values,
@@ -258,15 +330,21 @@ double leaveOneOutRmse(const std::vector<Point2>& points, const std::vector<doub
     return std::sqrt(sum2 / double(n));
 }
 
+std::vector<InterpolatorKind> autoCandidates(std::size_t points) {
+    std::vector<InterpolatorKind> out{InterpolatorKind::Nearest, InterpolatorKind::Idw,
+                                      InterpolatorKind::Kriging};
+    if (points <= kLinearAutoMaxPoints)
+        out.push_back(InterpolatorKind::Linear);
+    out.push_back(InterpolatorKind::UniversalKriging);
+    return out;
+}
+
 InterpolatorKind chooseInterpolator(const std::vector<Point2>& points,
                                     const std::vector<double>& values,
                                     const InterpolatorOptions& options) {
     auto best = InterpolatorKind::Nearest;
     double bestRmse = std::numeric_limits<double>::infinity();
-    for (auto kind : {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging,
-                      InterpolatorKind::Linear}) {
-        if (kind == InterpolatorKind::Linear && points.size() > kLinearAutoMaxPoints)
-            continue;
+    for (auto kind : autoCandidates(points.size())) {
         auto o = options;
         o.kind = kind;
         double r = leaveOneOutRmse(points, values, o);

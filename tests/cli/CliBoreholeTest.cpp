@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <set>
 
 using namespace strata;
@@ -56,6 +57,36 @@ TEST(CliBoreholeTest, reportGivesLoocvErrorAndTimePerInterpolatorAndHorizon) {
         EXPECT_GE(rec.at("seconds").get<double>(), 0.0);
     }
     EXPECT_EQ(kinds, (std::set<std::string>{"kriging", "idw", "nearest"}));
+}
+
+// The real site through the command line: auto's report names per horizon the kind and the
+// method it took (universal kriging for the ground, the elevation of the made ground's base),
+// --horizons elevation and --interp universal-kriging are accepted, a misspelt one is not.
+TEST(CliBoreholeTest, autoReportNamesTheKindAndMethodOfEveryHorizon) {
+    TempDir dir("cli_auto");
+    auto ags = realData("ags4_london_east_india_dock") / "east_india_dock.ags";
+    auto r = strataCli("convert -q " + q(ags) + " " + q(dir / "m.nc") +
+                       " --cell 10 --interp auto --interp universal-kriging --horizons elevation"
+                       " --report-json " + q(dir / "r.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto j = nlohmann::json::parse(readFile(dir / "r.json"));
+    std::map<std::string, nlohmann::json> autoRows;
+    std::size_t uk = 0;
+    for (const auto& rec : j) {
+        if (rec.at("interpolator") == "auto")
+            autoRows[rec.at("horizon").get<std::string>()] = rec;
+        else
+            uk += rec.at("interpolator") == "universal-kriging";
+    }
+    EXPECT_EQ(autoRows.size(), 15u);
+    EXPECT_EQ(uk, 15u);
+    EXPECT_EQ(autoRows.at("top").at("chosen"), "universal-kriging");
+    EXPECT_EQ(autoRows.at("base:509").at("method"), "elevation");
+    EXPECT_TRUE(io::readStackNetcdf(dir / "m.nc").cellCount() > 0);
+    auto bad = strataCli("convert -q " + q(ags) + " " + q(dir / "n.nc") + " --horizons height");
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("--horizons"), std::string::npos) << bad.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "n.nc"));
 }
 
 TEST(CliBoreholeTest, strictOrderTurnsContradictionsIntoAnError) {

@@ -11,7 +11,7 @@ using namespace strata::model;
 
 namespace {
 constexpr InterpolatorKind kAll[] = {InterpolatorKind::Nearest, InterpolatorKind::Idw,
-                                     InterpolatorKind::Kriging};
+                                     InterpolatorKind::Kriging, InterpolatorKind::UniversalKriging};
 
 const CrossValidationRecord& find(const std::vector<CrossValidationRecord>& rs,
                                   const std::string& interp, const std::string& horizon) {
@@ -27,7 +27,7 @@ TEST(CrossValidationTest, oneRecordPerInterpolatorAndHorizon) {
     LayerCakeOptions o;
     o.cellSizeM = 5.0;
     auto rs = crossValidate(set, o, kAll);
-    ASSERT_EQ(rs.size(), 9u);
+    ASSERT_EQ(rs.size(), 3 * std::size(kAll));
     for (auto kind : kAll)
         for (std::string h : {"top", "base:A", "base:B"}) {
             const auto& r = find(rs, std::string(interpolatorName(kind)), h);

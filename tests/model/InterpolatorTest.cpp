@@ -13,7 +13,7 @@ using namespace strata::model;
 
 namespace {
 constexpr InterpolatorKind kAll[] = {InterpolatorKind::Nearest, InterpolatorKind::Idw,
-                                     InterpolatorKind::Kriging};
+                                     InterpolatorKind::Kriging, InterpolatorKind::UniversalKriging};
 
 double smooth(double x, double y) { return 5.0 + 0.01 * x + 2.0 * std::sin(y / 150.0); }
 
@@ -169,20 +169,22 @@ TEST(InterpolatorTest, autoPicksTheKindWithTheLowestLeaveOneOutError) {
         pairs.values.push_back(z), pairs.values.push_back(z);
     }
     for (const auto* d : {&pairs, &smoothData}) {
-        double rmse[3];
-        for (std::size_t k = 0; k < 3; ++k)
-            rmse[k] = leaveOneOutRmse(d->points, d->values, opts(kAll[k]));
-        auto best = std::size_t(std::min_element(rmse, rmse + 3) - rmse);
+        auto kinds = autoCandidates(d->points.size());
+        std::vector<double> rmse;
+        for (auto kind : kinds)
+            rmse.push_back(leaveOneOutRmse(d->points, d->values, opts(kind)));
+        auto best = std::size_t(std::min_element(rmse.begin(), rmse.end()) - rmse.begin());
         auto chosen = chooseInterpolator(d->points, d->values, opts(InterpolatorKind::Idw));
-        EXPECT_EQ(chosen, kAll[best]);
+        EXPECT_EQ(chosen, kinds[best]);
         ScatterInterpolator s(d->points, d->values, opts(InterpolatorKind::Auto));
         EXPECT_EQ(s.options().kind, chosen);
         EXPECT_DOUBLE_EQ(s.predict(d->points[3].x, d->points[3].y), d->values[3]); // exact
     }
     EXPECT_EQ(leaveOneOutRmse(pairs.points, pairs.values, opts(InterpolatorKind::Nearest)), 0.0);
     EXPECT_EQ(chooseInterpolator(pairs.points, pairs.values, {}), InterpolatorKind::Nearest);
+    // The smooth surface rises 0.01 m per metre eastwards: kriging with that drift wins.
     EXPECT_EQ(chooseInterpolator(smoothData.points, smoothData.values, {}),
-              InterpolatorKind::Kriging);
+              InterpolatorKind::UniversalKriging);
     // Constant data and a single point cannot tell the kinds apart: the simplest is kept.
     std::vector<double> flat(pairs.values.size(), 4.0);
     EXPECT_EQ(chooseInterpolator(pairs.points, flat, {}), InterpolatorKind::Nearest);
@@ -299,8 +301,9 @@ TEST(LinearInterpolatorTest, leaveOneOutEqualsRebuildingWithoutThePoint) {
 
 // A plane sampled inside a square frame of points (held-out hull points lie on its straight
 // edges, each corner has a twin 0.5 m inside): linear's leave-one-out error is that of the
-// corners only, well below kriging's, so auto takes linear, tried last.
-TEST(LinearInterpolatorTest, autoTriesLinearLastAndOnlyForAtMost2000Points) {
+// corners only, well below kriging's. Universal kriging reproduces the plane everywhere (its
+// drift is the plane), corners included, so auto takes it (tried last).
+TEST(LinearInterpolatorTest, autoTriesLinearOnlyForAtMost2000Points) {
     auto framedPlane = [](std::size_t n, std::uint64_t seed) {
         auto d = sample(n, seed);
         for (int k = 0; k < 20; ++k)
@@ -316,30 +319,90 @@ TEST(LinearInterpolatorTest, autoTriesLinearLastAndOnlyForAtMost2000Points) {
         return d;
     };
     auto d = framedPlane(300, 8);
-    double rmse[4];
-    for (std::size_t k = 0; k < 4; ++k) {
-        auto kind = k < 3 ? kAll[k] : InterpolatorKind::Linear;
-        rmse[k] = leaveOneOutRmse(d.points, d.values, opts(kind));
-    }
-    EXPECT_LT(rmse[3], *std::min_element(rmse, rmse + 3));
-    EXPECT_EQ(chooseInterpolator(d.points, d.values, {}), InterpolatorKind::Linear);
+    constexpr InterpolatorKind classic[] = {InterpolatorKind::Nearest, InterpolatorKind::Idw,
+                                            InterpolatorKind::Kriging};
+    double linear = leaveOneOutRmse(d.points, d.values, opts(InterpolatorKind::Linear));
+    for (auto kind : classic)
+        EXPECT_LT(linear, leaveOneOutRmse(d.points, d.values, opts(kind)));
+    EXPECT_LT(leaveOneOutRmse(d.points, d.values, opts(InterpolatorKind::UniversalKriging)), 1e-9);
+    EXPECT_EQ(chooseInterpolator(d.points, d.values, {}), InterpolatorKind::UniversalKriging);
     ScatterInterpolator a(d.points, d.values, opts(InterpolatorKind::Auto));
-    EXPECT_EQ(a.options().kind, InterpolatorKind::Linear);
+    EXPECT_EQ(a.options().kind, InterpolatorKind::UniversalKriging);
     // Ties (constant data) stay with nearest.
     std::vector<double> flat(d.values.size(), 4.0);
     EXPECT_EQ(chooseInterpolator(d.points, flat, {}), InterpolatorKind::Nearest);
-    // Beyond kLinearAutoMaxPoints linear is not tried, even where it would win.
-    auto big = framedPlane(kLinearAutoMaxPoints + 1, 9);
-    double bigLinear = leaveOneOutRmse(big.points, big.values, opts(InterpolatorKind::Linear));
-    double bigBest = INFINITY;
-    auto bigKind = InterpolatorKind::Nearest;
-    for (auto kind : kAll) {
-        double r = leaveOneOutRmse(big.points, big.values, opts(kind));
-        if (r < bigBest)
-            bigBest = r, bigKind = kind;
+    // Beyond kLinearAutoMaxPoints linear is not tried: its O(n^2) triangulation.
+    auto has = [](std::size_t n, InterpolatorKind kind) {
+        auto c = autoCandidates(n);
+        return std::find(c.begin(), c.end(), kind) != c.end();
+    };
+    EXPECT_TRUE(has(kLinearAutoMaxPoints, InterpolatorKind::Linear));
+    EXPECT_FALSE(has(kLinearAutoMaxPoints + 1, InterpolatorKind::Linear));
+    EXPECT_TRUE(has(kLinearAutoMaxPoints + 1, InterpolatorKind::UniversalKriging));
+    EXPECT_EQ(autoCandidates(10).back(), InterpolatorKind::UniversalKriging);
+}
+
+// Universal kriging's weights reproduce any plane: a sloping plane comes back exactly inside
+// and outside the data (where ordinary kriging pulls towards the mean), at northings near 1e7 m
+// too, since the drift is in coordinates relative to the query, scaled to the neighbourhood.
+TEST(UniversalKrigingTest, reproducesAPlaneEverywhere) {
+    for (double offset : {0.0, 1e7}) {
+        auto d = sample(150, 31);
+        auto plane = [&](double x, double y) { return 3.0 + 0.05 * x - 0.02 * (y - offset); };
+        for (std::size_t k = 0; k < d.points.size(); ++k) {
+            d.points[k].y += offset;
+            // A little structure on top, so the residual variogram has a sill to fit.
+            d.values[k] = plane(d.points[k].x, d.points[k].y) +
+                          0.01 * std::sin(d.points[k].x / 37.0) * std::cos(d.points[k].y / 23.0);
+        }
+        ScatterInterpolator uk(d.points, d.values, opts(InterpolatorKind::UniversalKriging));
+        ScatterInterpolator ok(d.points, d.values, opts(InterpolatorKind::Kriging));
+        ASSERT_TRUE(uk.variogram());
+        EXPECT_LT(uk.variogram()->sill(), 1e-3); // of the residuals, not of the 70 m of slope
+        for (auto q : {Point2{500, 500 + offset}, Point2{1500, 500 + offset},
+                       Point2{-800, -900 + offset}}) {
+            // Inside within the 0.01 m structure; 1.2 km outside within a few times that.
+            bool outside = q.x > 1000 || q.x < 0;
+            EXPECT_NEAR(uk.predict(q.x, q.y), plane(q.x, q.y), outside ? 0.05 : 0.02) << q.x;
+            if (outside) { // ordinary kriging misses the slope
+                EXPECT_GT(std::abs(ok.predict(q.x, q.y) - plane(q.x, q.y)), 1.0);
+            }
+        }
     }
-    EXPECT_LT(bigLinear, bigBest);
-    EXPECT_EQ(chooseInterpolator(big.points, big.values, {}), bigKind);
+    // An exact plane: residuals all 0, yet the plane comes back to rounding.
+    Data e = sample(60, 32);
+    for (std::size_t k = 0; k < e.points.size(); ++k)
+        e.values[k] = 1.0 - 0.3 * e.points[k].x + 0.7 * e.points[k].y;
+    ScatterInterpolator flat(e.points, e.values, opts(InterpolatorKind::UniversalKriging));
+    EXPECT_NEAR(flat.predict(2000, -500), 1.0 - 600.0 - 350.0, 1e-6);
+    EXPECT_LT(leaveOneOutRmse(e.points, e.values, opts(InterpolatorKind::UniversalKriging)), 1e-8);
+}
+
+// Where the neighbours cannot fix a plane (fewer than 3, or on one line: boreholes along a
+// road) the drift is dropped and universal kriging is ordinary kriging; never NaN.
+TEST(UniversalKrigingTest, collinearOrTooFewPointsFallBackToOrdinaryKriging) {
+    Data line;
+    for (int k = 0; k < 30; ++k) {
+        line.points.push_back({10.0 * k, 5.0 * k + 1e7});
+        line.values.push_back(std::sin(k / 3.0) + 0.1 * k);
+    }
+    ScatterInterpolator uk(line.points, line.values, opts(InterpolatorKind::UniversalKriging));
+    auto same = opts(InterpolatorKind::Kriging);
+    same.neighbours = same.driftNeighbours; // the same neighbourhood
+    ScatterInterpolator ok(line.points, line.values, same);
+    for (auto q : {Point2{55, 27.5 + 1e7}, Point2{100, 200 + 1e7}, Point2{-50, 1e7}}) {
+        double v = uk.predict(q.x, q.y);
+        EXPECT_TRUE(std::isfinite(v));
+        EXPECT_DOUBLE_EQ(v, ok.predict(q.x, q.y));
+    }
+    for (std::size_t n : {1u, 2u}) {
+        Data few;
+        for (std::size_t k = 0; k < n; ++k)
+            few.points.push_back({100.0 * double(k), 0}), few.values.push_back(double(k));
+        ScatterInterpolator s(few.points, few.values, opts(InterpolatorKind::UniversalKriging));
+        EXPECT_TRUE(std::isfinite(s.predict(50, 50)));
+        EXPECT_EQ(s.predict(0, 0), 0.0);
+    }
 }
 
 TEST(VariogramTest, fitRecoversATheoreticalModel) {

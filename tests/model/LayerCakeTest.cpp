@@ -128,11 +128,13 @@ TEST(LayerCakeTest, autoChoosesPerVariableAndHonoursTheLogs) {
 
 TEST(LayerCakeTest, depthMethodAlsoHonoursTheLogsAndNeverCrossesHorizons) {
     auto set = test::withShallowHoles(test::syntheticSet(150, 15));
-    // Auto mixes thicknesses and depths per unit; its first unit is a tie (the thickness of the
-    // first unit is the depth of its base), which stays with the method asked for.
-    for (auto method : {HorizonMethod::Thickness, HorizonMethod::Depth})
+    // Auto mixes thicknesses, depths and elevations per unit; for its first unit thickness and
+    // depth tie (the thickness of the first unit is the depth of its base), which stays with
+    // the method asked for.
+    for (auto method : {HorizonMethod::Thickness, HorizonMethod::Depth, HorizonMethod::Elevation})
         for (auto kind : {InterpolatorKind::Nearest, InterpolatorKind::Idw,
-                          InterpolatorKind::Kriging, InterpolatorKind::Auto}) {
+                          InterpolatorKind::Kriging, InterpolatorKind::UniversalKriging,
+                          InterpolatorKind::Auto}) {
             auto o = optionsFor(kind, 25.0);
             o.method = method;
             auto r = buildLayerCake(set, o);
@@ -140,8 +142,61 @@ TEST(LayerCakeTest, depthMethodAlsoHonoursTheLogsAndNeverCrossesHorizons) {
                          std::string(interpolatorName(kind)));
             test::expectHorizonsNeverCross(r);
             test::expectExactAtBoreholes(r, set);
-            EXPECT_EQ(r.fits[1].variable, std::string(horizonMethodName(method)) + ":A");
+            auto chosen = r.fits[1].method;
+            bool tie = method != HorizonMethod::Elevation && chosen != HorizonMethod::Elevation;
+            if (kind != InterpolatorKind::Auto || tie) {
+                EXPECT_EQ(chosen, method);
+            }
+            EXPECT_EQ(r.fits[1].variable, std::string(horizonMethodName(chosen)) + ":A");
         }
+}
+
+// Made ground levelled onto a flat terrace: the ground (a DEM) is rough at the scale of the
+// hole spacing, the base of the made ground lies at 2.0 m above datum everywhere. Thickness
+// and depth below the DEM are as rough as the ground; the base's elevation is flat, so
+// interpolating it directly predicts it exactly and auto takes that, whatever method it starts
+// from. (With collars as the top, depth would be exact too: the same weights on z and z - 2.)
+TEST(LayerCakeTest, autoTakesTheElevationOfAFlatBaseUnderRoughGround) {
+    auto ground = [](double x, double y) {
+        return 5.0 + std::sin(x / 7.0) * std::cos(y / 5.0);
+    };
+    field::BoreholeSet set;
+    set.srs = "EPSG:32631";
+    std::mt19937_64 rng(44);
+    std::uniform_real_distribution<double> u(0.0, 400.0);
+    for (int k = 0; k < 60; ++k) {
+        double x = 500000.0 + u(rng), y = 5700000.0 + u(rng), z = ground(x, y);
+        set.holes.push_back(
+            hole("H" + std::to_string(k), x, y, z,
+                 {{0.0, z - 2.0, "MG"}, {z - 2.0, z + 3.0 + 0.01 * (x - 500000.0), "CLAY"}}));
+    }
+    InterpolatorKind kinds[] = {InterpolatorKind::Kriging, InterpolatorKind::Auto};
+    for (auto method : {HorizonMethod::Thickness, HorizonMethod::Depth, HorizonMethod::Elevation}) {
+        SCOPED_TRACE(std::string(horizonMethodName(method)));
+        auto o = optionsFor(InterpolatorKind::Auto, 20.0);
+        o.method = method;
+        o.topSurface = ground;
+        auto r = buildLayerCake(set, o);
+        test::expectHorizonsNeverCross(r);
+        test::expectExactAtBoreholes(r, set);
+        ASSERT_EQ(r.fits.size(), 2u);
+        EXPECT_EQ(r.fits[1].method, HorizonMethod::Elevation);
+        EXPECT_EQ(r.fits[1].variable, "elevation:MG");
+        auto rs = crossValidate(set, o, kinds);
+        ASSERT_EQ(rs.size(), 4u); // top and base:MG, per kind
+        EXPECT_EQ(rs[3].horizon, "base:MG");
+        EXPECT_EQ(rs[3].method, "elevation");
+        EXPECT_LT(rs[3].rmseM, 1e-9);
+        // Kriging alone on thickness or depth is as rough as the ground.
+        EXPECT_EQ(rs[1].rmseM > 0.3, method != HorizonMethod::Elevation) << rs[1].rmseM;
+        // Away from the holes the base stays at 2.0 m.
+        for (std::uint64_t c = 0; c < r.grid.cellCount(); c += 7) {
+            auto st = r.grid.stack(c);
+            if (st.size() == 2 && r.grid.cellFlags()[c] == 0) {
+                EXPECT_NEAR(r.grid.zBase() + st.top[0], 2.0, 1e-5) << c;
+            }
+        }
+    }
 }
 
 TEST(LayerCakeTest, materialsGridAndBaseComeFromTheBoreholes) {

@@ -13,9 +13,10 @@
 
 namespace strata::model::test {
 
-/// The three fixed interpolators, simplest first.
+/// The fixed interpolators on the k-d tree, simplest first (linear has tests of its own).
 inline constexpr InterpolatorKind kAll[] = {InterpolatorKind::Nearest, InterpolatorKind::Idw,
-                                            InterpolatorKind::Kriging};
+                                            InterpolatorKind::Kriging,
+                                            InterpolatorKind::UniversalKriging};
 
 /// Default layer-cake options with one interpolator and a cell size in metres.
 inline LayerCakeOptions optionsFor(InterpolatorKind kind, double cellM) {

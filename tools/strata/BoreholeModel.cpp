@@ -26,14 +26,17 @@ void declareBoreholeOptions(CLI::App& app, BoreholeArgs& a) {
     app.add_option("--z-base", a.zBaseM, "base of the model, metres above datum (default the "
                    "deepest logged depth)")->group(group);
     app.add_option("--interp", a.interp,
-                   "interpolator: nearest, idw, kriging, linear (Delaunay) or auto (per variable "
-                   "the one with the lowest leave-one-out error); several allowed, the first "
-                   "builds the model")
-        ->check(CLI::IsMember({"nearest", "idw", "kriging", "linear", "auto"}))->group(group);
+                   "interpolator: nearest, idw, kriging, linear (Delaunay), universal-kriging "
+                   "(kriging with a linear trend) or auto (per variable the one with the lowest "
+                   "leave-one-out error, and per unit the --horizons kind too); several allowed, "
+                   "the first builds the model")
+        ->check(CLI::IsMember({"nearest", "idw", "kriging", "linear", "universal-kriging",
+                               "auto"}))->group(group);
     app.add_option("--horizons", a.horizons, "what is interpolated below the top surface: "
-                   "thickness (each unit's thickness, the default) or depth (each unit's base "
-                   "below the top, from the holes that reach it)")
-        ->check(CLI::IsMember({"thickness", "depth"}))->group(group);
+                   "thickness (each unit's thickness, the default), depth (each unit's base "
+                   "below the top, from the holes that reach it) or elevation (each unit's base "
+                   "elevation, as gridding each horizon alone would)")
+        ->check(CLI::IsMember({"thickness", "depth", "elevation"}))->group(group);
     app.add_flag("--report", a.report, "print the leave-one-out error of every horizon per "
                  "interpolator, with its run time")->group(group);
     app.add_option("--report-json", a.reportJson, "write the same report as JSON")->group(group);
@@ -97,7 +100,9 @@ model::LayerCakeOptions cakeOptions(const BoreholeArgs& a) {
     o.marginM = a.marginM;
     o.zBaseM = a.zBaseM;
     if (!a.interp.empty()) o.interpolator.kind = *model::parseInterpolatorKind(a.interp.front());
-    o.method = a.horizons == "depth" ? model::HorizonMethod::Depth : model::HorizonMethod::Thickness;
+    o.method = a.horizons == "depth"       ? model::HorizonMethod::Depth
+               : a.horizons == "elevation" ? model::HorizonMethod::Elevation
+                                           : model::HorizonMethod::Thickness;
     o.column.strictOrder = a.strictOrder;
     if (a.stratColumn) o.column.units = readColumnFile(*a.stratColumn);
     if (a.dem) {

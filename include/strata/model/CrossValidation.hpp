@@ -13,24 +13,25 @@ namespace strata::model {
 
 /// LOOCV error of one horizon under one interpolator.
 struct CrossValidationRecord {
-    std::string interpolator; ///< "nearest", "idw", "kriging" or "auto"
+    std::string interpolator; ///< a kind's name (see interpolatorName), e.g. "idw" or "auto"
     std::string horizon;      ///< "top" (ground surface) or "base:CODE" (base of unit CODE)
     std::size_t count = 0;    ///< boreholes at which the horizon is known and was predicted
     double rmseM = 0.0;       ///< root mean square error of the elevation, metres
     double maxM = 0.0;        ///< largest absolute error of the elevation, metres
-    /// Wall time of this row's own variable (the top surface, or the unit's thickness or depth):
+    /// Wall time of this row's own variable (the top surface, or the unit's thickness, depth or elevation):
     /// k-d tree, variogram fit and all folds, seconds. An interpolator's rows sum to its total.
     double seconds = 0.0;
     /// The kind that interpolated this horizon's own variable: `interpolator`, or for "auto"
-    /// the one it chose ("nearest", "idw" or "kriging"); empty = same as `interpolator`.
+    /// the one it chose (never "auto"); empty = same as `interpolator`.
     std::string chosen;
-    /// What the unit's variable holds, "thickness" or "depth": options.method, or for "auto"
+    /// What the unit's variable holds, "thickness", "depth" or "elevation": options.method, or
+    /// for "auto"
     /// the one it chose; empty for "top".
     std::string method;
 };
 
 /// For each interpolator kind: hold out each borehole in turn, predict the top surface and
-/// every unit's thickness (or depth, per options.method) at it from the others, stack them
+/// every unit's thickness (or depth, elevation: options.method) at it from the others, stack them
 /// exactly as buildLayerCake does (clamps included), and compare each horizon's predicted elevation
 /// with the logged one, at every borehole where that horizon is known (see HolePicks). Uses the
 /// same boreholes as buildLayerCake with the same options (same-cell rule applied), one k-d tree
@@ -41,7 +42,7 @@ struct CrossValidationRecord {
 /// units x query), about the cost of building a grid of holes cells.
 ///
 /// Auto: the records are those of the kinds and methods buildLayerCake chooses (greedily
-/// top-down, for each variable the kind, and for each unit also thickness or depth, whose
+/// top-down, for each variable the kind, and for each unit also thickness, depth or elevation, whose
 /// horizon gets the lowest LOOCV RMSE given the choices above, see
 /// LayerCakeOptions::interpolator), and their seconds include trying all of them. The choice
 /// has seen every fold, so these errors are slightly optimistic, as is comparing against the

@@ -27,9 +27,14 @@ enum class HorizonMethod {
     /// the holes that reach it, the same points a per-horizon gridding would use; a unit's
     /// thickness is the difference to the horizon above, clamped to >= 0.
     Depth,
+    /// The elevation of the unit's base (what gridding each horizon on its own does, e.g. with
+    /// gdal_grid), from the holes that reach it, clamped to the base of the unit above so that
+    /// horizons still never cross. Independent of the top surface's error: suits a base
+    /// smoother than the ground above it (made ground on a levelled terrace).
+    Elevation,
 };
 
-/// Lower-case name of a method: "thickness" or "depth".
+/// Lower-case name of a method: "thickness", "depth" or "elevation".
 std::string_view horizonMethodName(HorizonMethod method);
 
 /// How to build a layer-cake model.
@@ -42,17 +47,18 @@ struct LayerCakeOptions {
     std::optional<Grid2D> grid;
     /// Base of the model, metres above the datum; default the deepest logged depth.
     std::optional<double> zBaseM;
-    /// Interpolation of the thicknesses (or depths) and of the collar surface. Auto picks, for
-    /// each variable top-down, the kind (nearest, IDW, kriging) and, for each unit's base, the
-    /// method (thickness or depth, see `method`) whose horizon elevation has the lowest LOOCV
-    /// RMSE at the boreholes that know it, given the choices above (the error crossValidate
-    /// reports, clamps included; ties to `method`, then to the simpler kind); a variable no hole
-    /// passes through (minima only) by its own LOOCV, with `method`. Costs the LOOCV of all
-    /// three kinds for the top and of six (kind, method) pairs per unit, about six extra builds
-    /// of holes cells. VariableFit::chosen and VariableFit::method record each choice.
+    /// Interpolation of the thicknesses (or depths, elevations) and of the collar surface. Auto
+    /// picks, for each variable top-down, the kind (see autoCandidates) and, for each unit's
+    /// base, the method (thickness, depth or elevation, see `method`) whose horizon elevation
+    /// has the lowest LOOCV RMSE at the boreholes that know it, given the choices above (the
+    /// error crossValidate reports, clamps included; ties to `method`, then to the simpler
+    /// kind); a variable no hole passes through (minima only) by its own LOOCV, with `method`.
+    /// Costs the LOOCV of all five kinds for the top and of fifteen (kind, method) pairs per
+    /// unit, about fifteen extra builds of holes cells. VariableFit::chosen and
+    /// VariableFit::method record each choice.
     InterpolatorOptions interpolator;
-    /// Interpolate thicknesses (the default) or depths below the top. With Auto this is only
-    /// the starting point and tie-breaker: each unit's base uses whichever of the two
+    /// Interpolate thicknesses (the default), depths below the top or elevations. With Auto this
+    /// is only the starting point and tie-breaker: each unit's base uses whichever of the three
     /// predicts its horizon better (see `interpolator`).
     HorizonMethod method = HorizonMethod::Thickness;
     /// Given or inferred stratigraphic column, strict order.
@@ -64,7 +70,8 @@ struct LayerCakeOptions {
 
 /// One interpolated variable of a model and how it was fitted.
 struct VariableFit {
-    std::string variable;               ///< "top", "thickness:CODE" or "depth:CODE"
+    /// "top", "thickness:CODE", "depth:CODE" or "elevation:CODE"
+    std::string variable;
     std::size_t points = 0;             ///< boreholes giving a value
     bool isLowerBound = false;          ///< only holes ending inside the unit: values are minima
     std::optional<Variogram> variogram; ///< kriging only
@@ -97,7 +104,7 @@ Grid2D gridForBoreholes(const field::BoreholeSet& set, double cellSizeM, double 
 /// pass through it (thickness 0 where the hole shows it absent, so units pinch out); a unit no
 /// hole passes through uses the minima of the holes ending in it; the lowest unit fills down to
 /// the base. Units are stacked down from the top surface with every thickness clamped to >= 0
-/// (a depth to >= the base of the unit above) and every horizon to >= z_base, so horizons never
+/// (a depth or elevation to the base of the unit above) and every horizon to >= z_base, so horizons never
 /// cross and every stack is valid by construction. Interpolation runs in coordinates relative
 /// to the grid origin and in parallel over cells.
 ///

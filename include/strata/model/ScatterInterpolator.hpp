@@ -31,9 +31,17 @@ enum class InterpolatorKind {
     /// as nearest does. Neighbours and search radius do not apply. Build O(n^2) (naive
     /// Bowyer-Watson), query O(1) on average.
     Linear,
+    /// Universal kriging (kriging with a linear drift) over the driftNeighbours nearest: the
+    /// weights sum to
+    /// 1 and reproduce any plane exactly, so a regional slope (ground falling towards a river,
+    /// a dipping horizon) is followed instead of pulled towards the local mean; the variogram
+    /// is fitted to the residuals of the least-squares plane of all points. Where the
+    /// neighbours are fewer than 3 or nearly collinear the drift cannot be estimated and it is
+    /// ordinary kriging. Outside the data it extrapolates the local slope.
+    UniversalKriging,
     /// Per variable, whichever kind has the lowest leave-one-out RMSE (ties to the one tried
-    /// first: nearest, IDW, kriging, then linear, which is tried only for at most
-    /// kLinearAutoMaxPoints points); see chooseInterpolator and buildLayerCake.
+    /// first: nearest, IDW, kriging, linear, then universal kriging; linear is tried only for at
+    /// most kLinearAutoMaxPoints points); see chooseInterpolator and buildLayerCake.
     Auto,
 };
 
@@ -42,10 +50,11 @@ enum class InterpolatorKind {
 /// the held-out point's neighbours, O(1) per fold on average).
 inline constexpr std::size_t kLinearAutoMaxPoints = 2000;
 
-/// Lower-case name of a method: "nearest", "idw", "kriging", "linear", "auto".
+/// Lower-case name of a method: "nearest", "idw", "kriging", "linear", "universal-kriging",
+/// "auto".
 std::string_view interpolatorName(InterpolatorKind kind);
-/// The method named "nearest", "idw", "kriging", "linear" or "auto" (case-sensitive), or
-/// nothing.
+/// The method named "nearest", "idw", "kriging", "linear", "universal-kriging" or "auto"
+/// (case-sensitive), or nothing.
 std::optional<InterpolatorKind> parseInterpolatorKind(std::string_view name);
 
 /// How to interpolate.
@@ -53,6 +62,10 @@ struct InterpolatorOptions {
     InterpolatorKind kind = InterpolatorKind::Idw; ///< method
     double idwPower = 2.0;                         ///< IDW distance exponent, > 0 (2 = Shepard)
     std::uint32_t neighbours = 12; ///< k nearest points used by IDW and kriging, >= 1
+    /// k nearest points used by universal kriging, >= 1: it estimates the local slope from its
+    /// neighbourhood as well, which a dozen points do poorly (on the real East India Dock
+    /// collars its LOOCV RMSE is 0.120 m with 12, 0.107 m with all 24). Solving costs O(k^3).
+    std::uint32_t driftNeighbours = 32;
     /// Only points closer than this are used by IDW and kriging, metres; 0 = no limit. Where
     /// none is that close the nearest point's value is used (never NaN, never a hole).
     double searchRadiusM = 0.0;
@@ -100,7 +113,7 @@ class ScatterInterpolator {
     std::size_t size() const { return m_values.size(); }
     /// The data values in input order.
     const std::vector<double>& values() const { return m_values; }
-    /// The fitted variogram (kriging only).
+    /// The fitted variogram (kriging only; universal kriging: of the residuals of the plane).
     const std::optional<Variogram>& variogram() const { return m_variogram; }
     /// The options used.
     const InterpolatorOptions& options() const { return m_options; }
@@ -109,7 +122,7 @@ class ScatterInterpolator {
 
   private:
     double idw(double x, double y, const std::vector<Neighbour>& near) const;
-    double krige(double x, double y, const std::vector<Neighbour>& near) const;
+    double krige(double x, double y, const std::vector<Neighbour>& near, bool drift) const;
     double linear(double x, double y, std::uint32_t exclude, double nearestValue) const;
 
     KdTree m_tree;
@@ -129,11 +142,15 @@ class ScatterInterpolator {
 double leaveOneOutRmse(const std::vector<Point2>& points, const std::vector<double>& values,
                        const InterpolatorOptions& options);
 
-/// The kind among nearest, IDW, kriging and (for at most kLinearAutoMaxPoints points) linear
-/// with the lowest leave-one-out RMSE on the points (options.kind is ignored). Ties, and sets
-/// too small to tell (< 2 points), go to the kind tried first (nearest, then IDW, kriging,
-/// linear). The choice sees every point, so its LOOCV is slightly optimistic. Cost: three or
-/// four LOOCV passes, O(n (log n + k^3)) plus the variogram fit and the O(n^2) triangulation.
+/// The kinds Auto tries for a variable of `points` points, in the order that breaks ties:
+/// nearest, IDW, kriging, linear (only up to kLinearAutoMaxPoints points), universal kriging.
+std::vector<InterpolatorKind> autoCandidates(std::size_t points);
+
+/// The kind among autoCandidates(points.size()) with the lowest leave-one-out RMSE on the
+/// points (options.kind is ignored). Ties, and sets too small to tell (< 2 points), go to the
+/// kind tried first. The choice sees every point, so its LOOCV is slightly optimistic. Cost:
+/// four or five LOOCV passes, O(n (log n + k^3)) plus two variogram fits and the O(n^2)
+/// triangulation.
 InterpolatorKind chooseInterpolator(const std::vector<Point2>& points,
                                     const std::vector<double>& values,
                                     const InterpolatorOptions& options);
