@@ -112,6 +112,8 @@ void registerAll() {
         {"nearest", InterpolatorKind::Nearest},
         {"idw", InterpolatorKind::Idw},
         {"kriging", InterpolatorKind::Kriging},
+        {"linear", InterpolatorKind::Linear},
+        {"universal-kriging", InterpolatorKind::UniversalKriging},
         {"auto", InterpolatorKind::Auto}};
     for (auto [name, kind] : kinds) {
         std::string n = name;
@@ -121,7 +123,8 @@ void registerAll() {
             ->Unit(benchmark::kMillisecond);
         benchmark::RegisterBenchmark(("LayerCake2000/" + n).c_str(), layerCakeSynthetic, kind)
             ->Unit(benchmark::kMillisecond);
-        for (auto method : {model::HorizonMethod::Thickness, model::HorizonMethod::Depth}) {
+        for (auto method : {model::HorizonMethod::Thickness, model::HorizonMethod::Depth,
+                            model::HorizonMethod::Elevation}) {
             auto m = "/" + std::string(model::horizonMethodName(method));
             benchmark::RegisterBenchmark(("CrossValidateSite400/" + n + m).c_str(),
                                          crossValidateSynthetic, kind, method)

@@ -3,10 +3,10 @@
 //   DIR/synthetic/  points.csv (+ .csvt, .vrt), grid.txt, truth.txt, ours_<method>.txt,
 //                   ours.json (grid error against the truth and LOOCV, with run times)
 //   DIR/site/, DIR/real/  one points file per horizon (elevations at the boreholes where the
-//                   horizon is known), grid.txt, horizons.txt, ours.json and ours_depth.json
-//                   (our LOOCV records, thickness and depth methods, auto included),
-//                   ours_crossing.txt (cells of our kriging and auto models where horizons
-//                   cross: 0 expected)
+//                   horizon is known), grid.txt, horizons.txt, ours_thickness.json,
+//                   ours_depth.json, ours_elevation.json (our LOOCV records per horizon
+//                   method, every kind and auto), ours_crossing.txt (cells of our kriging and
+//                   auto models where horizons cross: 0 expected)
 
 #include "InterpolationData.hpp"
 
@@ -87,6 +87,7 @@ void exportSynthetic(const fs::path& dir) {
     writeText(dir / "truth.txt", cellValues(c.grid, truth));
     std::string json = "{";
     for (auto kind : {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging,
+                      InterpolatorKind::Linear, InterpolatorKind::UniversalKriging,
                       InterpolatorKind::Auto}) {
         auto name = std::string(model::interpolatorName(kind));
         auto run = gridValues(c, kind);
@@ -124,27 +125,27 @@ void exportLayerCake(const fs::path& dir, const field::BoreholeSet& set, double 
     model::LayerCakeOptions o;
     o.cellSizeM = cellM;
     o.interpolator.kind = InterpolatorKind::Kriging;
-    auto depth = o;
-    depth.method = model::HorizonMethod::Depth;
     auto r = model::buildLayerCake(set, o);
-    auto rd = model::buildLayerCake(set, depth);
-    auto autoThick = o, autoDepth = depth;
-    autoThick.interpolator.kind = autoDepth.interpolator.kind = InterpolatorKind::Auto;
-    auto ra = model::buildLayerCake(set, autoThick);
-    auto rad = model::buildLayerCake(set, autoDepth);
     writeGrid(dir, r.grid.grid());
+    InterpolatorKind kinds[] = {InterpolatorKind::Nearest,          InterpolatorKind::Idw,
+                                InterpolatorKind::Kriging,          InterpolatorKind::Linear,
+                                InterpolatorKind::UniversalKriging, InterpolatorKind::Auto};
+    std::string crossing;
+    for (auto method : {model::HorizonMethod::Thickness, model::HorizonMethod::Depth,
+                        model::HorizonMethod::Elevation}) {
+        auto m = o;
+        m.method = method;
+        auto name = std::string(model::horizonMethodName(method));
+        writeText(dir / ("ours_" + name + ".json"),
+                  model::formatCrossValidationJson(model::crossValidate(set, m, kinds)));
+        for (auto kind : {InterpolatorKind::Kriging, InterpolatorKind::Auto}) {
+            m.interpolator.kind = kind;
+            crossing += std::to_string(crossingCells(model::buildLayerCake(set, m).grid)) + " (" +
+                        std::string(model::interpolatorName(kind)) + ", " + name + "), ";
+        }
+    }
     writeText(dir / "ours_crossing.txt",
-              std::to_string(crossingCells(r.grid)) + " (kriging, thickness), " +
-                  std::to_string(crossingCells(rd.grid)) + " (kriging, depth), " +
-                  std::to_string(crossingCells(ra.grid)) + " (auto, thickness), " +
-                  std::to_string(crossingCells(rad.grid)) + " (auto, depth) of " +
-                  std::to_string(r.grid.cellCount()) + "\n");
-    InterpolatorKind kinds[] = {InterpolatorKind::Nearest, InterpolatorKind::Idw,
-                                InterpolatorKind::Kriging, InterpolatorKind::Auto};
-    writeText(dir / "ours.json",
-              model::formatCrossValidationJson(model::crossValidate(set, o, kinds)));
-    writeText(dir / "ours_depth.json",
-              model::formatCrossValidationJson(model::crossValidate(set, depth, kinds)));
+              crossing + "of " + std::to_string(r.grid.cellCount()) + "\n");
     std::vector<const field::Borehole*> kept;
     for (const auto& h : set.holes)
         if (std::find(r.boreholesUsed.begin(), r.boreholesUsed.end(), h.id) !=

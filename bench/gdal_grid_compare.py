@@ -7,9 +7,9 @@ and prints run times and errors side by side:
   synthetic/  grid error against the known truth, value differences to ours, LOOCV per fold;
   site/ real/ per-horizon LOOCV of gdal_grid against ours (ours stacks thicknesses, gdal grids
               each horizon's elevation on its own), and cells where gdal's horizons cross.
-"auto" is ours choosing per variable the interpolator, and per unit thickness or depth, with
-the lowest LOOCV (like picking gdal's best method per horizon, slightly optimistic); its
-"thickness" and "depth" columns differ only in the method that breaks ties. gdal_grid's LOOCV
+"auto" is ours choosing per variable the interpolator, and per unit thickness, depth or
+elevation, with the lowest LOOCV (like picking gdal's best method per horizon, slightly
+optimistic); the method it starts from only breaks ties. gdal_grid's LOOCV
 runs one process per fold: the held-out point is removed with -where and the value is gridded
 on a 1 x 1 cell centred on it. Standard library only.
 """
@@ -116,7 +116,7 @@ def synthetic(root, tmp):
           "origin (%g, %g)" % (len(points), nx, ny, dx, x0, y0))
     print("%-22s %10s %10s %9s %10s %10s %12s" % ("method", "grid_rmse", "grid_max", "grid_s",
                                                   "loocv_rmse", "loocv_max", "s_per_fold"))
-    for name in ("nearest", "idw", "kriging", "auto"):
+    for name in ("nearest", "idw", "kriging", "linear", "universal-kriging", "auto"):
         o = ours[name]
         print("%-22s %10.4f %10.4f %9.4f %10.4f %10.4f %12.2e" % (
             "strata " + name, o["grid_rmse_m"], o["grid_max_m"], o["grid_seconds"],
@@ -156,14 +156,16 @@ def layer_cake(root, label, tmp):
     x0, y0, dx, dy, nx, ny = read_grid(d)
     x1, y1 = x0 + nx * dx, y0 + ny * dy
     horizons = [line.split() for line in open(os.path.join(d, "horizons.txt"))]
-    ours = {"thickness": records(os.path.join(d, "ours.json")),
-            "depth": records(os.path.join(d, "ours_depth.json"))}
-    ours_names = ("nearest", "idw", "kriging", "auto")
+    methods = ("thickness", "depth", "elevation")
+    ours = {m: records(os.path.join(d, "ours_%s.json" % m)) for m in methods}
+    fixed = ("kriging", "universal-kriging")
+    short = {"kriging": "krig", "universal-kriging": "ukrig"}
     print("\n== %s: %d horizons, %d x %d cells of %g m; LOOCV rmse of each horizon's "
           "elevation, metres" % (label, len(horizons), nx, ny, dx))
     head = "%-10s %4s |" % ("horizon", "n") + "".join(" %11s" % n for n, _ in METHODS)
-    head += " | thickness:" + "".join(" %8s" % n for n in ours_names)
-    head += " | depth:" + "".join(" %8s" % n for n in ours_names)
+    for m in methods:
+        head += " | %s:" % m + "".join(" %6s" % short[n] for n in fixed)
+    head += " | %8s" % "auto"
     print(head)
     best, grids = {}, {name: [] for name, _ in METHODS}
     gdal_seconds, gdal_folds = 0.0, 0
@@ -180,35 +182,46 @@ def layer_cake(root, label, tmp):
             grids[name].append(cells)
             best.setdefault(horizon, []).append((r, name))
             row += " %11.3f" % r
-        for method in ("thickness", "depth"):
-            row += " | " + " " * (len(method) - 1)
-            for n in ours_names:
-                o = ours[method].get((n, horizon))
-                row += " %8s" % ("%.3f" % o["rmse_m"] if o else "-")
+        for m in methods:
+            row += " | " + " " * len(m)
+            for n in fixed:
+                o = ours[m].get((n, horizon))
+                row += " %6s" % ("%.3f" % o["rmse_m"] if o else "-")
+        o = ours["thickness"].get(("auto", horizon))
+        row += " | %8s" % ("%.3f" % o["rmse_m"] if o else "-")
         print(row)
-    ours_seconds = sum(r["seconds"] for r in ours["thickness"].values())
-    ours_folds = sum(r["count"] for r in ours["thickness"].values())
-    print("seconds per fold: gdal_grid %.2e (one process per fold), strata %.2e (all folds in "
-          "one process)" % (gdal_seconds / max(gdal_folds, 1), ours_seconds / max(ours_folds, 1)))
-    print("best gdal_grid method per horizon against strata kriging and auto (its choice for "
-          "the horizon's own variable: kind/method):")
-    ranked = [(k, m) for k in ("kriging", "auto") for m in ("thickness", "depth")]
+    fold_rows = [r for r in ours["thickness"].values() if r["interpolator"] == "kriging"]
+    ours_seconds = sum(r["seconds"] for r in fold_rows)
+    ours_folds = sum(r["count"] for r in fold_rows)
+    print("seconds per fold: gdal_grid %.2e (one process per fold), strata kriging %.2e (all "
+          "folds in one process)" % (gdal_seconds / max(gdal_folds, 1),
+                                     ours_seconds / max(ours_folds, 1)))
+    print("best gdal_grid method per horizon against strata's best fixed kind per method and "
+          "auto (its choice for the horizon's own variable: kind/method; auto does not depend "
+          "on the method it starts from):")
+    ranked = [(k, m) for m in methods for k in fixed] + [("auto", "thickness")]
     wins = {km: 0 for km in ranked}
     for hname, horizon, count in horizons:
         r, name = min(best[horizon])
-        line = "  %-10s gdal %-12s %8.3f" % (horizon, name, r)
+        line = "  %-10s gdal %-12s %7.3f |" % (horizon, name, r)
         for kind, method in ranked:
             o = ours[method].get((kind, horizon))
             if o:
-                wins[(kind, method)] += o["rmse_m"] <= r
-                chosen = ("/".join(filter(None, (o.get("chosen", kind), o.get("method"))))
-                          if kind == "auto" else "")
-                line += "   %s/%s %8.3f%s" % (kind, method, o["rmse_m"],
-                                             " (%s)" % chosen if chosen else "")
+                wins[(kind, method)] += o["rmse_m"] < r - 5e-4
+        for m in methods:
+            o = min((ours[m][(k, horizon)] for k in fixed if (k, horizon) in ours[m]),
+                    key=lambda o: o["rmse_m"], default=None)
+            if o:
+                line += " %s/%s %.3f" % (short[o["interpolator"]], m[:5], o["rmse_m"])
+        o = ours["thickness"].get(("auto", horizon))
+        if o:
+            chosen = "/".join(filter(None, (o.get("chosen", "auto"), o.get("method"))))
+            line += " | auto %.3f (%s)" % (o["rmse_m"], chosen)
         print(line)
     for kind, method in ranked:
-        print("strata %s (%s) at or below gdal's best on %d of %d horizons" % (
-            kind, method, wins[(kind, method)], len(horizons)))
+        print("strata %s (%s) below gdal's best (by > 0.5 mm) on %d of %d horizons" % (
+            kind if kind != "auto" else "auto", method if kind != "auto" else "any method",
+            wins[(kind, method)], len(horizons)))
     for name, _ in METHODS:
         g = grids[name]
         crossing = sum(1 for key in g[0] if any(g[k + 1][key] > g[k][key] + 1e-3

@@ -172,6 +172,74 @@ detail::KindChoice evaluate(const detail::PreparedData& d, const LayerCakeOption
     return out;
 }
 
+// The horizon errors at hole h of a model whose every choice (kind and method per variable) and
+// fit was made without it: errors[k] for horizon k, NaN where it is not known or not predicted.
+// `surface` holds the top surface at each hole (NaN: none), read once, serially.
+std::vector<double> heldOutErrors(const detail::PreparedData& d, const LayerCakeOptions& options,
+                                  const std::vector<double>& surface, std::size_t h) {
+    auto K = d.cakeUnits;
+    std::vector<double> out(K, NAN);
+    auto r = d;
+    r.holes.erase(r.holes.begin() + std::ptrdiff_t(h));
+    auto o = options;
+    if (options.topSurface) { // the same values, without calling the user's callback again
+        std::vector<double> rest = surface;
+        rest.erase(rest.begin() + std::ptrdiff_t(h));
+        o.topSurface = [&r, rest](double x, double y) {
+            for (std::size_t k = 0; k < r.holes.size(); ++k)
+                if (r.holes[k].hole->x == x && r.holes[k].hole->y == y)
+                    return rest[k];
+            return double(NAN);
+        };
+    }
+    auto choice = evaluate(r, o, nullptr);
+    const auto& p = d.holes[h];
+    auto io = options.interpolator;
+    auto predict = [&](const detail::VariableData& v, InterpolatorKind kind) {
+        io.kind = kind;
+        return ScatterInterpolator(v.points, v.values, io).predict(p.rel.x, p.rel.y);
+    };
+    double top0 = surface[h];
+    if (!std::isfinite(top0)) {
+        auto v = detail::topData(r);
+        if (v.points.empty())
+            return out;
+        top0 = predict(v, choice.kinds[0]);
+    }
+    top0 = std::max(top0, d.zBase);
+    out[0] = top0 - p.hole->collarZ;
+    double depth = 0.0;
+    for (std::size_t k = 0; k + 1 < K && p.picks.isKnown(k); ++k) {
+        auto v = detail::horizonData(r, k, choice.methods[k + 1]);
+        if (v.points.empty() || v.isLowerBound) // only this hole knows the horizon
+            break;
+        depth = detail::stepDown(choice.methods[k + 1], depth, predict(v, choice.kinds[k + 1]),
+                                 top0);
+        double z = std::max(d.zBase, top0 - depth);
+        out[k + 1] = z - (p.hole->collarZ - p.picks.baseDepthM(k));
+    }
+    return out;
+}
+
+// Nested LOOCV of auto: heldOutErrors at every hole, in parallel over the holes.
+std::vector<ErrorSum> nestedErrors(const detail::PreparedData& d, const LayerCakeOptions& options) {
+    auto n = d.holes.size();
+    std::vector<double> surface(n, NAN);
+    if (options.topSurface) // serially: the callback need not be thread-safe
+        for (std::size_t h = 0; h < n; ++h)
+            surface[h] = options.topSurface(d.holes[h].hole->x, d.holes[h].hole->y);
+    std::vector<std::vector<double>> errors(n);
+#pragma omp parallel for schedule(dynamic, 1) if (n >= 8)
+    for (std::int64_t h = 0; h < std::int64_t(n); ++h)
+        errors[std::size_t(h)] = heldOutErrors(d, options, surface, std::size_t(h));
+    std::vector<ErrorSum> out(d.cakeUnits);
+    for (const auto& e : errors)
+        for (std::size_t k = 0; k < e.size(); ++k)
+            if (std::isfinite(e[k]))
+                out[k].add(e[k]);
+    return out;
+}
+
 std::vector<CrossValidationRecord> crossValidateKind(const detail::PreparedData& d,
                                                      const LayerCakeOptions& options,
                                                      InterpolatorKind kind) {
@@ -179,6 +247,9 @@ std::vector<CrossValidationRecord> crossValidateKind(const detail::PreparedData&
     o.interpolator.kind = kind;
     std::vector<ErrorSum> err;
     auto choice = evaluate(d, o, &err);
+    std::vector<ErrorSum> nested;
+    if (kind == InterpolatorKind::Auto && d.holes.size() <= kNestedMaxHoles)
+        nested = nestedErrors(d, o);
     std::vector<CrossValidationRecord> out;
     for (std::size_t k = 0; k < d.cakeUnits; ++k) {
         if (err[k].count < 2)
@@ -188,6 +259,8 @@ std::vector<CrossValidationRecord> crossValidateKind(const detail::PreparedData&
                        err[k].rmse(), err[k].max, choice.seconds[k],
                        std::string(interpolatorName(choice.kinds[k])),
                        k == 0 ? std::string() : std::string(horizonMethodName(choice.methods[k]))});
+        if (!nested.empty() && nested[k].count > 0)
+            out.back().nestedRmseM = nested[k].rmse(), out.back().nestedMaxM = nested[k].max;
     }
     return out;
 }

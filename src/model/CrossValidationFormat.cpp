@@ -53,14 +53,21 @@ std::string pad(std::string s, std::size_t width, bool right) {
 } // namespace
 
 std::string formatCrossValidationTable(std::span<const CrossValidationRecord> records) {
+    bool nested = std::any_of(records.begin(), records.end(),
+                              [](const auto& r) { return std::isfinite(r.nestedRmseM); });
     std::vector<std::vector<std::string>> rows{
         {"interpolator", "horizon", "n", "rmse_m", "max_m", "seconds"}};
-    for (const auto& r : records)
+    if (nested)
+        rows.front().push_back("nested_rmse_m");
+    for (const auto& r : records) {
         rows.push_back({!isChoice(r) ? r.interpolator
                                      : r.interpolator + ":" + r.chosen +
                                            (r.method.empty() ? "" : "/" + r.method),
                         r.horizon, std::to_string(r.count), fixed(r.rmseM, 3), fixed(r.maxM, 3),
                         fixed(r.seconds, 4)});
+        if (nested)
+            rows.back().push_back(std::isfinite(r.nestedRmseM) ? fixed(r.nestedRmseM, 3) : "-");
+    }
     std::vector<std::size_t> width(rows.front().size(), 0);
     for (const auto& row : rows)
         for (std::size_t c = 0; c < row.size(); ++c)
@@ -86,6 +93,9 @@ std::string formatCrossValidationJson(std::span<const CrossValidationRecord> rec
             (!isChoice(r) ? ""
                           : ", \"chosen\": " + jsonString(r.chosen) +
                                 (r.method.empty() ? "" : ", \"method\": " + jsonString(r.method))) +
+            (!std::isfinite(r.nestedRmseM) ? ""
+                                           : ", \"nested_rmse_m\": " + number(r.nestedRmseM) +
+                                                 ", \"nested_max_m\": " + number(r.nestedMaxM)) +
             "}";
     }
     return out + (records.empty() ? "]\n" : "\n]\n");

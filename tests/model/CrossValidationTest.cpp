@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 using namespace strata;
 using namespace strata::model;
@@ -135,3 +136,48 @@ TEST(CrossValidationTest, tableAndJsonFormats) {
               "auto:nearest        top       31   0.100  0.500   0.0100\n"
               "auto:kriging/depth  base:Y     9   1.500  2.000   0.0200\n");
 }
+
+// Nested LOOCV of auto: for "top", each held-out hole's surface comes from the kind chosen on
+// the other holes alone (chooseInterpolator on them), fitted on them alone. Rebuilt here by
+// hand through the public API; also given in the JSON and as a column of the table.
+TEST(CrossValidationTest, autoNestedErrorRechoosesWithoutEachHole) {
+    auto set = test::syntheticSet(40, 25);
+    LayerCakeOptions o;
+    o.cellSizeM = 1.0;
+    InterpolatorKind kinds[] = {InterpolatorKind::Idw, InterpolatorKind::Auto};
+    auto rs = crossValidate(set, o, kinds);
+    auto g = gridForBoreholes(set, 1.0, 1.0);
+    double sum2 = 0.0, worst = 0.0;
+    std::set<InterpolatorKind> chosen;
+    for (std::size_t h = 0; h < set.holes.size(); ++h) {
+        std::vector<Point2> p;
+        std::vector<double> v;
+        for (std::size_t k = 0; k < set.holes.size(); ++k)
+            if (k != h) {
+                p.push_back({set.holes[k].x - g.x0, set.holes[k].y - g.y0});
+                v.push_back(set.holes[k].collarZ);
+            }
+        auto io = o.interpolator;
+        io.kind = chooseInterpolator(p, v, io);
+        chosen.insert(io.kind);
+        ScatterInterpolator s(p, v, io);
+        double e = s.predict(set.holes[h].x - g.x0, set.holes[h].y - g.y0) - set.holes[h].collarZ;
+        sum2 += e * e, worst = std::max(worst, std::abs(e));
+    }
+    const auto& top = find(rs, "auto", "top");
+    EXPECT_NEAR(top.nestedRmseM, std::sqrt(sum2 / 40.0), 1e-9);
+    EXPECT_NEAR(top.nestedMaxM, worst, 1e-9);
+    EXPECT_GE(top.nestedRmseM, top.rmseM * 0.9); // no better than the choice that saw the folds
+    for (const auto& r : rs) {
+        EXPECT_EQ(std::isfinite(r.nestedRmseM), r.interpolator == "auto") << r.horizon;
+        if (r.interpolator == "auto") {
+            EXPECT_GE(r.nestedMaxM, r.nestedRmseM);
+        }
+    }
+    auto json = formatCrossValidationJson(rs);
+    EXPECT_NE(json.find("\"nested_rmse_m\": "), std::string::npos);
+    auto table = formatCrossValidationTable(rs);
+    EXPECT_NE(table.find("nested_rmse_m"), std::string::npos);
+    EXPECT_EQ(formatCrossValidationTable({rs.data(), 1}).find("nested"), std::string::npos);
+}
+

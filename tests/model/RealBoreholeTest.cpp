@@ -142,7 +142,8 @@ TEST(RealBoreholeTest, eastIndiaDockAutoIsNeverWorseThanASingleKind) {
 // options.method. Against gdal_grid's best method per horizon (bench/gdal_grid_compare.sh,
 // out/bench/gdal_compare/report.txt, 3 decimals) auto is lower on all 15 horizons (it was 13
 // with nearest, idw, kriging, linear and thickness or depth only: "top" tied at 0.112 m and
-// base:509 was 0.102 against 0.101).
+// base:509 was 0.102 against 0.101). Both sides are chosen on the folds; auto's nested LOOCV
+// gives its error without that optimism.
 TEST(RealBoreholeTest, eastIndiaDockAutoBeatsGdalGridsBestOnEveryHorizon) {
     if (!std::filesystem::exists(dataDir() + "/collars.csv"))
         FAIL() << "the real test data (shared/data/real beside the checkout) is missing: expected "
@@ -163,13 +164,21 @@ TEST(RealBoreholeTest, eastIndiaDockAutoBeatsGdalGridsBestOnEveryHorizon) {
         auto rs = crossValidate(set, o, kinds);
         ASSERT_EQ(rs.size(), gdalBest.size());
         std::map<std::string, std::string> chose, kind;
-        std::size_t belowGdal = 0;
+        std::size_t belowGdal = 0, nestedBelowGdal = 0;
         for (const auto& a : rs) {
             chose[a.horizon] = a.method;
             kind[a.horizon] = a.chosen;
             belowGdal += a.rmseM < gdalBest.at(a.horizon) - 5e-4;
+            nestedBelowGdal += a.nestedRmseM < gdalBest.at(a.horizon) - 5e-4;
+            // Choosing among 15 (kind, method) pairs on 10-25 holes flatters: the nested
+            // error, where the choice is made again without each hole, is higher.
+            EXPECT_GT(a.nestedRmseM, a.rmseM) << a.horizon;
         }
         EXPECT_EQ(belowGdal, rs.size());
+        // Honest (nested) against gdal's best method per horizon (itself chosen on the folds):
+        // still below it on 11 of 15 (not on top, 0.115 against 0.112 m, nor on base:102,
+        // base:504, base:211, known at 15 holes: 6.65-7.15 against 6.03-6.62 m).
+        EXPECT_EQ(nestedBelowGdal, 11u);
         EXPECT_EQ(chose["top"], "");
         EXPECT_EQ(chose["base:509"], "elevation");
         EXPECT_EQ(chose["base:104"], "thickness");

@@ -5,6 +5,7 @@
 
 #include "strata/model/LayerCake.hpp"
 
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -18,17 +19,28 @@ struct CrossValidationRecord {
     std::size_t count = 0;    ///< boreholes at which the horizon is known and was predicted
     double rmseM = 0.0;       ///< root mean square error of the elevation, metres
     double maxM = 0.0;        ///< largest absolute error of the elevation, metres
-    /// Wall time of this row's own variable (the top surface, or the unit's thickness, depth or elevation):
-    /// k-d tree, variogram fit and all folds, seconds. An interpolator's rows sum to its total.
+    /// Wall time of this row's own variable (the top surface, or the unit's thickness, depth
+    /// or elevation): k-d tree, variogram fit and all folds, seconds. An interpolator's rows sum
+    /// to its total (auto's nested LOOCV, a check of the choice, not part of it, is not in it).
     double seconds = 0.0;
     /// The kind that interpolated this horizon's own variable: `interpolator`, or for "auto"
     /// the one it chose (never "auto"); empty = same as `interpolator`.
     std::string chosen;
     /// What the unit's variable holds, "thickness", "depth" or "elevation": options.method, or
-    /// for "auto"
-    /// the one it chose; empty for "top".
+    /// for "auto" the one it chose; empty for "top".
     std::string method;
+    /// Auto only: the error of this horizon when the choice itself is cross-validated (nested
+    /// LOOCV: for each held-out hole every kind and method is chosen again, greedily top-down,
+    /// from the other holes alone, which also fit the variograms), so without the optimism of
+    /// choosing on the folds; metres. NaN for other kinds and above kNestedMaxHoles holes.
+    double nestedRmseM = std::numeric_limits<double>::quiet_NaN();
+    /// Auto only: the largest absolute error of the nested LOOCV, metres; NaN as nestedRmseM.
+    double nestedMaxM = std::numeric_limits<double>::quiet_NaN();
 };
+
+/// Auto runs its whole choice again for each held-out hole to fill nestedRmseM / nestedMaxM
+/// (holes x its own cost: skipped above this many holes).
+inline constexpr std::size_t kNestedMaxHoles = 200;
 
 /// For each interpolator kind: hold out each borehole in turn, predict the top surface and
 /// every unit's thickness (or depth, elevation: options.method) at it from the others, stack them
@@ -53,12 +65,14 @@ std::vector<CrossValidationRecord> crossValidate(const field::BoreholeSet& set,
                                                  std::span<const InterpolatorKind> kinds);
 
 /// The records as an aligned text table with a header line, one row per record; auto rows name
-/// their choice as "auto:kriging" (top) or "auto:kriging/depth" (a unit's base).
+/// their choice as "auto:kriging" (top) or "auto:kriging/depth" (a unit's base). A column
+/// "nested_rmse_m" is added when some record has it ("-" in the others).
 std::string formatCrossValidationTable(std::span<const CrossValidationRecord> records);
 
 /// The records as a JSON array of objects {interpolator, horizon, count, rmse_m, max_m,
 /// seconds}, plus "chosen" where it differs from the interpolator (auto) and then "method" if
-/// set, numbers in shortest round-trip form, one object per line.
+/// set, and "nested_rmse_m" / "nested_max_m" where computed (auto); numbers in shortest
+/// round-trip form, one object per line.
 std::string formatCrossValidationJson(std::span<const CrossValidationRecord> records);
 
 } // namespace strata::model
