@@ -127,8 +127,8 @@ TEST(LayerCakeStiffTest, coordinatesNear1e7MetresGiveTheSameModelAsNearZero) {
     for (auto& h : far.holes)
         h.x += 1e7, h.y += 1e7;
     for (auto kind : kAll) {
-        auto a = buildLayerCake(nearZero, optionsFor(kind, 2.0));
-        auto b = buildLayerCake(far, optionsFor(kind, 2.0));
+        auto a = buildLayerCake(nearZero, optionsFor(kind, 4.0));
+        auto b = buildLayerCake(far, optionsFor(kind, 4.0));
         SCOPED_TRACE(std::string(interpolatorName(kind)));
         test::expectExactAtBoreholes(b, far);
         ASSERT_EQ(a.grid.cellCount(), b.grid.cellCount());

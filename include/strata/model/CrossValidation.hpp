@@ -38,9 +38,10 @@ struct CrossValidationRecord {
     double nestedMaxM = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// Auto runs its whole choice again for each held-out hole to fill nestedRmseM / nestedMaxM
-/// (holes x its own cost: skipped above this many holes).
-inline constexpr std::size_t kNestedMaxHoles = 200;
+/// Auto runs its whole choice again for each held-out hole to fill nestedRmseM / nestedMaxM:
+/// holes x its own cost, so O(holes^2) folds; skipped above this many holes (25 holes and 16
+/// units take 0.45 s, 200 holes and 3 units 24 s).
+inline constexpr std::size_t kNestedMaxHoles = 50;
 
 /// For each interpolator kind: hold out each borehole in turn, predict the top surface and
 /// every unit's thickness (or depth, elevation: options.method) at it from the others, stack them
