@@ -165,7 +165,7 @@ def layer_cake(root, label, tmp):
     head = "%-10s %4s |" % ("horizon", "n") + "".join(" %11s" % n for n, _ in METHODS)
     for m in methods:
         head += " | %s:" % m + "".join(" %6s" % short[n] for n in fixed)
-    head += " | %8s" % "auto"
+    head += " | %8s %8s" % ("auto", "nested")
     print(head)
     best, grids = {}, {name: [] for name, _ in METHODS}
     gdal_seconds, gdal_folds = 0.0, 0
@@ -189,6 +189,7 @@ def layer_cake(root, label, tmp):
                 row += " %6s" % ("%.3f" % o["rmse_m"] if o else "-")
         o = ours["thickness"].get(("auto", horizon))
         row += " | %8s" % ("%.3f" % o["rmse_m"] if o else "-")
+        row += " %8s" % ("%.3f" % o["nested_rmse_m"] if o and "nested_rmse_m" in o else "-")
         print(row)
     fold_rows = [r for r in ours["thickness"].values() if r["interpolator"] == "kriging"]
     ours_seconds = sum(r["seconds"] for r in fold_rows)
@@ -201,6 +202,7 @@ def layer_cake(root, label, tmp):
           "on the method it starts from):")
     ranked = [(k, m) for m in methods for k in fixed] + [("auto", "thickness")]
     wins = {km: 0 for km in ranked}
+    nested_wins, nested_rows = 0, 0
     for hname, horizon, count in horizons:
         r, name = min(best[horizon])
         line = "  %-10s gdal %-12s %7.3f |" % (horizon, name, r)
@@ -208,6 +210,9 @@ def layer_cake(root, label, tmp):
             o = ours[method].get((kind, horizon))
             if o:
                 wins[(kind, method)] += o["rmse_m"] < r - 5e-4
+                if kind == "auto" and "nested_rmse_m" in o:
+                    nested_rows += 1
+                    nested_wins += o["nested_rmse_m"] < r - 5e-4
         for m in methods:
             o = min((ours[m][(k, horizon)] for k in fixed if (k, horizon) in ours[m]),
                     key=lambda o: o["rmse_m"], default=None)
@@ -217,11 +222,16 @@ def layer_cake(root, label, tmp):
         if o:
             chosen = "/".join(filter(None, (o.get("chosen", "auto"), o.get("method"))))
             line += " | auto %.3f (%s)" % (o["rmse_m"], chosen)
+            if "nested_rmse_m" in o:
+                line += " nested %.3f" % o["nested_rmse_m"]
         print(line)
     for kind, method in ranked:
         print("strata %s (%s) below gdal's best (by > 0.5 mm) on %d of %d horizons" % (
             kind if kind != "auto" else "auto", method if kind != "auto" else "any method",
             wins[(kind, method)], len(horizons)))
+    if nested_rows:
+        print("strata auto, nested LOOCV (the choice made again without each hole), below gdal's "
+              "best (itself chosen on the folds) on %d of %d horizons" % (nested_wins, nested_rows))
     for name, _ in METHODS:
         g = grids[name]
         crossing = sum(1 for key in g[0] if any(g[k + 1][key] > g[k][key] + 1e-3
