@@ -12,9 +12,11 @@ out="${STRATA_DEMO_OUT:-$root/out/demo}"
 mkdir -p "$out"
 
 echo
-echo "== strata convert: 40 borehole logs -> layer-cake model (kriging), with its leave-one-out error"
+echo "== strata convert: 40 borehole logs -> layer-cake model (auto: per horizon the interpolator"
+echo "   and method with the lowest leave-one-out error; nested_rmse_m is that error with the"
+echo "   choice itself cross-validated), against kriging and IDW alone"
 "$strata" convert samples/boreholes/collars.csv "$out/boreholes_stacks.nc" \
-  --intervals samples/boreholes/intervals.csv --cell 100 --interp kriging --interp idw \
+  --intervals samples/boreholes/intervals.csv --cell 100 --interp auto --interp kriging --interp idw \
   --report --report-json "$out/boreholes_loocv.json"
 "$strata" convert "$out/boreholes_stacks.nc" "$out/boreholes.gml"
 "$strata" validate "$out/boreholes.gml"
