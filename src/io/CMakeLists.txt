@@ -1,6 +1,7 @@
 # io/common: helpers shared by the NetCDF-based readers and writers (private to io).
-strata_add_layer(io_common SOURCES common/NetcdfFile.cpp common/InputLimits.cpp
-  PUBLIC_DEPS strata::core netCDF::netcdf)
+strata_add_layer(io_common SOURCES common/NetcdfFile.cpp common/InputLimits.cpp common/CfCrs.cpp
+  PUBLIC_DEPS strata::core netCDF::netcdf
+  PRIVATE_DEPS strata::srs)
 add_subdirectory(netcdf)
 add_subdirectory(voxel)
 add_subdirectory(gml)

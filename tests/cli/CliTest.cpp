@@ -209,6 +209,11 @@ TEST(CliTest, gdalReadsTheStackFileWithoutStrata) {
     for (auto name : {"stack_size", "material", "top", "x", "y", "material_name"})
         EXPECT_TRUE(arrays.contains(name)) << name;
     EXPECT_EQ(arrays.at("stack_size").at("attributes").at("sample_dimension"), "interval");
+    // Georeferenced through the CF grid mapping: GDAL knows where the model lies.
+    ASSERT_TRUE(arrays.at("top").contains("srs"));
+    auto wkt = arrays.at("top").at("srs").at("wkt").get<std::string>();
+    EXPECT_NE(wkt.find("Amersfoort / RD New"), std::string::npos) << wkt;
+    EXPECT_NE(wkt.find("Oblique Stereographic"), std::string::npos) << wkt;
     auto g = buildStacks(v);
     EXPECT_EQ(arrays.at("top").at("dimension_size")[0].get<std::uint64_t>(), g.intervalCount());
 }

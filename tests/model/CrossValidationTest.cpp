@@ -21,6 +21,20 @@ const CrossValidationRecord& find(const std::vector<CrossValidationRecord>& rs,
             return r;
     throw std::runtime_error("no record " + interp + " " + horizon);
 }
+
+// The collar positions (relative to the grid origin) and elevations of every hole but `h`.
+std::pair<std::vector<Point2>, std::vector<double>> collarsWithout(const field::BoreholeSet& set,
+                                                                   const Grid2D& g,
+                                                                   std::size_t h) {
+    std::vector<Point2> p;
+    std::vector<double> v;
+    for (std::size_t k = 0; k < set.holes.size(); ++k)
+        if (k != h) {
+            p.push_back({set.holes[k].x - g.x0, set.holes[k].y - g.y0});
+            v.push_back(set.holes[k].collarZ);
+        }
+    return {p, v};
+}
 } // namespace
 
 TEST(CrossValidationTest, oneRecordPerInterpolatorAndHorizon) {
@@ -53,13 +67,7 @@ TEST(CrossValidationTest, equalsRebuildingWithoutEachHole) {
     auto g = gridForBoreholes(set, 5.0, 5.0);
     double sum2 = 0.0;
     for (std::size_t h = 0; h < set.holes.size(); ++h) {
-        std::vector<Point2> p;
-        std::vector<double> v;
-        for (std::size_t k = 0; k < set.holes.size(); ++k)
-            if (k != h) {
-                p.push_back({set.holes[k].x - g.x0, set.holes[k].y - g.y0});
-                v.push_back(set.holes[k].collarZ);
-            }
+        auto [p, v] = collarsWithout(set, g, h);
         ScatterInterpolator s(p, v, o.interpolator);
         double e = s.predict(set.holes[h].x - g.x0, set.holes[h].y - g.y0) - set.holes[h].collarZ;
         sum2 += e * e;
@@ -150,13 +158,7 @@ TEST(CrossValidationTest, autoNestedErrorRechoosesWithoutEachHole) {
     double sum2 = 0.0, worst = 0.0;
     std::set<InterpolatorKind> chosen;
     for (std::size_t h = 0; h < set.holes.size(); ++h) {
-        std::vector<Point2> p;
-        std::vector<double> v;
-        for (std::size_t k = 0; k < set.holes.size(); ++k)
-            if (k != h) {
-                p.push_back({set.holes[k].x - g.x0, set.holes[k].y - g.y0});
-                v.push_back(set.holes[k].collarZ);
-            }
+        auto [p, v] = collarsWithout(set, g, h);
         auto io = o.interpolator;
         io.kind = chooseInterpolator(p, v, io);
         chosen.insert(io.kind);

@@ -1,3 +1,3 @@
 strata_add_gtest(srs_tests
-  SOURCES SrsTest.cpp SrsAxesTest.cpp UtmTest.cpp TransformTest.cpp
+  SOURCES SrsTest.cpp SrsAxesTest.cpp UtmTest.cpp TransformTest.cpp CfGridMappingTest.cpp
   LIBS strata::srs)

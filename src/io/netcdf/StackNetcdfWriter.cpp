@@ -3,6 +3,7 @@
 
 #include "strata/io/netcdf/StackNetcdf.hpp"
 
+#include "io/common/CfCrs.hpp"
 #include "io/common/NetcdfFile.hpp"
 #include "io/netcdf/StackNetcdfLayout.hpp"
 #include "strata/util/AtomicFile.hpp"
@@ -143,15 +144,16 @@ void StackWriter::defineGrid() {
     // nc_def_dim takes length 0 as NC_UNLIMITED: a model without intervals gets an unlimited
     // interval dimension holding 0 records, which readers see as length 0 all the same.
     m_dimInterval = defineDim(kDimInterval, m_grid.intervalCount());
+    const auto axes = cfHorizontalAxes(grid.srs);
     m_varX = defineVar(kVarX, NC_DOUBLE, {dimX});
-    putText(m_varX, "standard_name", "projection_x_coordinate");
+    putText(m_varX, "standard_name", axes.xStandardName);
     putText(m_varX, "long_name", "x of cell centres");
-    putText(m_varX, "units", "m");
+    putText(m_varX, "units", axes.xUnits);
     putText(m_varX, "axis", "X");
     m_varY = defineVar(kVarY, NC_DOUBLE, {dimY});
-    putText(m_varY, "standard_name", "projection_y_coordinate");
+    putText(m_varY, "standard_name", axes.yStandardName);
     putText(m_varY, "long_name", "y of cell centres");
-    putText(m_varY, "units", "m");
+    putText(m_varY, "units", axes.yUnits);
     putText(m_varY, "axis", "Y");
     m_varZBase = defineVar(kVarZBase, NC_DOUBLE, {});
     putText(m_varZBase, "long_name", "base height of every stack above the vertical datum");
@@ -163,6 +165,7 @@ void StackWriter::defineGrid() {
     putText(m_varCrs, "long_name", "coordinate reference system");
     putText(m_varCrs, kAttSrsId, grid.srs);
     if (auto code = epsgCode(grid.srs); code >= 0) putInt(m_varCrs, "epsg_code", code);
+    putCfGridMapping(m_file, m_varCrs, grid.srs);
 }
 
 void StackWriter::defineMaterials() {

@@ -73,6 +73,10 @@ std::optional<std::string> epsgAttribute(const NetcdfFile& file, int var, const 
 }
 
 std::string srsFromCrsVariable(const NetcdfFile& file, int var) {
+    // Strata's own identifier first: its crs_wkt names only the horizontal EPSG CRS (4326 for
+    // OGC:CRS84, 28992 for 7415).
+    if (auto id = file.textAttribute(var, "srs_id"); id && !trim(*id).empty())
+        return trim(*id);
     for (const char* name : {"epsg_code", "epsg", "EPSG"})
         if (auto s = epsgAttribute(file, var, name))
             return *s;
@@ -83,8 +87,6 @@ std::string srsFromCrsVariable(const NetcdfFile& file, int var) {
     if (wkt)
         if (auto s = epsgFromWkt(*wkt))
             return *s;
-    if (auto id = file.textAttribute(var, "srs_id"); id && !trim(*id).empty())
-        return trim(*id);
     if (wkt) {
         // Without an authority code, the CRS name (first quoted string) identifies it.
         auto b = wkt->find('"'), e = b == std::string::npos ? b : wkt->find('"', b + 1);

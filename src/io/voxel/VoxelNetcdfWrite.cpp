@@ -1,5 +1,6 @@
 // Writing a dense voxel volume as a CF NetCDF-4 file (dims z, y, x; z slowest).
 
+#include "io/common/CfCrs.hpp"
 #include "io/voxel/VoxelNetcdfLayout.hpp"
 
 #include "strata/io/voxel/VoxelNetcdf.hpp"
@@ -52,10 +53,12 @@ std::string hexColour(const std::optional<Rgb>& c) {
     return buf;
 }
 
-void defineCoordinate(const NetcdfFile& f, Ids& ids, Axis axis, double resolution) {
+void defineCoordinate(const NetcdfFile& f, Ids& ids, Axis axis, double resolution,
+                      const CfHorizontalAxes& horizontal) {
     static const char* names[3] = {"x", "y", "z"};
-    static const char* standard[3] = {"projection_x_coordinate", "projection_y_coordinate",
-                                      "altitude"};
+    const std::string standard[3] = {horizontal.xStandardName, horizontal.yStandardName,
+                                     "altitude"};
+    const std::string units[3] = {horizontal.xUnits, horizontal.yUnits, "m"};
     static const char* longNames[3] = {"x of cell centre", "y of cell centre",
                                        "height of voxel centre"};
     const int a = int(axis), slot = 2 - a;
@@ -64,7 +67,7 @@ void defineCoordinate(const NetcdfFile& f, Ids& ids, Axis axis, double resolutio
             std::string("cannot define coordinate variable ") + names[a]);
     putText(f, var, "standard_name", standard[a]);
     putText(f, var, "long_name", longNames[a]);
-    putText(f, var, "units", "m");
+    putText(f, var, "units", units[a]);
     putText(f, var, "axis", axis == Axis::X ? "X" : axis == Axis::Y ? "Y" : "Z");
     if (axis == Axis::Z)
         putText(f, var, "positive", "up");
@@ -144,6 +147,7 @@ void defineCrs(const NetcdfFile& f, const std::string& srs) {
     if (colon != std::string::npos && srs.substr(0, colon) == "EPSG" &&
         detail::parseInteger(srs.substr(colon + 1)))
         putText(f, var, "epsg_code", srs);
+    putCfGridMapping(f, var, srs);
 }
 
 void writeCoordinates(const NetcdfFile& f, const Ids& ids, const VoxelGeometry& g) {
@@ -236,9 +240,10 @@ void writeVoxelNetcdf(const VoxelVolume& volume, const std::filesystem::path& pa
         f.check(nc_def_dim(f.id(), "z", g.nz, &ids.dims[0]), "cannot define dimension z");
         f.check(nc_def_dim(f.id(), "y", g.grid.ny, &ids.dims[1]), "cannot define dimension y");
         f.check(nc_def_dim(f.id(), "x", g.grid.nx, &ids.dims[2]), "cannot define dimension x");
-        defineCoordinate(f, ids, Axis::Z, g.dz);
-        defineCoordinate(f, ids, Axis::Y, g.grid.dy);
-        defineCoordinate(f, ids, Axis::X, g.grid.dx);
+        const auto horizontal = cfHorizontalAxes(g.grid.srs);
+        defineCoordinate(f, ids, Axis::Z, g.dz, horizontal);
+        defineCoordinate(f, ids, Axis::Y, g.grid.dy, horizontal);
+        defineCoordinate(f, ids, Axis::X, g.grid.dx, horizontal);
         std::size_t chunk[3];
         const std::size_t band = bandSlabs(volume, chunk);
         const bool hasCrs = !g.grid.srs.empty();

@@ -227,6 +227,7 @@ TEST(StackNetcdfFormat, NcdumpShowsTheCfRaggedArray) {
           "material:flag_meanings = \"unknown clay fine_sand gravel_coarse__wet_\"",
           "material:flag_values = 0US, 1US, 2US, 3US", "crs:srs_id = \"EPSG:28992\"",
           "crs:epsg_code = 28992", "top:grid_mapping = \"crs\"",
+          "crs:grid_mapping_name = \"oblique_stereographic\"", "crs:false_easting = 155000.",
           "x:standard_name = \"projection_x_coordinate\"", "double z_base"})
         EXPECT_NE(header.find(expected), std::string::npos) << expected << "\n" << header;
     EXPECT_EQ(header.find("featureType"), std::string::npos);
