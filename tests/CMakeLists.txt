@@ -10,6 +10,7 @@ function(strata_add_gtest name)
     PROPERTIES ENVIRONMENT "STRATA_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp")
 endfunction()
 
+add_subdirectory(util)
 add_subdirectory(core)
 add_subdirectory(field)
 add_subdirectory(io/netcdf)

@@ -1,4 +1,5 @@
 #include "strata/model/CrossValidation.hpp"
+#include "strata/util/Text.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -11,9 +12,7 @@ namespace {
 std::string number(double v) {
     if (!std::isfinite(v))
         return "null"; // JSON has no NaN; never produced for real records
-    char buf[32];
-    auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
+    return shortestDecimal(v);
 }
 
 std::string fixed(double v, int decimals) {

@@ -1,9 +1,9 @@
 #include "LayerData.hpp"
 
 #include "strata/util/Error.hpp"
+#include "strata/util/Text.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <set>
 
@@ -18,11 +18,7 @@ std::string holeName(const Borehole& h) {
 }
 
 // Shortest round-trip form, locale-independent: 538590, 10000000.25, 0.3.
-std::string metres(double v) {
-    char buf[32];
-    auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
+std::string metres(double v) { return shortestDecimal(v); }
 
 std::string range(const field::LogInterval& iv) {
     return metres(iv.topDepthM) + "-" + metres(iv.baseDepthM) + " m" +

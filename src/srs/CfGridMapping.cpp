@@ -1,8 +1,8 @@
 #include "strata/srs/CfGridMapping.hpp"
 
 #include "SrsCatalog_detail.hpp"
+#include "strata/util/Text.hpp"
 
-#include <charconv>
 
 namespace strata::srs {
 namespace {
@@ -32,19 +32,13 @@ struct Param {
     double value;
 };
 
-std::string number(double v) {
-    char buf[32];
-    auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
-
 std::string authority(int code) {
     return "AUTHORITY[\"EPSG\",\"" + std::to_string(code) + "\"]";
 }
 
 std::string geogcsWkt(const Datum& d) {
     return "GEOGCS[\"" + std::string(d.geogName) + "\",DATUM[\"" + d.datumWkt + "\",SPHEROID[\"" +
-           d.ellipsoid + "\"," + number(d.semiMajorM) + "," + number(d.inverseFlattening) + "," +
+           d.ellipsoid + "\"," + shortestDecimal(d.semiMajorM) + "," + shortestDecimal(d.inverseFlattening) + "," +
            authority(d.ellipsoidCode) + "]," + authority(d.datumCode) +
            "],PRIMEM[\"Greenwich\",0,AUTHORITY[\"EPSG\",\"8901\"]],UNIT[\"degree\","
            "0.0174532925199433,AUTHORITY[\"EPSG\",\"9122\"]]," +
@@ -72,7 +66,7 @@ CfGridMapping projected(const std::string& name, int code, const Datum& d, const
                       wktProjection + "\"]";
     for (const auto& p : params) {
         m.parameters.push_back({p.cf, p.value});
-        wkt += ",PARAMETER[\"" + std::string(p.wkt) + "\"," + number(p.value) + "]";
+        wkt += ",PARAMETER[\"" + std::string(p.wkt) + "\"," + shortestDecimal(p.value) + "]";
     }
     addEllipsoid(m, d);
     // No AXIS: WKT 1's default (easting, northing) is how x and y are stored, whatever the

@@ -2,8 +2,8 @@
 
 #include "strata/util/CsvLine.hpp"
 #include "strata/util/Error.hpp"
+#include "strata/util/Text.hpp"
 
-#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -77,12 +77,7 @@ std::optional<double> parseNumber(std::string_view text, bool decimalComma) {
     return v;
 }
 
-std::string lower(std::string_view text) {
-    std::string s(text);
-    for (auto& c : s)
-        c = char(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
+std::string lower(std::string_view text) { return asciiLower(text); }
 
 std::string trim(std::string_view text) { return trimBlanks(text); }
 

@@ -12,21 +12,15 @@
 #include "io/gml/NumberText.hpp"
 #include "strata/core/StackGridBuilder.hpp"
 #include "strata/util/Error.hpp"
+#include "strata/util/Text.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <map>
 
 namespace strata::io::gml {
 
 namespace {
-std::string lower(std::string_view s) {
-    std::string out(s);
-    std::transform(out.begin(), out.end(), out.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return out;
-}
 
 /// A regular grid axis: label and cell-edge bounds.
 struct ThesisAxis {
@@ -87,7 +81,7 @@ void parseMaterialSet(const XmlIn& in, const std::string& set, ThesisDoc& doc) {
 }
 
 void onStart(XmlIn& in, ThesisDoc& doc, bool inPartition, bool& inGrid) {
-    const std::string name = lower(in.local());
+    const std::string name = asciiLower(in.local());
     if (name == "regulargrid") {
         inGrid = true;
     } else if (name == "axis" && inGrid && !inPartition) {
@@ -99,7 +93,7 @@ void onStart(XmlIn& in, ThesisDoc& doc, bool inPartition, bool& inGrid) {
         doc.stacks.emplace_back();
         doc.stacks.back().where = in.here();
     } else if (inPartition && name == "axisextent") {
-        doc.stacks.back().extent[lower(in.requireAttr("axisLabel"))] = {
+        doc.stacks.back().extent[asciiLower(in.requireAttr("axisLabel"))] = {
             attrNumber(in, "lowerBound"), attrNumber(in, "upperBound")};
     } else if (inPartition && name == "axis") {
         doc.stacks.back().bottom = attrNumber(in, "lowerBound");
@@ -120,7 +114,7 @@ ThesisDoc parseThesis(XmlIn& in) {
     int depth = 1;
     while (depth > 0 && in.next()) {
         if (in.kind() == XmlNode::Start) {
-            const bool partition = lower(in.local()) == "partition";
+            const bool partition = asciiLower(in.local()) == "partition";
             onStart(in, doc, partitionDepth > 0, inGrid);
             if (in.kind() == XmlNode::Start && !in.isEmpty()) {
                 ++depth;
@@ -131,7 +125,7 @@ ThesisDoc parseThesis(XmlIn& in) {
             --depth;
             if (partitionDepth)
                 --partitionDepth;
-            if (lower(in.local()) == "regulargrid")
+            if (asciiLower(in.local()) == "regulargrid")
                 inGrid = false;
         }
     }
@@ -144,7 +138,7 @@ Grid2D thesisGrid(const XmlIn& in, const ThesisDoc& doc, int& xAxis, int& yAxis)
     xAxis = -1;
     yAxis = -1;
     for (int a = 0; a < 2; ++a) {
-        const std::string l = lower(doc.axes[a].label);
+        const std::string l = asciiLower(doc.axes[a].label);
         if (l == "long" || l == "lon" || l == "x" || l == "e" || l == "easting")
             xAxis = a;
         if (l == "lat" || l == "y" || l == "n" || l == "northing")
@@ -195,7 +189,7 @@ StackGrid readThesisDocument(XmlIn& in, const GmlReadOptions& options) {
     if (doc.stacks.empty())
         zBase = 0.0;
     std::vector<const ThesisStack*> byCell(g.cellCount(), nullptr);
-    const std::string lx = lower(doc.axes[xAxis].label), ly = lower(doc.axes[yAxis].label);
+    const std::string lx = asciiLower(doc.axes[xAxis].label), ly = asciiLower(doc.axes[yAxis].label);
     for (const auto& s : doc.stacks) {
         if (!s.extent.count(lx) || !s.extent.count(ly))
             in.failAt(s.where, "the partition's envelope lacks the axes " + lx + " and " + ly);

@@ -4,12 +4,12 @@
 #include "io/raster/RasterDetail.hpp"
 
 #include "strata/util/Error.hpp"
+#include "strata/util/Text.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <initializer_list>
 #include <map>
@@ -18,18 +18,6 @@
 namespace strata::io {
 
 namespace {
-
-std::string lowerCase(std::string s) {
-    for (auto& c : s)
-        c = char(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
-std::string fmt(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
-}
 
 /// Walks the text token by token, counting lines.
 class Tokens {
@@ -86,7 +74,7 @@ Header readHeader(Tokens& t, const std::string& file) {
     Header h;
     for (;;) {
         const std::size_t pos = t.position(), line = t.line();
-        std::string key = lowerCase(std::string(t.next()));
+        std::string key = asciiLower(std::string(t.next()));
         if (std::find(std::begin(keys), std::end(keys), key) == std::end(keys)) {
             t.rewind(pos, line); // the first value of the grid
             return h;
@@ -115,7 +103,7 @@ std::uint32_t count(const Header& h, const char* key, const std::string& file) {
     const double v = require(h, {key}, file, key);
     if (!(v >= 1 && v <= UINT32_MAX && v == std::floor(v)))
         throw ParseError(file + ":" + std::to_string(h.values.at(key).second) + ": " + key + " = " +
-                         fmt(v) + " is not a positive integer");
+                         shortestDecimal(v) + " is not a positive integer");
     return std::uint32_t(v);
 }
 
@@ -127,8 +115,8 @@ Grid2D gridOf(const Header& h, const std::string& file) {
     g.dx = hasCellsize ? h.values.at("cellsize").first : require(h, {"dx"}, file, "cellsize");
     g.dy = hasCellsize ? g.dx : require(h, {"dy"}, file, "cellsize (or dy)");
     if (!(g.dx > 0) || !(g.dy > 0))
-        throw ParseError(file + ":" + std::to_string(h.lastLine) + ": cell size " + fmt(g.dx) +
-                         " x " + fmt(g.dy) + " is not positive");
+        throw ParseError(file + ":" + std::to_string(h.lastLine) + ": cell size " + shortestDecimal(g.dx) +
+                         " x " + shortestDecimal(g.dy) + " is not positive");
     const bool xCentre = h.values.contains("xllcenter"), yCentre = h.values.contains("yllcenter");
     g.x0 = require(h, {"xllcorner", "xllcenter"}, file, "xllcorner or xllcenter") -
            (xCentre ? g.dx / 2 : 0.0);

@@ -5,12 +5,11 @@
 #include "io/voxel/VoxelNetcdfLayout.hpp"
 
 #include "strata/util/Error.hpp"
+#include "strata/util/Text.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cfloat>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -18,22 +17,10 @@ namespace strata::io::detail {
 
 namespace {
 
-std::string lower(std::string s) {
-    for (auto& c : s)
-        c = char(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
-std::string fmt(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
-}
-
 /// The role of a coordinate variable from its axis attribute, standard name or name.
 std::optional<Axis> roleOf(const NetcdfFile& file, int var, const std::string& name) {
     if (auto axis = file.textAttribute(var, "axis")) {
-        auto a = lower(*axis);
+        auto a = asciiLower(*axis);
         if (a == "x")
             return Axis::X;
         if (a == "y")
@@ -44,7 +31,7 @@ std::optional<Axis> roleOf(const NetcdfFile& file, int var, const std::string& n
                          *axis + "\" is not a spatial axis (X, Y or Z)");
     }
     if (auto sn = file.textAttribute(var, "standard_name")) {
-        auto s = lower(*sn);
+        auto s = asciiLower(*sn);
         if (s == "projection_x_coordinate" || s == "longitude" || s == "grid_longitude")
             return Axis::X;
         if (s == "projection_y_coordinate" || s == "latitude" || s == "grid_latitude")
@@ -52,7 +39,7 @@ std::optional<Axis> roleOf(const NetcdfFile& file, int var, const std::string& n
         if (s == "altitude" || s == "height" || s == "depth" || s.starts_with("height_above"))
             return Axis::Z;
     }
-    auto n = lower(name);
+    auto n = asciiLower(name);
     if (n == "x" || n == "lon" || n == "longitude" || n == "easting")
         return Axis::X;
     if (n == "y" || n == "lat" || n == "latitude" || n == "northing")
@@ -154,8 +141,8 @@ AxisFit fitSingle(const NetcdfFile& file, const FileAxis& a, double value, doubl
         auto b = readValues(file, *bv, *bounds, 2, compressed);
         double lo = std::min(sign * b[0], sign * b[1]), hi = std::max(sign * b[0], sign * b[1]);
         if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi))
-            throw ParseError(where + ": bounds variable '" + *bounds + "' holds " + fmt(b[0]) +
-                             ", " + fmt(b[1]) + ", not an interval of positive width");
+            throw ParseError(where + ": bounds variable '" + *bounds + "' holds " + shortestDecimal(b[0]) +
+                             ", " + shortestDecimal(b[1]) + ", not an interval of positive width");
         return {lo, hi - lo, false};
     }
     auto res = declaredResolution(file, a);
@@ -163,7 +150,7 @@ AxisFit fitSingle(const NetcdfFile& file, const FileAxis& a, double value, doubl
         throw ParseError(where + " has a single value, so its cell size is unknown; add a "
                                  "'resolution' attribute or a 'bounds' variable to it");
     if (!(*res > 0.0) || !std::isfinite(*res))
-        throw ParseError(where + ": resolution " + fmt(*res) + " is not a positive cell size");
+        throw ParseError(where + ": resolution " + shortestDecimal(*res) + " is not a positive cell size");
     return {mode == CoordinateMode::Centre ? value - *res / 2 : value, *res, false};
 }
 
@@ -173,11 +160,11 @@ AxisFit fitAxis(const NetcdfFile& file, const FileAxis& a, std::vector<double> v
     const std::string where = file.name().string() + ": coordinate variable '" + a.coordName + "'";
     // CF: a vertical axis with positive = "down" holds depths; heights are their negation.
     double sign = 1.0;
-    if (auto p = file.textAttribute(a.coordVar, "positive"); p && lower(*p) == "down")
+    if (auto p = file.textAttribute(a.coordVar, "positive"); p && asciiLower(*p) == "down")
         sign = -1.0;
     for (std::size_t i = 0; i < v.size(); ++i) {
         if (!std::isfinite(v[i]))
-            throw ParseError(where + ": value at index " + std::to_string(i) + " is " + fmt(v[i]) +
+            throw ParseError(where + ": value at index " + std::to_string(i) + " is " + shortestDecimal(v[i]) +
                              "; coordinates must be finite");
         v[i] *= sign;
     }
@@ -189,7 +176,7 @@ AxisFit fitAxis(const NetcdfFile& file, const FileAxis& a, std::vector<double> v
     for (std::size_t i = 1; i < n; ++i)
         if (descending ? !(v[i] < v[i - 1]) : !(v[i] > v[i - 1]))
             throw ParseError(where + " is not strictly monotonic at index " + std::to_string(i) +
-                             " (" + fmt(sign * v[i - 1]) + " then " + fmt(sign * v[i]) +
+                             " (" + shortestDecimal(sign * v[i - 1]) + " then " + shortestDecimal(sign * v[i]) +
                              "); coordinates must strictly increase or decrease");
     double maxAbs = std::max(std::fabs(v[0]), std::fabs(v[n - 1]));
     // The storage type's rounding of large coordinates must not count as irregular spacing.
@@ -198,8 +185,8 @@ AxisFit fitAxis(const NetcdfFile& file, const FileAxis& a, std::vector<double> v
     for (std::size_t i = 1; i < n; ++i)
         if (std::fabs((v[i] - v[i - 1]) - step) > tol)
             throw ParseError(where + " has irregular spacing at index " + std::to_string(i) +
-                             ": step " + fmt(v[i] - v[i - 1]) + " but the mean step is " +
-                             fmt(step) + " (tolerance " + fmt(tol) +
+                             ": step " + shortestDecimal(v[i] - v[i - 1]) + " but the mean step is " +
+                             shortestDecimal(step) + " (tolerance " + shortestDecimal(tol) +
                              "); a voxel model needs a regular grid");
     // A declared resolution that agrees with the coordinates is exact where the mean step
     // carries the rounding of large coordinates (1e7 m origins with 0.1 m cells).

@@ -1,0 +1,18 @@
+#pragma once
+/// @file Text.hpp
+/// @brief Small, locale-independent text helpers shared by the readers and writers.
+
+#include <string>
+#include <string_view>
+
+namespace strata {
+
+/// `text` with ASCII letters A-Z lower-cased and every other byte unchanged (UTF-8 safe,
+/// whatever the C locale says).
+std::string asciiLower(std::string_view text);
+
+/// The shortest decimal form that reads back as exactly `value` ("538590", "0.1", "1e+20",
+/// "nan", "inf"), independent of the locale: for messages and text formats.
+std::string shortestDecimal(double value);
+
+} // namespace strata

@@ -1,0 +1,3 @@
+strata_add_gtest(util_tests
+  SOURCES TextTest.cpp
+  LIBS strata::util)
