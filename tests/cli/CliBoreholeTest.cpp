@@ -89,6 +89,44 @@ TEST(CliBoreholeTest, autoReportNamesTheKindAndMethodOfEveryHorizon) {
     EXPECT_FALSE(std::filesystem::exists(dir / "n.nc"));
 }
 
+// The interpolators' parameters reach the model: a higher IDW power, fewer neighbours or a
+// search radius change the leave-one-out errors; bad values are refused with a readable message
+// before anything is read or written.
+TEST(CliBoreholeTest, interpolatorParametersChangeTheReport) {
+    TempDir dir("cli_params");
+    auto base = "convert -q " + q(sourceDir() / "samples" / "boreholes" / "collars.csv") + " " +
+                q(dir / "m.nc") + " --intervals " +
+                q(sourceDir() / "samples" / "boreholes" / "intervals.csv") + " --cell 200 ";
+    auto topRmse = [&](const std::string& extra) {
+        auto r = strataCli(base + extra + " --report-json " + q(dir / "r.json"));
+        EXPECT_EQ(r.exitCode, 0) << extra << "\n" << r.err;
+        for (const auto& rec : nlohmann::json::parse(readFile(dir / "r.json")))
+            if (rec.at("horizon") == "top")
+                return rec.at("rmse_m").get<double>();
+        ADD_FAILURE() << "no top record: " << extra;
+        return -1.0;
+    };
+    double idw = topRmse("--interp idw");
+    EXPECT_EQ(topRmse("--interp idw --idw-power 2 --neighbours 12"), idw); // the defaults
+    EXPECT_NE(topRmse("--interp idw --idw-power 4"), idw);
+    EXPECT_NE(topRmse("--interp idw --neighbours 3"), idw);
+    EXPECT_NE(topRmse("--interp idw --search-radius 400"), idw);
+    double kriging = topRmse("--interp kriging");
+    EXPECT_NE(topRmse("--interp kriging --variogram exponential") +
+                  topRmse("--interp kriging --variogram spherical"),
+              2.0 * kriging); // auto picks one of the two: the other differs
+    EXPECT_NE(topRmse("--interp universal-kriging --drift-neighbours 6"),
+              topRmse("--interp universal-kriging"));
+    for (auto [bad, message] : {std::pair{"--idw-power 0", "--idw-power: must be > 0, got 0"},
+                                {"--cell abc", "--cell: must be a number > 0, got 'abc'"},
+                                {"--search-radius -5", "--search-radius: must be >= 0, got -5"},
+                                {"--variogram gaussian", "--variogram"}}) {
+        auto r = strataCli(base + bad);
+        EXPECT_EQ(r.exitCode, 2) << bad;
+        EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    }
+}
+
 TEST(CliBoreholeTest, strictOrderTurnsContradictionsIntoAnError) {
     TempDir dir("cli_strict");
     writeFile(dir / "logs.csv", "id,x,y,z,from,to,unit\n"

@@ -1,5 +1,7 @@
 #include "BoreholeModel.hpp"
 
+#include "NumberChecks.hpp"
+
 #include "strata/io/borehole/BoreholeRead.hpp"
 #include "strata/io/raster/Raster.hpp"
 #include "strata/model/CrossValidation.hpp"
@@ -19,10 +21,10 @@ void declareBoreholeOptions(CLI::App& app, BoreholeArgs& a) {
                    "is the collars CSV")->check(CLI::ExistingFile)->group(group);
     app.add_option("--strat-column", a.stratColumn, "file of unit codes, top to bottom, one per "
                    "line (default: inferred from the logs)")->check(CLI::ExistingFile)->group(group);
-    app.add_option("--cell", a.cellSizeM, "grid cell size in metres")->check(CLI::PositiveNumber)
+    app.add_option("--cell", a.cellSizeM, "grid cell size in metres")->check(positiveNumber())
         ->group(group);
     app.add_option("--margin", a.marginM, "margin around the boreholes in metres (default one "
-                   "cell)")->check(CLI::NonNegativeNumber)->group(group);
+                   "cell)")->check(nonNegativeNumber())->group(group);
     app.add_option("--z-base", a.zBaseM, "base of the model, metres above datum (default the "
                    "deepest logged depth)")->group(group);
     app.add_option("--interp", a.interp,
@@ -37,6 +39,18 @@ void declareBoreholeOptions(CLI::App& app, BoreholeArgs& a) {
                    "below the top, from the holes that reach it) or elevation (each unit's base "
                    "elevation, as gridding each horizon alone would)")
         ->check(CLI::IsMember({"thickness", "depth", "elevation"}))->group(group);
+    app.add_option("--idw-power", a.idwPower, "IDW distance exponent (default 2)")
+        ->check(positiveNumber())->group(group);
+    app.add_option("--neighbours", a.neighbours, "nearest boreholes used by IDW and kriging "
+                   "(default 12)")->check(CLI::Range(1u, 100000u))->group(group);
+    app.add_option("--drift-neighbours", a.driftNeighbours, "nearest boreholes used by "
+                   "universal kriging (default 32)")->check(CLI::Range(1u, 100000u))->group(group);
+    app.add_option("--search-radius", a.searchRadiusM, "IDW and kriging use only boreholes "
+                   "closer than this, metres (default: no limit; none that close: the nearest)")
+        ->check(nonNegativeNumber())->group(group);
+    app.add_option("--variogram", a.variogram, "kriging variogram model: auto (the better "
+                   "fit), spherical or exponential")
+        ->check(CLI::IsMember({"auto", "spherical", "exponential"}))->group(group);
     app.add_flag("--report", a.report, "print the leave-one-out error of every horizon per "
                  "interpolator, with its run time")->group(group);
     app.add_option("--report-json", a.reportJson, "write the same report as JSON")->group(group);
@@ -100,6 +114,13 @@ model::LayerCakeOptions cakeOptions(const BoreholeArgs& a) {
     o.marginM = a.marginM;
     o.zBaseM = a.zBaseM;
     if (!a.interp.empty()) o.interpolator.kind = *model::parseInterpolatorKind(a.interp.front());
+    o.interpolator.idwPower = a.idwPower;
+    o.interpolator.neighbours = a.neighbours;
+    o.interpolator.driftNeighbours = a.driftNeighbours;
+    o.interpolator.searchRadiusM = a.searchRadiusM;
+    o.interpolator.variogram = a.variogram == "spherical"     ? model::VariogramModel::Spherical
+                               : a.variogram == "exponential" ? model::VariogramModel::Exponential
+                                                              : model::VariogramModel::Auto;
     o.method = a.horizons == "depth"       ? model::HorizonMethod::Depth
                : a.horizons == "elevation" ? model::HorizonMethod::Elevation
                                            : model::HorizonMethod::Thickness;

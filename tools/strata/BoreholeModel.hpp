@@ -6,6 +6,7 @@
 
 #include "strata/core/StackGrid.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,7 +21,12 @@ struct BoreholeArgs {
     std::optional<double> marginM;          ///< margin around the holes, metres
     std::optional<double> zBaseM;           ///< model base, metres above datum
     std::vector<std::string> interp;        ///< interpolators; the first builds the model
-    std::string horizons = "thickness";     ///< interpolate unit thicknesses or base depths
+    std::string horizons = "thickness";     ///< thicknesses, base depths or base elevations
+    double idwPower = 2.0;                  ///< IDW distance exponent
+    std::uint32_t neighbours = 12;          ///< k nearest for IDW and kriging
+    std::uint32_t driftNeighbours = 32;     ///< k nearest for universal kriging
+    double searchRadiusM = 0.0;             ///< IDW/kriging search radius, metres; 0 = none
+    std::string variogram = "auto";         ///< kriging model family
     bool report = false;                    ///< print the LOOCV table
     std::optional<std::string> reportJson;  ///< write the LOOCV records as JSON
     bool strictOrder = false;               ///< contradictions are errors

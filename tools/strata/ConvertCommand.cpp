@@ -3,6 +3,7 @@
 #include "BoreholeModel.hpp"
 #include "Command.hpp"
 #include "ModelFiles.hpp"
+#include "NumberChecks.hpp"
 #include "TerminalProgress.hpp"
 
 #include "strata/core/VoxelConversion.hpp"
@@ -84,7 +85,7 @@ Runner declareConvert(CLI::App& app) {
         ->check(CLI::ExistingFile);
     app.add_option("--dz", a->dz, "voxel height in metres when writing voxels from stacks "
                                   "that do not come from voxels")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveNumber());
     app.add_option("--voxel-var", a->varName, "name of the label variable in voxel output");
     app.add_option("--deflate", a->deflate, "NetCDF deflate level, 0 = uncompressed")
         ->check(CLI::Range(0, 9));
