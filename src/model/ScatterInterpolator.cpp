@@ -157,6 +157,11 @@ ScatterInterpolator::ScatterInterpolator(std::vector<Point2> points, std::vector
         VariogramOptions vo;
         vo.model = options.variogram;
         m_variogram = fitVariogram(points, planeResiduals(points, m_values), vo);
+        m_boxMin = m_boxMax = points.front();
+        for (const auto& p : points) {
+            m_boxMin = {std::min(m_boxMin.x, p.x), std::min(m_boxMin.y, p.y)};
+            m_boxMax = {std::max(m_boxMax.x, p.x), std::max(m_boxMax.y, p.y)};
+        }
         if (!(m_variogram->sill() > 0.0)) { // the data are a plane: any variogram reproduces it
             auto fallback = fitVariogram(points, m_values, vo);
             m_variogram = fallback.sill() > 0.0
@@ -274,6 +279,9 @@ double ScatterInterpolator::krige(double x, double y, const std::vector<Neighbou
     // the x and y offsets from the query, scaled by the farthest neighbour to order 1).
     std::size_t n = near.size(), terms = drift ? 3 : 1, m = n + terms;
     double scale = std::sqrt(near.back().dist2);
+    // The drift at the query, relative to it: 0 inside the box, the way back to the box outside.
+    double driftX = (std::clamp(x, m_boxMin.x, m_boxMax.x) - x) / scale;
+    double driftY = (std::clamp(y, m_boxMin.y, m_boxMax.y) - y) / scale;
     thread_local std::vector<double> a, b, base;
     base.assign(m * m, 0.0);
     // Covariances divided by the sill: entries of order 1 next to the drift rows.
@@ -295,7 +303,9 @@ double ScatterInterpolator::krige(double x, double y, const std::vector<Neighbou
     for (double ridge : {1e-10, 1e-6, 1e-3}) {
         a = base;
         b.assign(m, 0.0);
-        b[n] = 1.0; // the weights sum to 1; the drift at the query is (0, 0)
+        b[n] = 1.0; // the weights sum to 1
+        if (drift)
+            b[n + 1] = driftX, b[n + 2] = driftY;
         for (std::size_t i = 0; i < n; ++i) {
             a[i * m + i] += ridge;
             b[i] = vg.covariance(std::sqrt(near[i].dist2)) / sill;

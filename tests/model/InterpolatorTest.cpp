@@ -342,39 +342,45 @@ TEST(LinearInterpolatorTest, autoTriesLinearOnlyForAtMost2000Points) {
     EXPECT_EQ(autoCandidates(10).back(), InterpolatorKind::UniversalKriging);
 }
 
-// Universal kriging's weights reproduce any plane: a sloping plane comes back exactly inside
-// and outside the data (where ordinary kriging pulls towards the mean), at northings near 1e7 m
-// too, since the drift is in coordinates relative to the query, scaled to the neighbourhood.
-TEST(UniversalKrigingTest, reproducesAPlaneEverywhere) {
+// Universal kriging's weights reproduce any plane: a sloping plane comes back inside the data
+// (where ordinary kriging pulls towards the mean), at northings near 1e7 m too, since the drift
+// is in coordinates relative to the query, scaled to the neighbourhood. Outside the points'
+// bounding box the trend is held at the box: 1.2 km out the value is the plane's on the box
+// edge, not 60 m of extrapolated slope.
+TEST(UniversalKrigingTest, reproducesAPlaneAndHoldsItOutsideTheData) {
     for (double offset : {0.0, 1e7}) {
         auto d = sample(150, 31);
         auto plane = [&](double x, double y) { return 3.0 + 0.05 * x - 0.02 * (y - offset); };
+        Point2 lo{INFINITY, INFINITY}, hi{-INFINITY, -INFINITY};
         for (std::size_t k = 0; k < d.points.size(); ++k) {
             d.points[k].y += offset;
             // A little structure on top, so the residual variogram has a sill to fit.
             d.values[k] = plane(d.points[k].x, d.points[k].y) +
                           0.01 * std::sin(d.points[k].x / 37.0) * std::cos(d.points[k].y / 23.0);
+            lo = {std::min(lo.x, d.points[k].x), std::min(lo.y, d.points[k].y)};
+            hi = {std::max(hi.x, d.points[k].x), std::max(hi.y, d.points[k].y)};
         }
         ScatterInterpolator uk(d.points, d.values, opts(InterpolatorKind::UniversalKriging));
         ScatterInterpolator ok(d.points, d.values, opts(InterpolatorKind::Kriging));
         ASSERT_TRUE(uk.variogram());
         EXPECT_LT(uk.variogram()->sill(), 1e-3); // of the residuals, not of the 70 m of slope
-        for (auto q : {Point2{500, 500 + offset}, Point2{1500, 500 + offset},
-                       Point2{-800, -900 + offset}}) {
-            // Inside within the 0.01 m structure; 1.2 km outside within a few times that.
-            bool outside = q.x > 1000 || q.x < 0;
-            EXPECT_NEAR(uk.predict(q.x, q.y), plane(q.x, q.y), outside ? 0.05 : 0.02) << q.x;
-            if (outside) { // ordinary kriging misses the slope
-                EXPECT_GT(std::abs(ok.predict(q.x, q.y) - plane(q.x, q.y)), 1.0);
-            }
+        for (auto q : {Point2{500, 500 + offset}, Point2{300, 800 + offset}}) {
+            EXPECT_NEAR(uk.predict(q.x, q.y), plane(q.x, q.y), 0.02) << q.x;
+            EXPECT_GT(std::abs(ok.predict(q.x, q.y) - plane(q.x, q.y)),
+                      std::abs(uk.predict(q.x, q.y) - plane(q.x, q.y)));
+        }
+        for (auto q : {Point2{2200, 500 + offset}, Point2{-1200, -900 + offset}}) {
+            double held = plane(std::clamp(q.x, lo.x, hi.x), std::clamp(q.y, lo.y, hi.y));
+            EXPECT_NEAR(uk.predict(q.x, q.y), held, 0.05) << q.x;
+            EXPECT_GT(std::abs(uk.predict(q.x, q.y) - plane(q.x, q.y)), 10.0) << q.x;
         }
     }
-    // An exact plane: residuals all 0, yet the plane comes back to rounding.
+    // An exact plane: residuals all 0, yet the plane comes back to rounding inside the data.
     Data e = sample(60, 32);
     for (std::size_t k = 0; k < e.points.size(); ++k)
         e.values[k] = 1.0 - 0.3 * e.points[k].x + 0.7 * e.points[k].y;
     ScatterInterpolator flat(e.points, e.values, opts(InterpolatorKind::UniversalKriging));
-    EXPECT_NEAR(flat.predict(2000, -500), 1.0 - 600.0 - 350.0, 1e-6);
+    EXPECT_NEAR(flat.predict(500, 400), 1.0 - 150.0 + 280.0, 1e-6);
     EXPECT_LT(leaveOneOutRmse(e.points, e.values, opts(InterpolatorKind::UniversalKriging)), 1e-8);
 }
 

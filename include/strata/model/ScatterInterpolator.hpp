@@ -37,7 +37,9 @@ enum class InterpolatorKind {
     /// a dipping horizon) is followed instead of pulled towards the local mean; the variogram
     /// is fitted to the residuals of the least-squares plane of all points. Where the
     /// neighbours are fewer than 3 or nearly collinear the drift cannot be estimated and it is
-    /// ordinary kriging. Outside the data it extrapolates the local slope.
+    /// ordinary kriging. Outside the points' bounding box the trend is not extrapolated: it is
+    /// held at its value on the nearest point of the box (a slope fitted over a site says
+    /// nothing about the ground a kilometre beyond it).
     UniversalKriging,
     /// Per variable, whichever kind has the lowest leave-one-out RMSE (ties to the one tried
     /// first: nearest, IDW, kriging, linear, then universal kriging; linear is tried only for at
@@ -135,6 +137,8 @@ class ScatterInterpolator {
     std::vector<Point2> m_points;
     std::shared_ptr<const detail::DelaunayTriangulation> m_triangulation;
     std::vector<std::uint32_t> m_twin;
+    // Universal kriging only: the points' bounding box, where the trend is held.
+    Point2 m_boxMin{}, m_boxMax{};
 };
 
 /// Leave-one-out RMSE of one kind (not Auto) on the points themselves, metres (units of the
