@@ -24,8 +24,13 @@ constexpr Datum kOsgb36{"OSGB36", "OSGB_1936", "Airy 1830", 6377563.396, 299.324
                         6277, 4277};
 constexpr Datum kAmersfoort{"Amersfoort", "Amersfoort", "Bessel 1841", 6377397.155, 299.1528128,
                             7004, 6289, 4289};
+constexpr Datum kBd72{"BD72", "Reseau_National_Belge_1972", "International 1924", 6378388.0,
+                      297.0, 7022, 6313, 4313};
+constexpr Datum kRgf93{"RGF93 v1", "Reseau_Geodesique_Francais_1993_v1", "GRS 1980", 6378137.0,
+                       298.257222101, 7019, 6171, 4171};
 
-// A projection: its CF and WKT 1 names and parameters (CF name, WKT 1 name, value).
+// A projection parameter: its CF and WKT 1 names and value; a CF attribute listed twice in a
+// row (standard_parallel) becomes one attribute of two values.
 struct Param {
     const char* cf;
     const char* wkt;
@@ -46,9 +51,9 @@ std::string geogcsWkt(const Datum& d) {
 }
 
 void addEllipsoid(CfGridMapping& m, const Datum& d) {
-    m.parameters.push_back({"semi_major_axis", d.semiMajorM});
-    m.parameters.push_back({"inverse_flattening", d.inverseFlattening});
-    m.parameters.push_back({"longitude_of_prime_meridian", 0.0});
+    m.parameters.push_back({"semi_major_axis", {d.semiMajorM}});
+    m.parameters.push_back({"inverse_flattening", {d.inverseFlattening}});
+    m.parameters.push_back({"longitude_of_prime_meridian", {0.0}});
 }
 
 CfGridMapping geographic(const Datum& d) {
@@ -65,12 +70,13 @@ CfGridMapping projected(const std::string& name, int code, const Datum& d, const
     std::string wkt = "PROJCS[\"" + name + "\"," + geogcsWkt(d) + ",PROJECTION[\"" +
                       wktProjection + "\"]";
     for (const auto& p : params) {
-        m.parameters.push_back({p.cf, p.value});
+        if (!m.parameters.empty() && m.parameters.back().name == p.cf)
+            m.parameters.back().values.push_back(p.value);
+        else
+            m.parameters.push_back({p.cf, {p.value}});
         wkt += ",PARAMETER[\"" + std::string(p.wkt) + "\"," + shortestDecimal(p.value) + "]";
     }
     addEllipsoid(m, d);
-    // No AXIS: WKT 1's default (easting, northing) is how x and y are stored, whatever the
-    // axis order of the EPSG definition (UPS lists northing first).
     m.crsWkt = wkt + ",UNIT[\"metre\",1,AUTHORITY[\"EPSG\",\"9001\"]]," + authority(code) + "]";
     return m;
 }
@@ -105,17 +111,68 @@ CfGridMapping rdNew() {
                       {"false_easting", "false_easting", 155000.0},
                       {"false_northing", "false_northing", 463000.0}});
 }
+CfGridMapping lambertConic(const std::string& name, int code, const Datum& d, double sp1,
+                           double sp2, double lat0, double lon0, double fe, double fn) {
+    return projected(name, code, d, "lambert_conformal_conic", "Lambert_Conformal_Conic_2SP",
+                     {{"standard_parallel", "standard_parallel_1", sp1},
+                      {"standard_parallel", "standard_parallel_2", sp2},
+                      {"latitude_of_projection_origin", "latitude_of_origin", lat0},
+                      {"longitude_of_central_meridian", "central_meridian", lon0},
+                      {"false_easting", "false_easting", fe},
+                      {"false_northing", "false_northing", fn}});
+}
+// The WKT 1 AXIS elements of the CRS's horizontal axes in EPSG order (LAEA Europe and UPS
+// list northing first; a reader matching the EPSG definition needs them; how x and y are
+// stored in the file is the CF convention's business, not the WKT's).
+std::string axesWkt(const Srs& srs) {
+    std::string out;
+    for (const auto& a : srs.axes()) {
+        const char* dir = a.direction == AxisDirection::North   ? "NORTH"
+                          : a.direction == AxisDirection::East  ? "EAST"
+                          : a.direction == AxisDirection::South ? "SOUTH"
+                                                                : nullptr;
+        if (!dir)
+            continue; // a height
+        const auto& ab = a.abbreviation;
+        const char* name = ab == "Lat"                ? "Latitude"
+                           : ab == "Lon"              ? "Longitude"
+                           : (ab == "E" || ab == "X") ? "Easting"
+                                                      : "Northing";
+        out += ",AXIS[\"" + std::string(name) + "\"," + dir + "]";
+    }
+    return out;
+}
+
+// Inserts the axes before the CRS's own (last) AUTHORITY.
+std::optional<CfGridMapping> withAxes(std::optional<CfGridMapping> m, const Srs& srs) {
+    if (m) {
+        auto at = m->crsWkt.rfind(",AUTHORITY[");
+        m->crsWkt.insert(at, axesWkt(srs));
+    }
+    return m;
+}
+
+std::optional<CfGridMapping> mappingOf(const Srs& srs);
 } // namespace
 
-std::optional<CfGridMapping> cfGridMapping(const Srs& srs) {
+std::optional<CfGridMapping> cfGridMapping(const Srs& srs) { return withAxes(mappingOf(srs), srs); }
+
+namespace {
+std::optional<CfGridMapping> mappingOf(const Srs& srs) {
     const auto* entry = detail::SrsAccess::entry(srs);
     if (!entry)
         return std::nullopt;
     auto code = srs.epsgCode().value_or(0);
     switch (entry->method) {
     case detail::Method::LatLon:
-    case detail::Method::LonLat:
         return geographic(kWgs84);
+    case detail::Method::LonLat: { // OGC:CRS84(h): WGS 84 in longitude, latitude order
+        auto m = geographic(kWgs84);
+        m.crsWkt = "GEOGCS[\"WGS 84 (CRS84)\"" + m.crsWkt.substr(m.crsWkt.find(',')); // the name
+        m.crsWkt.replace(m.crsWkt.rfind(",AUTHORITY["), std::string::npos,
+                         ",AUTHORITY[\"OGC\",\"CRS84\"]]");
+        return m;
+    }
     case detail::Method::Utm:
         return transverseMercator(entry->name, code, kWgs84, 0.0, -183.0 + 6.0 * entry->zone,
                                   0.9996, 500000.0, entry->north ? 0.0 : 10000000.0);
@@ -135,10 +192,25 @@ std::optional<CfGridMapping> cfGridMapping(const Srs& srs) {
                                   -100000.0);
     if (code == 4258 || code == 4937)
         return geographic(kEtrs89);
+    if (code == 3035) // LAEA Europe: EPSG lists northing first; x is the easting here
+        return projected(entry->name, code, kEtrs89, "lambert_azimuthal_equal_area",
+                         "Lambert_Azimuthal_Equal_Area",
+                         {{"latitude_of_projection_origin", "latitude_of_center", 52.0},
+                          {"longitude_of_projection_origin", "longitude_of_center", 10.0},
+                          {"false_easting", "false_easting", 4321000.0},
+                          {"false_northing", "false_northing", 3210000.0}});
+    if (code == 31370)
+        return lambertConic(entry->name, code, kBd72, 51.16666723333333, 49.8333339, 90.0,
+                            4.367486666666666, 150000.013, 5400088.438);
+    if (code == 2154)
+        return lambertConic(entry->name, code, kRgf93, 49.0, 44.0, 46.5, 3.0, 700000.0,
+                            6600000.0);
     if (code >= 25828 && code <= 25838)
         return transverseMercator(entry->name, code, kEtrs89, 0.0, -183.0 + 6.0 * (code - 25800),
                                   0.9996, 500000.0, 0.0);
     return std::nullopt;
 }
+
+} // namespace
 
 } // namespace strata::srs

@@ -13,7 +13,7 @@ namespace {
 std::map<std::string, double> params(const CfGridMapping& m) {
     std::map<std::string, double> out;
     for (const auto& p : m.parameters)
-        out[p.name] = p.value;
+        out[p.name] = p.values.front();
     return out;
 }
 } // namespace
@@ -72,4 +72,19 @@ TEST(CfGridMappingTest, geographicCrssUseDegreesEastAndNorth) {
 TEST(CfGridMappingTest, noMappingWhereCfHasNoneOrStrataDoesNotKnowTheCrs) {
     for (auto id : {"EPSG:4978", "EPSG:5709", "ENU:52.1,4.3,0", "EPSG:2056", "EPSG:3857"})
         EXPECT_FALSE(cfGridMapping(Srs::parse(id))) << id;
+}
+
+TEST(CfGridMappingTest, lambertConicHasTwoStandardParallels) {
+    auto m = cfGridMapping(Srs::parse("EPSG:2154"));
+    ASSERT_TRUE(m);
+    EXPECT_EQ(m->gridMappingName, "lambert_conformal_conic");
+    const CfParameter* sp = nullptr;
+    for (const auto& p : m->parameters)
+        if (p.name == "standard_parallel")
+            sp = &p;
+    ASSERT_TRUE(sp);
+    EXPECT_EQ(sp->values, (std::vector<double>{49.0, 44.0}));
+    EXPECT_NE(m->crsWkt.find("PARAMETER[\"standard_parallel_2\",44]"), std::string::npos);
+    EXPECT_EQ(cfGridMapping(Srs::parse("EPSG:3035"))->gridMappingName,
+              "lambert_azimuthal_equal_area");
 }

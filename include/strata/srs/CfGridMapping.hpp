@@ -6,8 +6,10 @@
 ///
 /// Written from Strata's own table, without PROJ, for the horizontal CRSs whose defining
 /// parameters are fixed: WGS 84 geographic (EPSG:4326, 4979, OGC:CRS84, CRS84h), UTM zones on
-/// WGS 84 (EPSG:32601-32660, 32701-32760), UPS (EPSG:32661, 32761, 5041, 5042), RD New
-/// (EPSG:28992, and the horizontal part of 7415) and British National Grid (EPSG:27700).
+/// WGS 84 (EPSG:32601-32660, 32701-32760), UPS (EPSG:32661, 32761, 5041, 5042), ETRS89
+/// (EPSG:4258, 4937, UTM 25828-25838, LAEA Europe 3035), RD New (EPSG:28992, and the horizontal
+/// part of 7415), British National Grid (EPSG:27700), Belgian Lambert 72 (EPSG:31370) and
+/// Lambert-93 (EPSG:2154).
 /// Datum shifts (towgs84) are not written: the EPSG code in the WKT lets a reader with PROJ
 /// find them.
 
@@ -21,14 +23,15 @@ namespace strata::srs {
 
 /// One numeric attribute of a CF grid mapping variable.
 struct CfParameter {
-    std::string name; ///< CF attribute name, e.g. "false_easting"
-    double value;     ///< degrees for angles, metres for lengths, 1 for scale factors
+    std::string name;           ///< CF attribute name, e.g. "false_easting"
+    std::vector<double> values; ///< degrees for angles, metres for lengths; 2 standard parallels
 };
 
 /// The CF description of a horizontal CRS.
 struct CfGridMapping {
     /// CF grid_mapping_name: "latitude_longitude", "transverse_mercator",
-    /// "polar_stereographic" or "oblique_stereographic".
+    /// "polar_stereographic", "oblique_stereographic", "lambert_conformal_conic" or
+    /// "lambert_azimuthal_equal_area".
     std::string gridMappingName;
     /// Projection and ellipsoid parameters by their CF names (semi_major_axis in metres,
     /// inverse_flattening, longitude_of_prime_meridian and the projection's own).

@@ -35,7 +35,8 @@ bool putCfGridMapping(const NetcdfFile& file, int var, const std::string& srs) {
     };
     text("grid_mapping_name", m->gridMappingName);
     for (const auto& p : m->parameters)
-        file.check(nc_put_att_double(file.id(), var, p.name.c_str(), NC_DOUBLE, 1, &p.value),
+        file.check(nc_put_att_double(file.id(), var, p.name.c_str(), NC_DOUBLE, p.values.size(),
+                                     p.values.data()),
                    "cannot write attribute " + p.name);
     text("crs_wkt", m->crsWkt);
     return true;

@@ -27,15 +27,23 @@ std::string attText(const std::filesystem::path& file, const char* var, const ch
     return out;
 }
 
-std::string gdalEpsg(const std::filesystem::path& file) {
-    auto r = test::runCommand("gdalsrsinfo -o epsg " +
+// The identifier GDAL gives the file's CRS: the ID of its WKT 2, e.g. "EPSG:28992".
+std::string gdalCrsId(const std::filesystem::path& file) {
+    auto r = test::runCommand("gdalsrsinfo -o wkt2 " +
                               test::shellQuote("NETCDF:\"" + file.string() + "\":lithok"));
     EXPECT_EQ(r.exitCode, 0) << "gdalsrsinfo (Debian package gdal-bin) must be installed: "
                              << r.err;
-    auto s = r.out;
-    while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
-        s.pop_back();
-    return s.substr(s.find_first_not_of("\n "));
+    // The CRS's own ID is the last one, at the outermost level: ID["EPSG",28992]]
+    auto at = r.out.rfind("ID[\"");
+    if (at == std::string::npos)
+        return "<no ID> " + r.out;
+    auto end = r.out.find(']', at);
+    auto id = r.out.substr(at + 4, end - at - 4); // EPSG",28992
+    auto comma = id.find("\",");
+    auto code = id.substr(comma + 2);
+    if (!code.empty() && code.front() == '"')
+        code = code.substr(1, code.size() - 2);
+    return id.substr(0, comma) + ":" + code;
 }
 
 VoxelVolume volumeIn(const std::string& srs, double x0, double y0, double cell) {
@@ -50,7 +58,7 @@ VoxelVolume volumeIn(const std::string& srs, double x0, double y0, double cell) 
 
 struct Case {
     const char* srs;
-    const char* gdal; // what gdalsrsinfo -o epsg says
+    const char* gdal; // the ID of GDAL's WKT 2 of the file's CRS
     double x0, y0, cell;
 };
 
@@ -61,8 +69,9 @@ TEST_P(VoxelGeoreference, GdalFindsTheEpsgCode) {
     test::TempDir dir("voxel_georef");
     auto path = dir / "v.nc";
     writeVoxelNetcdf(volumeIn(c.srs, c.x0, c.y0, c.cell), path);
-    EXPECT_EQ(gdalEpsg(path), c.gdal) << c.srs;
-    bool geographic = std::string(c.gdal) == "EPSG:4326" || std::string(c.gdal) == "EPSG:4258";
+    EXPECT_EQ(gdalCrsId(path), c.gdal) << c.srs;
+    auto id = std::string(c.gdal);
+    bool geographic = id == "EPSG:4326" || id == "EPSG:4258" || id == "OGC:CRS84";
     EXPECT_EQ(attText(path, "x", "units"), geographic ? "degrees_east" : "m");
     EXPECT_EQ(attText(path, "y", "standard_name"),
               geographic ? "latitude" : "projection_y_coordinate");
@@ -79,9 +88,15 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"EPSG:32760", "EPSG:32760", 500000, 9100000, 50},
                       Case{"EPSG:25832", "EPSG:25832", 500000, 5500000, 50},
                       Case{"EPSG:4326", "EPSG:4326", 4.0, 52.0, 0.01},
-                      Case{"OGC:CRS84", "EPSG:4326", 4.0, 52.0, 0.01},
+                      Case{"OGC:CRS84", "OGC:CRS84", 4.0, 52.0, 0.01},
                       Case{"EPSG:4258", "EPSG:4258", 4.0, 52.0, 0.01},
-                      Case{"EPSG:5041", "EPSG:5041", 2000000, 2000000, 1000}),
+                      Case{"EPSG:5041", "EPSG:5041", 2000000, 2000000, 1000},
+                      Case{"EPSG:32661", "EPSG:32661", 2000000, 2000000, 1000}, // N, E
+                      Case{"EPSG:32761", "EPSG:32761", 2000000, 2000000, 1000},
+                      Case{"EPSG:4979", "EPSG:4326", 4.0, 52.0, 0.01}, // horizontal part
+                      Case{"EPSG:3035", "EPSG:3035", 4000000, 3200000, 100},
+                      Case{"EPSG:31370", "EPSG:31370", 150000, 170000, 50},
+                      Case{"EPSG:2154", "EPSG:2154", 650000, 6860000, 50}),
     [](const auto& p) {
         std::string s = p.param.srs;
         for (auto& ch : s)
