@@ -183,3 +183,27 @@ TEST(CrossValidationTest, autoNestedErrorRechoosesWithoutEachHole) {
     EXPECT_EQ(formatCrossValidationTable({rs.data(), 1}).find("nested"), std::string::npos);
 }
 
+// With a top surface (a DEM) the nested check uses the same surface values for every held-out
+// hole (read once, not called from the worker threads): "top" compares the surface with the
+// collars, with no fold to redo, so its nested error is its plain error; deeper horizons are
+// still re-chosen without each hole.
+TEST(CrossValidationTest, autoNestedErrorWithATopSurface) {
+    auto set = test::syntheticSet(30, 26);
+    LayerCakeOptions o;
+    o.cellSizeM = 1.0;
+    std::size_t calls = 0;
+    o.topSurface = [&calls](double x, double y) {
+        ++calls; // not thread-safe on purpose
+        return 20.0 + 1e-3 * (x - 500000.0) + 1e-3 * (y - 5700000.0);
+    };
+    InterpolatorKind kinds[] = {InterpolatorKind::Auto};
+    auto rs = crossValidate(set, o, kinds);
+    ASSERT_FALSE(rs.empty());
+    EXPECT_EQ(rs[0].horizon, "top");
+    EXPECT_DOUBLE_EQ(rs[0].nestedRmseM, rs[0].rmseM);
+    EXPECT_DOUBLE_EQ(rs[0].nestedMaxM, rs[0].maxM);
+    for (const auto& r : rs)
+        EXPECT_TRUE(std::isfinite(r.nestedRmseM)) << r.horizon;
+    EXPECT_LE(calls, 2 * set.holes.size()); // once by the plain LOOCV, once by the nested one
+}
+
