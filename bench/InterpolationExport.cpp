@@ -86,9 +86,9 @@ void exportSynthetic(const fs::path& dir) {
     }
     writeText(dir / "truth.txt", cellValues(c.grid, truth));
     std::string json = "{";
-    for (auto kind : {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging,
-                      InterpolatorKind::Linear, InterpolatorKind::UniversalKriging,
-                      InterpolatorKind::Auto}) {
+    for (auto kind :
+         {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging,
+          InterpolatorKind::Linear, InterpolatorKind::UniversalKriging, InterpolatorKind::Auto}) {
         auto name = std::string(model::interpolatorName(kind));
         auto run = gridValues(c, kind);
         auto ge = gridError(c, run.values);

@@ -63,15 +63,26 @@ std::vector<HorizonMethod> methodCandidates(const LayerCakeOptions& options) {
     return out;
 }
 
+// The top surface (options.topSurface) at every hole, NaN where it has none or there is none;
+// read once, serially: the callback need not be thread-safe.
+std::vector<double> surfaceAtHoles(const detail::PreparedData& d, const LayerCakeOptions& options) {
+    std::vector<double> surface(d.holes.size(), NAN);
+    if (options.topSurface)
+        for (std::size_t h = 0; h < d.holes.size(); ++h)
+            surface[h] = options.topSurface(d.holes[h].hole->x, d.holes[h].hole->y);
+    return surface;
+}
+
 // True if `e` beats `best` (none yet = nullptr): a lower RMSE, strictly.
 bool beats(const ErrorSum& e, const ErrorSum* best) { return !best || e.rmse() < best->rmse(); }
 
 // LOOCV of every horizon, each variable interpolated with options.interpolator.kind and
 // options.method, or (auto) greedily top-down with the kind and method (thickness, depth or
 // elevation of the unit's base) that give its horizon the lowest LOOCV RMSE given the choices
-// above; the stacking (clamps included) is exactly buildLayerCake's.
+// above; the stacking (clamps included) is exactly buildLayerCake's. `surface` is
+// surfaceAtHoles(d, options).
 detail::KindChoice evaluate(const detail::PreparedData& d, const LayerCakeOptions& options,
-                            std::vector<ErrorSum>* errors) {
+                            const std::vector<double>& surface, std::vector<ErrorSum>* errors) {
     auto kind = options.interpolator.kind;
     auto io = options.interpolator;
     auto n = d.holes.size();
@@ -83,12 +94,9 @@ detail::KindChoice evaluate(const detail::PreparedData& d, const LayerCakeOption
     std::vector<ErrorSum> err(K);
     auto t0 = Clock::now();
     auto topVar = detail::topData(d);
-    std::vector<double> surface(n, NAN);
     auto topKinds = candidates(kind, topVar.points.size());
     InterpolatorKind topChoice{};
     if (options.topSurface) {
-        for (std::size_t h = 0; h < n; ++h)
-            surface[h] = options.topSurface(d.holes[h].hole->x, d.holes[h].hole->y);
         // The surface is what the horizons are compared with, whatever the kind; the collar
         // interpolation only fills its holes, so auto picks it by its own LOOCV.
         if (kind == InterpolatorKind::Auto) {
@@ -174,25 +182,16 @@ detail::KindChoice evaluate(const detail::PreparedData& d, const LayerCakeOption
 
 // The horizon errors at hole h of a model whose every choice (kind and method per variable) and
 // fit was made without it: errors[k] for horizon k, NaN where it is not known or not predicted.
-// `surface` holds the top surface at each hole (NaN: none), read once, serially.
+// `surface` is surfaceAtHoles(d, options).
 std::vector<double> heldOutErrors(const detail::PreparedData& d, const LayerCakeOptions& options,
                                   const std::vector<double>& surface, std::size_t h) {
     auto K = d.cakeUnits;
     std::vector<double> out(K, NAN);
     auto r = d;
     r.holes.erase(r.holes.begin() + std::ptrdiff_t(h));
-    auto o = options;
-    if (options.topSurface) { // the same values, without calling the user's callback again
-        std::vector<double> rest = surface;
-        rest.erase(rest.begin() + std::ptrdiff_t(h));
-        o.topSurface = [&r, rest](double x, double y) {
-            for (std::size_t k = 0; k < r.holes.size(); ++k)
-                if (r.holes[k].hole->x == x && r.holes[k].hole->y == y)
-                    return rest[k];
-            return double(NAN);
-        };
-    }
-    auto choice = evaluate(r, o, nullptr);
+    auto rest = surface;
+    rest.erase(rest.begin() + std::ptrdiff_t(h));
+    auto choice = evaluate(r, options, rest, nullptr);
     const auto& p = d.holes[h];
     auto io = options.interpolator;
     auto predict = [&](const detail::VariableData& v, InterpolatorKind kind) {
@@ -213,8 +212,8 @@ std::vector<double> heldOutErrors(const detail::PreparedData& d, const LayerCake
         auto v = detail::horizonData(r, k, choice.methods[k + 1]);
         if (v.points.empty() || v.isLowerBound) // only this hole knows the horizon
             break;
-        depth = detail::stepDown(choice.methods[k + 1], depth, predict(v, choice.kinds[k + 1]),
-                                 top0);
+        depth =
+            detail::stepDown(choice.methods[k + 1], depth, predict(v, choice.kinds[k + 1]), top0);
         double z = std::max(d.zBase, top0 - depth);
         out[k + 1] = z - (p.hole->collarZ - p.picks.baseDepthM(k));
     }
@@ -222,12 +221,9 @@ std::vector<double> heldOutErrors(const detail::PreparedData& d, const LayerCake
 }
 
 // Nested LOOCV of auto: heldOutErrors at every hole, in parallel over the holes.
-std::vector<ErrorSum> nestedErrors(const detail::PreparedData& d, const LayerCakeOptions& options) {
+std::vector<ErrorSum> nestedErrors(const detail::PreparedData& d, const LayerCakeOptions& options,
+                                   const std::vector<double>& surface) {
     auto n = d.holes.size();
-    std::vector<double> surface(n, NAN);
-    if (options.topSurface) // serially: the callback need not be thread-safe
-        for (std::size_t h = 0; h < n; ++h)
-            surface[h] = options.topSurface(d.holes[h].hole->x, d.holes[h].hole->y);
     std::vector<std::vector<double>> errors(n);
 #pragma omp parallel for schedule(dynamic, 1) if (n >= 8)
     for (std::int64_t h = 0; h < std::int64_t(n); ++h)
@@ -242,14 +238,15 @@ std::vector<ErrorSum> nestedErrors(const detail::PreparedData& d, const LayerCak
 
 std::vector<CrossValidationRecord> crossValidateKind(const detail::PreparedData& d,
                                                      const LayerCakeOptions& options,
+                                                     const std::vector<double>& surface,
                                                      InterpolatorKind kind) {
     auto o = options;
     o.interpolator.kind = kind;
     std::vector<ErrorSum> err;
-    auto choice = evaluate(d, o, &err);
+    auto choice = evaluate(d, o, surface, &err);
     std::vector<ErrorSum> nested;
     if (kind == InterpolatorKind::Auto && d.holes.size() <= kNestedMaxHoles)
-        nested = nestedErrors(d, o);
+        nested = nestedErrors(d, o, surface);
     std::vector<CrossValidationRecord> out;
     for (std::size_t k = 0; k < d.cakeUnits; ++k) {
         if (err[k].count < 2)
@@ -267,16 +264,17 @@ std::vector<CrossValidationRecord> crossValidateKind(const detail::PreparedData&
 } // namespace
 
 detail::KindChoice detail::chooseKinds(const PreparedData& data, const LayerCakeOptions& options) {
-    return evaluate(data, options, nullptr);
+    return evaluate(data, options, surfaceAtHoles(data, options), nullptr);
 }
 
 std::vector<CrossValidationRecord> crossValidate(const field::BoreholeSet& set,
                                                  const LayerCakeOptions& options,
                                                  std::span<const InterpolatorKind> kinds) {
     auto d = detail::prepare(set, options);
+    auto surface = surfaceAtHoles(d, options);
     std::vector<CrossValidationRecord> out;
     for (auto kind : kinds) {
-        auto r = crossValidateKind(d, options, kind);
+        auto r = crossValidateKind(d, options, surface, kind);
         out.insert(out.end(), r.begin(), r.end());
     }
     return out;

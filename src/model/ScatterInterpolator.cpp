@@ -30,9 +30,9 @@ std::string_view interpolatorName(InterpolatorKind kind) {
 }
 
 std::optional<InterpolatorKind> parseInterpolatorKind(std::string_view name) {
-    for (auto k : {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging,
-                   InterpolatorKind::Linear, InterpolatorKind::UniversalKriging,
-                   InterpolatorKind::Auto})
+    for (auto k :
+         {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging,
+          InterpolatorKind::Linear, InterpolatorKind::UniversalKriging, InterpolatorKind::Auto})
         if (interpolatorName(k) == name)
             return k;
     return std::nullopt;
@@ -80,27 +80,45 @@ bool solveInPlace(std::vector<double>& a, std::vector<double>& b, std::size_t m,
     return true;
 }
 
+// Centroid and second moments (sums of squared and crossed offsets) of n points.
+struct Spread {
+    double mx = 0, my = 0, sxx = 0, sxy = 0, syy = 0;
+};
+
+// `point(i)` gives point i of n (> 0).
+template <class PointAt> Spread spreadOf(std::size_t n, PointAt point) {
+    Spread s;
+    for (std::size_t i = 0; i < n; ++i)
+        s.mx += point(i).x, s.my += point(i).y;
+    s.mx /= double(n), s.my /= double(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        double dx = point(i).x - s.mx, dy = point(i).y - s.my;
+        s.sxx += dx * dx, s.sxy += dx * dy, s.syy += dy * dy;
+    }
+    return s;
+}
+
 // Residuals of the least-squares plane z = a + b x + c y through the points (of the mean
 // where the points are fewer than 3 or collinear): what universal kriging's variogram sees.
 std::vector<double> planeResiduals(const std::vector<Point2>& points,
                                    const std::vector<double>& values) {
-    auto n = double(points.size());
-    double mx = 0, my = 0, mz = 0;
-    for (std::size_t i = 0; i < points.size(); ++i)
-        mx += points[i].x, my += points[i].y, mz += values[i];
-    mx /= n, my /= n, mz /= n;
-    double sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
+    auto s = spreadOf(points.size(), [&](std::size_t i) { return points[i]; });
+    double mz = 0;
+    for (double v : values)
+        mz += v;
+    mz /= double(values.size());
+    double sxz = 0, syz = 0;
     for (std::size_t i = 0; i < points.size(); ++i) {
-        double dx = points[i].x - mx, dy = points[i].y - my, dz = values[i] - mz;
-        sxx += dx * dx, sxy += dx * dy, syy += dy * dy, sxz += dx * dz, syz += dy * dz;
+        double dz = values[i] - mz;
+        sxz += (points[i].x - s.mx) * dz, syz += (points[i].y - s.my) * dz;
     }
-    double det = sxx * syy - sxy * sxy;
+    double det = s.sxx * s.syy - s.sxy * s.sxy;
     double b = 0, c = 0;
-    if (det > 1e-9 * (sxx + syy) * (sxx + syy)) // not collinear
-        b = (sxz * syy - syz * sxy) / det, c = (syz * sxx - sxz * sxy) / det;
+    if (det > 1e-9 * (s.sxx + s.syy) * (s.sxx + s.syy)) // not collinear
+        b = (sxz * s.syy - syz * s.sxy) / det, c = (syz * s.sxx - sxz * s.sxy) / det;
     std::vector<double> r(points.size());
     for (std::size_t i = 0; i < points.size(); ++i)
-        r[i] = values[i] - mz - b * (points[i].x - mx) - c * (points[i].y - my);
+        r[i] = values[i] - mz - b * (points[i].x - s.mx) - c * (points[i].y - s.my);
     return r;
 }
 
@@ -109,16 +127,8 @@ std::vector<double> planeResiduals(const std::vector<Point2>& points,
 bool spreadsInTwoDimensions(const KdTree& tree, const std::vector<Neighbour>& near) {
     if (near.size() < 3)
         return false;
-    double mx = 0, my = 0;
-    for (const auto& n : near)
-        mx += tree.point(n.index).x, my += tree.point(n.index).y;
-    mx /= double(near.size()), my /= double(near.size());
-    double sxx = 0, sxy = 0, syy = 0;
-    for (const auto& n : near) {
-        double dx = tree.point(n.index).x - mx, dy = tree.point(n.index).y - my;
-        sxx += dx * dx, sxy += dx * dy, syy += dy * dy;
-    }
-    double tr = sxx + syy, det = sxx * syy - sxy * sxy;
+    auto s = spreadOf(near.size(), [&](std::size_t i) { return tree.point(near[i].index); });
+    double tr = s.sxx + s.syy, det = s.sxx * s.syy - s.sxy * s.sxy;
     double disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
     double big = 0.5 * tr + disc, small = 0.5 * tr - disc;
     return big > 0.0 && small > 1e-6 * big; // eigenvalues of the spread, squared lengths

@@ -3,31 +3,34 @@
 #include "SrsCatalog_detail.hpp"
 #include "strata/util/Text.hpp"
 
-
 namespace strata::srs {
 namespace {
 
 // An ellipsoid and the geographic CRS on it, as EPSG defines them.
 struct Datum {
-    const char* geogName;   // EPSG name of the geographic CRS
-    const char* datumWkt;   // WKT 1 datum name (GDAL's spelling)
-    const char* ellipsoid;  // EPSG ellipsoid name
-    double semiMajorM;      // metres
+    const char* geogName;  // EPSG name of the geographic CRS
+    const char* datumWkt;  // WKT 1 datum name (GDAL's spelling)
+    const char* ellipsoid; // EPSG ellipsoid name
+    double semiMajorM;     // metres
     double inverseFlattening;
     int ellipsoidCode, datumCode, geogCode; // EPSG codes
 };
 
 constexpr Datum kWgs84{"WGS 84", "WGS_1984", "WGS 84", 6378137.0, 298.257223563, 7030, 6326, 4326};
-constexpr Datum kEtrs89{"ETRS89", "European_Terrestrial_Reference_System_1989", "GRS 1980",
-                        6378137.0, 298.257222101, 7019, 6258, 4258};
-constexpr Datum kOsgb36{"OSGB36", "OSGB_1936", "Airy 1830", 6377563.396, 299.3249646, 7001,
-                        6277, 4277};
-constexpr Datum kAmersfoort{"Amersfoort", "Amersfoort", "Bessel 1841", 6377397.155, 299.1528128,
-                            7004, 6289, 4289};
-constexpr Datum kBd72{"BD72", "Reseau_National_Belge_1972", "International 1924", 6378388.0,
-                      297.0, 7022, 6313, 4313};
-constexpr Datum kRgf93{"RGF93 v1", "Reseau_Geodesique_Francais_1993_v1", "GRS 1980", 6378137.0,
-                       298.257222101, 7019, 6171, 4171};
+constexpr Datum kEtrs89{"ETRS89",      "European_Terrestrial_Reference_System_1989",
+                        "GRS 1980",    6378137.0,
+                        298.257222101, 7019,
+                        6258,          4258};
+constexpr Datum kOsgb36{"OSGB36",    "OSGB_1936", "Airy 1830", 6377563.396,
+                        299.3249646, 7001,        6277,        4277};
+constexpr Datum kAmersfoort{"Amersfoort", "Amersfoort", "Bessel 1841", 6377397.155,
+                            299.1528128,  7004,         6289,          4289};
+constexpr Datum kBd72{
+    "BD72", "Reseau_National_Belge_1972", "International 1924", 6378388.0, 297.0, 7022, 6313, 4313};
+constexpr Datum kRgf93{"RGF93 v1",    "Reseau_Geodesique_Francais_1993_v1",
+                       "GRS 1980",    6378137.0,
+                       298.257222101, 7019,
+                       6171,          4171};
 
 // A projection parameter: its CF and WKT 1 names and value; a CF attribute listed twice in a
 // row (standard_parallel) becomes one attribute of two values.
@@ -37,14 +40,13 @@ struct Param {
     double value;
 };
 
-std::string authority(int code) {
-    return "AUTHORITY[\"EPSG\",\"" + std::to_string(code) + "\"]";
-}
+std::string authority(int code) { return "AUTHORITY[\"EPSG\",\"" + std::to_string(code) + "\"]"; }
 
 std::string geogcsWkt(const Datum& d) {
     return "GEOGCS[\"" + std::string(d.geogName) + "\",DATUM[\"" + d.datumWkt + "\",SPHEROID[\"" +
-           d.ellipsoid + "\"," + shortestDecimal(d.semiMajorM) + "," + shortestDecimal(d.inverseFlattening) + "," +
-           authority(d.ellipsoidCode) + "]," + authority(d.datumCode) +
+           d.ellipsoid + "\"," + shortestDecimal(d.semiMajorM) + "," +
+           shortestDecimal(d.inverseFlattening) + "," + authority(d.ellipsoidCode) + "]," +
+           authority(d.datumCode) +
            "],PRIMEM[\"Greenwich\",0,AUTHORITY[\"EPSG\",\"8901\"]],UNIT[\"degree\","
            "0.0174532925199433,AUTHORITY[\"EPSG\",\"9122\"]]," +
            authority(d.geogCode) + "]";
@@ -57,18 +59,17 @@ void addEllipsoid(CfGridMapping& m, const Datum& d) {
 }
 
 CfGridMapping geographic(const Datum& d) {
-    CfGridMapping m{"latitude_longitude", {}, geogcsWkt(d), "longitude", "latitude",
-                    "degrees_east", "degrees_north"};
+    CfGridMapping m{"latitude_longitude", {}, geogcsWkt(d), "longitude", "latitude", "degrees_east",
+                    "degrees_north"};
     addEllipsoid(m, d);
     return m;
 }
 
 CfGridMapping projected(const std::string& name, int code, const Datum& d, const char* cfName,
                         const char* wktProjection, std::initializer_list<Param> params) {
-    CfGridMapping m{cfName, {}, {}, "projection_x_coordinate", "projection_y_coordinate", "m",
-                    "m"};
-    std::string wkt = "PROJCS[\"" + name + "\"," + geogcsWkt(d) + ",PROJECTION[\"" +
-                      wktProjection + "\"]";
+    CfGridMapping m{cfName, {}, {}, "projection_x_coordinate", "projection_y_coordinate", "m", "m"};
+    std::string wkt =
+        "PROJCS[\"" + name + "\"," + geogcsWkt(d) + ",PROJECTION[\"" + wktProjection + "\"]";
     for (const auto& p : params) {
         if (!m.parameters.empty() && m.parameters.back().name == p.cf)
             m.parameters.back().values.push_back(p.value);
@@ -104,8 +105,7 @@ CfGridMapping rdNew() {
     // EPSG:28992: Oblique Stereographic at 52 09 22.178 N, 5 23 15.500 E.
     return projected("Amersfoort / RD New", 28992, kAmersfoort, "oblique_stereographic",
                      "Oblique_Stereographic",
-                     {{"latitude_of_projection_origin", "latitude_of_origin",
-                       52.156160555555555},
+                     {{"latitude_of_projection_origin", "latitude_of_origin", 52.156160555555555},
                       {"longitude_of_projection_origin", "central_meridian", 5.387638888888889},
                       {"scale_factor_at_projection_origin", "scale_factor", 0.9999079},
                       {"false_easting", "false_easting", 155000.0},
@@ -152,12 +152,7 @@ std::optional<CfGridMapping> withAxes(std::optional<CfGridMapping> m, const Srs&
     return m;
 }
 
-std::optional<CfGridMapping> mappingOf(const Srs& srs);
-} // namespace
-
-std::optional<CfGridMapping> cfGridMapping(const Srs& srs) { return withAxes(mappingOf(srs), srs); }
-
-namespace {
+// The mapping of `srs` with its WKT still without axes.
 std::optional<CfGridMapping> mappingOf(const Srs& srs) {
     const auto* entry = detail::SrsAccess::entry(srs);
     if (!entry)
@@ -203,8 +198,7 @@ std::optional<CfGridMapping> mappingOf(const Srs& srs) {
         return lambertConic(entry->name, code, kBd72, 51.16666723333333, 49.8333339, 90.0,
                             4.367486666666666, 150000.013, 5400088.438);
     if (code == 2154)
-        return lambertConic(entry->name, code, kRgf93, 49.0, 44.0, 46.5, 3.0, 700000.0,
-                            6600000.0);
+        return lambertConic(entry->name, code, kRgf93, 49.0, 44.0, 46.5, 3.0, 700000.0, 6600000.0);
     if (code >= 25828 && code <= 25838)
         return transverseMercator(entry->name, code, kEtrs89, 0.0, -183.0 + 6.0 * (code - 25800),
                                   0.9996, 500000.0, 0.0);
@@ -212,5 +206,7 @@ std::optional<CfGridMapping> mappingOf(const Srs& srs) {
 }
 
 } // namespace
+
+std::optional<CfGridMapping> cfGridMapping(const Srs& srs) { return withAxes(mappingOf(srs), srs); }
 
 } // namespace strata::srs

@@ -67,7 +67,8 @@ TEST(CliBoreholeTest, autoReportNamesTheKindAndMethodOfEveryHorizon) {
     auto ags = realData("ags4_london_east_india_dock") / "east_india_dock.ags";
     auto r = strataCli("convert -q " + q(ags) + " " + q(dir / "m.nc") +
                        " --cell 10 --interp auto --interp universal-kriging --horizons elevation"
-                       " --report-json " + q(dir / "r.json"));
+                       " --report-json " +
+                       q(dir / "r.json"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     auto j = nlohmann::json::parse(readFile(dir / "r.json"));
     std::map<std::string, nlohmann::json> autoRows;

@@ -24,8 +24,7 @@ const CrossValidationRecord& find(const std::vector<CrossValidationRecord>& rs,
 
 // The collar positions (relative to the grid origin) and elevations of every hole but `h`.
 std::pair<std::vector<Point2>, std::vector<double>> collarsWithout(const field::BoreholeSet& set,
-                                                                   const Grid2D& g,
-                                                                   std::size_t h) {
+                                                                   const Grid2D& g, std::size_t h) {
     std::vector<Point2> p;
     std::vector<double> v;
     for (std::size_t k = 0; k < set.holes.size(); ++k)
@@ -184,7 +183,7 @@ TEST(CrossValidationTest, autoNestedErrorRechoosesWithoutEachHole) {
 }
 
 // With a top surface (a DEM) the nested check uses the same surface values for every held-out
-// hole (read once, not called from the worker threads): "top" compares the surface with the
+// hole (read once per hole, never from the worker threads): "top" compares the surface with the
 // collars, with no fold to redo, so its nested error is its plain error; deeper horizons are
 // still re-chosen without each hole.
 TEST(CrossValidationTest, autoNestedErrorWithATopSurface) {
@@ -204,6 +203,5 @@ TEST(CrossValidationTest, autoNestedErrorWithATopSurface) {
     EXPECT_DOUBLE_EQ(rs[0].nestedMaxM, rs[0].maxM);
     for (const auto& r : rs)
         EXPECT_TRUE(std::isfinite(r.nestedRmseM)) << r.horizon;
-    EXPECT_LE(calls, 2 * set.holes.size()); // once by the plain LOOCV, once by the nested one
+    EXPECT_EQ(calls, set.holes.size()); // once per hole, shared by plain and nested LOOCV
 }
-

@@ -132,9 +132,9 @@ TEST(LayerCakeTest, depthMethodAlsoHonoursTheLogsAndNeverCrossesHorizons) {
     // depth tie (the thickness of the first unit is the depth of its base), which stays with
     // the method asked for.
     for (auto method : {HorizonMethod::Thickness, HorizonMethod::Depth, HorizonMethod::Elevation})
-        for (auto kind : {InterpolatorKind::Nearest, InterpolatorKind::Idw,
-                          InterpolatorKind::Kriging, InterpolatorKind::UniversalKriging,
-                          InterpolatorKind::Auto}) {
+        for (auto kind :
+             {InterpolatorKind::Nearest, InterpolatorKind::Idw, InterpolatorKind::Kriging,
+              InterpolatorKind::UniversalKriging, InterpolatorKind::Auto}) {
             auto o = optionsFor(kind, 25.0);
             o.method = method;
             auto r = buildLayerCake(set, o);
@@ -157,9 +157,7 @@ TEST(LayerCakeTest, depthMethodAlsoHonoursTheLogsAndNeverCrossesHorizons) {
 // interpolating it directly predicts it exactly and auto takes that, whatever method it starts
 // from. (With collars as the top, depth would be exact too: the same weights on z and z - 2.)
 TEST(LayerCakeTest, autoTakesTheElevationOfAFlatBaseUnderRoughGround) {
-    auto ground = [](double x, double y) {
-        return 5.0 + std::sin(x / 7.0) * std::cos(y / 5.0);
-    };
+    auto ground = [](double x, double y) { return 5.0 + std::sin(x / 7.0) * std::cos(y / 5.0); };
     field::BoreholeSet set;
     set.srs = "EPSG:32631";
     std::mt19937_64 rng(44);

@@ -79,8 +79,8 @@ TEST(RealBoreholeTest, eastIndiaDockAutoIsNeverWorseThanASingleKind) {
                << dataDir();
     auto set = test::readFlatCsvBoreholes(dataDir());
     constexpr std::size_t kinds = 6;
-    InterpolatorKind kind[kinds] = {InterpolatorKind::Nearest, InterpolatorKind::Idw,
-                                    InterpolatorKind::Kriging, InterpolatorKind::Linear,
+    InterpolatorKind kind[kinds] = {InterpolatorKind::Nearest,          InterpolatorKind::Idw,
+                                    InterpolatorKind::Kriging,          InterpolatorKind::Linear,
                                     InterpolatorKind::UniversalKriging, InterpolatorKind::Auto};
     for (auto method : {HorizonMethod::Thickness, HorizonMethod::Depth, HorizonMethod::Elevation}) {
         SCOPED_TRACE(std::string(horizonMethodName(method)));
@@ -177,7 +177,7 @@ TEST(RealBoreholeTest, eastIndiaDockAutoBeatsGdalGridsBestOnEveryHorizon) {
         EXPECT_EQ(belowGdal, rs.size());
         // Honest (nested) against gdal's best method per horizon (itself chosen on the folds):
         // still below it on 11 of 15 (not on top, 0.115 against 0.112 m, nor on base:102,
-        // base:504, base:211, known at 15 holes: 6.65-7.15 against 6.03-6.62 m).
+        // base:504, base:211, known at 15 holes: 6.53-7.04 against 6.03-6.62 m).
         EXPECT_EQ(nestedBelowGdal, 11u);
         EXPECT_EQ(chose["top"], "");
         EXPECT_EQ(chose["base:509"], "elevation");

@@ -19,9 +19,9 @@ TEST(TextTest, asciiLowerTouchesOnlyAsciiLetters) {
 }
 
 TEST(TextTest, shortestDecimalReadsBackExactly) {
-    for (double v : {0.0, -0.0, 0.1, 538590.0, 10000000.25, 1e-300, 1e20, -2.5e-7, 6378137.0,
-                     298.257223563, std::numeric_limits<double>::max(),
-                     std::numeric_limits<double>::denorm_min()}) {
+    for (double v :
+         {0.0, -0.0, 0.1, 538590.0, 10000000.25, 1e-300, 1e20, -2.5e-7, 6378137.0, 298.257223563,
+          std::numeric_limits<double>::max(), std::numeric_limits<double>::denorm_min()}) {
         auto s = shortestDecimal(v);
         double back = 0.0;
         auto r = std::from_chars(s.data(), s.data() + s.size(), back);

@@ -44,19 +44,20 @@ struct CrossValidationRecord {
 inline constexpr std::size_t kNestedMaxHoles = 50;
 
 /// For each interpolator kind: hold out each borehole in turn, predict the top surface and
-/// every unit's thickness (or depth, elevation: options.method) at it from the others, stack them
-/// exactly as buildLayerCake does (clamps included), and compare each horizon's predicted elevation
-/// with the logged one, at every borehole where that horizon is known (see HolePicks). Uses the
-/// same boreholes as buildLayerCake with the same options (same-cell rule applied), one k-d tree
-/// per variable (each fold skips the held-out point in the search), folds in parallel. Kriging fits
-/// its variogram once on all points, not per fold (standard practice, slightly optimistic). With a
-/// top surface callback, "top" compares it with the collars instead (no folds). Horizons known at
-/// fewer than 2 boreholes get no record. Throws as buildLayerCake does. Cost per kind: O(holes x
-/// units x query), about the cost of building a grid of holes cells.
+/// every unit's thickness (or depth, elevation: options.method) at it from the others, stack
+/// them exactly as buildLayerCake does (clamps included), and compare each horizon's predicted
+/// elevation with the logged one, at every borehole where that horizon is known (see
+/// HolePicks). Uses the same boreholes as buildLayerCake with the same options (same-cell rule
+/// applied), one k-d tree per variable (each fold skips the held-out point in the search),
+/// folds in parallel. Kriging fits its variogram once on all points, not per fold (standard
+/// practice, slightly optimistic). With a top surface callback, "top" compares it with the
+/// collars instead (no folds); the callback is called once per borehole, serially. Horizons
+/// known at fewer than 2 boreholes get no record. Throws as buildLayerCake does. Cost per
+/// kind: O(holes x units x query), about the cost of building a grid of holes cells.
 ///
 /// Auto: the records are those of the kinds and methods buildLayerCake chooses (greedily
-/// top-down, for each variable the kind, and for each unit also thickness, depth or elevation, whose
-/// horizon gets the lowest LOOCV RMSE given the choices above, see
+/// top-down, for each variable the kind, and for each unit also thickness, depth or elevation,
+/// whose horizon gets the lowest LOOCV RMSE given the choices above, see
 /// LayerCakeOptions::interpolator), and their seconds include trying all of them. The choice
 /// has seen every fold, so these errors are slightly optimistic, as is comparing against the
 /// best of several gdal_grid methods per horizon; with a top surface callback the collar

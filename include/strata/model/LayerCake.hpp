@@ -104,9 +104,9 @@ Grid2D gridForBoreholes(const field::BoreholeSet& set, double cellSizeM, double 
 /// pass through it (thickness 0 where the hole shows it absent, so units pinch out); a unit no
 /// hole passes through uses the minima of the holes ending in it; the lowest unit fills down to
 /// the base. Units are stacked down from the top surface with every thickness clamped to >= 0
-/// (a depth or elevation to the base of the unit above) and every horizon to >= z_base, so horizons never
-/// cross and every stack is valid by construction. Interpolation runs in coordinates relative
-/// to the grid origin and in parallel over cells.
+/// (a depth or elevation to the base of the unit above) and every horizon to >= z_base, so
+/// horizons never cross and every stack is valid by construction. Interpolation runs in
+/// coordinates relative to the grid origin and in parallel over cells.
 ///
 /// Exactness: in each borehole's cell the surface is its collar, the thicknesses are its own,
 /// and the stack equals its log down to its last interval (gaps as unknown, repeated units as

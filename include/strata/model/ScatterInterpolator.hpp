@@ -32,14 +32,13 @@ enum class InterpolatorKind {
     /// Bowyer-Watson), query O(1) on average.
     Linear,
     /// Universal kriging (kriging with a linear drift) over the driftNeighbours nearest: the
-    /// weights sum to
-    /// 1 and reproduce any plane exactly, so a regional slope (ground falling towards a river,
-    /// a dipping horizon) is followed instead of pulled towards the local mean; the variogram
-    /// is fitted to the residuals of the least-squares plane of all points. Where the
-    /// neighbours are fewer than 3 or nearly collinear the drift cannot be estimated and it is
-    /// ordinary kriging. Outside the points' bounding box the trend is not extrapolated: it is
-    /// held at its value on the nearest point of the box (a slope fitted over a site says
-    /// nothing about the ground a kilometre beyond it).
+    /// weights sum to 1 and reproduce any plane exactly, so a regional slope (ground falling
+    /// towards a river, a dipping horizon) is followed instead of pulled towards the local
+    /// mean; the variogram is fitted to the residuals of the least-squares plane of all points.
+    /// Where the neighbours are fewer than 3 or nearly collinear the drift cannot be estimated
+    /// and it is ordinary kriging. Outside the points' bounding box the trend is not
+    /// extrapolated: it is held at its value on the nearest point of the box (a slope fitted
+    /// over a site says nothing about the ground a kilometre beyond it).
     UniversalKriging,
     /// Per variable, whichever kind has the lowest leave-one-out RMSE (ties to the one tried
     /// first: nearest, IDW, kriging, linear, then universal kriging; linear is tried only for at

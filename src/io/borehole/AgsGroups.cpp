@@ -5,22 +5,23 @@
 #include "io/borehole/AgsGroups.hpp"
 
 #include "strata/util/Error.hpp"
+#include "strata/util/Text.hpp"
 
 namespace strata::io::detail {
 
 std::optional<std::size_t> AgsGroup::column(std::string_view heading) const {
-    const std::string h = lower(heading);
+    const std::string h = asciiLower(heading);
     for (std::size_t c = 0; c < headings.size(); ++c)
-        if (lower(headings[c]) == h)
+        if (asciiLower(headings[c]) == h)
             return c;
     return std::nullopt;
 }
 
 std::vector<const AgsGroup*> AgsFile::find(std::string_view name) const {
     std::vector<const AgsGroup*> found;
-    const std::string n = lower(name);
+    const std::string n = asciiLower(name);
     for (const auto& g : groups)
-        if (lower(g.name) == n)
+        if (asciiLower(g.name) == n)
             found.push_back(&g);
     return found;
 }

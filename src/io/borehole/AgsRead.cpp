@@ -7,6 +7,7 @@
 #include "io/borehole/BoreholeReaders.hpp"
 
 #include "strata/util/Error.hpp"
+#include "strata/util/Text.hpp"
 
 #include <map>
 #include <set>
@@ -65,7 +66,7 @@ class GroupReader {
 
     /// Metres per unit of a length column, from the UNIT / <UNITS> row (empty = metres).
     double metresPer(std::size_t c) const {
-        const std::string u = lower(trim(m_group.units[c]));
+        const std::string u = asciiLower(trim(m_group.units[c]));
         if (u.empty() || u == "m" || u == "metre" || u == "metres" || u == "meter")
             return 1.0;
         if (u == "ft" || u == "feet" || u == "foot")
@@ -90,8 +91,8 @@ Abbreviations readAbbreviations(const AgsFile& file) {
         if (!hdng || !code || !desc)
             continue; // an ABBR group without these names nothing we need
         for (const auto& row : g->rows)
-            abbr[lower(trim(row.fields[*hdng]))].try_emplace(trim(row.fields[*code]),
-                                                             row.fields[*desc]);
+            abbr[asciiLower(trim(row.fields[*hdng]))].try_emplace(trim(row.fields[*code]),
+                                                                  row.fields[*desc]);
     }
     return abbr;
 }
@@ -134,7 +135,7 @@ std::set<std::string> readStrata(const AgsFile& file, const AgsDialect& d,
                 heading = "GEOL_LEG";
                 break;
             }
-            if (auto h = abbr.find(lower(heading)); h != abbr.end())
+            if (auto h = abbr.find(asciiLower(heading)); h != abbr.end())
                 if (auto n = h->second.find(v.unit); n != h->second.end())
                     out.nameUnit(v.unit, n->second);
             logged.insert(hole);

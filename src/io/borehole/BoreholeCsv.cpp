@@ -7,6 +7,7 @@
 #include "io/borehole/TextTable.hpp"
 
 #include "strata/util/Error.hpp"
+#include "strata/util/Text.hpp"
 
 #include <cmath>
 #include <initializer_list>
@@ -209,7 +210,7 @@ class SrsResolver {
             m_srs = rowSrs, m_where = where;
             return;
         }
-        if (lower(rowSrs) != lower(m_srs))
+        if (asciiLower(rowSrs) != asciiLower(m_srs))
             throw ParseError(where + ": srs '" + rowSrs + "' differs from '" + m_srs + "' (" +
                              (m_fixed ? std::string("the srs option") : m_where) +
                              "); one borehole set has one SRS");

@@ -7,6 +7,7 @@
 #include "io/common/InputLimits.hpp"
 
 #include "strata/util/Error.hpp"
+#include "strata/util/Text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,19 +23,19 @@ enum class Role { X, Y, Unknown };
 /// A coordinate variable's role from its axis / standard_name attribute or its name.
 Role roleOf(const NetcdfFile& file, int var, const std::string& name) {
     if (auto a = file.textAttribute(var, "axis")) {
-        if (lower(*a) == "x")
+        if (asciiLower(*a) == "x")
             return Role::X;
-        if (lower(*a) == "y")
+        if (asciiLower(*a) == "y")
             return Role::Y;
     }
     if (auto sn = file.textAttribute(var, "standard_name")) {
-        auto s = lower(*sn);
+        auto s = asciiLower(*sn);
         if (s == "projection_x_coordinate" || s == "longitude")
             return Role::X;
         if (s == "projection_y_coordinate" || s == "latitude")
             return Role::Y;
     }
-    auto n = lower(name);
+    auto n = asciiLower(name);
     if (n == "x" || n == "lon" || n == "longitude" || n == "easting")
         return Role::X;
     if (n == "y" || n == "lat" || n == "latitude" || n == "northing")

@@ -77,12 +77,10 @@ std::optional<double> parseNumber(std::string_view text, bool decimalComma) {
     return v;
 }
 
-std::string lower(std::string_view text) { return asciiLower(text); }
-
 std::string trim(std::string_view text) { return trimBlanks(text); }
 
 std::string normalName(std::string_view text) {
-    std::string s = lower(trim(text));
+    std::string s = asciiLower(trim(text));
     for (auto& c : s)
         if (c == ' ' || c == '\t' || c == '-')
             c = '_';

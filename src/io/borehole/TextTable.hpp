@@ -33,8 +33,6 @@ char detectDelimiter(std::string_view header);
 /// `decimalComma` a lone ',' is read as the decimal point. Nothing for anything else.
 std::optional<double> parseNumber(std::string_view text, bool decimalComma = false);
 
-/// Lower-case ASCII copy.
-std::string lower(std::string_view text);
 /// Copy without leading and trailing blanks (space, tab).
 std::string trim(std::string_view text);
 /// Header name in a comparable form: trimmed, lower case, blanks and '-' as '_'.

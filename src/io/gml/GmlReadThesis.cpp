@@ -189,7 +189,8 @@ StackGrid readThesisDocument(XmlIn& in, const GmlReadOptions& options) {
     if (doc.stacks.empty())
         zBase = 0.0;
     std::vector<const ThesisStack*> byCell(g.cellCount(), nullptr);
-    const std::string lx = asciiLower(doc.axes[xAxis].label), ly = asciiLower(doc.axes[yAxis].label);
+    const std::string lx = asciiLower(doc.axes[xAxis].label),
+                      ly = asciiLower(doc.axes[yAxis].label);
     for (const auto& s : doc.stacks) {
         if (!s.extent.count(lx) || !s.extent.count(ly))
             in.failAt(s.where, "the partition's envelope lacks the axes " + lx + " and " + ly);

@@ -115,8 +115,9 @@ Grid2D gridOf(const Header& h, const std::string& file) {
     g.dx = hasCellsize ? h.values.at("cellsize").first : require(h, {"dx"}, file, "cellsize");
     g.dy = hasCellsize ? g.dx : require(h, {"dy"}, file, "cellsize (or dy)");
     if (!(g.dx > 0) || !(g.dy > 0))
-        throw ParseError(file + ":" + std::to_string(h.lastLine) + ": cell size " + shortestDecimal(g.dx) +
-                         " x " + shortestDecimal(g.dy) + " is not positive");
+        throw ParseError(file + ":" + std::to_string(h.lastLine) + ": cell size " +
+                         shortestDecimal(g.dx) + " x " + shortestDecimal(g.dy) +
+                         " is not positive");
     const bool xCentre = h.values.contains("xllcenter"), yCentre = h.values.contains("yllcenter");
     g.x0 = require(h, {"xllcorner", "xllcenter"}, file, "xllcorner or xllcenter") -
            (xCentre ? g.dx / 2 : 0.0);

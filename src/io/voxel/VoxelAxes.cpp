@@ -141,8 +141,9 @@ AxisFit fitSingle(const NetcdfFile& file, const FileAxis& a, double value, doubl
         auto b = readValues(file, *bv, *bounds, 2, compressed);
         double lo = std::min(sign * b[0], sign * b[1]), hi = std::max(sign * b[0], sign * b[1]);
         if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi))
-            throw ParseError(where + ": bounds variable '" + *bounds + "' holds " + shortestDecimal(b[0]) +
-                             ", " + shortestDecimal(b[1]) + ", not an interval of positive width");
+            throw ParseError(where + ": bounds variable '" + *bounds + "' holds " +
+                             shortestDecimal(b[0]) + ", " + shortestDecimal(b[1]) +
+                             ", not an interval of positive width");
         return {lo, hi - lo, false};
     }
     auto res = declaredResolution(file, a);
@@ -150,7 +151,8 @@ AxisFit fitSingle(const NetcdfFile& file, const FileAxis& a, double value, doubl
         throw ParseError(where + " has a single value, so its cell size is unknown; add a "
                                  "'resolution' attribute or a 'bounds' variable to it");
     if (!(*res > 0.0) || !std::isfinite(*res))
-        throw ParseError(where + ": resolution " + shortestDecimal(*res) + " is not a positive cell size");
+        throw ParseError(where + ": resolution " + shortestDecimal(*res) +
+                         " is not a positive cell size");
     return {mode == CoordinateMode::Centre ? value - *res / 2 : value, *res, false};
 }
 
@@ -164,8 +166,8 @@ AxisFit fitAxis(const NetcdfFile& file, const FileAxis& a, std::vector<double> v
         sign = -1.0;
     for (std::size_t i = 0; i < v.size(); ++i) {
         if (!std::isfinite(v[i]))
-            throw ParseError(where + ": value at index " + std::to_string(i) + " is " + shortestDecimal(v[i]) +
-                             "; coordinates must be finite");
+            throw ParseError(where + ": value at index " + std::to_string(i) + " is " +
+                             shortestDecimal(v[i]) + "; coordinates must be finite");
         v[i] *= sign;
     }
     if (v.size() == 1)
@@ -176,7 +178,8 @@ AxisFit fitAxis(const NetcdfFile& file, const FileAxis& a, std::vector<double> v
     for (std::size_t i = 1; i < n; ++i)
         if (descending ? !(v[i] < v[i - 1]) : !(v[i] > v[i - 1]))
             throw ParseError(where + " is not strictly monotonic at index " + std::to_string(i) +
-                             " (" + shortestDecimal(sign * v[i - 1]) + " then " + shortestDecimal(sign * v[i]) +
+                             " (" + shortestDecimal(sign * v[i - 1]) + " then " +
+                             shortestDecimal(sign * v[i]) +
                              "); coordinates must strictly increase or decrease");
     double maxAbs = std::max(std::fabs(v[0]), std::fabs(v[n - 1]));
     // The storage type's rounding of large coordinates must not count as irregular spacing.
@@ -185,9 +188,9 @@ AxisFit fitAxis(const NetcdfFile& file, const FileAxis& a, std::vector<double> v
     for (std::size_t i = 1; i < n; ++i)
         if (std::fabs((v[i] - v[i - 1]) - step) > tol)
             throw ParseError(where + " has irregular spacing at index " + std::to_string(i) +
-                             ": step " + shortestDecimal(v[i] - v[i - 1]) + " but the mean step is " +
-                             shortestDecimal(step) + " (tolerance " + shortestDecimal(tol) +
-                             "); a voxel model needs a regular grid");
+                             ": step " + shortestDecimal(v[i] - v[i - 1]) +
+                             " but the mean step is " + shortestDecimal(step) + " (tolerance " +
+                             shortestDecimal(tol) + "); a voxel model needs a regular grid");
     // A declared resolution that agrees with the coordinates is exact where the mean step
     // carries the rounding of large coordinates (1e7 m origins with 0.1 m cells).
     double spacing = std::fabs(step);
