@@ -1,1 +1,1 @@
-strata_add_layer(field SOURCES Hyperfield.cpp PUBLIC_DEPS strata::core)
+strata_add_layer(field SOURCES Hyperfield.cpp BoreholeLog.cpp PUBLIC_DEPS strata::core)

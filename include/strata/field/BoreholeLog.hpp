@@ -29,11 +29,42 @@ struct Borehole {
     std::string source;                 ///< where the collar was read, "file:line"
 };
 
+/// What a reader did to data that was not as the format expects, or what it assumed.
+enum class ReadNoteKind {
+    DepthNoise,        ///< depths closer than the tolerance snapped together (repair)
+    Overlap,           ///< an interval overlapping the one above was cut to start at its base (repair)
+    Duplicate,         ///< a repeated interval (same range and unit) was dropped (repair)
+    Gap,               ///< a gap between consecutive intervals was left as unknown (repair)
+    MissingPosition,   ///< a hole without coordinates was left out (repair)
+    MissingGroundLevel,///< a hole without ground level was left out, or filled from a DEM (repair)
+    BadOrientation,    ///< a placeholder or impossible inclination; the hole taken as vertical (repair)
+    Desurveyed,        ///< a straight inclined hole was desurveyed (assumption)
+    MergedGroups,      ///< a table split into several blocks was merged by its key (assumption)
+    AssumedSrs,        ///< an SRS was assumed because the file gives none (assumption)
+    ColumnChoice,      ///< which column of several candidates was taken (assumption)
+};
+
+/// A repair or assumption of a reader, for the user to see.
+struct ReadNote {
+    ReadNoteKind kind = ReadNoteKind::DepthNoise; ///< what was done
+    std::string hole;                             ///< the hole it concerns, empty for the file
+    std::string source;                           ///< "file:line" of the data concerned
+    std::string message;                          ///< a complete sentence saying what was done
+};
+
+/// True for kinds that change or drop data (what strict reading refuses); false for
+/// assumptions stated once.
+bool isRepair(ReadNoteKind kind);
+
+/// Short lower-case name of a note kind, e.g. "overlap" (for summaries and JSON).
+const char* readNoteKindName(ReadNoteKind kind);
+
 /// A set of boreholes in one SRS with the units they name.
 struct BoreholeSet {
     std::string srs;                         ///< SRS identifier of x, y (e.g. "EPSG:27700"), may be empty
     std::vector<Borehole> holes;             ///< in the order read
     std::map<std::string, Material> units;   ///< unit code -> name, code, colour
+    std::vector<ReadNote> notes;             ///< repairs and assumptions made while reading, in order
 };
 
 } // namespace strata::field

@@ -25,6 +25,13 @@ void checkVertical(double valueDeg, Orientation kind, const char* column, double
                      " degrees): desurvey inclined holes into x, y, z first");
 }
 
+void BoreholeCollector::note(field::ReadNoteKind kind, const std::string& hole,
+                             const std::string& source, const std::string& message) {
+    if (m_strict && field::isRepair(kind))
+        throw ParseError(source + ": " + message + " (--strict refuses repairs)");
+    m_set.notes.push_back({kind, hole, source, message});
+}
+
 void BoreholeCollector::addCollar(field::Borehole hole) {
     if (auto it = m_index.find(hole.id); it != m_index.end())
         throw ParseError(hole.source + ": borehole '" + hole.id + "' is already defined at " +

@@ -33,8 +33,14 @@ void checkVertical(double valueDeg, Orientation kind, const char* column, double
 /// Collects collars and intervals in any order and assembles a checked BoreholeSet.
 class BoreholeCollector {
   public:
-    /// Start a set in this SRS.
-    explicit BoreholeCollector(std::string srs) { m_set.srs = std::move(srs); }
+    /// Start a set in this SRS; `strict` makes every repair note a ParseError.
+    explicit BoreholeCollector(std::string srs, bool strict = false) : m_strict(strict) {
+        m_set.srs = std::move(srs);
+    }
+    /// Record a repair or assumption; a repair under strict reading throws ParseError
+    /// "<source>: <message> (strict reading refuses repairs)".
+    void note(field::ReadNoteKind kind, const std::string& hole, const std::string& source,
+              const std::string& message);
     /// Replace the SRS (known only after all rows were read).
     void setSrs(std::string srs) { m_set.srs = std::move(srs); }
 
@@ -57,6 +63,7 @@ class BoreholeCollector {
                               const std::string& collarFile);
 
   private:
+    bool m_strict = false;
     field::BoreholeSet m_set;
     std::map<std::string, std::size_t> m_index;
     std::map<std::string, std::vector<field::LogInterval>> m_intervals;

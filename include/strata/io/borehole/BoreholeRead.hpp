@@ -106,6 +106,13 @@ struct BoreholeReadOptions {
     /// Unit legend CSVs (see readUnitLegendCsv); names found there replace the file's names,
     /// the first table naming a code wins.
     std::vector<std::filesystem::path> legendCsvs;
+    /// Depth differences up to this are rounding noise and are snapped (metres, >= 0).
+    double depthToleranceM = 0.001;
+    /// Every repair (field::isRepair) is a ParseError instead of a note.
+    bool strict = false;
+    /// Keep holes without ground level, with collarZ = NaN, for the caller to fill (e.g. from
+    /// a DEM); by default they are left out with a MissingGroundLevel note.
+    bool keepMissingGroundLevel = false;
 };
 
 /// The format of a borehole file: Ags4 if a row starts with the field "GROUP", Ags3 if a

@@ -1,0 +1,34 @@
+#include "strata/field/BoreholeLog.hpp"
+
+namespace strata::field {
+
+bool isRepair(ReadNoteKind kind) {
+    switch (kind) {
+    case ReadNoteKind::Desurveyed:
+    case ReadNoteKind::MergedGroups:
+    case ReadNoteKind::AssumedSrs:
+    case ReadNoteKind::ColumnChoice:
+        return false;
+    default:
+        return true;
+    }
+}
+
+const char* readNoteKindName(ReadNoteKind kind) {
+    switch (kind) {
+    case ReadNoteKind::DepthNoise: return "depth-noise";
+    case ReadNoteKind::Overlap: return "overlap";
+    case ReadNoteKind::Duplicate: return "duplicate";
+    case ReadNoteKind::Gap: return "gap";
+    case ReadNoteKind::MissingPosition: return "missing-position";
+    case ReadNoteKind::MissingGroundLevel: return "missing-ground-level";
+    case ReadNoteKind::BadOrientation: return "bad-orientation";
+    case ReadNoteKind::Desurveyed: return "desurveyed";
+    case ReadNoteKind::MergedGroups: return "merged-groups";
+    case ReadNoteKind::AssumedSrs: return "assumed-srs";
+    case ReadNoteKind::ColumnChoice: return "column-choice";
+    }
+    return "note";
+}
+
+} // namespace strata::field
