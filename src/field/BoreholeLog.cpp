@@ -4,6 +4,7 @@ namespace strata::field {
 
 bool isRepair(ReadNoteKind kind) {
     switch (kind) {
+    case ReadNoteKind::DepthNoise: // rounding noise, not a change of what was logged
     case ReadNoteKind::Desurveyed:
     case ReadNoteKind::MergedGroups:
     case ReadNoteKind::AssumedSrs:

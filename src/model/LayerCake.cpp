@@ -4,6 +4,7 @@
 
 #include "strata/core/StackGridBuilder.hpp"
 #include "strata/util/Error.hpp"
+#include "strata/util/Text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -146,11 +147,12 @@ std::string_view horizonMethodName(HorizonMethod method) {
 
 Grid2D gridForBoreholes(const field::BoreholeSet& set, double cellSizeM, double marginM) {
     if (set.holes.empty())
-        throw ValueError("grid: the borehole set is empty");
+        throw ValueError("grid: the borehole set is empty (no borehole with a position and a "
+                         "log was read)");
     if (!(cellSizeM > 0.0) || !std::isfinite(cellSizeM))
-        throw ValueError("grid: cell size " + std::to_string(cellSizeM) + " m is not > 0");
+        throw ValueError("grid: cell size " + shortestDecimal(cellSizeM) + " m is not > 0");
     if (!(marginM >= 0.0) || !std::isfinite(marginM))
-        throw ValueError("grid: margin " + std::to_string(marginM) + " m is not >= 0");
+        throw ValueError("grid: margin " + shortestDecimal(marginM) + " m is not >= 0");
     double minX = INFINITY, maxX = -INFINITY, minY = INFINITY, maxY = -INFINITY;
     for (const auto& h : set.holes) {
         if (!std::isfinite(h.x) || !std::isfinite(h.y))
@@ -167,12 +169,33 @@ Grid2D gridForBoreholes(const field::BoreholeSet& set, double cellSizeM, double 
     double nx = std::max(1.0, std::ceil((maxX + marginM - g.x0) / cellSizeM));
     double ny = std::max(1.0, std::ceil((maxY + marginM - g.y0) / cellSizeM));
     if (nx * ny > 1e9)
-        throw ValueError("grid: " + std::to_string(nx) + " x " + std::to_string(ny) + " cells of " +
-                         std::to_string(cellSizeM) +
+        throw ValueError("grid: " + shortestDecimal(nx) + " x " + shortestDecimal(ny) +
+                         " cells of " + shortestDecimal(cellSizeM) +
                          " m exceed 1e9 cells; choose a larger cell size");
     g.nx = static_cast<std::uint32_t>(nx);
     g.ny = static_cast<std::uint32_t>(ny);
     return g;
+}
+
+std::optional<std::string> gridSizeAdvice(const Grid2D& grid, std::size_t holes) {
+    const double cells = double(grid.nx) * double(grid.ny);
+    if (cells <= 1e6 || cells <= 1e4 * double(std::max<std::size_t>(holes, 1)))
+        return std::nullopt;
+    const double area = double(grid.nx) * grid.dx * double(grid.ny) * grid.dy;
+    const double wanted = std::sqrt(area / 250000.0);
+    // The next step of 1, 2, 5 x 10^k at or above the size that gives 250 000 cells.
+    const double decade = std::pow(10.0, std::floor(std::log10(wanted)));
+    double cell = decade * 10.0;
+    for (double m : {1.0, 2.0, 5.0})
+        if (decade * m >= wanted) {
+            cell = decade * m;
+            break;
+        }
+    return "the grid has " + shortestDecimal(cells) + " cells (" + std::to_string(grid.nx) + " x " +
+           std::to_string(grid.ny) + " of " + shortestDecimal(grid.dx) + " m) for " +
+           std::to_string(holes) + " borehole(s); that costs time and memory the holes cannot "
+           "justify: consider --cell " + shortestDecimal(cell) + " (about " +
+           shortestDecimal(std::round(area / (cell * cell))) + " cells)";
 }
 
 LayerCakeResult buildLayerCake(const field::BoreholeSet& set, const LayerCakeOptions& options) {

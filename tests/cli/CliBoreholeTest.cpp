@@ -47,7 +47,9 @@ TEST(CliBoreholeTest, reportGivesLoocvErrorAndTimePerInterpolatorAndHorizon) {
                        " --report-json " + q(dir / "r.json"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("rmse_m"), std::string::npos) << r.out;
-    auto j = nlohmann::json::parse(readFile(dir / "r.json"));
+    auto report = nlohmann::json::parse(readFile(dir / "r.json"));
+    EXPECT_TRUE(report.at("read_notes").is_object());
+    const auto& j = report.at("cross_validation");
     ASSERT_TRUE(j.is_array());
     std::set<std::string> kinds;
     for (const auto& rec : j) {
@@ -70,7 +72,7 @@ TEST(CliBoreholeTest, autoReportNamesTheKindAndMethodOfEveryHorizon) {
                        " --report-json " +
                        q(dir / "r.json"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    auto j = nlohmann::json::parse(readFile(dir / "r.json"));
+    auto j = nlohmann::json::parse(readFile(dir / "r.json")).at("cross_validation");
     std::map<std::string, nlohmann::json> autoRows;
     std::size_t uk = 0;
     for (const auto& rec : j) {
@@ -101,7 +103,8 @@ TEST(CliBoreholeTest, interpolatorParametersChangeTheReport) {
     auto topRmse = [&](const std::string& extra) {
         auto r = strataCli(base + extra + " --report-json " + q(dir / "r.json"));
         EXPECT_EQ(r.exitCode, 0) << extra << "\n" << r.err;
-        for (const auto& rec : nlohmann::json::parse(readFile(dir / "r.json")))
+        auto report = nlohmann::json::parse(readFile(dir / "r.json"));
+        for (const auto& rec : report.at("cross_validation"))
             if (rec.at("horizon") == "top")
                 return rec.at("rmse_m").get<double>();
         ADD_FAILURE() << "no top record: " << extra;
@@ -144,13 +147,22 @@ TEST(CliBoreholeTest, strictOrderTurnsContradictionsIntoAnError) {
     EXPECT_FALSE(std::filesystem::exists(dir / "s.nc"));
 }
 
-TEST(CliBoreholeTest, overlappingIntervalsNameTheHoleAndDepths) {
+TEST(CliBoreholeTest, overlappingIntervalsAreRepairedWithAWarningAndRefusedWhenStrict) {
     TempDir dir("cli_overlap");
     writeFile(dir / "logs.csv", "id,x,y,z,from,to,unit\nA,0,0,10,0,3,sand\nA,0,0,10,2,5,clay\n");
     auto r = strataCli("convert " + q(dir / "logs.csv") + " " + q(dir / "m.nc"));
-    EXPECT_EQ(r.exitCode, 1);
-    EXPECT_NE(r.err.find("logs.csv:"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("A"), std::string::npos) << r.err;
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::string warning = "strata convert: warning: " + (dir / "logs.csv").string() +
+                                ":3: borehole 'A': interval 2-5 m overlaps interval 0-3 m";
+    EXPECT_NE(r.err.find(warning), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("1 overlap"), std::string::npos) << r.err; // the summary line
+    auto strict = strataCli("convert " + q(dir / "logs.csv") + " " + q(dir / "s.nc") + " --strict");
+    EXPECT_EQ(strict.exitCode, 1);
+    EXPECT_NE(strict.err.find("strata convert: error: " + (dir / "logs.csv").string() +
+                              ":3: borehole 'A': interval 2-5 m overlaps interval 0-3 m"),
+              std::string::npos)
+        << strict.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "s.nc"));
 }
 
 TEST(CliBoreholeTest, layerModelNetcdfBecomesStacks) {

@@ -1,6 +1,8 @@
 #include "BoreholeModel.hpp"
 
+#include "DemSurface.hpp"
 #include "NumberChecks.hpp"
+#include "ReadNotes.hpp"
 
 #include "strata/io/borehole/BoreholeRead.hpp"
 #include "strata/io/raster/Raster.hpp"
@@ -9,7 +11,12 @@
 #include "strata/srs/Transform.hpp"
 #include "strata/util/AtomicFile.hpp"
 #include "strata/util/Error.hpp"
+#include "strata/util/Text.hpp"
 
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <ostream>
 
@@ -66,15 +73,34 @@ void declareBoreholeOptions(CLI::App& app, BoreholeArgs& a) {
                    "the collar elevations")->check(CLI::ExistingFile)->group(group);
     app.add_option("--unit-legend", a.legends, "CSV code,name[,r,g,b] naming the units")
         ->check(CLI::ExistingFile)->group(group);
+    app.add_flag("--strict", a.strict, "every repair of the logs (overlaps, duplicates, gaps, "
+                 "holes left out, placeholder inclinations) is an error")->group(group);
+    app.add_option("--depth-tolerance", a.depthToleranceM, "depth differences up to this are "
+                   "rounding noise and are snapped, metres (default 0.001)")
+        ->check(nonNegativeNumber())->group(group);
 }
 
 namespace {
-field::BoreholeSet readSet(const std::string& input, const BoreholeArgs& a) {
+field::BoreholeSet readSet(const std::vector<std::string>& inputs, const BoreholeArgs& a) {
     io::BoreholeReadOptions o;
     o.srs = a.srs;
     o.depthUnit = a.depthUnit == "ft" ? io::LengthUnit::Foot : io::LengthUnit::Metre;
+    o.strict = a.strict;
+    o.depthToleranceM = a.depthToleranceM;
+    o.keepMissingGroundLevel = a.dem.has_value();
     for (const auto& l : a.legends) o.legendCsvs.emplace_back(l);
-    auto set = a.intervals ? io::readBoreholes(input, *a.intervals, o) : io::readBoreholes(input, o);
+    const std::string& input = inputs.front();
+    field::BoreholeSet set;
+    if (a.intervals) {
+        if (inputs.size() > 1)
+            throw UnsupportedError("--intervals pairs one collars file with one intervals file; "
+                                   "give several inputs without it");
+        set = io::readBoreholes(input, *a.intervals, o);
+    } else if (inputs.size() == 1 && !std::filesystem::is_directory(input)) {
+        set = io::readBoreholes(input, o);
+    } else {
+        set = io::readBoreholeFiles({inputs.begin(), inputs.end()}, o);
+    }
     if (!a.gridSrs) return set;
     if (set.srs.empty())
         throw ValueError(input + ": the collars have no SRS; give --srs to reproject them");
@@ -126,11 +152,34 @@ model::LayerCakeOptions cakeOptions(const BoreholeArgs& a) {
                                            : model::HorizonMethod::Thickness;
     o.column.strictOrder = a.strictOrder;
     if (a.stratColumn) o.column.units = readColumnFile(*a.stratColumn);
-    if (a.dem) {
-        auto raster = io::readRaster(*a.dem);
-        o.topSurface = model::surfaceFromGrid({raster.grid, raster.values});
-    }
     return o;
+}
+
+/// Ground levels missing in the logs taken from the DEM; holes it does not cover left out.
+void fillGroundLevels(field::BoreholeSet& set, const DemSurface& dem, bool strict) {
+    std::vector<field::Borehole> kept;
+    for (auto& h : set.holes) {
+        if (std::isfinite(h.collarZ)) {
+            kept.push_back(std::move(h));
+            continue;
+        }
+        const double z = dem.height(h.x, h.y);
+        field::ReadNote n{field::ReadNoteKind::MissingGroundLevel, h.id, h.source, ""};
+        if (std::isfinite(z))
+            n.message = "borehole '" + h.id + "' has no ground level: taken from --dem " +
+                        dem.description + ", " + shortestDecimal(z) + " m";
+        else
+            n.message = "borehole '" + h.id + "' has no ground level and lies outside --dem " +
+                        dem.description + ": left out";
+        if (strict)
+            throw ParseError(n.source + ": " + n.message + " (--strict refuses repairs)");
+        set.notes.push_back(n);
+        if (std::isfinite(z)) {
+            h.collarZ = z;
+            kept.push_back(std::move(h));
+        }
+    }
+    set.holes = std::move(kept);
 }
 
 void writeReport(const field::BoreholeSet& set, const model::LayerCakeOptions& o,
@@ -139,12 +188,29 @@ void writeReport(const field::BoreholeSet& set, const model::LayerCakeOptions& o
     for (const auto& name : a.interp.empty() ? std::vector<std::string>{"idw"} : a.interp)
         kinds.push_back(*model::parseInterpolatorKind(name));
     auto records = model::crossValidate(set, o, kinds);
-    if (a.report) s.out << model::formatCrossValidationTable(records);
+    const auto counts = countReadNotes(set.notes);
+    if (a.report) {
+        s.out << model::formatCrossValidationTable(records);
+        s.out << "read notes:";
+        if (counts.empty()) s.out << " none";
+        for (const auto& [kind, n] : counts) s.out << " " << kind << " " << n;
+        s.out << "\n";
+    }
     if (a.reportJson) {
+        nlohmann::json j;
+        j["cross_validation"] = nlohmann::json::parse(model::formatCrossValidationJson(records));
+        j["read_notes"] = counts;
+        auto& list = j["notes"] = nlohmann::json::array();
+        for (const auto& n : set.notes)
+            list.push_back({{"kind", field::readNoteKindName(n.kind)},
+                            {"repair", field::isRepair(n.kind)},
+                            {"hole", n.hole},
+                            {"source", n.source},
+                            {"message", n.message}});
         AtomicFile file(*a.reportJson);
         {
             std::ofstream out(file.tempPath());
-            out << model::formatCrossValidationJson(records);
+            out << j.dump(2) << "\n";
             if (!out) throw IoError(*a.reportJson + ": write error");
         }
         file.commit();
@@ -152,9 +218,27 @@ void writeReport(const field::BoreholeSet& set, const model::LayerCakeOptions& o
 }
 } // namespace
 
-StackGrid buildBoreholeModel(const std::string& input, const BoreholeArgs& a, const Streams& s) {
-    auto set = readSet(input, a);
+StackGrid buildBoreholeModel(const std::vector<std::string>& inputs, const BoreholeArgs& a,
+                             const Streams& s) {
+    auto set = readSet(inputs, a);
     auto options = cakeOptions(a);
+    std::optional<DemSurface> dem;
+    if (a.dem) {
+        dem = readDemSurface(*a.dem, set.srs, s);
+        fillGroundLevels(set, *dem, a.strict);
+        options.topSurface = dem->height;
+    }
+    printReadNotes(set.notes, s);
+    if (set.holes.empty())
+        throw ValueError(inputs.front() + ": no borehole with a position and a log was read" +
+                         (set.notes.empty() ? std::string()
+                                            : " (" + std::to_string(set.notes.size()) +
+                                                  " repair(s) and note(s) above)"));
+    const auto grid = model::gridForBoreholes(set, options.cellSizeM,
+                                              options.marginM.value_or(options.cellSizeM));
+    if (auto advice = model::gridSizeAdvice(grid, set.holes.size()))
+        s.err << "strata convert: warning: " << *advice << "\n";
+    if (dem) checkDemCoverage(*dem, grid, s);
     if (a.report || a.reportJson) writeReport(set, options, a, s);
     auto result = model::buildLayerCake(set, options);
     for (const auto& w : result.warnings) s.err << "strata convert: warning: " << w.message << "\n";

@@ -35,12 +35,16 @@ struct BoreholeArgs {
     std::string depthUnit = "m";            ///< CSV depth unit: m or ft
     std::optional<std::string> dem;         ///< top surface raster
     std::vector<std::string> legends;       ///< unit legend CSVs
+    bool strict = false;                    ///< every repair of the readers is an error
+    double depthToleranceM = 0.001;         ///< depth differences snapped as noise, metres
 };
 
 /// Add the borehole options to the convert subcommand.
 void declareBoreholeOptions(CLI::App& app, BoreholeArgs& args);
 
-/// Read borehole logs and build the layer-cake model; warnings and the report go to `s`.
-StackGrid buildBoreholeModel(const std::string& input, const BoreholeArgs& args, const Streams& s);
+/// Read borehole logs (one file, several, or directories of them) and build the layer-cake
+/// model; repairs, warnings and the report go to `s`.
+StackGrid buildBoreholeModel(const std::vector<std::string>& inputs, const BoreholeArgs& args,
+                             const Streams& s);
 
 } // namespace strata::cli

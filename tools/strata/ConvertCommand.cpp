@@ -21,7 +21,9 @@ namespace strata::cli {
 
 namespace {
 struct ConvertArgs {
-    std::string input, output;
+    std::vector<std::string> files; // IN... OUT as given
+    std::string input, output;      // the first input and the output
+    std::vector<std::string> inputs;
     std::optional<std::string> variable, format, inputFormat, legend;
     std::string coords = "centre";
     std::optional<double> dz;
@@ -72,8 +74,17 @@ Runner declareConvert(CLI::App& app) {
         "inputs), voxel NetCDF (.nc from a stack input, or --format voxels), raw voxels "
         "(.json), VTK unstructured grid of hexahedra for ParaView (.vtu). Writers replace OUT "
         "only when complete.");
-    app.add_option("IN", a->input, "input model file")->required()->check(CLI::ExistingFile);
-    app.add_option("OUT", a->output, "output file")->required();
+    // CLI11 2.1 gives a vector positional every argument, so IN... OUT is split here.
+    app.add_option("IN... OUT", a->files, "input model file (borehole logs: several files or "
+                   "directories of them), then the output file")->required()->expected(2, 1 << 20);
+    app.parse_complete_callback([a] {
+        a->inputs.assign(a->files.begin(), a->files.end() - 1);
+        a->output = a->files.back();
+        a->input = a->inputs.front();
+        for (const auto& in : a->inputs)
+            if (!std::filesystem::exists(in))
+                throw CLI::ValidationError("IN", "no such file or directory: " + in);
+    });
     app.add_option("--var", a->variable, "categorical voxel variable (default: the only "
                                          "integer 3-D variable)");
     app.add_option("--format", a->format, "output format: stacks, voxels, raw, vtu, gml");
@@ -101,7 +112,9 @@ Runner declareConvert(CLI::App& app) {
     return [a](const Streams& s) {
         auto t0 = std::chrono::steady_clock::now();
         auto progress = terminalProgress(s.err, a->quiet);
-        auto in = detectInputFormat(a->input, a->inputFormat);
+        auto in = a->inputs.size() > 1 || std::filesystem::is_directory(a->input)
+                      ? FileFormat::Boreholes
+                      : detectInputFormat(a->input, a->inputFormat);
         auto out = detectOutputFormat(a->output, a->format, in);
         LoadOptions load;
         load.voxel.variable = a->variable;
@@ -111,13 +124,17 @@ Runner declareConvert(CLI::App& app) {
         load.threads = a->threads;
         load.progress = progress;
         for (const auto& l : a->boreholes.legends) load.legends.push_back(l);
-        auto grid = in == FileFormat::Boreholes ? buildBoreholeModel(a->input, a->boreholes, s)
+        auto grid = in == FileFormat::Boreholes ? buildBoreholeModel(a->inputs, a->boreholes, s)
                                                 : loadStacks(a->input, in, load);
         writeOutput(grid, *a, out, progress);
         endProgress(s.err, a->quiet);
         double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (!a->quiet)
-            s.err << "strata convert: " << a->input << " (" << formatName(in) << ") -> "
+            s.err << "strata convert: " << a->input
+                  << (a->inputs.size() > 1 ? " and " + std::to_string(a->inputs.size() - 1) +
+                                                 " more"
+                                           : std::string())
+                  << " (" << formatName(in) << ") -> "
                   << a->output << " (" << formatName(out) << "): " << grid.cellCount()
                   << " stacks, " << grid.intervalCount() << " intervals, " << seconds
                   << " s\n";

@@ -5,6 +5,7 @@
 
 #include "strata/core/MaterialTable.hpp"
 
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -17,21 +18,27 @@ struct LogInterval {
     double baseDepthM = 0.0; ///< depth of the base below the collar, metres, >= topDepthM
     std::string unit;        ///< code of the unit (AGS GEOL_GEOL or GEOL_LEG, CSV lithology); empty = unknown
     std::string source;      ///< where it was read, "file:line", for messages
+    /// Horizontal position of the interval's middle (SRS units of the set) for a desurveyed
+    /// inclined hole; NaN for a vertical hole (the interval lies below the hole's x, y).
+    double midX = std::numeric_limits<double>::quiet_NaN();
+    double midY = std::numeric_limits<double>::quiet_NaN(); ///< see midX
 };
 
-/// One vertical borehole (or trial pit).
+/// One borehole (or trial pit) as a vertical sequence of units. An inclined hole is
+/// desurveyed by its reader: depths become true vertical depths below the collar and x, y
+/// the point where the hole is at half its logged length.
 struct Borehole {
     std::string id;                     ///< hole id, e.g. AGS LOCA_ID
     double x = 0.0;                     ///< collar x (easting), SRS units of the set
     double y = 0.0;                     ///< collar y (northing), SRS units of the set
-    double collarZ = 0.0;               ///< collar (ground) elevation, metres above the vertical datum
+    double collarZ = 0.0;               ///< collar (ground) elevation, metres above the vertical datum; NaN = not given
     std::vector<LogInterval> intervals; ///< sorted top to bottom
     std::string source;                 ///< where the collar was read, "file:line"
 };
 
 /// What a reader did to data that was not as the format expects, or what it assumed.
 enum class ReadNoteKind {
-    DepthNoise,        ///< depths closer than the tolerance snapped together (repair)
+    DepthNoise,        ///< depths within the tolerance snapped together (rounding noise)
     Overlap,           ///< an interval overlapping the one above was cut to start at its base (repair)
     Duplicate,         ///< a repeated interval (same range and unit) was dropped (repair)
     Gap,               ///< a gap between consecutive intervals was left as unknown (repair)

@@ -96,6 +96,11 @@ struct LayerCakeResult {
 /// set, a non-finite collar, a cell size <= 0, or more than 1e9 cells.
 Grid2D gridForBoreholes(const field::BoreholeSet& set, double cellSizeM, double marginM);
 
+/// A warning when `grid` has far more cells than `holes` boreholes justify (over 1e6 cells and
+/// over 10 000 cells per hole), giving its size and a cell size (a 1-2-5 step, SRS units) for
+/// about 250 000 cells; nothing otherwise.
+std::optional<std::string> gridSizeAdvice(const Grid2D& grid, std::size_t holes);
+
 /// Build a layer-cake model.
 ///
 /// Column: options.column, else inferred (see inferColumn). Each hole gives every unit's

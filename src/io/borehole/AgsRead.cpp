@@ -1,14 +1,18 @@
 // AGS 4 / AGS 3 groups to boreholes: LOCA (AGS 4) or HOLE (AGS 3) for collars, GEOL for
-// strata, ABBR for the names of legend and geology codes, UNIT rows for m / ft, HORN_INCL
-// (AGS 4) and HOLE_INCL (AGS 3) to refuse inclined holes.
+// strata, ABBR for the names of legend and geology codes, UNIT rows for m / ft, LOCA_GREF /
+// HOLE_GREF for the SRS, HORN (AGS 4) and HOLE_INCL / HOLE_ORNT (AGS 3) to desurvey inclined
+// holes. A hole that cannot be placed is left out with a note, never the whole file.
 
 #include "io/borehole/AgsGroups.hpp"
 #include "io/borehole/BoreholeCollector.hpp"
 #include "io/borehole/BoreholeReaders.hpp"
+#include "io/borehole/Desurvey.hpp"
 
 #include "strata/util/Error.hpp"
 #include "strata/util/Text.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -97,12 +101,13 @@ Abbreviations readAbbreviations(const AgsFile& file) {
     return abbr;
 }
 
-/// Read GEOL rows into the collector; returns the ids of holes that have strata.
-std::set<std::string> readStrata(const AgsFile& file, const AgsDialect& d,
-                                 const BoreholeReadOptions& options, const Abbreviations& abbr,
-                                 BoreholeCollector& out) {
+/// Read the (merged) GEOL group into the collector; returns the ids of holes that have strata.
+std::set<std::string> readStrata(const AgsFile& file, const AgsGroup& geolGroup,
+                                 const AgsDialect& d, const BoreholeReadOptions& options,
+                                 const Abbreviations& abbr, BoreholeCollector& out) {
     std::set<std::string> logged;
-    for (const AgsGroup* g : file.find("GEOL")) {
+    {
+        const AgsGroup* g = &geolGroup;
         GroupReader r(file, *g);
         const std::size_t id = r.require(d.idHeading), top = r.require("GEOL_TOP"),
                           base = r.require("GEOL_BASE");
@@ -113,8 +118,11 @@ std::set<std::string> readStrata(const AgsFile& file, const AgsDialect& d,
                              "name no unit");
         for (const auto& row : g->rows) {
             const std::string hole = trim(row.fields[id]);
-            if (hole.empty())
-                throw ParseError(r.where(row.line) + ": GEOL row with an empty " + d.idHeading);
+            if (hole.empty()) {
+                out.note(field::ReadNoteKind::MissingPosition, "", r.where(row.line),
+                         std::string("GEOL row with an empty ") + d.idHeading + ": left out");
+                continue;
+            }
             field::LogInterval v;
             v.topDepthM = r.number(row, top, hole, true);
             v.baseDepthM = r.number(row, base, hole, true);
@@ -145,57 +153,310 @@ std::set<std::string> readStrata(const AgsFile& file, const AgsDialect& d,
     return logged;
 }
 
-/// Inclinations per hole from AGS 4 HORN rows (HORN_INCL, degrees below horizontal).
-void checkHornGroup(const AgsFile& file, const BoreholeReadOptions& options) {
+/// The blocks of a group merged into one: blocks with the same headings are concatenated;
+/// blocks whose headings differ (e.g. a second HOLE block with user-defined columns only) are
+/// merged row by row on the key headings, later blocks filling the fields the earlier ones
+/// leave empty. Nothing if the file has no such group.
+std::optional<AgsGroup> mergedGroup(const AgsFile& file, const char* name,
+                                    const std::vector<std::string>& key, BoreholeCollector& out) {
+    auto blocks = file.find(name);
+    if (blocks.empty())
+        return std::nullopt;
+    AgsGroup merged = *blocks.front();
+    auto sameHeadings = [&](const AgsGroup* g) {
+        if (g->headings.size() != merged.headings.size())
+            return false;
+        for (std::size_t c = 0; c < g->headings.size(); ++c)
+            if (asciiLower(g->headings[c]) != asciiLower(merged.headings[c]))
+                return false;
+        return true;
+    };
+    std::map<std::string, std::size_t> rowOf; // key -> row of `merged`, built on demand
+    auto keyOf = [&](const AgsGroup& g, const AgsRow& row) -> std::optional<std::string> {
+        std::string k;
+        for (const auto& h : key) {
+            auto c = g.column(h);
+            if (!c)
+                return std::nullopt;
+            k += asciiLower(trim(row.fields[*c])) + '\x1f';
+        }
+        return k;
+    };
+    bool keyed = false;
+    for (std::size_t b = 1; b < blocks.size(); ++b) {
+        const AgsGroup& g = *blocks[b];
+        if (sameHeadings(&g)) {
+            merged.rows.insert(merged.rows.end(), g.rows.begin(), g.rows.end());
+            continue;
+        }
+        if (!keyed) {
+            keyed = true;
+            for (std::size_t r = 0; r < merged.rows.size(); ++r)
+                if (auto k = keyOf(merged, merged.rows[r]))
+                    rowOf.try_emplace(*k, r);
+        }
+        const std::string where = detail::where(file.path, g.line);
+        std::vector<std::size_t> target(g.headings.size());
+        for (std::size_t c = 0; c < g.headings.size(); ++c) {
+            auto m = merged.column(g.headings[c]);
+            if (!m) {
+                merged.headings.push_back(g.headings[c]);
+                merged.units.push_back(c < g.units.size() ? g.units[c] : "");
+                for (auto& row : merged.rows)
+                    row.fields.emplace_back();
+                m = merged.headings.size() - 1;
+            }
+            target[c] = *m;
+        }
+        auto k0 = keyOf(g, g.rows.empty() ? AgsRow{g.line, std::vector<std::string>(
+                                                                g.headings.size())}
+                                          : g.rows.front());
+        if (!k0) {
+            out.note(field::ReadNoteKind::MergedGroups, "", where,
+                     "block of group " + std::string(name) + " without the key heading(s) " +
+                         key.front() + ": its " + std::to_string(g.rows.size()) +
+                         " row(s) cannot be matched and are ignored");
+            continue;
+        }
+        for (const auto& row : g.rows) {
+            const std::string k = *keyOf(g, row);
+            auto [it, isNew] = rowOf.try_emplace(k, merged.rows.size());
+            if (isNew)
+                merged.rows.push_back({row.line, std::vector<std::string>(merged.headings.size())});
+            auto& fields = merged.rows[it->second].fields;
+            for (std::size_t c = 0; c < g.headings.size(); ++c)
+                if (trim(fields[target[c]]).empty())
+                    fields[target[c]] = row.fields[c];
+        }
+        out.note(field::ReadNoteKind::MergedGroups, "", where,
+                 "group " + std::string(name) + " is split into blocks with different headings "
+                 "(this one begins here): merged row by row on " + key.front());
+    }
+    return merged;
+}
+
+/// What an inclination field says about a hole.
+struct Inclination {
+    enum class Kind { Vertical, Inclined, Placeholder } kind = Kind::Vertical;
+    double degrees = 90.0; ///< below horizontal, for Inclined
+};
+
+/// Read an inclination (degrees below horizontal, 90 = vertical). 0 (a horizontal hole logs
+/// no strata: the field's placeholder on trial pits), more than 90 (9090, ...) and text are
+/// placeholders; within the vertical tolerance of +-90 it is vertical.
+Inclination readInclination(const std::string& text, double toleranceDeg) {
+    auto v = parseNumber(text);
+    if (!v || *v == 0.0 || std::fabs(*v) > 90.0)
+        return {Inclination::Kind::Placeholder, 90.0};
+    const double a = std::fabs(*v);
+    if (std::fabs(a - 90.0) <= toleranceDeg)
+        return {};
+    return {Inclination::Kind::Inclined, a};
+}
+
+/// The orientation of every hole that has one: AGS 4 HORN rows (one per section) or AGS 3
+/// HOLE_INCL / HOLE_ORNT (one straight hole). Placeholders are noted and dropped.
+using Orientations = std::map<std::string, std::vector<HoleSection>>;
+
+void addSection(Orientations& all, const std::string& hole, const std::string& inclText,
+                const std::string& azimuthText, double fromM, const char* heading,
+                const std::string& where, const BoreholeReadOptions& options,
+                BoreholeCollector& out) {
+    if (trim(inclText).empty())
+        return;
+    const auto incl = readInclination(inclText, options.verticalToleranceDeg);
+    if (incl.kind == Inclination::Kind::Placeholder) {
+        out.note(field::ReadNoteKind::BadOrientation, hole, where,
+                 "borehole '" + hole + "': " + heading + " = '" + trim(inclText) +
+                     "' degrees is not a possible inclination of a logged hole (0 = "
+                     "horizontal, more than 90, or a placeholder): taken as vertical");
+        return;
+    }
+    HoleSection s;
+    s.fromM = fromM;
+    s.inclinationDeg = 90.0;
+    if (incl.kind == Inclination::Kind::Inclined) {
+        s.inclinationDeg = incl.degrees;
+        if (auto az = parseNumber(azimuthText))
+            s.azimuthDeg = *az;
+    }
+    // A vertical section matters only between inclined ones, which give it its place.
+    all[hole].push_back(s);
+}
+
+/// Holes whose every section is vertical need no desurvey.
+void dropVertical(Orientations& all) {
+    for (auto it = all.begin(); it != all.end();)
+        it = std::all_of(it->second.begin(), it->second.end(),
+                         [](const HoleSection& s) { return s.inclinationDeg == 90.0; })
+                 ? all.erase(it)
+                 : std::next(it);
+}
+
+Orientations readOrientations(const AgsFile& file, const AgsGroup* locations,
+                              const AgsDialect& d, const BoreholeReadOptions& options,
+                              BoreholeCollector& out) {
+    Orientations all;
     for (const AgsGroup* g : file.find("HORN")) {
         GroupReader r(file, *g);
-        auto id = r.find("LOCA_ID"), incl = r.find("HORN_INCL");
+        auto id = r.find("LOCA_ID"), incl = r.find("HORN_INCL"), top = r.find("HORN_TOP"),
+             ornt = r.find("HORN_ORNT");
         if (!id || !incl)
             continue;
-        for (const auto& row : g->rows)
-            if (!trim(row.fields[*incl]).empty())
-                checkVertical(r.number(row, *incl, row.fields[*id], false),
-                              Orientation::FromHorizontal, "HORN_INCL",
-                              options.verticalToleranceDeg, row.fields[*id], r.where(row.line));
+        for (const auto& row : g->rows) {
+            const std::string hole = trim(row.fields[*id]);
+            double from = 0.0;
+            if (top)
+                from = parseNumber(row.fields[*top]).value_or(0.0) * r.metresPer(*top);
+            addSection(all, hole, row.fields[*incl], ornt ? row.fields[*ornt] : "", from,
+                       "HORN_INCL", r.where(row.line), options, out);
+        }
+    }
+    if (locations) {
+        GroupReader r(file, *locations);
+        const std::string p = d.prefix;
+        auto id = r.find(d.idHeading), incl = r.find(p + "INCL"), ornt = r.find(p + "ORNT");
+        if (id && incl)
+            for (const auto& row : locations->rows) {
+                const std::string hole = trim(row.fields[*id]);
+                if (!all.contains(hole))
+                    addSection(all, hole, row.fields[*incl], ornt ? row.fields[*ornt] : "", 0.0,
+                               (p + "INCL").c_str(), r.where(row.line), options, out);
+            }
+    }
+    for (auto& [hole, sections] : all)
+        std::stable_sort(sections.begin(), sections.end(),
+                         [](const auto& a, const auto& b) { return a.fromM < b.fromM; });
+    dropVertical(all);
+    return all;
+}
+
+/// SRS named by a grid reference field (LOCA_GREF, HOLE_GREF), if Strata knows the name.
+std::optional<std::string> srsOfGridReference(const std::string& gref) {
+    std::string g = asciiLower(trim(gref));
+    for (auto& c : g)
+        if (c == '_' || c == '-')
+            c = ' ';
+    if (g == "osgb" || g == "osgb36" || g == "bng" || g == "ngr" || g == "os" ||
+        g == "british national grid" || g == "os national grid" || g == "osgb national grid" ||
+        g == "epsg:27700" || g == "27700")
+        return "EPSG:27700";
+    if (g == "ig" || g == "irish grid" || g == "osi" || g == "tm75" || g == "irish national grid" ||
+        g == "epsg:29903" || g == "29903")
+        return "EPSG:29903";
+    if (g == "itm" || g == "irish transverse mercator" || g == "epsg:2157" || g == "2157")
+        return "EPSG:2157";
+    if (g.starts_with("epsg:"))
+        return "EPSG:" + g.substr(5);
+    return std::nullopt;
+}
+
+/// The SRS of the file: the option, else the one grid reference its holes name, else the
+/// British National Grid, stated as an assumption.
+std::string resolveSrs(const AgsFile& file, const AgsGroup* locations, const AgsDialect& d,
+                       const BoreholeReadOptions& options, BoreholeCollector& out) {
+    if (!options.srs.empty())
+        return options.srs;
+    std::optional<std::string> found, foundAt, foundText;
+    if (locations) {
+        GroupReader r(file, *locations);
+        if (auto gref = r.find(std::string(d.prefix) + "GREF"))
+            for (const auto& row : locations->rows) {
+                const std::string text = trim(row.fields[*gref]);
+                if (text.empty())
+                    continue;
+                auto srs = srsOfGridReference(text);
+                if (!srs)
+                    throw ParseError(r.where(row.line) + ": " + d.prefix + "GREF = '" + text +
+                                     "' is not a grid reference Strata knows (OSGB, Irish Grid, "
+                                     "ITM, EPSG:code); give the SRS with --srs");
+                if (found && *found != *srs)
+                    throw ParseError(r.where(row.line) + ": " + d.prefix + "GREF = '" + text +
+                                     "' differs from '" + *foundText + "' (" + *foundAt +
+                                     "); one borehole set has one SRS: split the file or give "
+                                     "--srs");
+                if (!found)
+                    found = srs, foundAt = r.where(row.line), foundText = text;
+            }
+    }
+    if (found)
+        return *found;
+    out.note(field::ReadNoteKind::AssumedSrs, "", file.path.string(),
+             std::string(d.prefix) + "GREF is empty or absent: coordinates assumed to be " +
+                 kAgsDefaultSrs + " (British National Grid); give --srs if they are not");
+    return kAgsDefaultSrs;
+}
+
+/// A placed collar, or the reason the hole cannot be placed.
+void readLocations(const AgsFile& file, const AgsGroup& g, const AgsDialect& d,
+                   const BoreholeReadOptions& options, const std::set<std::string>& logged,
+                   BoreholeCollector& out) {
+    const std::string p = d.prefix;
+    GroupReader r(file, g);
+    const std::size_t id = r.require(d.idHeading);
+    auto x = r.find(p + "NATE"), y = r.find(p + "NATN"), z = r.find(p + "GL");
+    for (const auto& row : g.rows) {
+        const std::string hole = trim(row.fields[id]);
+        if (hole.empty()) {
+            if (!std::all_of(row.fields.begin(), row.fields.end(),
+                             [](const std::string& f) { return trim(f).empty(); }))
+                out.note(field::ReadNoteKind::MissingPosition, "", r.where(row.line),
+                         d.locationGroup + std::string(" row with an empty ") + d.idHeading +
+                             ": left out");
+            continue;
+        }
+        if (!logged.contains(hole))
+            continue; // a location that logs no strata (a probe, a monitoring point) adds nothing
+        const std::string where = r.where(row.line);
+        auto value = [&](std::optional<std::size_t> c) -> std::optional<double> {
+            if (!c)
+                return std::nullopt;
+            return parseNumber(row.fields[*c]);
+        };
+        auto text = [&](std::optional<std::size_t> c) {
+            return c ? "'" + trim(row.fields[*c]) + "'" : std::string("absent");
+        };
+        auto bx = value(x), by = value(y), bz = value(z);
+        if (!bx || !by) {
+            out.dropHole(hole, field::ReadNoteKind::MissingPosition, where,
+                         "has no coordinates (" + p + "NATE " + text(x) + ", " + p + "NATN " +
+                             text(y) + ")");
+            continue;
+        }
+        field::Borehole b;
+        b.id = hole;
+        b.x = *bx;
+        b.y = *by;
+        b.source = where;
+        if (bz) {
+            b.collarZ = *bz * r.metresPer(*z);
+        } else if (options.keepMissingGroundLevel) {
+            b.collarZ = NAN;
+        } else {
+            out.dropHole(hole, field::ReadNoteKind::MissingGroundLevel, where,
+                         "has no ground level (" + p + "GL " + text(z) +
+                             "; a DEM given with --dem fills it in)");
+            continue;
+        }
+        out.addCollar(std::move(b));
     }
 }
 
-void readLocations(const AgsFile& file, const AgsDialect& d, const BoreholeReadOptions& options,
-                   const std::set<std::string>& logged, BoreholeCollector& out) {
-    auto groups = file.find(d.locationGroup);
-    if (groups.empty())
-        throw ParseError(file.path.string() + ": no " + d.locationGroup +
-                         " group, so the file places no borehole");
-    const std::string p = d.prefix;
-    for (const AgsGroup* g : groups) {
-        GroupReader r(file, *g);
-        const std::size_t id = r.require(d.idHeading), x = r.require(p + "NATE"),
-                          y = r.require(p + "NATN"), z = r.require(p + "GL");
-        auto incl = r.find(p + "INCL");
-        for (const auto& row : g->rows) {
-            const std::string hole = trim(row.fields[id]);
-            if (hole.empty())
-                throw ParseError(r.where(row.line) + ": " + d.locationGroup +
-                                 " row with an empty " + d.idHeading);
-            const bool placed = !trim(row.fields[x]).empty() && !trim(row.fields[y]).empty() &&
-                                !trim(row.fields[z]).empty();
-            // A location without coordinates or ground level that logs no strata (a probe,
-            // a monitoring point) contributes nothing to a model: skip it, do not fail.
-            if (!placed && !logged.contains(hole))
-                continue;
-            if (incl && !trim(row.fields[*incl]).empty())
-                checkVertical(r.number(row, *incl, hole, false), Orientation::FromHorizontal,
-                              (p + "INCL").c_str(), options.verticalToleranceDeg, hole,
-                              r.where(row.line));
-            field::Borehole b;
-            b.id = hole;
-            b.x = r.number(row, x, hole, false);
-            b.y = r.number(row, y, hole, false);
-            b.collarZ = r.number(row, z, hole, true);
-            b.source = r.where(row.line);
-            out.addCollar(std::move(b));
-        }
+/// The groups of the file, for the message of a file with nothing to model.
+std::string groupList(const AgsFile& file) {
+    std::set<std::string> seen;
+    std::string names;
+    bool cone = false;
+    for (const auto& g : file.groups) {
+        const std::string n = asciiLower(g.name);
+        if (!seen.insert(n).second)
+            continue;
+        names += (names.empty() ? "" : ", ") + g.name;
+        cone = cone || n == "scpt" || n == "scpg" || n == "scpp";
     }
+    if (names.empty())
+        return "no group at all";
+    return names + (cone ? " (cone tests, which log no strata)" : "");
 }
 
 } // namespace
@@ -207,12 +468,47 @@ field::BoreholeSet readAgs(const std::filesystem::path& path, BoreholeFormat for
         format == BoreholeFormat::Ags4 ? parseAgs4(path, lines) : parseAgs3(path, lines);
     const AgsDialect& d = format == BoreholeFormat::Ags4 ? kAgs4 : kAgs3;
     auto legends = readLegends(options.legendCsvs);
-    BoreholeCollector out(options.srs.empty() ? kAgsDefaultSrs : options.srs);
+    BoreholeCollector out("", options);
+    const auto geol =
+        mergedGroup(file, "GEOL", {d.idHeading, "GEOL_TOP", "GEOL_BASE"}, out);
+    if (!geol)
+        throw ParseError(path.string() + ": no GEOL group, so there are no strata to model: the "
+                         "file has " + groupList(file));
+    const auto locations = mergedGroup(file, d.locationGroup, {d.idHeading}, out);
+    if (!locations)
+        throw ParseError(path.string() + ": no " + d.locationGroup +
+                         " group, so the file places no borehole");
+    out.setSrs(resolveSrs(file, &*locations, d, options, out));
     const auto abbr = readAbbreviations(file);
-    const auto logged = readStrata(file, d, options, abbr, out);
-    checkHornGroup(file, options);
-    readLocations(file, d, options, logged, out);
-    return out.finish(legends, path.string() + " (group " + d.locationGroup + ")");
+    const auto logged = readStrata(file, *geol, d, options, abbr, out);
+    const auto orientations = readOrientations(file, &*locations, d, options, out);
+    readLocations(file, *locations, d, options, logged, out);
+    auto set = out.finish(legends, path.string() + " (group " + d.locationGroup + ")");
+    for (auto& hole : set.holes) {
+        auto o = orientations.find(hole.id);
+        if (o == orientations.end())
+            continue;
+        const auto& first = o->second.front();
+        desurvey(hole, o->second);
+        set.notes.push_back(
+            {field::ReadNoteKind::Desurveyed, hole.id, hole.source,
+             "borehole '" + hole.id + "' is inclined (" + fmt(first.inclinationDeg) +
+                 " degrees below horizontal" +
+                 (first.azimuthDeg ? ", azimuth " + fmt(*first.azimuthDeg) + " degrees"
+                                   : std::string(", azimuth unknown: moved down only")) +
+                 (o->second.size() > 1 ? ", " + std::to_string(o->second.size()) + " sections"
+                                       : std::string()) +
+                 "): desurveyed to true vertical depths, placed at half its logged length"});
+    }
+    std::size_t withStrata = 0;
+    for (const auto& h : set.holes)
+        withStrata += h.intervals.empty() ? 0 : 1;
+    if (withStrata == 0)
+        throw ParseError(path.string() + ": no borehole left to model: " +
+                         std::to_string(set.notes.size()) +
+                         " note(s), e.g. " + (set.notes.empty() ? std::string("none")
+                                                                 : set.notes.front().message));
+    return set;
 }
 
 } // namespace strata::io::detail

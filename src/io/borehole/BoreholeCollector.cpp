@@ -32,6 +32,12 @@ void BoreholeCollector::note(field::ReadNoteKind kind, const std::string& hole,
     m_set.notes.push_back({kind, hole, source, message});
 }
 
+void BoreholeCollector::dropHole(const std::string& holeId, field::ReadNoteKind kind,
+                                 const std::string& source, const std::string& why) {
+    note(kind, holeId, source, "borehole '" + holeId + "' " + why + ": left out");
+    m_dropped.insert(holeId);
+}
+
 void BoreholeCollector::addCollar(field::Borehole hole) {
     if (auto it = m_index.find(hole.id); it != m_index.end())
         throw ParseError(hole.source + ": borehole '" + hole.id + "' is already defined at " +
@@ -72,36 +78,91 @@ std::string range(const field::LogInterval& v) {
     return fmt(v.topDepthM) + "-" + fmt(v.baseDepthM) + " m";
 }
 
-/// Sort top to bottom (zero-thickness intervals before the interval starting at their depth)
-/// and refuse overlaps.
-void sortAndCheck(const std::string& holeId, std::vector<field::LogInterval>& log) {
+} // namespace
+
+// The repair rules, in the order they apply to each interval against the one kept above it
+// (documented in the README, "Repairs"):
+// 1. a depth within the tolerance of the base above is that base (rounding noise, snapped);
+// 2. an interval repeating the one above (same range and unit) is dropped;
+// 3. an interval overlapping the one above starts at its base (the upper interval is kept,
+//    as the first logged); if nothing is left of it, it is dropped;
+// 4. a gap between two intervals stays a gap, which the model reads as unknown.
+void BoreholeCollector::repairLog(const std::string& holeId, std::vector<field::LogInterval>& log) {
+    using field::ReadNoteKind;
     std::stable_sort(log.begin(), log.end(), [](const auto& a, const auto& b) {
         if (a.topDepthM != b.topDepthM)
             return a.topDepthM < b.topDepthM;
         return a.baseDepthM < b.baseDepthM;
     });
-    for (std::size_t k = 1; k < log.size(); ++k) {
-        const auto& above = log[k - 1];
-        const auto& here = log[k];
-        if (here.topDepthM < above.baseDepthM - kDepthTolM)
-            throw ParseError(here.source + ": borehole '" + holeId + "': interval " + range(here) +
-                             " overlaps interval " + range(above) + " (" + above.source + ")");
+    const double tol = m_toleranceM;
+    const std::string hole = "borehole '" + holeId + "': ";
+    std::vector<field::LogInterval> kept;
+    kept.reserve(log.size());
+    for (auto& here : log) {
+        if (kept.empty()) {
+            kept.push_back(std::move(here));
+            continue;
+        }
+        const auto& above = kept.back();
+        const double diff = here.topDepthM - above.baseDepthM;
+        if (diff != 0.0 && std::fabs(diff) <= tol) {
+            if (std::fabs(diff) > kDepthTolM)
+                ++m_snapped;
+            here.topDepthM = above.baseDepthM;
+            if (here.baseDepthM < here.topDepthM)
+                here.baseDepthM = here.topDepthM;
+        }
+        if (here.topDepthM < above.baseDepthM) {
+            const bool same = here.unit == above.unit &&
+                              std::fabs(here.topDepthM - above.topDepthM) <= tol &&
+                              std::fabs(here.baseDepthM - above.baseDepthM) <= tol;
+            if (same) {
+                note(ReadNoteKind::Duplicate, holeId, here.source,
+                     hole + "interval " + range(here) + " repeats the interval at " +
+                         above.source + ": dropped");
+                continue;
+            }
+            const std::string what = hole + "interval " + range(here) + " overlaps interval " +
+                                     range(above) + " (" + above.source + ") by " +
+                                     fmt(above.baseDepthM - here.topDepthM) + " m";
+            if (here.baseDepthM <= above.baseDepthM + tol) {
+                note(ReadNoteKind::Overlap, holeId, here.source,
+                     what + ": dropped, it lies within the interval above");
+                continue;
+            }
+            here.topDepthM = above.baseDepthM;
+            note(ReadNoteKind::Overlap, holeId, here.source,
+                 what + ": it now starts at " + fmt(here.topDepthM) + " m");
+        } else if (here.topDepthM > above.baseDepthM) {
+            note(ReadNoteKind::Gap, holeId, here.source,
+                 hole + "gap of " + fmt(here.topDepthM - above.baseDepthM) + " m between " +
+                     range(above) + " and " + range(here) + ": left as unknown");
+        }
+        kept.push_back(std::move(here));
     }
+    log = std::move(kept);
 }
-
-} // namespace
 
 field::BoreholeSet BoreholeCollector::finish(const std::vector<UnitLegend>& legends,
                                              const std::string& collarFile) {
     for (const auto& id : m_intervalOrder) {
         auto& log = m_intervals[id];
         auto at = m_index.find(id);
-        if (at == m_index.end())
-            throw ParseError(log.front().source + ": borehole '" + id + "' has no collar in " +
-                             collarFile);
-        sortAndCheck(id, log);
+        if (m_dropped.contains(id))
+            continue; // left out with a note when its collar was read
+        if (at == m_index.end()) {
+            note(field::ReadNoteKind::MissingPosition, id, log.front().source,
+                 "borehole '" + id + "' has no collar in " + collarFile + ": its " +
+                     std::to_string(log.size()) + " interval(s) are left out");
+            continue;
+        }
+        repairLog(id, log);
         m_set.holes[at->second].intervals = std::move(log);
     }
+    if (m_snapped > 0)
+        m_set.notes.push_back({field::ReadNoteKind::DepthNoise, "", collarFile,
+                               std::to_string(m_snapped) + " depth(s) within " + fmt(m_toleranceM) +
+                                   " m of the base above snapped to it"});
     for (const auto& hole : m_set.holes) {
         for (const auto& v : hole.intervals) {
             if (v.unit.empty() || m_set.units.contains(v.unit))

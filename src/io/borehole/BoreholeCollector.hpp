@@ -3,10 +3,12 @@
 // ranges, vertical holes, overlaps, unit names) and the assembly of a BoreholeSet.
 
 #include "strata/field/BoreholeLog.hpp"
+#include "strata/io/borehole/BoreholeRead.hpp"
 #include "strata/io/borehole/UnitLegend.hpp"
 
 #include <cstddef>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -33,10 +35,18 @@ void checkVertical(double valueDeg, Orientation kind, const char* column, double
 /// Collects collars and intervals in any order and assembles a checked BoreholeSet.
 class BoreholeCollector {
   public:
-    /// Start a set in this SRS; `strict` makes every repair note a ParseError.
-    explicit BoreholeCollector(std::string srs, bool strict = false) : m_strict(strict) {
+    /// Start a set in this SRS; `strict` makes every repair note a ParseError; depths within
+    /// `toleranceM` metres are snapped (rounding noise).
+    explicit BoreholeCollector(std::string srs, bool strict = false, double toleranceM = 0.001)
+        : m_strict(strict), m_toleranceM(toleranceM) {
         m_set.srs = std::move(srs);
     }
+    /// Start a set with the strictness and tolerance of the read options.
+    BoreholeCollector(std::string srs, const BoreholeReadOptions& o)
+        : BoreholeCollector(std::move(srs), o.strict, o.depthToleranceM) {}
+    /// Leave a hole out (its intervals too) with a note "borehole '<id>' <why>: left out".
+    void dropHole(const std::string& holeId, field::ReadNoteKind kind, const std::string& source,
+                  const std::string& why);
     /// Record a repair or assumption; a repair under strict reading throws ParseError
     /// "<source>: <message> (strict reading refuses repairs)".
     void note(field::ReadNoteKind kind, const std::string& hole, const std::string& source,
@@ -56,14 +66,20 @@ class BoreholeCollector {
     /// Give a unit code a name, unless it already has one (the first name wins).
     void nameUnit(const std::string& code, const std::string& name);
 
-    /// Attach intervals to holes, sort them, check overlaps, and name the units used (the
-    /// legends first, then the names given, else the code). ParseError for an interval of
-    /// a hole that has no collar, naming `collarFile`.
+    /// Attach intervals to holes, sort them, repair overlaps and duplicates (see repairLog),
+    /// and name the units used (the legends first, then the names given, else the code).
+    /// Intervals of a hole without a collar are left out with a note naming `collarFile`.
     field::BoreholeSet finish(const std::vector<UnitLegend>& legends,
                               const std::string& collarFile);
 
   private:
+    /// Sort a hole's log and apply the repair rules (noise, duplicates, overlaps, gaps).
+    void repairLog(const std::string& holeId, std::vector<field::LogInterval>& log);
+
     bool m_strict = false;
+    double m_toleranceM = 0.001;
+    std::size_t m_snapped = 0;
+    std::set<std::string> m_dropped;
     field::BoreholeSet m_set;
     std::map<std::string, std::size_t> m_index;
     std::map<std::string, std::vector<field::LogInterval>> m_intervals;

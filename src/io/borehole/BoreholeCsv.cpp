@@ -291,7 +291,7 @@ field::BoreholeSet readCombinedCsv(const std::filesystem::path& path,
                          ": no interval depth columns (from/to, top/base, ...); name them "
                          "with columns.from / columns.to, or give an intervals file too");
     SrsResolver srs(options.srs);
-    BoreholeCollector out("");
+    BoreholeCollector out("", options);
     for (const auto& r : t.rows) {
         field::Borehole b = readCollar(t, r, *collarCols, options, srs);
         if (!out.hasCollar(b.id)) {
@@ -318,7 +318,7 @@ field::BoreholeSet readCsvPair(const std::filesystem::path& collarsPath,
                          ": no collar position columns (x/y, easting/northing or lat/lon); "
                          "name them with columns.x / columns.y");
     SrsResolver srs(options.srs);
-    BoreholeCollector out("");
+    BoreholeCollector out("", options);
     for (const auto& r : ct.rows)
         out.addCollar(readCollar(ct, r, *collarCols, options, srs));
     out.setSrs(srs.result(collarCols->geographic));

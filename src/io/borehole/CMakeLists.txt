@@ -2,6 +2,7 @@
 # nlmod NetCDF) straight into stacks, unit legend CSVs.
 strata_add_layer(io_borehole
   SOURCES TextTable.cpp UnitLegend.cpp BoreholeCollector.cpp AgsGroups.cpp AgsRead.cpp
-          BoreholeCsv.cpp BoreholeRead.cpp LayerModelGrid.cpp LayerModel.cpp
+          BoreholeCsv.cpp BoreholeRead.cpp LayerModelGrid.cpp LayerModel.cpp Desurvey.cpp
+          BoreholeFiles.cpp
   PUBLIC_DEPS strata::field
-  PRIVATE_DEPS strata::io_common)
+  PRIVATE_DEPS strata::io_common strata::srs)

@@ -107,7 +107,7 @@ TEST(Ags3Read, FeetAreConvertedToMetres) {
     EXPECT_NEAR(a.intervals[0].baseDepthM, 3.048, kTolM);
 }
 
-TEST(Ags3Read, RejectsInclinedHolesAndBadRows) {
+TEST(Ags3Read, RejectsBadRows) {
     test::TempDir dir("ags3_bad");
     auto path = dir / "bad.ags";
     const std::string hole = "\"**HOLE\"\n\"*HOLE_ID\",\"*HOLE_NATE\",\"*HOLE_NATN\",\"*HOLE_GL\","
@@ -118,16 +118,9 @@ TEST(Ags3Read, RejectsInclinedHolesAndBadRows) {
         std::string text, expect;
     };
     const Case cases[] = {
-        {hole + "\"A\",\"1\",\"2\",\"3\",\"60\"\n",
-         ":4: borehole 'A' is inclined (HOLE_INCL = 60 degrees)"},
         {"\"**HOLE\"\n\"<CONT>\",\"x\"\n", ":2: <CONT> row in group HOLE does not follow"},
         {"\"**HOLE\"\n\"A\",\"1\"\n", ":2: data row in group HOLE before its HEADING row"},
         {"\"*HOLE_ID\"\n", ":1: line before the first group"},
-        {hole + "\"A\",\"1\",\"2\",\"3\",\"90\"\n" + geol + "\"A\",\"0\",\"2\",\"X\"\n" +
-             "\"A\",\"1.5\",\"3\",\"Y\"\n",
-         ":8: borehole 'A': interval 1.5-3 m overlaps interval 0-2 m (" + path.string() + ":7)"},
-        {hole + "\"A\",\"1\",\"2\",\"3\",\"90\"\n" + geol + "\"B\",\"0\",\"2\",\"X\"\n",
-         ":7: borehole 'B' has no collar in " + path.string() + " (group HOLE)"},
         {hole + "\"A\",\"1\",\"2\",\"3\",\"90\"\n" + geol + "\"A\",\"0\",\"two\",\"X\"\n",
          ":7: borehole 'A': GEOL_BASE = 'two' is not a number"},
         {hole + "\"A\",\"1\",\"2\",\"3\",\"90\",\"extra\"\n",

@@ -121,12 +121,6 @@ TEST(Ags4Read, ErrorsNameFileLineHoleAndDepths) {
         std::string text, expect;
     };
     const Case cases[] = {
-        {replaced(kSite, "\"4.50\",\"9.00\",\"No", "\"4.00\",\"9.00\",\"No"),
-         ":22: borehole 'BH1': interval 4-9 m overlaps interval 1-4.5 m (" + file + ":19)"},
-        {replaced(kSite, "\"0\",\"90\"", "\"0\",\"45\""),
-         ":37: borehole 'BH1' is inclined (HORN_INCL = 45 degrees)"},
-        {replaced(kSite, "\"5.10\",\"2.00\"", "\"\",\"2.00\""),
-         ":30: borehole 'BH2': LOCA_GL is empty"},
         {replaced(kSite, "\"UNIT\",\"\",\"m\",\"m\",\"\"", "\"UNIT\",\"\",\"m\",\"cm\",\"\""),
          ":17: unit 'cm' of GEOL_BASE is not a length unit Strata reads (m or ft)"},
         {replaced(kSite, "\"1.00\",\"4.50\"", "\"-1.00\",\"4.50\""),

@@ -121,8 +121,6 @@ TEST(BoreholeCsv, ErrorsNameFileAndLine) {
     const Case cases[] = {
         {header + "A,1,2,3,0,1,c,-60\n",
          ":2: borehole 'A' is inclined (dip = -60 degrees); only vertical holes are supported"},
-        {header + "A,1,2,3,0,2,c,\nA,1,2,3,1,3,d,\n",
-         ":3: borehole 'A': interval 1-3 m overlaps interval 0-2 m (" + path.string() + ":2)"},
         {header + "A,1,2,3,0,1,c,\nA,1,2,4,1,3,d,\n",
          ":3: borehole 'A': collar (1, 2, 4) differs from the collar at " + path.string() + ":2"},
         {header + "A,1,2,3,2,1,c,\n",
@@ -152,12 +150,17 @@ TEST(BoreholeCsv, IntervalWithoutCollarAndInclinationConventions) {
     test::TempDir dir("bhcsv_nocollar");
     auto p = writePair(dir, "id,x,y,z,incl\nA,0,0,0,0.5\nB,0,0,0,89.5\n",
                        "id,from,to,unit\nA,0,1,c\nC,0,1,c\n");
-    auto m = errorOf<ParseError>([&] { readBoreholes(p.collars, p.intervals); });
-    EXPECT_EQ(m, p.intervals.string() + ":3: borehole 'C' has no collar in " + p.collars.string());
+    // An interval of a hole without a collar is left out with a note, not the file.
+    auto set = readBoreholes(p.collars, p.intervals);
+    ASSERT_EQ(set.notes.size(), 1u);
+    EXPECT_EQ(set.notes[0].kind, field::ReadNoteKind::MissingPosition);
+    EXPECT_EQ(set.notes[0].source, p.intervals.string() + ":3");
+    EXPECT_NE(set.notes[0].message.find("borehole 'C' has no collar in " + p.collars.string()),
+              std::string::npos);
     BoreholeReadOptions strict;
     strict.verticalToleranceDeg = 0.1;
     test::writeFile(p.intervals, "id,from,to,unit\nA,0,1,c\n");
-    m = errorOf<ParseError>([&] { readBoreholes(p.collars, p.intervals, strict); });
+    auto m = errorOf<ParseError>([&] { readBoreholes(p.collars, p.intervals, strict); });
     EXPECT_NE(m.find(":2: borehole 'A' is inclined (incl = 0.5 degrees)"), std::string::npos);
     EXPECT_EQ(readBoreholes(p.collars, p.intervals).holes.size(), 2u);
     strict.verticalToleranceDeg = -1;

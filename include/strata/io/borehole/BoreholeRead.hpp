@@ -133,4 +133,17 @@ field::BoreholeSet readBoreholes(const std::filesystem::path& collarsPath,
                                  const std::filesystem::path& intervalsPath,
                                  const BoreholeReadOptions& options = {});
 
+/// Borehole files in a directory: its regular files ending in .csv, .ags, .txt or .xml (any
+/// case), not recursing, sorted by name. Throws IoError if it cannot be listed or holds none.
+std::vector<std::filesystem::path> boreholeFilesIn(const std::filesystem::path& directory);
+
+/// Read several borehole files (each as readBoreholes(path) does; a directory stands for
+/// boreholeFilesIn(it)) into one set: holes in the order read, units and notes of all files.
+/// Every file must be in the same SRS (compared as identifiers, so EPSG:28992 equals its OGC
+/// URI; a file that gives none takes the others'), else ParseError naming both files. The
+/// same hole id in two files is a ParseError naming both, unless the two logs are identical
+/// (then the second is dropped with a Duplicate note).
+field::BoreholeSet readBoreholeFiles(const std::vector<std::filesystem::path>& paths,
+                                     const BoreholeReadOptions& options = {});
+
 } // namespace strata::io

@@ -1,0 +1,132 @@
+// Several borehole files (BRO delivers one hole per file, projects split AGS files) read
+// into one set.
+
+#include "strata/io/borehole/BoreholeRead.hpp"
+
+#include "io/borehole/TextTable.hpp"
+
+#include "strata/srs/Srs.hpp"
+#include "strata/util/Error.hpp"
+#include "strata/util/Text.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace strata::io {
+
+namespace {
+
+bool isBoreholeExtension(const std::filesystem::path& p) {
+    const std::string e = asciiLower(p.extension().string());
+    return e == ".csv" || e == ".ags" || e == ".txt" || e == ".xml";
+}
+
+/// Same SRS: equal identifiers in any written form; text compared when one does not parse.
+bool sameSrs(const std::string& a, const std::string& b) {
+    if (asciiLower(a) == asciiLower(b))
+        return true;
+    try {
+        return srs::Srs::parse(a) == srs::Srs::parse(b);
+    } catch (const Error&) {
+        return false;
+    }
+}
+
+bool sameLog(const field::Borehole& a, const field::Borehole& b) {
+    auto close = [](double p, double q) {
+        return (std::isnan(p) && std::isnan(q)) || std::fabs(p - q) <= 1e-6;
+    };
+    if (!close(a.x, b.x) || !close(a.y, b.y) || !close(a.collarZ, b.collarZ) ||
+        a.intervals.size() != b.intervals.size())
+        return false;
+    for (std::size_t k = 0; k < a.intervals.size(); ++k) {
+        const auto &p = a.intervals[k], &q = b.intervals[k];
+        if (p.unit != q.unit || !close(p.topDepthM, q.topDepthM) ||
+            !close(p.baseDepthM, q.baseDepthM))
+            return false;
+    }
+    return true;
+}
+
+/// The file part of a "file:line" source, for messages.
+std::string fileOf(const std::string& source) {
+    auto colon = source.rfind(':');
+    return colon == std::string::npos ? source : source.substr(0, colon);
+}
+
+} // namespace
+
+std::vector<std::filesystem::path> boreholeFilesIn(const std::filesystem::path& directory) {
+    std::error_code ec;
+    std::vector<std::filesystem::path> files;
+    for (std::filesystem::directory_iterator it(directory, ec), end; !ec && it != end;
+         it.increment(ec))
+        if (it->is_regular_file(ec) && isBoreholeExtension(it->path()))
+            files.push_back(it->path());
+    if (ec)
+        throw IoError(directory.string() + ": cannot list the directory: " + ec.message());
+    if (files.empty())
+        throw IoError(directory.string() +
+                      ": the directory holds no borehole file (.csv, .ags, .txt, .xml)");
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+field::BoreholeSet readBoreholeFiles(const std::vector<std::filesystem::path>& paths,
+                                     const BoreholeReadOptions& options) {
+    std::vector<std::filesystem::path> files;
+    for (const auto& p : paths) {
+        std::error_code ec;
+        if (std::filesystem::is_directory(p, ec)) {
+            auto inside = boreholeFilesIn(p);
+            files.insert(files.end(), inside.begin(), inside.end());
+        } else {
+            files.push_back(p);
+        }
+    }
+    if (files.empty())
+        throw ValueError("borehole files: none given");
+    field::BoreholeSet all;
+    std::string srsFile;
+    std::map<std::string, std::size_t> index;
+    for (const auto& file : files) {
+        auto set = readBoreholes(file, options);
+        if (!set.srs.empty()) {
+            if (all.srs.empty()) {
+                all.srs = set.srs, srsFile = file.string();
+            } else if (!sameSrs(all.srs, set.srs)) {
+                throw ParseError(file.string() + ": SRS '" + set.srs + "' differs from '" +
+                                 all.srs + "' of " + srsFile +
+                                 "; one borehole set has one SRS (give --srs if the files "
+                                 "only differ in how they name it)");
+            }
+        }
+        for (auto& hole : set.holes) {
+            auto [it, isNew] = index.try_emplace(hole.id, all.holes.size());
+            if (isNew) {
+                all.holes.push_back(std::move(hole));
+                continue;
+            }
+            const auto& first = all.holes[it->second];
+            if (!sameLog(first, hole))
+                throw ParseError(hole.source + ": borehole '" + hole.id + "' is also in " +
+                                 fileOf(first.source) + " (" + first.source +
+                                 ") with another position or log; hole ids must be unique "
+                                 "across the files");
+            all.notes.push_back({field::ReadNoteKind::Duplicate, hole.id, hole.source,
+                                 "borehole '" + hole.id + "' repeats the identical log of " +
+                                     first.source + ": dropped"});
+            if (options.strict)
+                throw ParseError(hole.source + ": " + all.notes.back().message +
+                                 " (--strict refuses repairs)");
+        }
+        for (auto& [code, unit] : set.units)
+            all.units.try_emplace(code, std::move(unit));
+        all.notes.insert(all.notes.end(), std::make_move_iterator(set.notes.begin()),
+                         std::make_move_iterator(set.notes.end()));
+    }
+    return all;
+}
+
+} // namespace strata::io
