@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 namespace strata::io {
 namespace {
@@ -126,6 +128,47 @@ TEST(RasterGdal, NorthUpAndSouthUpTiffsGiveTheSameGrid) {
     EXPECT_TRUE(std::isnan(t.at(2, 1)));
     writeTiff(dir / "g.tif", north, true, std::nullopt, "EPSG:4326");
     EXPECT_EQ(readRaster(dir / "g.tif").grid.srs, "OGC:CRS84"); // x is longitude
+}
+
+/// A 2 x 2 GeoTIFF of `type` in EPSG:28992 whose second value is the nodata value.
+template <class T>
+void writeNodataTiff(const std::filesystem::path& path, GDALDataType type, T nodata) {
+    GDALAllRegister();
+    auto* driver = GetGDALDriverManager()->GetDriverByName("GTiff");
+    ASSERT_NE(driver, nullptr);
+    GDALDataset* d = driver->Create(path.c_str(), 2, 2, 1, type, nullptr);
+    ASSERT_NE(d, nullptr);
+    double gt[6] = {150000, 0.5, 0, 450001, 0, -0.5};
+    d->SetGeoTransform(gt);
+    OGRSpatialReference s;
+    s.SetFromUserInput("EPSG:28992");
+    d->SetSpatialRef(&s);
+    d->GetRasterBand(1)->SetNoDataValue(double(nodata));
+    T v[4] = {T(1), nodata, T(3), T(4)};
+    ASSERT_EQ(d->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, 2, 2, v, 2, 2, type, 0, 0), CE_None);
+    GDALClose(d);
+}
+
+TEST(RasterGdal, NodataAsFltMaxAndAsInt16MinimumBecomeNan) {
+    // AHN tiles mark nodata with FLT_MAX (3.4028235e38) in Float32; Int16 DEMs with -32768.
+    test::TempDir dir("raster_nodata");
+    writeNodataTiff<float>(dir / "ahn.tif", GDT_Float32, std::numeric_limits<float>::max());
+    auto ahn = readRaster(dir / "ahn.tif");
+    EXPECT_TRUE(std::isnan(ahn.at(1, 1))); // GDAL's north row is Grid2D's row 1
+    EXPECT_DOUBLE_EQ(ahn.at(0, 1), 1.0);
+    EXPECT_DOUBLE_EQ(ahn.at(1, 0), 4.0);
+    EXPECT_TRUE(std::isnan(sampleRaster(ahn, 150000.75, 450000.75, RasterSampling::Nearest)));
+    // Bilinear sampling in a valid cell next to the nodata one renormalises over the valid
+    // neighbours: never FLT_MAX in the mix.
+    const double mid = sampleRaster(ahn, 150000.45, 450000.45);
+    EXPECT_TRUE(std::isfinite(mid));
+    EXPECT_GE(mid, 1.0);
+    EXPECT_LE(mid, 4.0);
+    writeNodataTiff<std::int16_t>(dir / "i16.tif", GDT_Int16, std::int16_t(-32768));
+    auto i16 = readRaster(dir / "i16.tif");
+    EXPECT_EQ(i16.nodata, -32768.0);
+    EXPECT_TRUE(std::isnan(i16.at(1, 1)));
+    EXPECT_DOUBLE_EQ(i16.at(0, 0), 3.0);
 }
 
 template <class E>
