@@ -23,7 +23,7 @@
 namespace strata::cli {
 
 void declareBoreholeOptions(CLI::App& app, BoreholeArgs& a) {
-    const char* group = "Borehole logs (IN is a .csv or .ags file)";
+    const char* group = "Borehole logs (IN: .csv, .ags or BRO .xml files, or directories of them)";
     app.add_option("--intervals", a.intervals, "intervals CSV (id, from, to, lithology) when IN "
                    "is the collars CSV")->check(CLI::ExistingFile)->group(group);
     app.add_option("--strat-column", a.stratColumn, "file of unit codes, top to bottom, one per "
@@ -92,9 +92,6 @@ field::BoreholeSet readSet(const std::vector<std::string>& inputs, const Borehol
     const std::string& input = inputs.front();
     field::BoreholeSet set;
     if (a.intervals) {
-        if (inputs.size() > 1)
-            throw UnsupportedError("--intervals pairs one collars file with one intervals file; "
-                                   "give several inputs without it");
         set = io::readBoreholes(input, *a.intervals, o);
     } else if (inputs.size() == 1 && !std::filesystem::is_directory(input)) {
         set = io::readBoreholes(input, o);

@@ -12,6 +12,7 @@
 #include "strata/io/voxel/RawVoxels.hpp"
 #include "strata/io/voxel/VoxelNetcdf.hpp"
 #include "strata/io/vtk/VtuExport.hpp"
+#include "strata/util/Error.hpp"
 
 #include <chrono>
 #include <filesystem>
@@ -75,8 +76,9 @@ Runner declareConvert(CLI::App& app) {
         "(.json), VTK unstructured grid of hexahedra for ParaView (.vtu). Writers replace OUT "
         "only when complete.");
     // CLI11 2.1 gives a vector positional every argument, so IN... OUT is split here.
-    app.add_option("IN... OUT", a->files, "input model file (borehole logs: several files or "
-                   "directories of them), then the output file")->required()->expected(2, 1 << 20);
+    app.add_option("IN... OUT", a->files, "the input model file (borehole logs: one or more "
+                   "files or directories of them), then the output file")
+        ->required()->expected(2, CLI::detail::expected_max_vector_size)->type_name("PATH");
     app.parse_complete_callback([a] {
         a->inputs.assign(a->files.begin(), a->files.end() - 1);
         a->output = a->files.back();
@@ -84,6 +86,9 @@ Runner declareConvert(CLI::App& app) {
         for (const auto& in : a->inputs)
             if (!std::filesystem::exists(in))
                 throw CLI::ValidationError("IN", "no such file or directory: " + in);
+        if (a->inputs.size() > 1 && a->boreholes.intervals)
+            throw CLI::ValidationError("--intervals", "pairs one collars CSV with one intervals "
+                                       "CSV; give several borehole files without it");
     });
     app.add_option("--var", a->variable, "categorical voxel variable (default: the only "
                                          "integer 3-D variable)");
@@ -112,9 +117,15 @@ Runner declareConvert(CLI::App& app) {
     return [a](const Streams& s) {
         auto t0 = std::chrono::steady_clock::now();
         auto progress = terminalProgress(s.err, a->quiet);
-        auto in = a->inputs.size() > 1 || std::filesystem::is_directory(a->input)
-                      ? FileFormat::Boreholes
-                      : detectInputFormat(a->input, a->inputFormat);
+        const bool several = a->inputs.size() > 1 || std::filesystem::is_directory(a->input);
+        if (several)
+            for (const auto& path : a->inputs)
+                if (!std::filesystem::is_directory(path) &&
+                    detectInputFormat(path, a->inputFormat) != FileFormat::Boreholes)
+                    throw UnsupportedError(path + ": several inputs (or a directory) are read "
+                                           "as borehole logs (.csv, .ags, .xml) into one "
+                                           "model; this file is not one");
+        auto in = several ? FileFormat::Boreholes : detectInputFormat(a->input, a->inputFormat);
         auto out = detectOutputFormat(a->output, a->format, in);
         LoadOptions load;
         load.voxel.variable = a->variable;
