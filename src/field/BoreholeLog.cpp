@@ -21,6 +21,7 @@ const char* readNoteKindName(ReadNoteKind kind) {
     case ReadNoteKind::Overlap: return "overlap";
     case ReadNoteKind::Duplicate: return "duplicate";
     case ReadNoteKind::Gap: return "gap";
+    case ReadNoteKind::MissingDepth: return "missing-depth";
     case ReadNoteKind::MissingPosition: return "missing-position";
     case ReadNoteKind::MissingGroundLevel: return "missing-ground-level";
     case ReadNoteKind::BadOrientation: return "bad-orientation";

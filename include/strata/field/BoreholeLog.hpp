@@ -42,6 +42,7 @@ enum class ReadNoteKind {
     Overlap,           ///< an interval overlapping the one above was cut to start at its base (repair)
     Duplicate,         ///< a repeated interval (same range and unit) was dropped (repair)
     Gap,               ///< a gap between consecutive intervals was left as unknown (repair)
+    MissingDepth,      ///< an interval without top or base was left out or closed (repair)
     MissingPosition,   ///< a hole without coordinates was left out (repair)
     MissingGroundLevel,///< a hole without ground level was left out, or filled from a DEM (repair)
     BadOrientation,    ///< a placeholder or impossible inclination; the hole taken as vertical (repair)

@@ -101,10 +101,31 @@ Abbreviations readAbbreviations(const AgsFile& file) {
     return abbr;
 }
 
+/// Final depth of each hole (LOCA_FDEP / HOLE_FDEP, metres), where given.
+std::map<std::string, double> finalDepths(const AgsFile& file, const AgsGroup* locations,
+                                          const AgsDialect& d) {
+    std::map<std::string, double> depths;
+    if (!locations)
+        return depths;
+    GroupReader r(file, *locations);
+    auto id = r.find(d.idHeading), fdep = r.find(std::string(d.prefix) + "FDEP");
+    if (!id || !fdep)
+        return depths;
+    for (const auto& row : locations->rows)
+        if (auto v = parseNumber(row.fields[*fdep]))
+            depths.emplace(trim(row.fields[*id]), *v * r.metresPer(*fdep));
+    return depths;
+}
+
 /// Read the (merged) GEOL group into the collector; returns the ids of holes that have strata.
+/// A stratum without a base ("not proven") ends at the hole's final depth when LOCA_FDEP /
+/// HOLE_FDEP gives one below its top; a stratum without a top, or without either, is left
+/// out with a note.
 std::set<std::string> readStrata(const AgsFile& file, const AgsGroup& geolGroup,
                                  const AgsDialect& d, const BoreholeReadOptions& options,
-                                 const Abbreviations& abbr, BoreholeCollector& out) {
+                                 const Abbreviations& abbr,
+                                 const std::map<std::string, double>& finalDepth,
+                                 BoreholeCollector& out) {
     std::set<std::string> logged;
     {
         const AgsGroup* g = &geolGroup;
@@ -124,8 +145,31 @@ std::set<std::string> readStrata(const AgsFile& file, const AgsGroup& geolGroup,
                 continue;
             }
             field::LogInterval v;
+            const bool noTop = trim(row.fields[top]).empty();
+            const bool noBase = trim(row.fields[base]).empty();
+            if (noTop) {
+                out.note(field::ReadNoteKind::MissingDepth, hole, r.where(row.line),
+                         "borehole '" + hole + "': GEOL row without GEOL_TOP: left out");
+                continue;
+            }
             v.topDepthM = r.number(row, top, hole, true);
-            v.baseDepthM = r.number(row, base, hole, true);
+            if (noBase) {
+                auto fdep = finalDepth.find(hole);
+                if (fdep == finalDepth.end() || !(fdep->second > v.topDepthM)) {
+                    out.note(field::ReadNoteKind::MissingDepth, hole, r.where(row.line),
+                             "borehole '" + hole + "': stratum from " + fmt(v.topDepthM) +
+                                 " m has no GEOL_BASE and the hole no final depth below it "
+                                 "(" + d.prefix + "FDEP): left out");
+                    continue;
+                }
+                v.baseDepthM = fdep->second;
+                out.note(field::ReadNoteKind::MissingDepth, hole, r.where(row.line),
+                         "borehole '" + hole + "': stratum from " + fmt(v.topDepthM) +
+                             " m has no GEOL_BASE: it ends at the hole's final depth " +
+                             fmt(v.baseDepthM) + " m (" + d.prefix + "FDEP)");
+            } else {
+                v.baseDepthM = r.number(row, base, hole, true);
+            }
             v.source = r.where(row.line);
             const std::string geolCode = geol ? trim(row.fields[*geol]) : "";
             const std::string legCode = leg ? trim(row.fields[*leg]) : "";
@@ -480,7 +524,8 @@ field::BoreholeSet readAgs(const std::filesystem::path& path, BoreholeFormat for
                          " group, so the file places no borehole");
     out.setSrs(resolveSrs(file, &*locations, d, options, out));
     const auto abbr = readAbbreviations(file);
-    const auto logged = readStrata(file, *geol, d, options, abbr, out);
+    const auto logged =
+        readStrata(file, *geol, d, options, abbr, finalDepths(file, &*locations, d), out);
     const auto orientations = readOrientations(file, &*locations, d, options, out);
     readLocations(file, *locations, d, options, logged, out);
     auto set = out.finish(legends, path.string() + " (group " + d.locationGroup + ")");

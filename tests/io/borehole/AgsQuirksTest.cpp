@@ -230,5 +230,35 @@ TEST(AgsQuirks, PlaceholderInclinationsAreTakenAsVertical) {
     EXPECT_TRUE(notesOf(vertical, ReadNoteKind::Desurveyed).empty());
 }
 
+TEST(AgsQuirks, AStratumWithoutBaseEndsAtTheFinalDepthOrIsLeftOut) {
+    test::TempDir dir("ags_nobase");
+    const std::string text =
+        "\"**HOLE\"\r\n"
+        "\"*HOLE_ID\",\"*HOLE_NATE\",\"*HOLE_NATN\",\"*HOLE_GL\",\"*HOLE_FDEP\"\r\n"
+        "\"A\",\"1000\",\"2000\",\"10\",\"12.5\"\r\n"
+        "\"B\",\"1010\",\"2000\",\"10\",\"\"\r\n"
+        "\"**GEOL\"\r\n"
+        "\"*HOLE_ID\",\"*GEOL_TOP\",\"*GEOL_BASE\",\"*GEOL_LEG\"\r\n"
+        "\"A\",\"0\",\"4\",\"CLAY\"\r\n"
+        "\"A\",\"4\",\"\",\"CHALK\"\r\n"
+        "\"B\",\"0\",\"3\",\"CLAY\"\r\n"
+        "\"B\",\"3\",\"\",\"CHALK\"\r\n"
+        "\"B\",\"\",\"5\",\"SAND\"\r\n";
+    auto set = readAgsText(dir, text);
+    const auto& a = hole(set, "A");
+    ASSERT_EQ(a.intervals.size(), 2u);
+    EXPECT_NEAR(a.intervals[1].baseDepthM, 12.5, kTol); // closed at HOLE_FDEP
+    EXPECT_EQ(hole(set, "B").intervals.size(), 1u);      // no final depth: left out
+    auto notes = notesOf(set, ReadNoteKind::MissingDepth);
+    ASSERT_EQ(notes.size(), 3u);
+    EXPECT_NE(notes[0]->message.find("ends at the hole's final depth 12.5 m (HOLE_FDEP)"),
+              std::string::npos)
+        << notes[0]->message;
+    EXPECT_NE(notes[1]->message.find("has no GEOL_BASE and the hole no final depth"),
+              std::string::npos);
+    EXPECT_NE(notes[2]->message.find("GEOL row without GEOL_TOP: left out"), std::string::npos);
+    EXPECT_EQ(notes[2]->source, (dir / "site.ags").string() + ":11");
+}
+
 } // namespace
 } // namespace strata::io
