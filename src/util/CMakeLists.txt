@@ -1,1 +1,1 @@
-strata_add_layer(util SOURCES AtomicFile.cpp CsvLine.cpp Text.cpp)
+strata_add_layer(util SOURCES AtomicFile.cpp CsvReader.cpp Text.cpp)

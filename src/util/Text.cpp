@@ -12,6 +12,13 @@ std::string asciiLower(std::string_view text) {
     return s;
 }
 
+std::string trimBlanks(std::string_view text) {
+    auto b = text.find_first_not_of(" \t");
+    if (b == std::string_view::npos)
+        return {};
+    return std::string(text.substr(b, text.find_last_not_of(" \t") - b + 1));
+}
+
 std::string shortestDecimal(double value) {
     char buf[32];
     auto r = std::to_chars(buf, buf + sizeof buf, value);

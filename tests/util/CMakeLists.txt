@@ -1,3 +1,3 @@
 strata_add_gtest(util_tests
-  SOURCES TextTest.cpp
+  SOURCES TextTest.cpp CsvReaderTest.cpp
   LIBS strata::util)

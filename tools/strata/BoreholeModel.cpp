@@ -8,6 +8,7 @@
 #include "strata/model/LayerCake.hpp"
 #include "strata/srs/Transform.hpp"
 #include "strata/util/AtomicFile.hpp"
+#include "strata/util/CsvReader.hpp"
 #include "strata/util/Error.hpp"
 
 #include <fstream>
@@ -93,16 +94,16 @@ field::BoreholeSet readSet(const std::string& input, const BoreholeArgs& a) {
     return set;
 }
 
+/// The units of a stratigraphic column file, top to bottom: the first field of each record
+/// (a one-column CSV; more columns are allowed and ignored), '#' starts a comment record.
 std::vector<std::string> readColumnFile(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw IoError(path + ": cannot read the stratigraphic column");
+    CsvReader reader{std::filesystem::path(path)};
     std::vector<std::string> units;
-    std::string line;
-    while (std::getline(in, line)) {
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        auto b = line.find_first_not_of(" \t"), e = line.find_last_not_of(" \t");
-        if (b == std::string::npos || line[b] == '#') continue;
-        units.push_back(line.substr(b, e - b + 1));
+    CsvRecord record;
+    while (reader.next(record)) {
+        const std::string& unit = record.fields.front();
+        if (unit.empty() || unit.front() == '#') continue;
+        units.push_back(unit);
     }
     if (units.empty()) throw ParseError(path + ": the stratigraphic column lists no unit");
     return units;

@@ -1,6 +1,6 @@
 # The commands live in a library so tests could drive them in process; main.cpp is tiny.
 add_library(strata_cli STATIC
-  Cli.cpp ModelFiles.cpp ModelInput.cpp PointsCsv.cpp TerminalProgress.cpp
+  Cli.cpp ColumnsOption.cpp ModelFiles.cpp ModelInput.cpp PointsCsv.cpp TerminalProgress.cpp
   ConvertCommand.cpp InfoCommand.cpp SampleCommand.cpp ValidateCommand.cpp BoreholeModel.cpp)
 target_include_directories(strata_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_cli PUBLIC strata::options strata::core strata::field

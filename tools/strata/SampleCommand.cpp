@@ -1,5 +1,6 @@
 // strata sample FILE --points PTS.csv [--out OUT.csv]: f_m at points.
 
+#include "ColumnsOption.hpp"
 #include "Command.hpp"
 #include "ModelInput.hpp"
 #include "PointsCsv.hpp"
@@ -16,6 +17,7 @@ namespace {
 struct SampleArgs {
     ModelInputArgs model;
     std::string points;
+    ColumnMap columns; // x, y, z column names of the points file
     std::optional<std::string> output;
 };
 
@@ -44,18 +46,22 @@ void samplePoints(const StackGrid& grid, PointsCsvReader& reader, std::ostream& 
 Runner declareSample(CLI::App& app) {
     auto a = std::make_shared<SampleArgs>();
     app.footer("Sample the material f_m(x, y, z) at points. The points CSV has a header "
-                    "naming columns x, y, z (x, y in the model's SRS units, z in metres of its "
-                    "vertical datum). The output repeats x,y,z and adds code (the material's "
-                    "code in the source data) and material (its name); both read 'unknown' "
-                    "outside the model.");
+               "naming columns x, y, z, or the columns --columns names (x, y in the model's SRS "
+               "units, z in metres of its vertical datum); ',', ';' (then decimal commas) or "
+               "tab separated. The output repeats x,y,z and adds code (the material's code in "
+               "the source data) and material (its name); both read 'unknown' outside the "
+               "model.");
     declareModelInput(app, a->model);
     app.add_option("--points", a->points, "CSV of points with header x,y,z")->required()
         ->check(CLI::ExistingFile);
+    addColumnsOption(app, a->columns, {"x", "y", "z"},
+                     "names of the points file's x, y, z columns (default x, y, z), e.g. "
+                     "--columns x=E,y=N,z=depth");
     app.add_option("--out", a->output, "output CSV (default: standard output)");
     return [a](const Streams& s) {
         FileFormat format;
         auto grid = loadModelInput(a->model, s, format);
-        PointsCsvReader reader(a->points);
+        PointsCsvReader reader(a->points, a->columns);
         if (!a->output) {
             samplePoints(grid, reader, s.out);
             return 0;

@@ -11,6 +11,9 @@ namespace strata {
 /// whatever the C locale says).
 std::string asciiLower(std::string_view text);
 
+/// The text without leading and trailing blanks (spaces and tabs).
+std::string trimBlanks(std::string_view text);
+
 /// The shortest decimal form that reads back as exactly `value` ("538590", "0.1", "1e+20",
 /// "nan", "inf"), independent of the locale: for messages and text formats.
 std::string shortestDecimal(double value);

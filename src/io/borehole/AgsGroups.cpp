@@ -4,6 +4,7 @@
 
 #include "io/borehole/AgsGroups.hpp"
 
+#include "strata/util/CsvReader.hpp"
 #include "strata/util/Error.hpp"
 #include "strata/util/Text.hpp"
 
@@ -57,21 +58,28 @@ void requireHeadings(const AgsGroup& g, const std::string& where, const char* wh
                          " before its HEADING row");
 }
 
+/// AGS files are comma-separated whatever their first row looks like.
+CsvReaderOptions agsCsv() {
+    CsvReaderOptions o;
+    o.delimiter = ',';
+    return o;
+}
+
 } // namespace
 
-AgsFile parseAgs4(const std::filesystem::path& path, const std::vector<TextLine>& lines) {
+AgsFile parseAgs4(const std::filesystem::path& path) {
     AgsFile file{path, {}};
-    for (const auto& line : lines) {
-        if (trim(line.text).empty())
-            continue;
-        const std::string where = detail::where(path, line.number);
-        auto f = splitFields(line.text, ',', where);
+    CsvReader reader(path, agsCsv());
+    CsvRecord record;
+    while (reader.next(record)) {
+        const std::string where = reader.where(record.line);
+        auto f = std::move(record.fields);
         const std::string kind = f.front();
         f.erase(f.begin());
         if (kind == "GROUP") {
             if (f.empty() || f.front().empty())
                 throw ParseError(where + ": GROUP row without a group name");
-            file.groups.push_back({f.front(), line.number, 0, 0, {}, {}, {}});
+            file.groups.push_back({f.front(), record.line, 0, 0, {}, {}, {}});
             continue;
         }
         AgsGroup& g = currentGroup(file, where, "\"" + kind + "\" row");
@@ -82,17 +90,17 @@ AgsFile parseAgs4(const std::filesystem::path& path, const std::vector<TextLine>
             while (!f.empty() && f.back().empty())
                 f.pop_back();
             g.headings = std::move(f);
-            g.headingLine = line.number;
+            g.headingLine = record.line;
             g.units.assign(g.headings.size(), "");
         } else if (kind == "UNIT") {
             requireHeadings(g, where, "UNIT");
             g.units = alignFields(std::move(f), g, where);
-            g.unitLine = line.number;
+            g.unitLine = record.line;
         } else if (kind == "TYPE") {
             requireHeadings(g, where, "TYPE");
         } else if (kind == "DATA") {
             requireHeadings(g, where, "DATA");
-            g.rows.push_back({line.number, alignFields(std::move(f), g, where)});
+            g.rows.push_back({record.line, alignFields(std::move(f), g, where)});
         } else {
             throw ParseError(where + ": unknown AGS 4 data descriptor '" + kind +
                              "'; expected GROUP, HEADING, UNIT, TYPE or DATA");
@@ -120,22 +128,22 @@ void continueRow(std::vector<std::string>& row, std::vector<std::string> f, cons
 
 } // namespace
 
-AgsFile parseAgs3(const std::filesystem::path& path, const std::vector<TextLine>& lines) {
+AgsFile parseAgs3(const std::filesystem::path& path) {
     AgsFile file{path, {}};
+    CsvReader reader(path, agsCsv());
+    CsvRecord record;
     // What the previous non-blank line was, so heading lines can run on and <CONT> rows know
     // what they continue.
     enum class Last { None, Heading, Units, Data } last = Last::None;
-    for (const auto& line : lines) {
-        if (trim(line.text).empty())
-            continue;
-        const std::string where = detail::where(path, line.number);
-        auto f = splitFields(line.text, ',', where);
+    while (reader.next(record)) {
+        const std::string where = reader.where(record.line);
+        auto f = std::move(record.fields);
         const std::string& first = f.front();
         if (first.starts_with("**")) {
             std::string name = stripMarks(first);
             if (name.empty())
                 throw ParseError(where + ": group line without a group name");
-            file.groups.push_back({name, line.number, 0, 0, {}, {}, {}});
+            file.groups.push_back({name, record.line, 0, 0, {}, {}, {}});
             last = Last::None;
             continue;
         }
@@ -151,14 +159,14 @@ AgsFile parseAgs3(const std::filesystem::path& path, const std::vector<TextLine>
             for (auto& h : f)
                 g.headings.push_back(stripMarks(h));
             if (g.headingLine == 0)
-                g.headingLine = line.number;
+                g.headingLine = record.line;
             g.units.assign(g.headings.size(), "");
             last = Last::Heading;
         } else if (first == "<UNITS>") {
             requireHeadings(g, where, "<UNITS>");
             f[0].clear();
             g.units = alignFields(std::move(f), g, where);
-            g.unitLine = line.number;
+            g.unitLine = record.line;
             last = Last::Units;
         } else if (first == "<CONT>") {
             if (last == Last::Data)
@@ -170,7 +178,7 @@ AgsFile parseAgs3(const std::filesystem::path& path, const std::vector<TextLine>
                                  " does not follow a data or <UNITS> row");
         } else {
             requireHeadings(g, where, "data");
-            g.rows.push_back({line.number, alignFields(std::move(f), g, where)});
+            g.rows.push_back({record.line, alignFields(std::move(f), g, where)});
             last = Last::Data;
         }
     }

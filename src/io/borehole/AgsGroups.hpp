@@ -1,6 +1,7 @@
 #pragma once
 // Private to io/borehole: the group / heading / unit / data structure of AGS 4 and AGS 3
-// files, with the line of every row for messages.
+// files, with the line of every row for messages. Rows are records of the shared CSV reader,
+// so a quoted field may hold a line break; a row keeps its first line.
 
 #include "io/borehole/TextTable.hpp"
 
@@ -42,13 +43,13 @@ struct AgsFile {
     std::vector<const AgsGroup*> find(std::string_view name) const;
 };
 
-/// Split AGS 4 lines ("GROUP", "HEADING", "UNIT", "TYPE", "DATA" rows). Throws ParseError
-/// "<file>:<line>: ..." for rows outside a group, data before headings, unknown row types
-/// and rows with more non-empty fields than headings.
-AgsFile parseAgs4(const std::filesystem::path& path, const std::vector<TextLine>& lines);
+/// Read and split an AGS 4 file ("GROUP", "HEADING", "UNIT", "TYPE", "DATA" rows). Throws
+/// IoError if it cannot be read, ParseError "<file>:<line>: ..." for rows outside a group,
+/// data before headings, unknown row types and rows with more non-empty fields than headings.
+AgsFile parseAgs4(const std::filesystem::path& path);
 
-/// Split AGS 3 lines ("**GROUP", "*HEADING" lines that may run over several lines,
-/// "<UNITS>" rows, data rows and "<CONT>" rows whose fields continue the row above).
-AgsFile parseAgs3(const std::filesystem::path& path, const std::vector<TextLine>& lines);
+/// Read and split an AGS 3 file ("**GROUP", "*HEADING" rows that may run over several
+/// rows, "<UNITS>" rows, data rows and "<CONT>" rows whose fields continue the row above).
+AgsFile parseAgs3(const std::filesystem::path& path);
 
 } // namespace strata::io::detail

@@ -202,9 +202,7 @@ void readLocations(const AgsFile& file, const AgsDialect& d, const BoreholeReadO
 
 field::BoreholeSet readAgs(const std::filesystem::path& path, BoreholeFormat format,
                            const BoreholeReadOptions& options) {
-    const auto lines = readTextLines(path);
-    const AgsFile file =
-        format == BoreholeFormat::Ags4 ? parseAgs4(path, lines) : parseAgs3(path, lines);
+    const AgsFile file = format == BoreholeFormat::Ags4 ? parseAgs4(path) : parseAgs3(path);
     const AgsDialect& d = format == BoreholeFormat::Ags4 ? kAgs4 : kAgs3;
     auto legends = readLegends(options.legendCsvs);
     BoreholeCollector out(options.srs.empty() ? kAgsDefaultSrs : options.srs);

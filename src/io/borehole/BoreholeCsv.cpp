@@ -1,16 +1,21 @@
 // Borehole CSV tables: collars (id, x, y, z or lat, lon, elevation[, srs]) and intervals
 // (id, from, to, unit[, name]), one file with all columns or two files, column names found
-// among common spellings unless the options name them.
+// among the spellings of common exports (GeoTOP/DINO geost tables, US well tops, AGS-like
+// tables) unless the options name them.
 
 #include "io/borehole/BoreholeCollector.hpp"
 #include "io/borehole/BoreholeReaders.hpp"
 #include "io/borehole/TextTable.hpp"
 
+#include "strata/util/CsvReader.hpp"
 #include "strata/util/Error.hpp"
 #include "strata/util/Text.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <limits>
+#include <set>
 
 namespace strata::io::detail {
 
@@ -18,11 +23,12 @@ namespace {
 
 /// One data row of a CSV table.
 struct CsvRow {
-    std::size_t line = 0;
-    std::vector<std::string> fields;
+    std::size_t line = 0;              // first line of the record
+    std::vector<std::string> fields;   // one per header column
+    std::vector<std::size_t> columns;  // byte column of each field (1-based; 0 = missing)
 };
 
-/// A CSV file as header and rows, blank lines dropped.
+/// A CSV file as header and rows, blank rows dropped.
 struct CsvTable {
     std::filesystem::path path;
     char delimiter = ',';
@@ -31,155 +37,268 @@ struct CsvTable {
     std::vector<CsvRow> rows;
 
     std::string where(std::size_t line) const { return detail::where(path, line); }
+    /// "<file>:<line>:<column>" of a field (its line for a field the row left out).
+    std::string where(const CsvRow& r, std::size_t c) const {
+        if (r.columns[c] == 0)
+            return where(r.line);
+        return where(r.line) + ":" + std::to_string(r.columns[c]);
+    }
+    /// "the file's columns are a, b, c" for messages.
+    std::string listColumns() const { return "the file's columns are " + joinCsvNames(header); }
 };
 
 CsvTable readTable(const std::filesystem::path& path, char delimiter) {
     CsvTable t;
     t.path = path;
-    for (auto& line : readTextLines(path)) {
-        if (trim(line.text).empty())
-            continue;
-        if (t.headerLine == 0) {
-            t.delimiter = delimiter ? delimiter : detectDelimiter(line.text);
-            t.header = splitFields(line.text, t.delimiter, t.where(line.number));
-            t.headerLine = line.number;
-            continue;
-        }
-        auto f = splitFields(line.text, t.delimiter, t.where(line.number));
-        if (f.size() > t.header.size())
-            throw ParseError(t.where(line.number) + ": row has " + std::to_string(f.size()) +
-                             " fields but the header (line " + std::to_string(t.headerLine) +
-                             ") has " + std::to_string(t.header.size()));
-        f.resize(t.header.size());
-        t.rows.push_back({line.number, std::move(f)});
-    }
-    if (t.headerLine == 0)
+    CsvReaderOptions options;
+    options.delimiter = delimiter;
+    CsvReader reader(path, options);
+    CsvRecord r;
+    if (!reader.next(r))
         throw ParseError(path.string() + ": the file is empty; expected a CSV header line");
+    t.delimiter = reader.delimiter();
+    t.header = std::move(r.fields);
+    t.headerLine = r.line;
+    while (reader.next(r)) {
+        if (r.fields.size() > t.header.size())
+            throw ParseError(reader.where(r, t.header.size()) + ": row has " +
+                             std::to_string(r.fields.size()) + " fields but the header (line " +
+                             std::to_string(t.headerLine) + ") has " +
+                             std::to_string(t.header.size()));
+        r.fields.resize(t.header.size());
+        r.columns.resize(t.header.size(), 0);
+        t.rows.push_back({r.line, std::move(r.fields), std::move(r.columns)});
+    }
     return t;
 }
 
-/// The column `given` (must exist) or the first of `defaults` present.
-std::optional<std::size_t> column(const CsvTable& t, const std::string& given, const char* option,
-                                  std::initializer_list<const char*> defaults) {
-    auto find = [&](const std::string& name) -> std::optional<std::size_t> {
-        for (std::size_t c = 0; c < t.header.size(); ++c)
-            if (normalName(t.header[c]) == normalName(name))
-                return c;
-        return std::nullopt;
-    };
-    if (!given.empty()) {
-        if (auto c = find(given))
-            return c;
-        std::string names;
-        for (const auto& h : t.header)
-            names += (names.empty() ? "" : ", ") + h;
-        throw ParseError(t.where(t.headerLine) + ": no column '" + given + "' (option " + option +
-                         "); the header has " + names);
-    }
-    for (const char* d : defaults)
-        if (auto c = find(d))
-            return c;
-    return std::nullopt;
+/// How to name a column: the CLI form and the library option.
+std::string optionName(const char* key) {
+    return std::string("--columns ") + key + "=NAME (library option columns." + key + ")";
 }
 
-std::size_t required(const CsvTable& t, std::optional<std::size_t> c, const char* what,
-                     const char* option) {
-    if (c)
-        return *c;
-    throw ParseError(t.where(t.headerLine) + ": no " + what + " column; name it with " + option);
-}
+/// Finds columns by name in one table; a column found is taken by its role.
+class ColumnFinder {
+  public:
+    explicit ColumnFinder(const CsvTable& t) : m_t(t) {}
+
+    /// Index of the header column with this name (compared by normalName).
+    std::optional<std::size_t> find(const std::string& name) const {
+        for (std::size_t c = 0; c < m_t.header.size(); ++c)
+            if (normalName(m_t.header[c]) == normalName(name))
+                return c;
+        return std::nullopt;
+    }
+
+    /// The column `given` (must exist) or the first of `defaults` present, for option `key`.
+    std::optional<std::size_t> column(const std::string& given, const char* key,
+                                      std::initializer_list<const char*> defaults) {
+        if (!given.empty()) {
+            if (auto c = find(given))
+                return take(*c);
+            throw ParseError(m_t.where(m_t.headerLine) + ": no column '" + given + "' (" +
+                             std::string("--columns ") + key + "=" + given +
+                             ", library option columns." + key + "); " + m_t.listColumns());
+        }
+        for (const char* d : defaults)
+            if (auto c = find(d); c && !taken(*c))
+                return take(*c);
+        return std::nullopt;
+    }
+
+    /// The column, or a ParseError naming what is missing and the option that names it.
+    std::size_t required(std::optional<std::size_t> c, const char* what, const char* key) const {
+        if (c)
+            return *c;
+        throw ParseError(m_t.where(m_t.headerLine) + ": no " + what + " column; name it with " +
+                         optionName(key) + "; " + m_t.listColumns());
+    }
+
+    bool taken(std::size_t c) const { return m_taken.size() > c && m_taken[c]; }
+    std::size_t take(std::size_t c) {
+        m_taken.resize(std::max(m_taken.size(), c + 1), false);
+        m_taken[c] = true;
+        return c;
+    }
+
+  private:
+    const CsvTable& m_t;
+    std::vector<bool> m_taken;
+};
 
 /// Where the collar values of a table are.
 struct CollarColumns {
-    std::size_t id = 0;
     std::size_t x = 0, y = 0, z = 0;
     bool geographic = false; // x, y columns hold longitude, latitude
     std::optional<std::size_t> srs, inclination, dip;
 };
 
-std::optional<std::size_t> idColumn(const CsvTable& t, const BoreholeCsvColumns& c) {
-    return column(
-        t, c.id, "columns.id",
-        {"id", "hole_id", "holeid", "loca_id", "borehole", "borehole_id", "bh_id", "hole"});
+/// Where the interval values of a table are.
+struct IntervalColumns {
+    std::size_t from = 0, to = 0, unit = 0;
+    std::optional<std::size_t> name;
+};
+
+/// The roles of the columns of one table, found once.
+struct TableColumns {
+    std::size_t id = 0;
+    std::optional<CollarColumns> collar;
+    std::optional<IntervalColumns> intervals;
+    std::string unitChoice; // a note on which of several unit columns was taken, or empty
+};
+
+/// How a header name reads as a unit column: 0 stratigraphic, 1 geological, 2 lithological,
+/// 3 a bare code; nothing if it is not one. Exports name them strat_2003, formation,
+/// geology_code, lith, lithology, ...
+std::optional<int> unitRank(const std::string& header) {
+    const std::string n = normalName(header);
+    for (const char* suffix : {"_name", "_desc", "_description", "_top", "_base", "_bottom",
+                               "_bot", "_depth", "_from", "_to", "_colour", "_color"})
+        if (n.ends_with(suffix))
+            return std::nullopt; // names, depths and colours of units are not their codes
+    if (n.starts_with("strat") || n.starts_with("formation") || n == "unit" ||
+        n == "unit_code")
+        return 0;
+    if (n.starts_with("geol"))
+        return 1;
+    if (n.starts_with("lith") || n == "legend_code")
+        return 2;
+    if (n == "code")
+        return 3;
+    return std::nullopt;
 }
 
-std::optional<CollarColumns> findCollarColumns(const CsvTable& t, const BoreholeCsvColumns& c) {
-    auto x = column(t, c.x, "columns.x",
-                    {"x", "easting", "east", "easting_m", "loca_nate", "hole_nate"});
-    auto y = column(t, c.y, "columns.y",
-                    {"y", "northing", "north", "northing_m", "loca_natn", "hole_natn"});
-    auto lat = column(t, c.lat, "columns.lat", {"lat", "latitude"});
-    auto lon = column(t, c.lon, "columns.lon", {"lon", "long", "longitude", "lng"});
-    CollarColumns out;
-    if (x && y) {
-        out.x = *x, out.y = *y;
-    } else if (lat && lon) {
-        out.x = *lon, out.y = *lat, out.geographic = true;
-    } else {
+const char* rankName(int rank) {
+    static const char* names[] = {"stratigraphic", "geological", "lithological", "code"};
+    return names[rank];
+}
+
+/// The unit column: the option, else the best-ranked candidate (first in the header on a
+/// tie); with several candidates `note` says which was taken.
+std::optional<std::size_t> unitColumn(const CsvTable& t, ColumnFinder& f,
+                                      const BoreholeCsvColumns& c, std::string& note) {
+    if (!c.unit.empty())
+        return f.column(c.unit, "unit", {});
+    std::vector<std::pair<int, std::size_t>> candidates;
+    for (std::size_t k = 0; k < t.header.size(); ++k)
+        if (auto rank = unitRank(t.header[k]); rank && !f.taken(k))
+            candidates.push_back({*rank, k});
+    if (candidates.empty())
         return std::nullopt;
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    const auto [rank, best] = candidates.front();
+    if (candidates.size() > 1) {
+        std::vector<std::string> others;
+        for (std::size_t k = 1; k < candidates.size(); ++k)
+            others.push_back(t.header[candidates[k].second]);
+        note = "unit codes read from column '" + t.header[best] + "' (" + rankName(rank) +
+               ", preferred over " + joinCsvNames(others) + "); name another with " +
+               optionName("unit");
     }
-    out.id = required(t, idColumn(t, c), "hole id", "columns.id");
-    out.z = required(t,
-                     column(t, c.z, "columns.z",
-                            {"z", "elevation", "elev", "elevation_m", "ground_level",
-                             "ground_level_m", "collar_z", "gl", "rl", "loca_gl", "hole_gl"}),
-                     "collar elevation", "columns.z");
-    out.srs = column(t, c.srs, "columns.srs", {"srs", "crs", "epsg"});
-    out.inclination =
-        column(t, c.inclination, "columns.inclination", {"inclination", "incl", "inc"});
-    out.dip = column(t, c.dip, "columns.dip", {"dip"});
-    column(t, c.azimuth, "columns.azimuth", {"azimuth", "azi", "bearing"}); // checked, unused
+    return f.take(best);
+}
+
+/// The hole id column. `name` is a hole name only where it cannot be a unit name: in a
+/// table with a unit column, or in a table of collars only.
+std::size_t idColumn(ColumnFinder& f, const BoreholeCsvColumns& c,
+                     bool hasUnit, bool hasDepths) {
+    auto id = f.column(c.id, "id",
+                       {"id", "hole_id", "holeid", "loca_id", "borehole", "borehole_id",
+                        "bh_id", "hole", "nr"});
+    if (!id && (hasUnit || !hasDepths))
+        id = f.column("", "id", {"name"});
+    return f.required(id, "hole id", "id");
+}
+
+std::optional<CollarColumns> collarColumns(ColumnFinder& f, const BoreholeCsvColumns& c) {
+    auto x = f.column(c.x, "x", {"x", "easting", "east", "easting_m", "loca_nate", "hole_nate"});
+    auto y =
+        f.column(c.y, "y", {"y", "northing", "north", "northing_m", "loca_natn", "hole_natn"});
+    auto lat = f.column(c.lat, "lat", {"lat", "latitude"});
+    auto lon = f.column(c.lon, "lon", {"lon", "long", "longitude", "lng"});
+    CollarColumns out;
+    if (x && y)
+        out.x = *x, out.y = *y;
+    else if (lat && lon)
+        out.x = *lon, out.y = *lat, out.geographic = true;
+    else
+        return std::nullopt;
+    out.z = f.required(f.column(c.z, "z",
+                                {"z", "elevation", "elev", "elevation_m", "ground_level",
+                                 "ground_level_m", "surface", "altitude", "maaiveld", "collar_z",
+                                 "gl", "rl", "loca_gl", "hole_gl"}),
+                       "collar elevation (ground level)", "z");
+    out.srs = f.column(c.srs, "srs", {"srs", "crs", "epsg"});
+    out.inclination = f.column(c.inclination, "inclination", {"inclination", "incl", "inc"});
+    out.dip = f.column(c.dip, "dip", {"dip"});
+    f.column(c.azimuth, "azimuth", {"azimuth", "azi", "bearing"}); // checked, unused
     return out;
 }
 
-/// Where the interval values of a table are.
-struct IntervalColumns {
-    std::size_t id = 0, from = 0, to = 0;
-    std::optional<std::size_t> unit, name;
-};
-
-std::optional<IntervalColumns> findIntervalColumns(const CsvTable& t, const BoreholeCsvColumns& c) {
-    auto from =
-        column(t, c.from, "columns.from",
-               {"from", "top", "top_depth", "top_depth_m", "depth_from", "from_m", "geol_top"});
-    auto to = column(
-        t, c.to, "columns.to",
-        {"to", "base", "bottom", "base_depth", "base_depth_m", "depth_to", "to_m", "geol_base"});
-    if (!from && !to)
-        return std::nullopt;
-    IntervalColumns out;
-    out.id = required(t, idColumn(t, c), "hole id", "columns.id");
-    out.from = required(t, from, "interval top depth (from)", "columns.from");
-    out.to = required(t, to, "interval base depth (to)", "columns.to");
-    out.unit = column(
-        t, c.unit, "columns.unit",
-        {"lithology", "unit", "legend_code", "geology", "lith", "geol_leg", "formation", "code"});
-    if (!out.unit)
+/// Find every role of a table's columns once: id, collar (if `collar`), intervals (if
+/// `intervals`). Depths first, so a unit default never takes a depth column; the id before
+/// the unit name, so `name` is not both.
+TableColumns findColumns(const CsvTable& t, const BoreholeCsvColumns& c, bool collar,
+                         bool intervals) {
+    ColumnFinder f(t);
+    TableColumns out;
+    std::optional<std::size_t> from, to, unit;
+    if (intervals) {
+        from = f.column(c.from, "from",
+                        {"from", "top", "top_depth", "top_depth_m", "depth_from", "from_m",
+                         "geol_top"});
+        to = f.column(c.to, "to",
+                      {"to", "bottom", "base", "base_depth", "base_depth_m", "depth_to", "to_m",
+                       "geol_base"});
+    }
+    const bool hasDepths = from || to;
+    std::optional<CollarColumns> cc;
+    if (collar)
+        cc = collarColumns(f, c);
+    if (intervals && hasDepths)
+        unit = unitColumn(t, f, c, out.unitChoice);
+    if (collar && !cc)
         throw ParseError(t.where(t.headerLine) +
-                         ": no unit column (lithology, unit, legend_code, ...); name it "
-                         "with columns.unit");
-    out.name = column(t, c.unitName, "columns.unitName",
-                      {"legend_name", "unit_name", "lithology_name", "geology_name", "name"});
-    if (c.unitName.empty() && (out.name == out.id || out.name == out.unit))
-        out.name.reset(); // a default never takes a column that already has a role
+                         ": no collar position columns (x/y, easting/northing or lat/lon); "
+                         "name them with " + optionName("x") + " and --columns y=NAME" +
+                         (intervals ? ", or give a collars file too" : "") + "; " +
+                         t.listColumns());
+    out.id = idColumn(f, c, unit.has_value(), hasDepths);
+    out.collar = cc;
+    if (!intervals)
+        return out;
+    if (!hasDepths)
+        throw ParseError(t.where(t.headerLine) +
+                         ": no interval depth columns (from/to, top/bottom, top/base, ...); "
+                         "name them with " + optionName("from") + " and --columns to=NAME" +
+                         (collar ? ", or give an intervals file too" : "") + "; " +
+                         t.listColumns());
+    IntervalColumns ic;
+    ic.from = f.required(from, "interval top depth (from)", "from");
+    ic.to = f.required(to, "interval base depth (to)", "to");
+    ic.unit = f.required(unit, "unit", "unit"); // defaults: strat*, formation, geol*, lith*
+    ic.name = f.column(c.unitName, "unitName",
+                       {"legend_name", "unit_name", "lithology_name", "geology_name", "name"});
+    out.intervals = ic;
     return out;
 }
 
 /// Reads typed values from rows of one table.
 class RowReader {
   public:
-    RowReader(const CsvTable& t) : m_t(t), m_decimalComma(t.delimiter == ';') {}
+    explicit RowReader(const CsvTable& t) : m_t(t), m_decimalComma(t.delimiter == ';') {}
 
     std::string text(const CsvRow& r, std::size_t c) const { return trim(r.fields[c]); }
 
     double number(const CsvRow& r, std::size_t c, const std::string& holeId) const {
         const std::string& s = r.fields[c];
         if (trim(s).empty())
-            throw ParseError(m_t.where(r.line) + ": borehole '" + holeId + "': " + m_t.header[c] +
+            throw ParseError(m_t.where(r, c) + ": borehole '" + holeId + "': " + m_t.header[c] +
                              " is empty");
         auto v = parseNumber(s, m_decimalComma);
         if (!v)
-            throw ParseError(m_t.where(r.line) + ": borehole '" + holeId + "': " + m_t.header[c] +
+            throw ParseError(m_t.where(r, c) + ": borehole '" + holeId + "': " + m_t.header[c] +
                              " = '" + s + "' is not a number");
         return *v;
     }
@@ -187,7 +306,7 @@ class RowReader {
     std::string id(const CsvRow& r, std::size_t c) const {
         std::string s = trim(r.fields[c]);
         if (s.empty())
-            throw ParseError(m_t.where(r.line) + ": empty hole id (column " + m_t.header[c] + ")");
+            throw ParseError(m_t.where(r, c) + ": empty hole id (column " + m_t.header[c] + ")");
         return s;
     }
 
@@ -225,15 +344,32 @@ class SrsResolver {
     bool m_fixed = false;
 };
 
-field::Borehole readCollar(const CsvTable& t, const CsvRow& r, const CollarColumns& c,
-                           const BoreholeReadOptions& o, SrsResolver& srs) {
+/// A collar row as read: the hole, and whether it has a position and a ground level.
+struct CollarRow {
+    field::Borehole hole;
+    bool position = true;    // false: x and y (or lon and lat) both empty
+    bool groundLevel = true; // false: z empty and not kept as NaN
+};
+
+CollarRow readCollar(const CsvTable& t, const CsvRow& r, std::size_t idColumn,
+                     const CollarColumns& c, const BoreholeReadOptions& o, SrsResolver& srs) {
     RowReader rd(t);
-    field::Borehole b;
-    b.id = rd.id(r, c.id);
+    CollarRow out;
+    field::Borehole& b = out.hole;
+    b.id = rd.id(r, idColumn);
+    b.source = t.where(r.line);
+    if (rd.text(r, c.x).empty() && rd.text(r, c.y).empty()) {
+        out.position = false;
+        return out;
+    }
     b.x = rd.number(r, c.x, b.id);
     b.y = rd.number(r, c.y, b.id);
-    b.collarZ = rd.number(r, c.z, b.id) * metres(o.elevationUnit);
-    b.source = t.where(r.line);
+    if (!rd.text(r, c.z).empty())
+        b.collarZ = rd.number(r, c.z, b.id) * metres(o.elevationUnit);
+    else if (o.keepMissingGroundLevel)
+        b.collarZ = std::numeric_limits<double>::quiet_NaN(); // for the caller to fill
+    else
+        out.groundLevel = false;
     if (c.geographic && !(b.y >= -90.0 && b.y <= 90.0))
         throw ValueError(b.source + ": borehole '" + b.id + "': latitude " + fmt(b.y) +
                          " degrees not in [-90, 90]");
@@ -248,8 +384,37 @@ field::Borehole readCollar(const CsvTable& t, const CsvRow& r, const CollarColum
                       t.header[*c.dip].c_str(), o.verticalToleranceDeg, b.id, b.source);
     if (c.srs)
         srs.see(rd.text(r, *c.srs), b.source);
-    return b;
+    return out;
 }
+
+/// Holes left out for a missing position or ground level, each noted once.
+class LeftOut {
+  public:
+    /// True if the hole of `row` can be kept; else notes why it is left out (once).
+    bool keep(const CollarRow& row, const CsvTable& t, const CollarColumns& c,
+              BoreholeCollector& out) {
+        if (row.position && row.groundLevel)
+            return true;
+        const auto& b = row.hole;
+        if (!m_ids.insert(b.id).second)
+            return false;
+        if (!row.position)
+            out.note(field::ReadNoteKind::MissingPosition, b.id, b.source,
+                     "borehole '" + b.id + "' has no position (" + t.header[c.x] + " and " +
+                         t.header[c.y] + " are empty); it is left out");
+        else
+            out.note(field::ReadNoteKind::MissingGroundLevel, b.id, b.source,
+                     "borehole '" + b.id + "' has no ground level (" + t.header[c.z] +
+                         " is empty); it is left out (keepMissingGroundLevel keeps it with "
+                         "collarZ = NaN)");
+        return false;
+    }
+    /// True if the hole was left out.
+    bool contains(const std::string& id) const { return m_ids.contains(id); }
+
+  private:
+    std::set<std::string> m_ids;
+};
 
 /// Read the interval of a row, or nothing for a row with empty from, to and unit.
 std::optional<field::LogInterval> readInterval(const CsvTable& t, const CsvRow& r,
@@ -257,7 +422,7 @@ std::optional<field::LogInterval> readInterval(const CsvTable& t, const CsvRow& 
                                                const BoreholeReadOptions& o,
                                                BoreholeCollector& out) {
     RowReader rd(t);
-    const std::string unit = rd.text(r, *c.unit);
+    const std::string unit = rd.text(r, c.unit);
     if (rd.text(r, c.from).empty() && rd.text(r, c.to).empty() && unit.empty())
         return std::nullopt;
     field::LogInterval v;
@@ -271,7 +436,9 @@ std::optional<field::LogInterval> readInterval(const CsvTable& t, const CsvRow& 
 }
 
 bool sameCollar(const field::Borehole& a, const field::Borehole& b) {
-    auto close = [](double p, double q) { return std::fabs(p - q) <= 1e-9 * (1 + std::fabs(p)); };
+    auto close = [](double p, double q) {
+        return std::fabs(p - q) <= 1e-9 * (1 + std::fabs(p)) || (std::isnan(p) && std::isnan(q));
+    };
     return close(a.x, b.x) && close(a.y, b.y) && close(a.collarZ, b.collarZ);
 }
 
@@ -280,31 +447,31 @@ bool sameCollar(const field::Borehole& a, const field::Borehole& b) {
 field::BoreholeSet readCombinedCsv(const std::filesystem::path& path,
                                    const BoreholeReadOptions& options) {
     const CsvTable t = readTable(path, options.delimiter);
-    auto collarCols = findCollarColumns(t, options.columns);
-    if (!collarCols)
-        throw ParseError(t.where(t.headerLine) +
-                         ": no collar position columns (x/y, easting/northing or lat/lon); "
-                         "name them with columns.x / columns.y, or give a collars file too");
-    auto intervalCols = findIntervalColumns(t, options.columns);
-    if (!intervalCols)
-        throw ParseError(t.where(t.headerLine) +
-                         ": no interval depth columns (from/to, top/base, ...); name them "
-                         "with columns.from / columns.to, or give an intervals file too");
+    const TableColumns cols = findColumns(t, options.columns, true, true);
     SrsResolver srs(options.srs);
-    BoreholeCollector out("");
+    BoreholeCollector out("", options.strict);
+    if (!cols.unitChoice.empty())
+        out.note(field::ReadNoteKind::ColumnChoice, "", t.where(t.headerLine), cols.unitChoice);
+    LeftOut leftOut;
     for (const auto& r : t.rows) {
-        field::Borehole b = readCollar(t, r, *collarCols, options, srs);
-        if (!out.hasCollar(b.id)) {
+        CollarRow c = readCollar(t, r, cols.id, *cols.collar, options, srs);
+        const field::Borehole& b = c.hole;
+        if (out.hasCollar(b.id)) {
+            // Rows after the first may leave the collar out; given values must agree.
+            const auto& first = out.collar(b.id);
+            if (c.position && c.groundLevel && !sameCollar(first, b))
+                throw ParseError(b.source + ": borehole '" + b.id + "': collar (" + fmt(b.x) +
+                                 ", " + fmt(b.y) + ", " + fmt(b.collarZ) +
+                                 ") differs from the collar at " + first.source);
+        } else if (leftOut.keep(c, t, *cols.collar, out)) {
             out.addCollar(b);
-        } else if (const auto& first = out.collar(b.id); !sameCollar(first, b)) {
-            throw ParseError(b.source + ": borehole '" + b.id + "': collar (" + fmt(b.x) + ", " +
-                             fmt(b.y) + ", " + fmt(b.collarZ) + ") differs from the collar at " +
-                             first.source);
+        } else {
+            continue;
         }
-        if (auto v = readInterval(t, r, *intervalCols, b.id, options, out))
+        if (auto v = readInterval(t, r, *cols.intervals, b.id, options, out))
             out.addInterval(b.id, std::move(*v));
     }
-    out.setSrs(srs.result(collarCols->geographic));
+    out.setSrs(srs.result(cols.collar->geographic));
     return out.finish(readLegends(options.legendCsvs), path.string());
 }
 
@@ -312,27 +479,26 @@ field::BoreholeSet readCsvPair(const std::filesystem::path& collarsPath,
                                const std::filesystem::path& intervalsPath,
                                const BoreholeReadOptions& options) {
     const CsvTable ct = readTable(collarsPath, options.delimiter);
-    auto collarCols = findCollarColumns(ct, options.columns);
-    if (!collarCols)
-        throw ParseError(ct.where(ct.headerLine) +
-                         ": no collar position columns (x/y, easting/northing or lat/lon); "
-                         "name them with columns.x / columns.y");
+    const TableColumns cc = findColumns(ct, options.columns, true, false);
     SrsResolver srs(options.srs);
-    BoreholeCollector out("");
+    BoreholeCollector out("", options.strict);
+    LeftOut leftOut;
     for (const auto& r : ct.rows)
-        out.addCollar(readCollar(ct, r, *collarCols, options, srs));
-    out.setSrs(srs.result(collarCols->geographic));
+        if (CollarRow c = readCollar(ct, r, cc.id, *cc.collar, options, srs);
+            leftOut.keep(c, ct, *cc.collar, out))
+            out.addCollar(std::move(c.hole));
+    out.setSrs(srs.result(cc.collar->geographic));
 
     const CsvTable it = readTable(intervalsPath, options.delimiter);
-    auto intervalCols = findIntervalColumns(it, options.columns);
-    if (!intervalCols)
-        throw ParseError(it.where(it.headerLine) +
-                         ": no interval depth columns (from/to, top/base, ...); name them "
-                         "with columns.from / columns.to");
+    const TableColumns ic = findColumns(it, options.columns, false, true);
+    if (!ic.unitChoice.empty())
+        out.note(field::ReadNoteKind::ColumnChoice, "", it.where(it.headerLine), ic.unitChoice);
     RowReader rd(it);
     for (const auto& r : it.rows) {
-        const std::string id = rd.id(r, intervalCols->id);
-        if (auto v = readInterval(it, r, *intervalCols, id, options, out))
+        const std::string id = rd.id(r, ic.id);
+        if (leftOut.contains(id))
+            continue; // noted with its collar
+        if (auto v = readInterval(it, r, *ic.intervals, id, options, out))
             out.addInterval(id, std::move(*v));
     }
     return out.finish(readLegends(options.legendCsvs), collarsPath.string());

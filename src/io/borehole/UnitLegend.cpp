@@ -5,6 +5,7 @@
 
 #include "io/borehole/TextTable.hpp"
 
+#include "strata/util/CsvReader.hpp"
 #include "strata/util/Error.hpp"
 
 #include <array>
@@ -76,7 +77,7 @@ std::uint8_t channel(const std::vector<std::string>& f, std::size_t column, cons
 } // namespace
 
 UnitLegend readUnitLegendCsv(const std::filesystem::path& path) {
-    auto lines = detail::readTextLines(path);
+    CsvReader reader(path);
     UnitLegend legend;
     struct Seen {
         std::size_t line = 0;
@@ -84,17 +85,11 @@ UnitLegend readUnitLegendCsv(const std::filesystem::path& path) {
     };
     std::map<std::string, Seen> lineOf;
     std::optional<LegendLayout> layout;
-    char delimiter = ',';
-    bool first = true;
-    for (const auto& line : lines) {
-        if (detail::trim(line.text).empty())
-            continue;
-        const std::string where = detail::where(path, line.number);
-        if (first)
-            delimiter = detail::detectDelimiter(line.text);
-        auto f = detail::splitFields(line.text, delimiter, where);
-        if (first) {
-            first = false;
+    CsvRecord record;
+    while (reader.next(record)) {
+        const std::string where = reader.where(record.line);
+        const auto& f = record.fields;
+        if (!layout) {
             layout = layoutFromHeader(f);
             if (layout)
                 continue;
@@ -122,14 +117,14 @@ UnitLegend readUnitLegendCsv(const std::filesystem::path& path) {
             throw ParseError(where + ": unit '" + code + "' is already defined on line " +
                              std::to_string(it->second.line));
         legend[code] = m;
-        lineOf[code] = {line.number, false};
+        lineOf[code] = {record.line, false};
         // An alias (REGIS "Nieuwe code") never replaces another unit's own code.
         if (layout->alias && *layout->alias < f.size()) {
             const std::string& alias = f[*layout->alias];
             if (!alias.empty() && !lineOf.contains(alias)) {
                 m.code = alias;
                 legend[alias] = std::move(m);
-                lineOf[alias] = {line.number, true};
+                lineOf[alias] = {record.line, true};
             }
         }
     }

@@ -3,23 +3,15 @@
 #include "io/voxel/VoxelNetcdfLayout.hpp"
 
 #include "strata/io/voxel/VoxelNetcdf.hpp"
-#include "strata/util/CsvLine.hpp"
+#include "strata/util/CsvReader.hpp"
 #include "strata/util/Error.hpp"
 
-#include <fstream>
 #include <string>
 #include <vector>
 
 namespace strata::io {
 
 namespace {
-
-std::string trimmed(const std::string& s) { return trimBlanks(s); }
-
-/// Split one line into fields; double quotes protect commas, "" is a literal quote.
-std::vector<std::string> splitCsv(const std::string& line, const std::string& where) {
-    return splitCsvLine(line, ',', where);
-}
 
 std::uint8_t colourChannel(const std::string& text, const char* channel, const std::string& where) {
     auto v = detail::parseInteger(text);
@@ -31,22 +23,14 @@ std::uint8_t colourChannel(const std::string& text, const char* channel, const s
 } // namespace
 
 Legend readLegendCsv(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw IoError(path.string() + ": cannot open the legend CSV");
+    CsvReader reader(path); // ',' ';' or tab, as the first line says
     Legend legend;
     std::map<std::int64_t, std::size_t> lineOf;
-    std::string line;
     bool first = true;
-    for (std::size_t number = 1; std::getline(in, line); ++number) {
-        if (number == 1 && line.starts_with("\xEF\xBB\xBF"))
-            line.erase(0, 3);
-        if (!line.empty() && line.back() == '\r')
-            line.pop_back();
-        if (trimmed(line).empty())
-            continue;
-        const std::string where = path.string() + ":" + std::to_string(number);
-        auto f = splitCsv(line, where);
+    CsvRecord record;
+    while (reader.next(record)) {
+        const std::string where = reader.where(record.line);
+        const auto& f = record.fields;
         bool header = first && !detail::parseInteger(f[0]);
         first = false;
         if (header)
@@ -69,10 +53,8 @@ Legend readLegendCsv(const std::filesystem::path& path) {
             m.colour = Rgb{colourChannel(f[2], "red", where), colourChannel(f[3], "green", where),
                            colourChannel(f[4], "blue", where)};
         legend.emplace(*code, std::move(m));
-        lineOf.emplace(*code, number);
+        lineOf.emplace(*code, record.line);
     }
-    if (in.bad())
-        throw IoError(path.string() + ": read error");
     return legend;
 }
 

@@ -136,7 +136,8 @@ TEST(Ags4Read, ErrorsNameFileLineHoleAndDepths) {
         {replaced(kSite, "\"TYPE\",\"ID\",\"X\"", "\"KIND\",\"ID\",\"X\""),
          ":4: unknown AGS 4 data descriptor 'KIND'"},
         {replaced(kSite, "\"DATA\",\"P1\",\"Quay wall, phase 2\"", "\"DATA\",\"P1\",\"Quay"),
-         ":5: unterminated quoted field"},
+         // The open quote runs on into the next lines: one record with a third field.
+         ":5: row has 3 fields but group PROJ has 2 headings"},
         {replaced(kSite, "\"GROUP\",\"LOCA\"", "\"GROUP\",\"SITE\""),
          ": no LOCA group, so the file places no borehole"},
     };

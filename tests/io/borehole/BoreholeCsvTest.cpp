@@ -104,11 +104,9 @@ TEST(BoreholeCsv, ColumnOptionsAndSrsColumn) {
     o.srs.clear();
     o.columns.unit = "lithology";
     m = errorOf<ParseError>([&] { readBoreholes(path, o); });
-    EXPECT_EQ(m.rfind(path.string() + ":1: no column 'lithology' (option columns.unit); the "
-                                      "header has name, E, N, Z, crs, depth1, depth2, strat",
-                      0),
-              0u)
-        << m;
+    EXPECT_EQ(m, path.string() + ":1: no column 'lithology' (--columns unit=lithology, library "
+                                 "option columns.unit); the file's columns are name, E, N, Z, "
+                                 "crs, depth1, depth2, strat");
 }
 
 TEST(BoreholeCsv, ErrorsNameFileAndLine) {
@@ -127,11 +125,13 @@ TEST(BoreholeCsv, ErrorsNameFileAndLine) {
          ":3: borehole 'A': collar (1, 2, 4) differs from the collar at " + path.string() + ":2"},
         {header + "A,1,2,3,2,1,c,\n",
          ":2: borehole 'A': base depth 1 m is above the top depth 2 m"},
-        {header + "A,1,x,3,0,1,c,\n", ":2: borehole 'A': y = 'x' is not a number"},
-        {header + ",1,2,3,0,1,c,\n", ":2: empty hole id (column id)"},
-        {header + "A,1,2,3,0,1,c,,9\n", ":2: row has 9 fields but the header (line 1) has 8"},
-        {header + "A,1,2,3,0,\"1,c,\n", ":2: unterminated quoted field"},
-        {"id,x,y,from,to,unit\n", ":1: no collar elevation column; name it with columns.z"},
+        {header + "A,1,x,3,0,1,c,\n", ":2:5: borehole 'A': y = 'x' is not a number"},
+        {header + ",1,2,3,0,1,c,\n", ":2:1: empty hole id (column id)"},
+        {header + "A,1,2,3,0,1,c,,9\n", ":2:16: row has 9 fields but the header (line 1) has 8"},
+        {header + "A,1,2,3,0,\"1,c,\n", ":2:11: the quoted field opened here is never closed"},
+        {"id,x,y,from,to,unit\n",
+         ":1: no collar elevation (ground level) column; name it with --columns z=NAME (library "
+         "option columns.z); the file's columns are id, x, y, from, to, unit"},
         {"id,z,from,to,unit\n", ":1: no collar position columns"},
         {"id,x,y,z,unit\n", ":1: no interval depth columns"},
         {"id,x,y,z,from,to\n", ":1: no unit column"},

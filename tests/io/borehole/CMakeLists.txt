@@ -3,7 +3,8 @@
 set(STRATA_REAL_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/real" CACHE PATH
     "Folder of the real test data sets (tests fail clearly when it is missing)")
 strata_add_gtest(io_borehole_tests
-  SOURCES Ags3ReadTest.cpp Ags4ReadTest.cpp AgsRealFileTest.cpp BoreholeCsvTest.cpp
+  SOURCES Ags3ReadTest.cpp Ags4ReadTest.cpp AgsRealFileTest.cpp BoreholeCsvTest.cpp BoreholeCsvLayoutTest.cpp
+          AgsRecordTest.cpp
           UnitLegendTest.cpp LayerModelTest.cpp
   LIBS strata::io_borehole netCDF::netcdf)
 target_compile_definitions(io_borehole_tests PRIVATE

@@ -62,7 +62,8 @@ TEST(VoxelLegendCsv, ErrorsNameFileAndLine) {
         {"1,clay\n2,sand\n\n1,peat\n", ":4: code 1 is already defined on line 1"},
         {"1,clay,1,2,300\n", ":1: blue = '300' is not an integer 0-255"},
         {"1,clay,1,2\n", ":1: expected code,name or code,name,r,g,b but found 4 fields"},
-        {"1,\"clay\n", ":1: unterminated quoted field"},
+        {"1,\"clay\n", ":1:3: the quoted field opened here is never closed (no closing double "
+                        "quote before the end of the file)"},
         {"code,name\n\n7,\n", ":3: the name of code 7 is empty"},
     };
     for (const auto& c : cases) {

@@ -1,0 +1,131 @@
+// The one CSV reader: RFC 4180 quoting, line ends, byte-order mark, separators, decimal
+// commas, file:line:column errors and the record size bound.
+
+#include "strata/util/CsvReader.hpp"
+#include "strata/util/Error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace strata;
+
+namespace {
+
+std::vector<CsvRecord> readAll(CsvReader& reader) {
+    std::vector<CsvRecord> out;
+    CsvRecord r;
+    while (reader.next(r))
+        out.push_back(r);
+    return out;
+}
+
+std::vector<CsvRecord> readText(const std::string& text, CsvReaderOptions o = {}) {
+    CsvReader reader("t.csv", text, o);
+    return readAll(reader);
+}
+
+std::string errorOf(const std::string& text, CsvReaderOptions o = {}) {
+    try {
+        readText(text, o);
+    } catch (const ParseError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+} // namespace
+
+TEST(CsvReaderTest, quotedFieldsHoldSeparatorsQuotesAndLineBreaks) {
+    auto r = readText("id,remark,z\n\"A,1\",\"says \"\"hi\"\"\nand more\",3\nB,x,4\n");
+    ASSERT_EQ(r.size(), 3u);
+    EXPECT_EQ(r[1].fields, (std::vector<std::string>{"A,1", "says \"hi\"\nand more", "3"}));
+    EXPECT_EQ(r[1].line, 2u);
+    EXPECT_EQ(r[2].line, 4u); // the record after a two-line record starts on line 4
+    EXPECT_EQ(r[1].lines[2], 3u);
+    EXPECT_EQ(r[1].columns[1], 7u);
+}
+
+TEST(CsvReaderTest, crlfAndLfAndByteOrderMarkGiveTheSameRecords) {
+    auto lf = readText("x,y,z\n1,2,3\n");
+    auto crlf = readText("\xEF\xBB\xBFx,y,z\r\n1,2,3\r\n");
+    ASSERT_EQ(crlf.size(), 2u);
+    EXPECT_EQ(crlf[0].fields, lf[0].fields);
+    EXPECT_EQ(crlf[1].fields, lf[1].fields);
+    EXPECT_EQ(crlf[0].columns[0], 1u);
+    // CRLF inside quotes reads as LF.
+    EXPECT_EQ(readText("a\r\n\"1\r\n2\"\r\n")[1].fields[0], "1\n2");
+}
+
+TEST(CsvReaderTest, separatorDetectedFromTheHeader) {
+    CsvReader semi("s.csv", "\n\nx;y;\"a,b\"\n1,5;2;3\n");
+    auto r = readAll(semi);
+    EXPECT_EQ(semi.delimiter(), ';');
+    EXPECT_TRUE(semi.decimalComma());
+    EXPECT_EQ(r[0].fields, (std::vector<std::string>{"x", "y", "a,b"}));
+    EXPECT_EQ(r[0].line, 3u);
+    EXPECT_EQ(parseCsvNumber(r[1].fields[0], semi.decimalComma()), 1.5);
+    CsvReader tab("t.tsv", "x\ty\tz\n 1 \t2\t3\n");
+    auto t = readAll(tab);
+    EXPECT_EQ(tab.delimiter(), '\t');
+    EXPECT_EQ(t[1].fields, (std::vector<std::string>{"1", "2", "3"}));
+    CsvReader comma("c.csv", "x,y\n1,2\n");
+    readAll(comma);
+    EXPECT_EQ(comma.delimiter(), ',');
+    EXPECT_FALSE(comma.decimalComma());
+}
+
+TEST(CsvReaderTest, blankRecordsAreSkippedAndFieldsTrimmed) {
+    auto r = readText("a;b\n;;\n  \n x ; \" y \" \n");
+    ASSERT_EQ(r.size(), 2u);
+    EXPECT_EQ(r[1].fields, (std::vector<std::string>{"x", " y "}));
+    EXPECT_EQ(r[1].line, 4u);
+    EXPECT_EQ(r[1].columns[0], 2u);
+    EXPECT_TRUE(r[1].quoted[1]);
+}
+
+TEST(CsvReaderTest, decimalCommaOnlyWhereAsked) {
+    EXPECT_EQ(parseCsvNumber("12,5", true), 12.5);
+    EXPECT_FALSE(parseCsvNumber("12,5", false));
+    EXPECT_FALSE(parseCsvNumber("1,2,5", true));
+    EXPECT_EQ(parseCsvNumber(" +3e2 "), 300.0);
+    EXPECT_FALSE(parseCsvNumber("nan"));
+    EXPECT_FALSE(parseCsvNumber(""));
+}
+
+TEST(CsvReaderTest, unclosedQuoteIsReportedAtTheOpeningQuote) {
+    EXPECT_EQ(errorOf("a,b\n1,\"never closed\n2,3\n"),
+              "t.csv:2:3: the quoted field opened here is never closed (no closing double "
+              "quote before the end of the file)");
+}
+
+TEST(CsvReaderTest, recordBoundStopsARunawayQuoteEarly) {
+    CsvReaderOptions o;
+    o.maxRecordBytes = 64;
+    std::string big = "a,b\n1,\"open\n";
+    for (int k = 0; k < 1000; ++k)
+        big += "2,3\n";
+    EXPECT_EQ(errorOf(big, o), "t.csv:2:3: the quoted field opened here runs past 64 bytes "
+                               "without a closing double quote; close the quote");
+    EXPECT_EQ(errorOf("a\n" + std::string(100, 'x') + "\n", o),
+              "t.csv:2:1: a record longer than 64 bytes");
+}
+
+TEST(CsvReaderTest, streamsAFileAndNamesItInErrors) {
+    auto path = std::filesystem::temp_directory_path() / "strata_csvreader_test.csv";
+    {
+        std::ofstream(path, std::ios::binary) << "x,y\r\n1,\"2\r\n";
+    }
+    CsvReader reader(path);
+    CsvRecord r;
+    ASSERT_TRUE(reader.next(r));
+    try {
+        reader.next(r);
+        FAIL() << "no error";
+    } catch (const ParseError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(path.string() + ":2:3: ", 0), 0u) << e.what();
+    }
+    std::filesystem::remove(path);
+    EXPECT_THROW(CsvReader{path}, IoError);
+}
