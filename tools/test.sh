@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Set up, build and run every test: Release, then AddressSanitizer + UBSan (build/asan), then
-# the GML reader's libFuzzer target for a bounded 60 s (clang, build/fuzz).
+# the libFuzzer targets of the GML, AGS and CSV readers for a bounded time (clang, build/fuzz).
 # Exits non-zero on any failure.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -15,7 +15,7 @@ echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 cmake --preset asan
 cmake --build --preset asan -j"$jobs"
 ctest --preset asan -j"$jobs"
-echo "== libFuzzer on the SBRT-GML reader for 60 s (clang, ASan + UBSan)"
+echo "== libFuzzer on the SBRT-GML (60 s), AGS and CSV (10 s each) readers (clang, ASan + UBSan)"
 cmake --preset fuzz
-cmake --build --preset fuzz -j"$jobs" --target gml_reader_fuzz
-ctest --preset fuzz -R gml_fuzz_60s
+cmake --build --preset fuzz -j"$jobs" --target gml_reader_fuzz ags_reader_fuzz csv_reader_fuzz
+ctest --preset fuzz -R "_fuzz_[0-9]+s$"

@@ -1,7 +1,9 @@
-# libFuzzer target of the SBRT-GML reader (added by tests/io/gml when STRATA_FUZZ=ON).
-# Needs clang: configure a separate build with CXX=clang++ -DSTRATA_FUZZ=ON (and
-# -DSTRATA_SANITIZE=ON for ASan/UBSan), build the target gml_reader_fuzz and run the ctest
-# test gml_fuzz_60s: 60 s of fuzzing from the seed corpus here (valid and broken documents).
+# libFuzzer targets of the SBRT-GML reader, the AGS reader and the CSV readers (added by
+# tests/io/gml when STRATA_FUZZ=ON). Needs clang: configure a separate build with
+# CXX=clang++ -DSTRATA_FUZZ=ON (and -DSTRATA_SANITIZE=ON for ASan/UBSan), build the targets
+# gml_reader_fuzz, ags_reader_fuzz, csv_reader_fuzz and run the ctest tests gml_fuzz_60s,
+# ags_fuzz_10s, csv_fuzz_10s: bounded fuzzing from the seed corpora here (valid and broken
+# files written for these tests).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "STRATA_FUZZ=ON needs clang (configure with CXX=clang++); this build uses "
                       "${CMAKE_CXX_COMPILER_ID}")
@@ -22,3 +24,17 @@ add_test(NAME gml_fuzz_60s
     -dict=${CMAKE_CURRENT_SOURCE_DIR}/gml.dict ${STRATA_FUZZ_WORK}
     ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set_tests_properties(gml_fuzz_60s PROPERTIES TIMEOUT 180)
+
+# The borehole readers: AGS 4 / AGS 3, and the CSV record reader with the borehole CSV table.
+add_executable(ags_reader_fuzz AgsReaderFuzz.cpp)
+add_executable(csv_reader_fuzz CsvReaderFuzz.cpp)
+foreach(reader ags csv)
+  target_link_libraries(${reader}_reader_fuzz PRIVATE strata::io_borehole)
+  target_link_options(${reader}_reader_fuzz PRIVATE -fsanitize=fuzzer)
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus-${reader})
+  file(MAKE_DIRECTORY ${work})
+  add_test(NAME ${reader}_fuzz_10s
+    COMMAND ${reader}_reader_fuzz -max_total_time=10 -timeout=10 -rss_limit_mb=2048
+      -max_len=16384 ${work} ${CMAKE_CURRENT_SOURCE_DIR}/corpus-${reader})
+  set_tests_properties(${reader}_fuzz_10s PROPERTIES TIMEOUT 120)
+endforeach()

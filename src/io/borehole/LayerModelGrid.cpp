@@ -4,6 +4,7 @@
 #include "io/borehole/LayerModelGrid.hpp"
 
 #include "io/borehole/TextTable.hpp"
+#include "io/common/CfAxis.hpp"
 #include "io/common/InputLimits.hpp"
 
 #include "strata/util/Error.hpp"
@@ -20,27 +21,10 @@ namespace {
 
 enum class Role { X, Y, Unknown };
 
-/// A coordinate variable's role from its axis / standard_name attribute or its name.
+/// A coordinate variable's role along the horizontal grid (a z axis is none).
 Role roleOf(const NetcdfFile& file, int var, const std::string& name) {
-    if (auto a = file.textAttribute(var, "axis")) {
-        if (asciiLower(*a) == "x")
-            return Role::X;
-        if (asciiLower(*a) == "y")
-            return Role::Y;
-    }
-    if (auto sn = file.textAttribute(var, "standard_name")) {
-        auto s = asciiLower(*sn);
-        if (s == "projection_x_coordinate" || s == "longitude")
-            return Role::X;
-        if (s == "projection_y_coordinate" || s == "latitude")
-            return Role::Y;
-    }
-    auto n = asciiLower(name);
-    if (n == "x" || n == "lon" || n == "longitude" || n == "easting")
-        return Role::X;
-    if (n == "y" || n == "lat" || n == "latitude" || n == "northing")
-        return Role::Y;
-    return Role::Unknown;
+    auto role = cfAxisRole(file, var, name);
+    return role == CfAxisRole::X ? Role::X : role == CfAxisRole::Y ? Role::Y : Role::Unknown;
 }
 
 std::optional<int> coordinateVariable(const NetcdfFile& file, int dim) {
@@ -51,27 +35,13 @@ std::optional<int> coordinateVariable(const NetcdfFile& file, int dim) {
 }
 
 struct AxisFit {
-    double origin = 0.0;  // lower edge, SRS units
-    double spacing = 1.0; // cell size, > 0
-    bool descending = false;
+    CfAxisFit fit;
     std::size_t length = 0;
 };
-
-/// Cell size of a one-cell axis: the coordinate's `resolution` attribute, else the global
-/// MODFLOW delr (along x) / delc (along y).
-std::optional<double> singleCellSize(const NetcdfFile& file, int var, Role role) {
-    if (auto r = file.numberAttribute(var, "resolution"); r && r->size() == 1)
-        return std::fabs(r->front());
-    auto global = file.numberAttribute(NC_GLOBAL, role == Role::X ? "delr" : "delc");
-    if (global && !global->empty())
-        return std::fabs(global->front());
-    return std::nullopt;
-}
 
 AxisFit fitAxis(const NetcdfFile& file, int dim, Role role, bool compressed) {
     const std::string dimName = file.dimName(dim);
     auto var = coordinateVariable(file, dim);
-    const std::string where = file.name().string() + ": coordinate variable '" + dimName + "'";
     if (!var)
         throw ParseError(file.name().string() + ": dimension '" + dimName +
                          "' has no coordinate variable '" + dimName + "(" + dimName +
@@ -79,35 +49,13 @@ AxisFit fitAxis(const NetcdfFile& file, int dim, Role role, bool compressed) {
     AxisFit a;
     a.length = file.dimLength(dim);
     if (a.length == 0 || a.length > UINT32_MAX)
-        throw ParseError(where + ": " + std::to_string(a.length) +
-                         " cells; expected 1 to 2^32 - 1");
-    checkDecodedSize(file.name(), std::uint64_t(a.length) * 8, compressed, where.c_str());
-    std::vector<double> v(a.length);
-    file.check(nc_get_var_double(file.id(), *var, v.data()), "cannot read " + dimName);
-    for (std::size_t i = 0; i < v.size(); ++i)
-        if (!std::isfinite(v[i]))
-            throw ParseError(where + ": value " + std::to_string(i) + " is " + fmt(v[i]) +
-                             "; coordinates must be finite");
-    if (a.length == 1) {
-        auto size = singleCellSize(file, *var, role);
-        if (!size || !(*size > 0) || !std::isfinite(*size))
-            throw ParseError(where + " has one cell, so its cell size is unknown; add a "
-                                     "'resolution' attribute (or the global delr / delc)");
-        a.spacing = *size;
-        a.origin = v[0] - *size / 2;
-        return a;
-    }
-    const std::size_t n = v.size();
-    const double step = (v[n - 1] - v[0]) / double(n - 1);
-    const double tol = 1e-6 * std::fabs(step) + 1e-12 * std::max(std::fabs(v[0]), 1.0);
-    for (std::size_t i = 0; i < n; ++i)
-        if (std::fabs(v[i] - (v[0] + double(i) * step)) > tol || step == 0.0)
-            throw ParseError(where + ": centres are not evenly spaced (value " + std::to_string(i) +
-                             " is " + fmt(v[i]) + ", expected " + fmt(v[0] + double(i) * step) +
-                             "); only regular grids are read");
-    a.descending = step < 0;
-    a.spacing = std::fabs(step);
-    a.origin = std::min(v[0], v[n - 1]) - a.spacing / 2;
+        throw ParseError(file.name().string() + ": coordinate variable '" + dimName + "': " +
+                         std::to_string(a.length) + " cells; expected 1 to 2^32 - 1");
+    CfAxisRules rules;
+    rules.compressed = compressed;
+    rules.globalCellSize = role == Role::X ? "delr" : "delc"; // MODFLOW column / row widths
+    a.fit = fitCfAxis(file, *var, dimName,
+                      readCfCoordinates(file, *var, dimName, a.length, compressed), rules);
     return a;
 }
 
@@ -131,14 +79,14 @@ LayerGridAxes readLayerAxes(const NetcdfFile& file, int topVar, const std::strin
     axes.xDim = swapped ? dims[0] : dims[1];
     const AxisFit x = fitAxis(file, axes.xDim, Role::X, compressed);
     const AxisFit y = fitAxis(file, axes.yDim, Role::Y, compressed);
-    axes.grid.x0 = x.origin;
-    axes.grid.y0 = y.origin;
-    axes.grid.dx = x.spacing;
-    axes.grid.dy = y.spacing;
+    axes.grid.x0 = x.fit.origin;
+    axes.grid.y0 = y.fit.origin;
+    axes.grid.dx = x.fit.spacing;
+    axes.grid.dy = y.fit.spacing;
     axes.grid.nx = std::uint32_t(x.length);
     axes.grid.ny = std::uint32_t(y.length);
-    axes.xDescending = x.descending;
-    axes.yDescending = y.descending;
+    axes.xDescending = x.fit.descending;
+    axes.yDescending = y.fit.descending;
     return axes;
 }
 

@@ -1,52 +1,22 @@
 // Axis detection of a voxel NetCDF file: which dimension is x, y or z, and the regular
-// geometry its coordinate variable describes.
+// geometry its coordinate variable describes (the rules of io/common/CfAxis, shared with the
+// layer-model reader).
 
+#include "io/common/CfAxis.hpp"
 #include "io/common/InputLimits.hpp"
 #include "io/voxel/VoxelNetcdfLayout.hpp"
 
 #include "strata/util/Error.hpp"
 #include "strata/util/Text.hpp"
 
-#include <algorithm>
-#include <cfloat>
-#include <cmath>
-#include <cstdlib>
 #include <string>
 
 namespace strata::io::detail {
 
 namespace {
 
-/// The role of a coordinate variable from its axis attribute, standard name or name.
-std::optional<Axis> roleOf(const NetcdfFile& file, int var, const std::string& name) {
-    if (auto axis = file.textAttribute(var, "axis")) {
-        auto a = asciiLower(*axis);
-        if (a == "x")
-            return Axis::X;
-        if (a == "y")
-            return Axis::Y;
-        if (a == "z")
-            return Axis::Z;
-        throw ParseError(file.name().string() + ": coordinate variable '" + name + "': axis = \"" +
-                         *axis + "\" is not a spatial axis (X, Y or Z)");
-    }
-    if (auto sn = file.textAttribute(var, "standard_name")) {
-        auto s = asciiLower(*sn);
-        if (s == "projection_x_coordinate" || s == "longitude" || s == "grid_longitude")
-            return Axis::X;
-        if (s == "projection_y_coordinate" || s == "latitude" || s == "grid_latitude")
-            return Axis::Y;
-        if (s == "altitude" || s == "height" || s == "depth" || s.starts_with("height_above"))
-            return Axis::Z;
-    }
-    auto n = asciiLower(name);
-    if (n == "x" || n == "lon" || n == "longitude" || n == "easting")
-        return Axis::X;
-    if (n == "y" || n == "lat" || n == "latitude" || n == "northing")
-        return Axis::Y;
-    if (n == "z" || n == "height" || n == "altitude" || n == "elevation" || n == "depth")
-        return Axis::Z;
-    return std::nullopt;
+Axis toAxis(CfAxisRole role) {
+    return role == CfAxisRole::X ? Axis::X : role == CfAxisRole::Y ? Axis::Y : Axis::Z;
 }
 
 /// The coordinate variable of a dimension: the 1-D variable named like it (CF), else any
@@ -77,127 +47,13 @@ FileAxis describeDimension(const NetcdfFile& file, const LabelVariable& label, i
                          "1-D variable '" +
                          dimName + "(" + dimName + ")' of cell centres)");
     a.coordName = file.varName(a.coordVar);
-    auto role = roleOf(file, a.coordVar, a.coordName);
+    auto role = cfAxisRole(file, a.coordVar, a.coordName);
     if (!role)
         throw ParseError(file.name().string() + ": coordinate variable '" + a.coordName +
                          "': cannot tell whether it is x, y or z; give it an axis attribute "
                          "(X, Y or Z)");
-    a.role = *role;
+    a.role = toAxis(*role);
     return a;
-}
-
-std::vector<double> readValues(const NetcdfFile& file, int var, const std::string& name,
-                               std::size_t count, bool compressed) {
-    nc_type t = file.varType(var);
-    if (t == NC_CHAR || t == NC_STRING || t > NC_STRING)
-        throw ParseError(file.name().string() + ": coordinate variable '" + name +
-                         "' is not numeric");
-    std::string what = "coordinate variable '" + name + "'";
-    std::size_t width = 8;
-    file.check(nc_inq_type(file.id(), t, nullptr, &width), "cannot read the type of " + what);
-    try {
-        // The stored width, not the decoded one: float coordinates take 4 bytes in the file.
-        checkDecodedSize(file.name(), std::uint64_t(count) * width, compressed, what.c_str());
-    } catch (const ValueError& e) {
-        throw ParseError(e.what());
-    }
-    std::vector<double> v(count);
-    file.check(nc_get_var_double(file.id(), var, v.data()), "cannot read " + what);
-    return v;
-}
-
-/// Relative rounding of the storage type of a coordinate variable.
-double storageEpsilon(nc_type t) {
-    if (t == NC_FLOAT)
-        return double(FLT_EPSILON);
-    if (t == NC_DOUBLE)
-        return DBL_EPSILON;
-    return 0.0;
-}
-
-struct AxisFit {
-    double origin = 0.0;
-    double spacing = 1.0;
-    bool descending = false;
-};
-
-/// The `resolution` attribute of a coordinate variable (number, or text such as "100 m").
-std::optional<double> declaredResolution(const NetcdfFile& file, const FileAxis& a) {
-    if (auto n = file.numberAttribute(a.coordVar, "resolution"); n && n->size() == 1)
-        return std::fabs(n->front());
-    if (auto t = file.textAttribute(a.coordVar, "resolution"))
-        return std::fabs(std::strtod(t->c_str(), nullptr));
-    return std::nullopt;
-}
-
-/// Cell size of a one-cell axis from its bounds variable or resolution attribute.
-AxisFit fitSingle(const NetcdfFile& file, const FileAxis& a, double value, double sign,
-                  CoordinateMode mode, bool compressed) {
-    const std::string where = file.name().string() + ": coordinate variable '" + a.coordName + "'";
-    if (auto bounds = file.textAttribute(a.coordVar, "bounds")) {
-        auto bv = file.findVar(*bounds);
-        if (!bv)
-            throw ParseError(where + ": bounds = \"" + *bounds + "\" names no variable");
-        auto b = readValues(file, *bv, *bounds, 2, compressed);
-        double lo = std::min(sign * b[0], sign * b[1]), hi = std::max(sign * b[0], sign * b[1]);
-        if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi))
-            throw ParseError(where + ": bounds variable '" + *bounds + "' holds " +
-                             shortestDecimal(b[0]) + ", " + shortestDecimal(b[1]) +
-                             ", not an interval of positive width");
-        return {lo, hi - lo, false};
-    }
-    auto res = declaredResolution(file, a);
-    if (!res)
-        throw ParseError(where + " has a single value, so its cell size is unknown; add a "
-                                 "'resolution' attribute or a 'bounds' variable to it");
-    if (!(*res > 0.0) || !std::isfinite(*res))
-        throw ParseError(where + ": resolution " + shortestDecimal(*res) +
-                         " is not a positive cell size");
-    return {mode == CoordinateMode::Centre ? value - *res / 2 : value, *res, false};
-}
-
-/// Check that coordinates are finite, strictly monotonic and regular; fit origin and step.
-AxisFit fitAxis(const NetcdfFile& file, const FileAxis& a, std::vector<double> v,
-                CoordinateMode mode, bool compressed) {
-    const std::string where = file.name().string() + ": coordinate variable '" + a.coordName + "'";
-    // CF: a vertical axis with positive = "down" holds depths; heights are their negation.
-    double sign = 1.0;
-    if (auto p = file.textAttribute(a.coordVar, "positive"); p && asciiLower(*p) == "down")
-        sign = -1.0;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        if (!std::isfinite(v[i]))
-            throw ParseError(where + ": value at index " + std::to_string(i) + " is " +
-                             shortestDecimal(v[i]) + "; coordinates must be finite");
-        v[i] *= sign;
-    }
-    if (v.size() == 1)
-        return fitSingle(file, a, v[0], sign, mode, compressed);
-    const std::size_t n = v.size();
-    const double step = (v[n - 1] - v[0]) / double(n - 1);
-    const bool descending = step < 0;
-    for (std::size_t i = 1; i < n; ++i)
-        if (descending ? !(v[i] < v[i - 1]) : !(v[i] > v[i - 1]))
-            throw ParseError(where + " is not strictly monotonic at index " + std::to_string(i) +
-                             " (" + shortestDecimal(sign * v[i - 1]) + " then " +
-                             shortestDecimal(sign * v[i]) +
-                             "); coordinates must strictly increase or decrease");
-    double maxAbs = std::max(std::fabs(v[0]), std::fabs(v[n - 1]));
-    // The storage type's rounding of large coordinates must not count as irregular spacing.
-    const double tol =
-        std::max(1e-6 * std::fabs(step), 4.0 * storageEpsilon(file.varType(a.coordVar)) * maxAbs);
-    for (std::size_t i = 1; i < n; ++i)
-        if (std::fabs((v[i] - v[i - 1]) - step) > tol)
-            throw ParseError(where + " has irregular spacing at index " + std::to_string(i) +
-                             ": step " + shortestDecimal(v[i] - v[i - 1]) +
-                             " but the mean step is " + shortestDecimal(step) + " (tolerance " +
-                             shortestDecimal(tol) + "); a voxel model needs a regular grid");
-    // A declared resolution that agrees with the coordinates is exact where the mean step
-    // carries the rounding of large coordinates (1e7 m origins with 0.1 m cells).
-    double spacing = std::fabs(step);
-    if (auto res = declaredResolution(file, a); res && std::fabs(*res - spacing) <= tol)
-        spacing = *res;
-    const double low = std::min(v[0], v[n - 1]);
-    return {mode == CoordinateMode::Centre ? low - spacing / 2 : low, spacing, descending};
 }
 
 /// Refuse label arrays the file cannot hold before anything is allocated.
@@ -245,8 +101,13 @@ std::array<FileAxis, 3> readAxes(const NetcdfFile& file, const ClassicHeader& he
                                  " axis");
     }
     for (auto& a : dims) {
-        auto values = readValues(file, a.coordVar, a.coordName, a.length, compressed);
-        auto fit = fitAxis(file, a, std::move(values), mode, compressed);
+        auto values = readCfCoordinates(file, a.coordVar, a.coordName, a.length, compressed);
+        CfAxisRules rules;
+        rules.centres = mode == CoordinateMode::Centre;
+        rules.compressed = compressed;
+        // MODFLOW's global column / row widths, as the layer-model reader reads them.
+        rules.globalCellSize = a.role == Axis::X ? "delr" : a.role == Axis::Y ? "delc" : nullptr;
+        auto fit = fitCfAxis(file, a.coordVar, a.coordName, std::move(values), rules);
         a.descending = fit.descending;
         const auto n = std::uint32_t(a.length);
         switch (a.role) {

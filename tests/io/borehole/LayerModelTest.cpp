@@ -267,7 +267,7 @@ TEST(LayerModel, BadInputNamesFileVariableAndCell) {
     uneven.idomain.assign(18, 1);
     writeSynthetic(path, uneven);
     m = errorOf<ParseError>([&] { readLayerModel(path); });
-    EXPECT_NE(m.find("coordinate variable 'x': centres are not evenly spaced"), std::string::npos)
+    EXPECT_NE(m.find("coordinate variable 'x' has irregular spacing at index 1"), std::string::npos)
         << m;
 
     writeSynthetic(path, {});
