@@ -1,6 +1,7 @@
 #include "strata/core/StackGrid.hpp"
 
 #include "strata/util/Error.hpp"
+#include "strata/util/Text.hpp"
 
 #include <algorithm>
 #include <string>
@@ -33,8 +34,8 @@ StackGrid canonicalize(const StackGrid& in) {
                 auto ij = in.grid().cellIndex(c);
                 throw ValueError("cell (" + std::to_string(ij.i) + ", " + std::to_string(ij.j) +
                                  "), interval " + std::to_string(k - b) + ": top " +
-                                 std::to_string(tops[k]) + " m is below the interval under it (" +
-                                 std::to_string(prev) + " m); tops must not decrease");
+                                 shortestDecimal(tops[k]) + " m is below the interval under it (" +
+                                 shortestDecimal(prev) + " m); tops must not decrease");
             }
             if (tops[k] == prev) continue; // zero thickness: the interval holds no volume
             prev = tops[k];

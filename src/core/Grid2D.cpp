@@ -1,6 +1,7 @@
 #include "strata/core/Grid2D.hpp"
 
 #include "strata/util/Error.hpp"
+#include "strata/util/Text.hpp"
 
 #include <cmath>
 #include <string>
@@ -24,9 +25,12 @@ std::optional<CellIndex> Grid2D::cellAt(double x, double y) const {
 void Grid2D::validate() const {
     auto bad = [](const std::string& what) { throw ValueError("grid: " + what); };
     if (!std::isfinite(x0) || !std::isfinite(y0))
-        bad("origin (" + std::to_string(x0) + ", " + std::to_string(y0) + ") is not finite");
-    if (!(dx > 0.0) || !std::isfinite(dx)) bad("cell width dx = " + std::to_string(dx) + " is not > 0");
-    if (!(dy > 0.0) || !std::isfinite(dy)) bad("cell height dy = " + std::to_string(dy) + " is not > 0");
+        bad("origin (" + shortestDecimal(x0) + ", " + shortestDecimal(y0) + ") is not finite");
+    // shortestDecimal, not std::to_string: a width of -1e-9 is not "-0.000000".
+    if (!(dx > 0.0) || !std::isfinite(dx))
+        bad("cell width dx = " + shortestDecimal(dx) + " is not > 0");
+    if (!(dy > 0.0) || !std::isfinite(dy))
+        bad("cell height dy = " + shortestDecimal(dy) + " is not > 0");
     if (nx == 0 || ny == 0)
         bad("size " + std::to_string(nx) + " x " + std::to_string(ny) + " has no cells");
 }

@@ -1,6 +1,7 @@
 #include "strata/core/StackGrid.hpp"
 
 #include "strata/util/Error.hpp"
+#include "strata/util/Text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -101,8 +102,8 @@ void StackGrid::validate() const {
             };
             if (!std::isfinite(m_top[k])) throw ValueError(where() + "top is not finite");
             if (!(m_top[k] > prev))
-                throw ValueError(where() + "top " + std::to_string(m_top[k]) +
-                                 " m is not above the interval below (" + std::to_string(prev) +
+                throw ValueError(where() + "top " + shortestDecimal(m_top[k]) +
+                                 " m is not above the interval below (" + shortestDecimal(prev) +
                                  " m above z_base); tops must strictly increase");
             if (!m_materials.contains(m_material[k]))
                 throw ValueError(where() + "material id " + std::to_string(m_material[k]) +

@@ -3,6 +3,7 @@
 #include "strata/core/VoxelConversion.hpp"
 
 #include "strata/util/Error.hpp"
+#include "strata/util/Text.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -88,13 +89,13 @@ void storeLabel(std::uint8_t* p, VoxelType type, std::int64_t value) {
 
 VoxelVolume toVoxels(const StackGrid& grid, const VoxelSpec& spec) {
     if (!(spec.dz > 0.0) || !std::isfinite(spec.dz))
-        throw ValueError("voxel height dz = " + std::to_string(spec.dz) + " m is not > 0");
+        throw ValueError("voxel height dz = " + shortestDecimal(spec.dz) + " m is not > 0");
     std::uint32_t nz = spec.nz;
     if (nz == 0) {
         double layers = std::ceil(double(grid.maxTop()) / spec.dz - 1e-9);
         if (layers > double(UINT32_MAX))
-            throw ValueError("the model is " + std::to_string(grid.maxTop()) +
-                             " m high: too many voxel layers of " + std::to_string(spec.dz) + " m");
+            throw ValueError("the model is " + shortestDecimal(grid.maxTop()) +
+                             " m high: too many voxel layers of " + shortestDecimal(spec.dz) + " m");
         nz = std::max<std::uint32_t>(1, std::uint32_t(layers));
     }
     auto labels = materialLabels(grid.materials(), spec.type, spec.nodata);

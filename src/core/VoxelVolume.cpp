@@ -1,6 +1,7 @@
 #include "strata/core/VoxelVolume.hpp"
 
 #include "strata/util/Error.hpp"
+#include "strata/util/Text.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -54,7 +55,7 @@ void VoxelGeometry::validate() const {
     grid.validate();
     if (!std::isfinite(zBase)) throw ValueError("voxel grid: z origin is not finite");
     if (!(dz > 0.0) || !std::isfinite(dz))
-        throw ValueError("voxel grid: voxel height dz = " + std::to_string(dz) + " m is not > 0");
+        throw ValueError("voxel grid: voxel height dz = " + shortestDecimal(dz) + " m is not > 0");
     if (nz == 0) throw ValueError("voxel grid: nz = 0 layers");
 }
 

@@ -25,4 +25,10 @@ std::string shortestDecimal(double value) {
     return std::string(buf, r.ptr);
 }
 
+std::string shortestDecimal(float value) {
+    char buf[32];
+    auto r = std::to_chars(buf, buf + sizeof buf, value);
+    return std::string(buf, r.ptr);
+}
+
 } // namespace strata

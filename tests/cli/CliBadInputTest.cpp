@@ -65,9 +65,16 @@ TEST(CliBadInputTest, unknownExtensionAndFormatAreErrors) {
     auto r = strataCli("convert " + q(dir / "geotop.nc") + " " + q(dir / "out.xyz"));
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("out.xyz"), std::string::npos) << r.err;
+    // An unknown format name is a usage error (exit 2) like every other bad option.
     auto f = strataCli("convert " + q(dir / "geotop.nc") + " " + q(dir / "o.nc") + " --format shapefile");
-    EXPECT_EQ(f.exitCode, 1);
+    EXPECT_EQ(f.exitCode, 2);
     EXPECT_NE(f.err.find("shapefile"), std::string::npos) << f.err;
+    EXPECT_NE(f.err.find("stacks"), std::string::npos) << f.err; // the accepted names
+    auto i = strataCli("convert " + q(dir / "geotop.nc") + " " + q(dir / "o.nc") +
+                       " --input-format netcdf");
+    EXPECT_EQ(i.exitCode, 2);
+    EXPECT_NE(i.err.find("netcdf"), std::string::npos) << i.err;
+    EXPECT_EQ(strataCli("info " + q(dir / "geotop.nc") + " --input-format netcdf").exitCode, 2);
 }
 
 TEST(CliBadInputTest, unwritableOutputFolderIsAnError) {

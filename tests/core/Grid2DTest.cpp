@@ -64,3 +64,21 @@ TEST(MaterialTableTest, refusesMoreThan65535Materials) {
     EXPECT_EQ(t.size(), 65536u);
     EXPECT_THROW(t.add({"one too many", "x", std::nullopt}), ValueError);
 }
+
+// Numbers in messages are written exactly (shortestDecimal), never as std::to_string's
+// six decimals: a width of -1e-9 read "-0.000000", which hides what is wrong.
+TEST(Grid2DTest, badCellSizeIsPrintedExactly) {
+    auto message = [](const Grid2D& g) {
+        try {
+            g.validate();
+        } catch (const ValueError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(message(Grid2D{0, 0, -1e-9, 1, 2, 2, ""}), "grid: cell width dx = -1e-09 is not > 0");
+    EXPECT_EQ(message(Grid2D{0, 0, 1, -2.5e-7, 2, 2, ""}),
+              "grid: cell height dy = -2.5e-07 is not > 0");
+    EXPECT_EQ(message(Grid2D{std::nan(""), 0.125, 1, 1, 2, 2, ""}),
+              "grid: origin (nan, 0.125) is not finite");
+}

@@ -76,9 +76,10 @@ Runner declareConvert(CLI::App& app) {
     app.add_option("OUT", a->output, "output file")->required();
     app.add_option("--var", a->variable, "categorical voxel variable (default: the only "
                                          "integer 3-D variable)");
-    app.add_option("--format", a->format, "output format: stacks, voxels, raw, vtu, gml");
+    app.add_option("--format", a->format, "output format: stacks, voxels, raw, vtu, gml")
+        ->check(CLI::IsMember(formatNames())); // an unknown name is a usage error (exit 2)
     app.add_option("--input-format", a->inputFormat, "input format: stacks, voxels, raw, gml, "
-                   "boreholes, layers");
+                   "boreholes, layers")->check(CLI::IsMember(formatNames()));
     app.add_option("--coords", a->coords, "voxel coordinates give cell centres or corners")
         ->check(CLI::IsMember({"centre", "center", "corner"}));
     app.add_option("--legend", a->legend, "legend CSV code,name[,r,g,b] naming the materials")

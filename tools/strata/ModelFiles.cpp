@@ -44,10 +44,21 @@ const char* formatName(FileFormat format) {
     return "?";
 }
 
+namespace {
+constexpr FileFormat kFormats[] = {FileFormat::StackNetcdf, FileFormat::VoxelNetcdf,
+                                   FileFormat::RawVoxels,   FileFormat::Vtu,
+                                   FileFormat::Gml,         FileFormat::Boreholes,
+                                   FileFormat::LayerModel};
+} // namespace
+
+std::vector<std::string> formatNames() {
+    std::vector<std::string> names;
+    for (auto f : kFormats) names.push_back(formatName(f));
+    return names;
+}
+
 FileFormat parseFormat(const std::string& name) {
-    for (auto f : {FileFormat::StackNetcdf, FileFormat::VoxelNetcdf, FileFormat::RawVoxels,
-                   FileFormat::Vtu, FileFormat::Gml, FileFormat::Boreholes,
-                   FileFormat::LayerModel})
+    for (auto f : kFormats)
         if (name == formatName(f)) return f;
     throw ValueError("--format '" + name +
                      "' is not one of stacks, voxels, raw, vtu, gml, boreholes, layers");

@@ -25,6 +25,8 @@ enum class FileFormat {
 
 /// The --format name of a format.
 const char* formatName(FileFormat format);
+/// Every --format name, for the options' validators: an unknown name is a usage error.
+std::vector<std::string> formatNames();
 /// Parse a --format value (throws ValueError listing the accepted names).
 FileFormat parseFormat(const std::string& name);
 /// Format of an existing input file: from --format if given, else the extension and, for

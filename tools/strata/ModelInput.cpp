@@ -9,7 +9,8 @@ void declareModelInput(CLI::App& app, ModelInputArgs& a) {
                                     "layer-model NetCDF)")
         ->required()->check(CLI::ExistingFile);
     app.add_option("--input-format", a.inputFormat, "input format: stacks, voxels, raw, gml, "
-                                                    "layers");
+                                                    "layers")
+        ->check(CLI::IsMember(formatNames())); // an unknown name is a usage error (exit 2)
     app.add_option("--var", a.variable, "categorical variable of a voxel NetCDF input");
     app.add_option("--legend", a.legend, "legend CSV for a voxel input")->check(CLI::ExistingFile);
     app.add_flag("-q,--quiet", a.quiet, "no progress display");

@@ -18,4 +18,8 @@ std::string trimBlanks(std::string_view text);
 /// "nan", "inf"), independent of the locale: for messages and text formats.
 std::string shortestDecimal(double value);
 
+/// The shortest decimal form that reads back as exactly the float `value` ("0.3" for 0.3f,
+/// not the digits of its double widening): for stored heights in messages.
+std::string shortestDecimal(float value);
+
 } // namespace strata
