@@ -5,10 +5,10 @@
 #include "io/borehole/BoreholeReaders.hpp"
 #include "io/borehole/TextTable.hpp"
 
+#include "strata/util/CsvReader.hpp"
 #include "strata/util/Error.hpp"
 
 #include <cmath>
-#include <fstream>
 
 namespace strata::io {
 
@@ -34,33 +34,22 @@ BoreholeFormat detectBoreholeFormat(const std::filesystem::path& path) {
         throw IoError(path.string() + ": no such file");
     if (std::filesystem::is_directory(path, ec))
         throw IoError(path.string() + ": is a directory, expected a borehole file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw IoError(path.string() + ": cannot open the file");
-    std::string head(kSniffBytes, '\0');
-    in.read(head.data(), std::streamsize(head.size()));
-    head.resize(std::size_t(in.gcount()));
-    if (head.starts_with("\xEF\xBB\xBF"))
-        head.erase(0, 3);
-    std::size_t pos = 0;
-    while (pos < head.size()) {
-        std::size_t end = head.find('\n', pos);
-        std::string line = head.substr(pos, end == std::string::npos ? end : end - pos);
-        pos = end == std::string::npos ? head.size() : end + 1;
-        if (!line.empty() && line.back() == '\r')
-            line.pop_back();
-        if (detail::trim(line).empty())
-            continue;
-        // Only the first field of the first non-blank line decides; a broken quote there is
-        // not an AGS descriptor, so the file is left to the CSV reader to report.
-        std::string first = detail::trim(line.substr(0, line.find(',')));
-        if (first.size() >= 2 && first.front() == '"' && first.back() == '"')
-            first = first.substr(1, first.size() - 2);
-        if (first == "GROUP")
+    // Only the first field of the first record decides; a broken quote or a first record
+    // longer than the sniff is not an AGS descriptor, so the file is left to the CSV reader
+    // to report.
+    CsvReaderOptions options;
+    options.delimiter = ',';
+    options.maxRecordBytes = kSniffBytes;
+    try {
+        CsvReader reader(path, options);
+        CsvRecord first;
+        if (!reader.next(first))
+            return BoreholeFormat::Csv;
+        if (first.fields.front() == "GROUP")
             return BoreholeFormat::Ags4;
-        if (first.starts_with("**"))
+        if (first.fields.front().starts_with("**"))
             return BoreholeFormat::Ags3;
-        return BoreholeFormat::Csv;
+    } catch (const ParseError&) {
     }
     return BoreholeFormat::Csv;
 }

@@ -13,6 +13,8 @@
 /// - overlapping intervals within one hole are a ParseError naming the file and line, the
 ///   hole and both depth ranges;
 /// - two holes at the same position are not an error here (the builder has a rule for them);
+/// - a CSV hole whose x and y are both empty is left out with a MissingPosition note, one with
+///   an empty ground level with a MissingGroundLevel note (unless keepMissingGroundLevel);
 /// - `units` maps every non-empty unit code used by an interval to Material{name, code}.
 /// Only vertical holes are supported: inclination / dip columns (CSV) or HOLE_INCL /
 /// HORN_INCL (AGS) that say otherwise are rejected. Errors are ParseError "<file>:<line>:
@@ -50,16 +52,21 @@ enum class AgsUnitSource {
 
 /// CSV column names; an empty field means "try the defaults listed". Names match ignoring
 /// case and surrounding blanks, with inner blanks and '-' read as '_' ("Hole ID" = hole_id).
-/// A name given here must exist in the header.
+/// A name given here must exist in the header. On the command line each is
+/// `--columns KEY=NAME` with KEY the member name (id, x, ..., unitName). A default never takes
+/// a column another role already took. CSV files are read by strata/util/CsvReader.hpp
+/// (RFC 4180 quotes, CRLF, BOM, ',' ';' or tab, decimal commas with ';').
 struct BoreholeCsvColumns {
-    /// Hole id; defaults id, hole_id, holeid, loca_id, borehole, borehole_id, bh_id, hole.
+    /// Hole id; defaults id, hole_id, holeid, loca_id, borehole, borehole_id, bh_id, hole, nr,
+    /// then name (only in a table with a unit column, or a collars-only table).
     std::string id;
     /// Collar x (SRS units); defaults x, easting, east, easting_m, loca_nate, hole_nate.
     std::string x;
     /// Collar y (SRS units); defaults y, northing, north, northing_m, loca_natn, hole_natn.
     std::string y;
-    /// Collar elevation; defaults z, elevation, elev, elevation_m, ground_level,
-    /// ground_level_m, collar_z, gl, rl, loca_gl, hole_gl.
+    /// Collar elevation (ground level); defaults z, elevation, elev, elevation_m,
+    /// ground_level, ground_level_m, surface, altitude, maaiveld, collar_z, gl, rl, loca_gl,
+    /// hole_gl. An empty value: see BoreholeReadOptions::keepMissingGroundLevel.
     std::string z;
     /// Collar latitude, degrees (used when there is no x/y column); defaults lat, latitude.
     std::string lat;
@@ -70,11 +77,14 @@ struct BoreholeCsvColumns {
     /// Interval top depth below the collar; defaults from, top, top_depth, top_depth_m,
     /// depth_from, from_m, geol_top.
     std::string from;
-    /// Interval base depth below the collar; defaults to, base, bottom, base_depth,
-    /// base_depth_m, depth_to, to_m, geol_base.
+    /// Interval base depth below the collar; defaults to, bottom, base, base_depth,
+    /// base_depth_m, depth_to, to_m, geol_base (so top+bottom and top+base are pairs).
     std::string to;
-    /// Unit code; defaults lithology, unit, legend_code, geology, lith, geol_leg, formation,
-    /// code.
+    /// Unit code. Defaults, best first (header order on a tie): stratigraphic strat*,
+    /// formation*, unit, unit_code; geological geol*; lithological lith*, legend_code; then
+    /// code (names ending _name, _desc, _top, _base, _depth, _colour... are never codes).
+    /// With several candidates the best is taken and a ReadNoteKind::ColumnChoice note says
+    /// which.
     std::string unit;
     /// Unit name; defaults legend_name, unit_name, lithology_name, geology_name, name.
     std::string unitName;
