@@ -95,7 +95,8 @@ VoxelVolume toVoxels(const StackGrid& grid, const VoxelSpec& spec) {
         double layers = std::ceil(double(grid.maxTop()) / spec.dz - 1e-9);
         if (layers > double(UINT32_MAX))
             throw ValueError("the model is " + shortestDecimal(grid.maxTop()) +
-                             " m high: too many voxel layers of " + shortestDecimal(spec.dz) + " m");
+                             " m high: too many voxel layers of " + shortestDecimal(spec.dz) +
+                             " m");
         nz = std::max<std::uint32_t>(1, std::uint32_t(layers));
     }
     auto labels = materialLabels(grid.materials(), spec.type, spec.nodata);

@@ -184,9 +184,7 @@ bool CsvReader::readRecord(CsvRecord& r) {
     }
 }
 
-std::string CsvReader::where(std::size_t line) const {
-    return m_name + ":" + std::to_string(line);
-}
+std::string CsvReader::where(std::size_t line) const { return m_name + ":" + std::to_string(line); }
 
 std::string CsvReader::where(std::size_t line, std::size_t column) const {
     return where(line) + ":" + std::to_string(column);

@@ -14,9 +14,9 @@
 #include <string>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    static const std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                              ("strata_ags_fuzz_" + std::to_string(getpid()) +
-                                               ".ags");
+    static const std::filesystem::path path =
+        std::filesystem::temp_directory_path() /
+        ("strata_ags_fuzz_" + std::to_string(getpid()) + ".ags");
     {
         std::ofstream out(path, std::ios::binary | std::ios::trunc);
         out.write(reinterpret_cast<const char*>(data), std::streamsize(size));

@@ -26,9 +26,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 __builtin_trap(); // every field has a position
     } catch (const strata::Error&) {
     }
-    static const std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                              ("strata_csv_fuzz_" + std::to_string(getpid()) +
-                                               ".csv");
+    static const std::filesystem::path path =
+        std::filesystem::temp_directory_path() /
+        ("strata_csv_fuzz_" + std::to_string(getpid()) + ".csv");
     {
         std::ofstream out(path, std::ios::binary | std::ios::trunc);
         out << bytes;

@@ -114,9 +114,7 @@ TEST(CsvReaderTest, recordBoundStopsARunawayQuoteEarly) {
 
 TEST(CsvReaderTest, streamsAFileAndNamesItInErrors) {
     auto path = std::filesystem::temp_directory_path() / "strata_csvreader_test.csv";
-    {
-        std::ofstream(path, std::ios::binary) << "x,y\r\n1,\"2\r\n";
-    }
+    { std::ofstream(path, std::ios::binary) << "x,y\r\n1,\"2\r\n"; }
     CsvReader reader(path);
     CsvRecord r;
     ASSERT_TRUE(reader.next(r));

@@ -17,8 +17,8 @@ std::string keyList(const std::vector<std::string>& keys) {
 
 ColumnMap parseColumnsOption(const std::string& text, const std::vector<std::string>& allowedKeys,
                              const std::string& option) {
-    const std::string expected = "; expected KEY=NAME[,KEY=NAME...] with KEY one of " +
-                                 keyList(allowedKeys);
+    const std::string expected =
+        "; expected KEY=NAME[,KEY=NAME...] with KEY one of " + keyList(allowedKeys);
     ColumnMap out;
     std::size_t begin = 0;
     for (;;) {
@@ -36,8 +36,8 @@ ColumnMap parseColumnsOption(const std::string& text, const std::vector<std::str
         if (!allowed)
             throw CLI::ValidationError(option, "unknown key '" + key + "'" + expected);
         if (name.empty())
-            throw CLI::ValidationError(option, "key '" + key + "' has an empty column name" +
-                                                   expected);
+            throw CLI::ValidationError(option,
+                                       "key '" + key + "' has an empty column name" + expected);
         if (!out.emplace(*allowed, name).second)
             throw CLI::ValidationError(option, "key '" + key + "' is given twice" + expected);
         if (end == text.size())
@@ -48,8 +48,8 @@ ColumnMap parseColumnsOption(const std::string& text, const std::vector<std::str
 
 CLI::Option* addColumnsOption(CLI::App& app, ColumnMap& out, std::vector<std::string> allowedKeys,
                               const std::string& help, const std::string& option) {
-    const std::string description = help + " (KEY=NAME[,KEY=NAME...], KEY one of " +
-                                    keyList(allowedKeys) + ")";
+    const std::string description =
+        help + " (KEY=NAME[,KEY=NAME...], KEY one of " + keyList(allowedKeys) + ")";
     return app
         .add_option_function<std::string>(
             option,

@@ -27,11 +27,11 @@ namespace strata {
 
 /// One record (row) of a delimited file.
 struct CsvRecord {
-    std::size_t line = 0;              ///< 1-based line of the record's first character
-    std::vector<std::string> fields;   ///< the fields, unquoted; unquoted ones trimmed
-    std::vector<std::size_t> lines;    ///< 1-based line of each field's first character
-    std::vector<std::size_t> columns;  ///< 1-based byte column of each field's first character
-    std::vector<bool> quoted;          ///< true for a field written in double quotes
+    std::size_t line = 0;             ///< 1-based line of the record's first character
+    std::vector<std::string> fields;  ///< the fields, unquoted; unquoted ones trimmed
+    std::vector<std::size_t> lines;   ///< 1-based line of each field's first character
+    std::vector<std::size_t> columns; ///< 1-based byte column of each field's first character
+    std::vector<bool> quoted;         ///< true for a field written in double quotes
 };
 
 /// How a CsvReader splits its input.

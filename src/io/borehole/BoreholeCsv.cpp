@@ -23,9 +23,9 @@ namespace {
 
 /// One data row of a CSV table.
 struct CsvRow {
-    std::size_t line = 0;              // first line of the record
-    std::vector<std::string> fields;   // one per header column
-    std::vector<std::size_t> columns;  // byte column of each field (1-based; 0 = missing)
+    std::size_t line = 0;             // first line of the record
+    std::vector<std::string> fields;  // one per header column
+    std::vector<std::size_t> columns; // byte column of each field (1-based; 0 = missing)
 };
 
 /// A CSV file as header and rows, blank rows dropped.
@@ -152,12 +152,11 @@ struct TableColumns {
 /// geology_code, lith, lithology, ...
 std::optional<int> unitRank(const std::string& header) {
     const std::string n = normalName(header);
-    for (const char* suffix : {"_name", "_desc", "_description", "_top", "_base", "_bottom",
-                               "_bot", "_depth", "_from", "_to", "_colour", "_color"})
+    for (const char* suffix : {"_name", "_desc", "_description", "_top", "_base", "_bottom", "_bot",
+                               "_depth", "_from", "_to", "_colour", "_color"})
         if (n.ends_with(suffix))
             return std::nullopt; // names, depths and colours of units are not their codes
-    if (n.starts_with("strat") || n.starts_with("formation") || n == "unit" ||
-        n == "unit_code")
+    if (n.starts_with("strat") || n.starts_with("formation") || n == "unit" || n == "unit_code")
         return 0;
     if (n.starts_with("geol"))
         return 1;
@@ -201,11 +200,10 @@ std::optional<std::size_t> unitColumn(const CsvTable& t, ColumnFinder& f,
 
 /// The hole id column. `name` is a hole name only where it cannot be a unit name: in a
 /// table with a unit column, or in a table of collars only.
-std::size_t idColumn(ColumnFinder& f, const BoreholeCsvColumns& c,
-                     bool hasUnit, bool hasDepths) {
-    auto id = f.column(c.id, "id",
-                       {"id", "hole_id", "holeid", "loca_id", "borehole", "borehole_id",
-                        "bh_id", "hole", "nr"});
+std::size_t idColumn(ColumnFinder& f, const BoreholeCsvColumns& c, bool hasUnit, bool hasDepths) {
+    auto id = f.column(
+        c.id, "id",
+        {"id", "hole_id", "holeid", "loca_id", "borehole", "borehole_id", "bh_id", "hole", "nr"});
     if (!id && (hasUnit || !hasDepths))
         id = f.column("", "id", {"name"});
     return f.required(id, "hole id", "id");
@@ -213,8 +211,7 @@ std::size_t idColumn(ColumnFinder& f, const BoreholeCsvColumns& c,
 
 std::optional<CollarColumns> collarColumns(ColumnFinder& f, const BoreholeCsvColumns& c) {
     auto x = f.column(c.x, "x", {"x", "easting", "east", "easting_m", "loca_nate", "hole_nate"});
-    auto y =
-        f.column(c.y, "y", {"y", "northing", "north", "northing_m", "loca_natn", "hole_natn"});
+    auto y = f.column(c.y, "y", {"y", "northing", "north", "northing_m", "loca_natn", "hole_natn"});
     auto lat = f.column(c.lat, "lat", {"lat", "latitude"});
     auto lon = f.column(c.lon, "lon", {"lon", "long", "longitude", "lng"});
     CollarColumns out;
@@ -224,11 +221,11 @@ std::optional<CollarColumns> collarColumns(ColumnFinder& f, const BoreholeCsvCol
         out.x = *lon, out.y = *lat, out.geographic = true;
     else
         return std::nullopt;
-    out.z = f.required(f.column(c.z, "z",
-                                {"z", "elevation", "elev", "elevation_m", "ground_level",
-                                 "ground_level_m", "surface", "altitude", "maaiveld", "collar_z",
-                                 "gl", "rl", "loca_gl", "hole_gl"}),
-                       "collar elevation (ground level)", "z");
+    out.z = f.required(
+        f.column(c.z, "z",
+                 {"z", "elevation", "elev", "elevation_m", "ground_level", "ground_level_m",
+                  "surface", "altitude", "maaiveld", "collar_z", "gl", "rl", "loca_gl", "hole_gl"}),
+        "collar elevation (ground level)", "z");
     out.srs = f.column(c.srs, "srs", {"srs", "crs", "epsg"});
     out.inclination = f.column(c.inclination, "inclination", {"inclination", "incl", "inc"});
     out.dip = f.column(c.dip, "dip", {"dip"});
@@ -245,9 +242,9 @@ TableColumns findColumns(const CsvTable& t, const BoreholeCsvColumns& c, bool co
     TableColumns out;
     std::optional<std::size_t> from, to, unit;
     if (intervals) {
-        from = f.column(c.from, "from",
-                        {"from", "top", "top_depth", "top_depth_m", "depth_from", "from_m",
-                         "geol_top"});
+        from = f.column(
+            c.from, "from",
+            {"from", "top", "top_depth", "top_depth_m", "depth_from", "from_m", "geol_top"});
         to = f.column(c.to, "to",
                       {"to", "bottom", "base", "base_depth", "base_depth_m", "depth_to", "to_m",
                        "geol_base"});
@@ -261,7 +258,8 @@ TableColumns findColumns(const CsvTable& t, const BoreholeCsvColumns& c, bool co
     if (collar && !cc)
         throw ParseError(t.where(t.headerLine) +
                          ": no collar position columns (x/y, easting/northing or lat/lon); "
-                         "name them with " + optionName("x") + " and --columns y=NAME" +
+                         "name them with " +
+                         optionName("x") + " and --columns y=NAME" +
                          (intervals ? ", or give a collars file too" : "") + "; " +
                          t.listColumns());
     out.id = idColumn(f, c, unit.has_value(), hasDepths);
@@ -271,7 +269,8 @@ TableColumns findColumns(const CsvTable& t, const BoreholeCsvColumns& c, bool co
     if (!hasDepths)
         throw ParseError(t.where(t.headerLine) +
                          ": no interval depth columns (from/to, top/bottom, top/base, ...); "
-                         "name them with " + optionName("from") + " and --columns to=NAME" +
+                         "name them with " +
+                         optionName("from") + " and --columns to=NAME" +
                          (collar ? ", or give an intervals file too" : "") + "; " +
                          t.listColumns());
     IntervalColumns ic;

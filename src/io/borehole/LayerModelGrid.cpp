@@ -49,8 +49,8 @@ AxisFit fitAxis(const NetcdfFile& file, int dim, Role role, bool compressed) {
     AxisFit a;
     a.length = file.dimLength(dim);
     if (a.length == 0 || a.length > UINT32_MAX)
-        throw ParseError(file.name().string() + ": coordinate variable '" + dimName + "': " +
-                         std::to_string(a.length) + " cells; expected 1 to 2^32 - 1");
+        throw ParseError(file.name().string() + ": coordinate variable '" + dimName +
+                         "': " + std::to_string(a.length) + " cells; expected 1 to 2^32 - 1");
     CfAxisRules rules;
     rules.compressed = compressed;
     rules.globalCellSize = role == Role::X ? "delr" : "delc"; // MODFLOW column / row widths

@@ -103,8 +103,9 @@ CfAxisFit fitSingle(const NetcdfFile& file, int var, const std::string& where, d
         if (auto g = file.numberAttribute(NC_GLOBAL, rules.globalCellSize); g && !g->empty())
             size = std::fabs(g->front());
     if (!size)
-        throw ParseError(where + " has a single value, so its cell size is unknown; add a "
-                                 "'resolution' attribute or a 'bounds' variable to it" +
+        throw ParseError(where +
+                         " has a single value, so its cell size is unknown; add a "
+                         "'resolution' attribute or a 'bounds' variable to it" +
                          (rules.globalCellSize
                               ? std::string(" (or the global ") + rules.globalCellSize + ")"
                               : std::string()));
@@ -116,8 +117,8 @@ CfAxisFit fitSingle(const NetcdfFile& file, int var, const std::string& where, d
 
 } // namespace
 
-CfAxisFit fitCfAxis(const NetcdfFile& file, int var, const std::string& name,
-                    std::vector<double> v, const CfAxisRules& rules) {
+CfAxisFit fitCfAxis(const NetcdfFile& file, int var, const std::string& name, std::vector<double> v,
+                    const CfAxisRules& rules) {
     const std::string where = file.name().string() + ": coordinate variable '" + name + "'";
     // CF: a vertical axis with positive = "down" holds depths; heights are their negation.
     double sign = 1.0;
@@ -147,16 +148,16 @@ CfAxisFit fitCfAxis(const NetcdfFile& file, int var, const std::string& name,
     // origins in float, printed decimals in double), whichever is larger: none of them is a
     // real irregularity. Each value is
     // compared with the straight line through the ends, so rounding never accumulates.
-    const double tol = std::max({1e-6 * std::fabs(step),
-                                 4.0 * storageEpsilon(file.varType(var)) * maxAbs,
-                                 1e-12 * maxAbs});
+    const double tol = std::max(
+        {1e-6 * std::fabs(step), 4.0 * storageEpsilon(file.varType(var)) * maxAbs, 1e-12 * maxAbs});
     for (std::size_t i = 1; i + 1 < n; ++i) {
         const double expected = v[0] + double(i) * step;
         if (std::fabs(v[i] - expected) > tol)
             throw ParseError(where + " has irregular spacing at index " + std::to_string(i) +
-                             ": value " + shortestDecimal(sign * v[i]) + " but a regular axis has " +
-                             shortestDecimal(sign * expected) + " (tolerance " +
-                             shortestDecimal(tol) + "); only regular grids are read");
+                             ": value " + shortestDecimal(sign * v[i]) +
+                             " but a regular axis has " + shortestDecimal(sign * expected) +
+                             " (tolerance " + shortestDecimal(tol) +
+                             "); only regular grids are read");
     }
     // A declared resolution that agrees with the coordinates is exact where the mean step
     // carries the rounding of large coordinates (1e7 m origins with 0.1 m cells).

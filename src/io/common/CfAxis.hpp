@@ -33,7 +33,7 @@ struct CfAxisFit {
 
 /// How to read the values of an axis.
 struct CfAxisRules {
-    bool centres = true; ///< values are cell centres (else lower cell edges)
+    bool centres = true;     ///< values are cell centres (else lower cell edges)
     bool compressed = false; ///< the file is NetCDF-4 (for the size limits of a bounds read)
     /// A global attribute giving the cell size of a one-cell axis when the variable has no
     /// bounds or resolution (MODFLOW delr along x, delc along y); nullptr for none.
@@ -42,9 +42,10 @@ struct CfAxisRules {
 
 /// Fit the values of coordinate variable `var` (named `name`): finite, strictly monotonic
 /// and regular (every value within max(1e-6 cell, 4 rounding units of the storage type,
-/// 1e-12 relative) of the straight line through the first and last value); positive = "down" values are depths and are negated. A one-cell axis takes its
-/// size from its bounds variable, else its `resolution` attribute (number or text such as
-/// "100 m"), else `rules.globalCellSize`. ParseError "<file>: coordinate variable '<name>'
+/// 1e-12 relative) of the straight line through the first and last value); positive = "down" values
+/// are depths and are negated. A one-cell axis takes its size from its bounds variable, else its
+/// `resolution` attribute (number or text such as "100 m"), else `rules.globalCellSize`. ParseError
+/// "<file>: coordinate variable '<name>'
 /// ..." otherwise.
 CfAxisFit fitCfAxis(const NetcdfFile& file, int var, const std::string& name,
                     std::vector<double> values, const CfAxisRules& rules);

@@ -30,16 +30,17 @@ const std::string kAgs4 = "\"GROUP\",\"LOCA\"\r\n"
                           "becoming firm\",\"202\"\r\n"
                           "\"DATA\",\"BH1\",\"1.00\",\"3.00\",\"SAND\",\"430\"\r\n";
 
-const std::string kAgs3 = "\"**HOLE\"\r\n"
-                          "\"*HOLE_ID\",\"*HOLE_NATE\",\"*HOLE_NATN\",\"*HOLE_GL\"\r\n"
-                          "\"<UNITS>\",\"m\",\"m\",\"m\"\r\n"
-                          "\"BH1\",\"100.00\",\"200.00\",\"5.00\"\r\n"
-                          "\r\n"
-                          "\"**GEOL\"\r\n"
-                          "\"*HOLE_ID\",\"*GEOL_TOP\",\"*GEOL_BASE\",\"*GEOL_DESC\",\"*GEOL_LEG\"\r\n"
-                          "\"<UNITS>\",\"m\",\"m\",\"\",\"\"\r\n"
-                          "\"BH1\",\"0.00\",\"1.00\",\"Soft CLAY,\nbecoming firm\",\"202\"\r\n"
-                          "\"BH1\",\"1.00\",\"3.00\",\"SAND\",\"430\"\r\n";
+const std::string kAgs3 =
+    "\"**HOLE\"\r\n"
+    "\"*HOLE_ID\",\"*HOLE_NATE\",\"*HOLE_NATN\",\"*HOLE_GL\"\r\n"
+    "\"<UNITS>\",\"m\",\"m\",\"m\"\r\n"
+    "\"BH1\",\"100.00\",\"200.00\",\"5.00\"\r\n"
+    "\r\n"
+    "\"**GEOL\"\r\n"
+    "\"*HOLE_ID\",\"*GEOL_TOP\",\"*GEOL_BASE\",\"*GEOL_DESC\",\"*GEOL_LEG\"\r\n"
+    "\"<UNITS>\",\"m\",\"m\",\"\",\"\"\r\n"
+    "\"BH1\",\"0.00\",\"1.00\",\"Soft CLAY,\nbecoming firm\",\"202\"\r\n"
+    "\"BH1\",\"1.00\",\"3.00\",\"SAND\",\"430\"\r\n";
 
 TEST(AgsRecord, Ags4RowWithALineBreakInQuotesIsOneRow) {
     test::TempDir dir("ags4_multiline");

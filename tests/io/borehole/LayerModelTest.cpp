@@ -48,7 +48,8 @@ std::vector<double> readDoubles(int nc, const char* name, std::size_t count) {
 TEST(LayerModel, RealNlmodFileStacksAreTheNonZeroUnitsTopDown) {
     const auto path = regisDir() / "small_model.nc";
     if (!std::filesystem::exists(path))
-        FAIL() << "the real test data (shared/data/real beside the checkout) is missing: expected " << regisDir();
+        FAIL() << "the real test data (shared/data/real beside the checkout) is missing: expected "
+               << regisDir();
     auto g = readLayerModel(path);
     EXPECT_EQ(g.grid().nx, 3u);
     EXPECT_EQ(g.grid().ny, 2u);
@@ -103,7 +104,8 @@ TEST(LayerModel, RealNlmodFileStacksAreTheNonZeroUnitsTopDown) {
 TEST(LayerModel, RealFileNamedThroughTheRegisAndGeotopTables) {
     const auto path = regisDir() / "small_model.nc";
     if (!std::filesystem::exists(path))
-        FAIL() << "the real test data (shared/data/real beside the checkout) is missing: expected " << regisDir();
+        FAIL() << "the real test data (shared/data/real beside the checkout) is missing: expected "
+               << regisDir();
     LayerModelReadOptions o;
     o.legendCsvs = {regisDir() / "regis_ii_unit_names.csv", regisDir() / "REF_GTP_STR_UNIT.csv"};
     o.srs = "EPSG:28992";

@@ -83,14 +83,20 @@ TEST(CfAxis, VoxelAndLayerModelReadersAcceptTheSameAxes) {
         {"regular", {100, 200, 300}},
         {"descending", {300, 200, 100}},
         {"float rounding at a large origin", rounded, NC_FLOAT},
-        {"one cell, resolution", {150}, NC_DOUBLE,
+        {"one cell, resolution",
+         {150},
+         NC_DOUBLE,
          [](int nc, int v) {
              const double r = 100;
              must(nc_put_att_double(nc, v, "resolution", NC_DOUBLE, 1, &r));
          }},
-        {"one cell, resolution as text", {150}, NC_DOUBLE,
+        {"one cell, resolution as text",
+         {150},
+         NC_DOUBLE,
          [](int nc, int v) { text(nc, v, "resolution", "100 m"); }},
-        {"one cell, bounds", {150}, NC_DOUBLE,
+        {"one cell, bounds",
+         {150},
+         NC_DOUBLE,
          [](int nc, int v) {
              int dn = -1, dx = 3, d[2], vb = -1;
              must(nc_def_dim(nc, "nv", 2, &dn));
@@ -102,7 +108,9 @@ TEST(CfAxis, VoxelAndLayerModelReadersAcceptTheSameAxes) {
              must(nc_put_var_double(nc, vb, b));
              must(nc_redef(nc));
          }},
-        {"one cell, global delr", {150}, NC_DOUBLE,
+        {"one cell, global delr",
+         {150},
+         NC_DOUBLE,
          [](int nc, int) {
              const double r = 100;
              must(nc_put_att_double(nc, NC_GLOBAL, "delr", NC_DOUBLE, 1, &r));
