@@ -253,6 +253,8 @@ TableColumns findColumns(const CsvTable& t, const BoreholeCsvColumns& c, bool co
     std::optional<CollarColumns> cc;
     if (collar)
         cc = collarColumns(f, c);
+    if (!c.id.empty())
+        f.column(c.id, "id", {}); // a named id column is never a unit default
     if (intervals && hasDepths)
         unit = unitColumn(t, f, c, out.unitChoice);
     if (collar && !cc)
