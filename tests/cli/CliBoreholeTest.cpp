@@ -211,3 +211,33 @@ TEST(CliBoreholeTest, demGivesTheTopSurfaceAwayFromTheHoles) {
     ASSERT_TRUE(a && a->size() > 0);
     EXPECT_NEAR(g.zBase() + a->top[a->size() - 1], 5.0, 1e-3);
 }
+
+// The strat-column file goes through the shared CSV reader: a BOM, CRLF, blank lines, '#'
+// comments and extra columns (a name after the code) read like a plain one-code-a-line file.
+TEST(CliBoreholeTest, stratColumnFileReadsLikeCsv) {
+    TempDir dir("cli_strat_column");
+    const auto samples = sourceDir() / "samples" / "boreholes";
+    const std::string units[] = {"AAOP", "NAWO", "NAWA", "NASC", "NAZA2",
+                                 "NIHO", "BXWI", "KR",   "OEC"};
+    std::string plain, crlf = "\xEF\xBB\xBF# unit,name\r\n\r\n";
+    for (const auto& u : units) {
+        plain += u + "\n";
+        crlf += u + ",\"the " + u + " unit, as named\"\r\n";
+    }
+    writeFile(dir / "plain.txt", plain);
+    writeFile(dir / "crlf.csv", crlf);
+    auto run = [&](const char* column, const char* out) {
+        return strataCli("convert -q " + q(samples / "collars.csv") + " " + q(dir / out) +
+                         " --intervals " + q(samples / "intervals.csv") + " --cell 400" +
+                         " --strat-column " + q(dir / column));
+    };
+    auto a = run("plain.txt", "a.nc");
+    ASSERT_EQ(a.exitCode, 0) << a.err;
+    auto b = run("crlf.csv", "b.nc");
+    ASSERT_EQ(b.exitCode, 0) << b.err;
+    EXPECT_EQ(io::readStackNetcdf(dir / "a.nc"), io::readStackNetcdf(dir / "b.nc"));
+    writeFile(dir / "empty.csv", "# nothing\r\n\r\n");
+    auto e = run("empty.csv", "e.nc");
+    EXPECT_EQ(e.exitCode, 1);
+    EXPECT_NE(e.err.find("lists no unit"), std::string::npos) << e.err;
+}
