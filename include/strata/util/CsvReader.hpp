@@ -36,7 +36,9 @@ struct CsvRecord {
 
 /// How a CsvReader splits its input.
 struct CsvReaderOptions {
-    char delimiter = '\0'; ///< ',', ';' or '\t'; '\0' = detect from the first non-blank line
+    /// The separator (usually ',', ';' or '\t'; any byte but '"', CR and LF); '\0' = detect
+    /// ',', ';' or '\t' from the first non-blank line.
+    char delimiter = '\0';
     /// Longest record accepted (bytes); a longer one is a ParseError at its start, or at the
     /// opening quote of the field that runs on.
     std::size_t maxRecordBytes = std::size_t(1) << 20;
