@@ -394,11 +394,12 @@ class LeftOut {
     /// True if the hole of `row` can be kept; else notes why it is left out (once).
     bool keep(const CollarRow& row, const CsvTable& t, const CollarColumns& c,
               BoreholeCollector& out) {
+        const auto& b = row.hole;
+        if (m_ids.contains(b.id))
+            return false; // the hole's first row decided, later rows follow it
         if (row.position && row.groundLevel)
             return true;
-        const auto& b = row.hole;
-        if (!m_ids.insert(b.id).second)
-            return false;
+        m_ids.insert(b.id);
         if (!row.position)
             out.note(field::ReadNoteKind::MissingPosition, b.id, b.source,
                      "borehole '" + b.id + "' has no position (" + t.header[c.x] + " and " +

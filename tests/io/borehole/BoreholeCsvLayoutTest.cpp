@@ -144,7 +144,8 @@ TEST(BoreholeCsvLayout, HoleWithoutPositionIsLeftOutWithANote) {
 TEST(BoreholeCsvLayout, HoleWithoutGroundLevelIsLeftOutOrKept) {
     test::TempDir dir("bhcsv_nogl");
     auto path = dir / "logs.csv";
-    test::writeFile(path, "id,x,y,z,from,to,unit\nA,1,2,3,0,1,c\nB,5,6,,0,1,c\nB,5,6,,1,2,d\n");
+    // B's second row gives a ground level: the hole stays out (its first row decided).
+    test::writeFile(path, "id,x,y,z,from,to,unit\nA,1,2,3,0,1,c\nB,5,6,,0,1,c\nB,5,6,4,1,2,d\n");
     auto set = readBoreholes(path);
     ASSERT_EQ(set.holes.size(), 1u);
     const auto* note = findNote(set, ReadNoteKind::MissingGroundLevel);
@@ -154,6 +155,7 @@ TEST(BoreholeCsvLayout, HoleWithoutGroundLevelIsLeftOutOrKept) {
 
     BoreholeReadOptions keep;
     keep.keepMissingGroundLevel = true;
+    test::writeFile(path, "id,x,y,z,from,to,unit\nA,1,2,3,0,1,c\nB,5,6,,0,1,c\nB,5,6,,1,2,d\n");
     set = readBoreholes(path, keep);
     ASSERT_EQ(set.holes.size(), 2u);
     EXPECT_TRUE(std::isnan(hole(set, "B").collarZ));
