@@ -300,7 +300,7 @@ Inclination readInclination(const std::string& text, double toleranceDeg) {
 
 /// The orientation of every hole that has one: AGS 4 HORN rows (one per section) or AGS 3
 /// HOLE_INCL / HOLE_ORNT (one straight hole). Placeholders are noted and dropped.
-using Orientations = std::map<std::string, std::vector<HoleSection>>;
+using Orientations = HoleSections;
 
 void addSection(Orientations& all, const std::string& hole, const std::string& inclText,
                 const std::string& azimuthText, double fromM, const char* heading,
@@ -326,15 +326,6 @@ void addSection(Orientations& all, const std::string& hole, const std::string& i
     }
     // A vertical section matters only between inclined ones, which give it its place.
     all[hole].push_back(s);
-}
-
-/// Holes whose every section is vertical need no desurvey.
-void dropVertical(Orientations& all) {
-    for (auto it = all.begin(); it != all.end();)
-        it = std::all_of(it->second.begin(), it->second.end(),
-                         [](const HoleSection& s) { return s.inclinationDeg == 90.0; })
-                 ? all.erase(it)
-                 : std::next(it);
 }
 
 Orientations readOrientations(const AgsFile& file, const AgsGroup* locations,
@@ -368,10 +359,6 @@ Orientations readOrientations(const AgsFile& file, const AgsGroup* locations,
                                (p + "INCL").c_str(), r.where(row.line), options, out);
             }
     }
-    for (auto& [hole, sections] : all)
-        std::stable_sort(sections.begin(), sections.end(),
-                         [](const auto& a, const auto& b) { return a.fromM < b.fromM; });
-    dropVertical(all);
     return all;
 }
 
@@ -527,22 +514,7 @@ field::BoreholeSet readAgs(const std::filesystem::path& path, BoreholeFormat for
     const auto orientations = readOrientations(file, &*locations, d, options, out);
     readLocations(file, *locations, d, options, logged, out);
     auto set = out.finish(legends, path.string() + " (group " + d.locationGroup + ")");
-    for (auto& hole : set.holes) {
-        auto o = orientations.find(hole.id);
-        if (o == orientations.end())
-            continue;
-        const auto& first = o->second.front();
-        desurvey(hole, o->second);
-        set.notes.push_back(
-            {field::ReadNoteKind::Desurveyed, hole.id, hole.source,
-             "borehole '" + hole.id + "' is inclined (" + fmt(first.inclinationDeg) +
-                 " degrees below horizontal" +
-                 (first.azimuthDeg ? ", azimuth " + fmt(*first.azimuthDeg) + " degrees"
-                                   : std::string(", azimuth unknown: moved down only")) +
-                 (o->second.size() > 1 ? ", " + std::to_string(o->second.size()) + " sections"
-                                       : std::string()) +
-                 "): desurveyed to true vertical depths, placed at half its logged length"});
-    }
+    desurveyHoles(set, orientations);
     std::size_t withStrata = 0;
     for (const auto& h : set.holes)
         withStrata += h.intervals.empty() ? 0 : 1;

@@ -9,22 +9,6 @@
 
 namespace strata::io::detail {
 
-void checkVertical(double valueDeg, Orientation kind, const char* column, double toleranceDeg,
-                   const std::string& holeId, const std::string& where) {
-    const double a = std::fabs(valueDeg);
-    const bool fromHorizontal = std::fabs(a - 90.0) <= toleranceDeg;
-    const bool fromVertical = kind == Orientation::Inclination && a <= toleranceDeg;
-    if (fromHorizontal || fromVertical)
-        return;
-    const char* vertical = kind == Orientation::Inclination
-                               ? "0 (from vertical) or +-90 (from horizontal)"
-                               : "+-90 (from horizontal)";
-    throw ParseError(where + ": borehole '" + holeId + "' is inclined (" + column + " = " +
-                     fmt(valueDeg) + " degrees); only vertical holes are supported (" + column +
-                     " " + vertical + ", within " + fmt(toleranceDeg) +
-                     " degrees): desurvey inclined holes into x, y, z first");
-}
-
 void BoreholeCollector::note(field::ReadNoteKind kind, const std::string& hole,
                              const std::string& source, const std::string& message) {
     if (m_strict && field::isRepair(kind))

@@ -21,17 +21,6 @@ inline constexpr double kMetresPerFoot = 0.3048;
 /// conversions leave rounding noise far below it.
 inline constexpr double kDepthTolM = 1e-6;
 
-/// How an orientation value measures the angle of a hole.
-enum class Orientation {
-    Inclination,    ///< 0 from vertical or +-90 from horizontal both mean vertical (CSV)
-    FromHorizontal, ///< dip / AGS HOLE_INCL, HORN_INCL: +-90 means vertical
-};
-
-/// Throw ParseError "<where>: borehole '<id>' is inclined ..." unless `valueDeg` says the
-/// hole is vertical within `toleranceDeg`.
-void checkVertical(double valueDeg, Orientation kind, const char* column, double toleranceDeg,
-                   const std::string& holeId, const std::string& where);
-
 /// Collects collars and intervals in any order and assembles a checked BoreholeSet.
 class BoreholeCollector {
   public:

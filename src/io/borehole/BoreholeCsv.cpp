@@ -5,6 +5,7 @@
 
 #include "io/borehole/BoreholeCollector.hpp"
 #include "io/borehole/BoreholeReaders.hpp"
+#include "io/borehole/Desurvey.hpp"
 #include "io/borehole/TextTable.hpp"
 
 #include "strata/util/CsvReader.hpp"
@@ -130,7 +131,7 @@ class ColumnFinder {
 struct CollarColumns {
     std::size_t x = 0, y = 0, z = 0;
     bool geographic = false; // x, y columns hold longitude, latitude
-    std::optional<std::size_t> srs, inclination, dip;
+    std::optional<std::size_t> srs, inclination, dip, azimuth;
 };
 
 /// Where the interval values of a table are.
@@ -229,7 +230,7 @@ std::optional<CollarColumns> collarColumns(ColumnFinder& f, const BoreholeCsvCol
     out.srs = f.column(c.srs, "srs", {"srs", "crs", "epsg"});
     out.inclination = f.column(c.inclination, "inclination", {"inclination", "incl", "inc"});
     out.dip = f.column(c.dip, "dip", {"dip"});
-    f.column(c.azimuth, "azimuth", {"azimuth", "azi", "bearing"}); // checked, unused
+    out.azimuth = f.column(c.azimuth, "azimuth", {"azimuth", "azi", "bearing"});
     return out;
 }
 
@@ -304,6 +305,9 @@ class RowReader {
         return *v;
     }
 
+    /// Whether numbers are read with a decimal comma (the table's separator is ';').
+    bool decimalComma() const { return m_decimalComma; }
+
     std::string id(const CsvRow& r, std::size_t c) const {
         std::string s = trim(r.fields[c]);
         if (s.empty())
@@ -350,7 +354,54 @@ struct CollarRow {
     field::Borehole hole;
     bool position = true;    // false: x and y (or lon and lat) both empty
     bool groundLevel = true; // false: z empty and not kept as NaN
+    std::optional<HoleSection> section; // an inclined hole's orientation
+    std::string badOrientation;         // why an orientation was taken as vertical
 };
+
+/// The orientation of a collar row: `dip` in degrees from horizontal (+-90 vertical);
+/// `inclination` 0 = vertical and +-90 = vertical (the from-horizontal convention, as a
+/// horizontal hole logs no strata), a negative value in (-90, 0) is below horizontal (the
+/// mining convention), a positive one in (0, 90) from vertical. Beyond 90 degrees, or text:
+/// a placeholder, taken as vertical with a note.
+void readOrientation(const CsvTable& t, const CsvRow& r, const CollarColumns& c,
+                     const BoreholeReadOptions& o, CollarRow& out) {
+    RowReader rd(t);
+    const auto& id = out.hole.id;
+    auto angle = [&](std::size_t col) -> std::optional<double> {
+        const std::string text = rd.text(r, col);
+        auto v = parseNumber(text, rd.decimalComma());
+        if (!v || std::fabs(*v) > 90.0) {
+            out.badOrientation = "borehole '" + id + "': " + t.header[col] + " = '" + text +
+                                 "' degrees is not a possible orientation of a logged hole "
+                                 "(more than 90, or a placeholder): taken as vertical";
+            return std::nullopt;
+        }
+        return *v;
+    };
+    std::optional<double> below; // degrees below horizontal
+    if (c.dip && !rd.text(r, *c.dip).empty()) {
+        if (auto v = angle(*c.dip)) {
+            if (*v == 0.0)
+                out.badOrientation = "borehole '" + id + "': " + t.header[*c.dip] +
+                                     " = 0 degrees (horizontal) cannot log strata: taken as "
+                                     "vertical";
+            else
+                below = std::fabs(*v);
+        }
+    } else if (c.inclination && !rd.text(r, *c.inclination).empty()) {
+        if (auto v = angle(*c.inclination))
+            below = *v < 0.0 ? -*v : std::fabs(*v) >= 90.0 - o.verticalToleranceDeg ? 90.0
+                                                                                  : 90.0 - *v;
+    }
+    if (!below || std::fabs(*below - 90.0) <= o.verticalToleranceDeg)
+        return;
+    HoleSection s;
+    s.inclinationDeg = *below;
+    if (c.azimuth)
+        if (auto az = parseNumber(rd.text(r, *c.azimuth), rd.decimalComma()))
+            s.azimuthDeg = *az;
+    out.section = s;
+}
 
 CollarRow readCollar(const CsvTable& t, const CsvRow& r, std::size_t idColumn,
                      const CollarColumns& c, const BoreholeReadOptions& o, SrsResolver& srs) {
@@ -377,15 +428,19 @@ CollarRow readCollar(const CsvTable& t, const CsvRow& r, std::size_t idColumn,
     if (c.geographic && !(b.x >= -180.0 && b.x <= 360.0))
         throw ValueError(b.source + ": borehole '" + b.id + "': longitude " + fmt(b.x) +
                          " degrees not in [-180, 360]");
-    if (c.inclination && !rd.text(r, *c.inclination).empty())
-        checkVertical(rd.number(r, *c.inclination, b.id), Orientation::Inclination,
-                      t.header[*c.inclination].c_str(), o.verticalToleranceDeg, b.id, b.source);
-    if (c.dip && !rd.text(r, *c.dip).empty())
-        checkVertical(rd.number(r, *c.dip, b.id), Orientation::FromHorizontal,
-                      t.header[*c.dip].c_str(), o.verticalToleranceDeg, b.id, b.source);
+    readOrientation(t, r, c, o, out);
     if (c.srs)
         srs.see(rd.text(r, *c.srs), b.source);
     return out;
+}
+
+/// Keep the orientation of a collar that is in the set: sections to desurvey, placeholders
+/// noted once.
+void keepOrientation(const CollarRow& c, HoleSections& sections, BoreholeCollector& out) {
+    if (!c.badOrientation.empty())
+        out.note(field::ReadNoteKind::BadOrientation, c.hole.id, c.hole.source, c.badOrientation);
+    if (c.section)
+        sections[c.hole.id].push_back(*c.section);
 }
 
 /// Holes left out for a missing position or ground level, each noted once.
@@ -455,6 +510,7 @@ field::BoreholeSet readCombinedCsv(const std::filesystem::path& path,
     if (!cols.unitChoice.empty())
         out.note(field::ReadNoteKind::ColumnChoice, "", t.where(t.headerLine), cols.unitChoice);
     LeftOut leftOut;
+    HoleSections sections;
     for (const auto& r : t.rows) {
         CollarRow c = readCollar(t, r, cols.id, *cols.collar, options, srs);
         const field::Borehole& b = c.hole;
@@ -466,6 +522,7 @@ field::BoreholeSet readCombinedCsv(const std::filesystem::path& path,
                                  ", " + fmt(b.y) + ", " + fmt(b.collarZ) +
                                  ") differs from the collar at " + first.source);
         } else if (leftOut.keep(c, t, *cols.collar, out)) {
+            keepOrientation(c, sections, out);
             out.addCollar(b);
         } else {
             continue;
@@ -474,7 +531,9 @@ field::BoreholeSet readCombinedCsv(const std::filesystem::path& path,
             out.addInterval(b.id, std::move(*v));
     }
     out.setSrs(srs.result(cols.collar->geographic));
-    return out.finish(readLegends(options.legendCsvs), path.string());
+    auto set = out.finish(readLegends(options.legendCsvs), path.string());
+    desurveyHoles(set, std::move(sections));
+    return set;
 }
 
 field::BoreholeSet readCsvPair(const std::filesystem::path& collarsPath,
@@ -485,10 +544,13 @@ field::BoreholeSet readCsvPair(const std::filesystem::path& collarsPath,
     SrsResolver srs(options.srs);
     BoreholeCollector out("", options);
     LeftOut leftOut;
+    HoleSections sections;
     for (const auto& r : ct.rows)
         if (CollarRow c = readCollar(ct, r, cc.id, *cc.collar, options, srs);
-            leftOut.keep(c, ct, *cc.collar, out))
+            leftOut.keep(c, ct, *cc.collar, out)) {
+            keepOrientation(c, sections, out);
             out.addCollar(std::move(c.hole));
+        }
     out.setSrs(srs.result(cc.collar->geographic));
 
     const CsvTable it = readTable(intervalsPath, options.delimiter);
@@ -503,7 +565,9 @@ field::BoreholeSet readCsvPair(const std::filesystem::path& collarsPath,
         if (auto v = readInterval(it, r, *ic.intervals, id, options, out))
             out.addInterval(id, std::move(*v));
     }
-    return out.finish(readLegends(options.legendCsvs), collarsPath.string());
+    auto set = out.finish(readLegends(options.legendCsvs), collarsPath.string());
+    desurveyHoles(set, std::move(sections));
+    return set;
 }
 
 } // namespace strata::io::detail

@@ -1,5 +1,7 @@
 #include "io/borehole/Desurvey.hpp"
 
+#include "strata/util/Text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -55,6 +57,33 @@ void desurvey(field::Borehole& hole, const std::vector<HoleSection>& sections) {
     const auto centre = pointAlong(sections, 0.5 * deepest);
     hole.x += centre.dxM;
     hole.y += centre.dyM;
+}
+
+void desurveyHoles(field::BoreholeSet& set, HoleSections sections) {
+    for (auto& hole : set.holes) {
+        auto o = sections.find(hole.id);
+        if (o == sections.end())
+            continue;
+        auto& list = o->second;
+        std::stable_sort(list.begin(), list.end(),
+                         [](const auto& a, const auto& b) { return a.fromM < b.fromM; });
+        if (std::all_of(list.begin(), list.end(),
+                        [](const HoleSection& s) { return s.inclinationDeg == 90.0; }))
+            continue;
+        const auto& first = *std::find_if(list.begin(), list.end(), [](const HoleSection& s) {
+            return s.inclinationDeg != 90.0;
+        });
+        std::string what = shortestDecimal(first.inclinationDeg) + " degrees below horizontal";
+        what += first.azimuthDeg ? ", azimuth " + shortestDecimal(*first.azimuthDeg) + " degrees"
+                                 : std::string(", azimuth unknown: moved down only");
+        if (list.size() > 1)
+            what += ", " + std::to_string(list.size()) + " sections";
+        desurvey(hole, list);
+        set.notes.push_back({field::ReadNoteKind::Desurveyed, hole.id, hole.source,
+                             "borehole '" + hole.id + "' is inclined (" + what +
+                                 "): desurveyed to true vertical depths, placed at half its "
+                                 "logged length"});
+    }
 }
 
 } // namespace strata::io::detail

@@ -4,7 +4,9 @@
 
 #include "strata/field/BoreholeLog.hpp"
 
+#include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace strata::io::detail {
@@ -32,5 +34,12 @@ HolePoint pointAlong(const std::vector<HoleSection>& sections, double alongM);
 /// depths, each interval's midX/midY the point of its middle, and the hole's x, y the point
 /// at half its logged length (where a single position errs least over its intervals).
 void desurvey(field::Borehole& hole, const std::vector<HoleSection>& sections);
+
+/// The orientation sections of the inclined holes of a set, by hole id.
+using HoleSections = std::map<std::string, std::vector<HoleSection>>;
+
+/// Desurvey every hole of `set` that has sections (sorted by fromM here; holes whose sections
+/// are all vertical are left as they are), each with a Desurveyed note.
+void desurveyHoles(field::BoreholeSet& set, HoleSections sections);
 
 } // namespace strata::io::detail

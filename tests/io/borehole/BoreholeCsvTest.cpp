@@ -9,6 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 namespace strata::io {
 namespace {
 
@@ -117,8 +120,6 @@ TEST(BoreholeCsv, ErrorsNameFileAndLine) {
         std::string text, expect;
     };
     const Case cases[] = {
-        {header + "A,1,2,3,0,1,c,-60\n",
-         ":2: borehole 'A' is inclined (dip = -60 degrees); only vertical holes are supported"},
         {header + "A,1,2,3,0,1,c,\nA,1,2,4,1,3,d,\n",
          ":3: borehole 'A': collar (1, 2, 4) differs from the collar at " + path.string() + ":2"},
         {header + "A,1,2,3,2,1,c,\n",
@@ -157,14 +158,55 @@ TEST(BoreholeCsv, IntervalWithoutCollarAndInclinationConventions) {
     EXPECT_EQ(set.notes[0].source, p.intervals.string() + ":3");
     EXPECT_NE(set.notes[0].message.find("borehole 'C' has no collar in " + p.collars.string()),
               std::string::npos);
-    BoreholeReadOptions strict;
-    strict.verticalToleranceDeg = 0.1;
+    // inclination: 0.5 degrees from vertical is vertical within the default 1 degree; with a
+    // tolerance of 0.1 degrees the hole is desurveyed (89.5 degrees below horizontal).
     test::writeFile(p.intervals, "id,from,to,unit\nA,0,1,c\n");
-    auto m = errorOf<ParseError>([&] { readBoreholes(p.collars, p.intervals, strict); });
-    EXPECT_NE(m.find(":2: borehole 'A' is inclined (incl = 0.5 degrees)"), std::string::npos);
-    EXPECT_EQ(readBoreholes(p.collars, p.intervals).holes.size(), 2u);
-    strict.verticalToleranceDeg = -1;
-    EXPECT_THROW(readBoreholes(p.collars, p.intervals, strict), ValueError);
+    auto loose = readBoreholes(p.collars, p.intervals);
+    EXPECT_EQ(loose.holes.size(), 2u);
+    EXPECT_NEAR(hole(loose, "A").intervals[0].baseDepthM, 1.0, kTolM);
+    BoreholeReadOptions tight;
+    tight.verticalToleranceDeg = 0.1;
+    // (B's 89.5 from vertical is then 0.5 degrees below horizontal: desurveyed too.)
+    auto desurveyed = readBoreholes(p.collars, p.intervals, tight);
+    ASSERT_EQ(desurveyed.notes.size(), 2u);
+    EXPECT_EQ(desurveyed.notes[0].kind, field::ReadNoteKind::Desurveyed);
+    EXPECT_EQ(desurveyed.notes[0].hole, "A");
+    EXPECT_NEAR(hole(desurveyed, "A").intervals[0].baseDepthM,
+                std::sin(89.5 * std::numbers::pi / 180.0), 1e-12);
+    tight.verticalToleranceDeg = -1;
+    EXPECT_THROW(readBoreholes(p.collars, p.intervals, tight), ValueError);
+}
+
+} // namespace
+} // namespace strata::io
+
+namespace strata::io {
+namespace {
+
+TEST(BoreholeCsv, InclinedHolesAreDesurveyedAndPlaceholdersTakenAsVertical) {
+    // dip -60 towards azimuth 180 (south): per metre along the hole sin 60 down, 0.5 south.
+    test::TempDir dir("bhcsv_desurvey");
+    const auto path = dir / "logs.csv";
+    test::writeFile(path, "id,x,y,z,from,to,unit,dip,azimuth\n"
+                          "A,100,200,5,0,4,c,-60,180\nA,100,200,5,4,8,d,-60,180\n"
+                          "B,300,200,5,0,4,c,9090,\nB,300,200,5,4,8,d,9090,\n"
+                          "C,500,200,5,0,4,c,0,\n");
+    auto set = readBoreholes(path);
+    const auto& a = hole(set, "A");
+    const double s60 = std::sqrt(3.0) / 2.0;
+    EXPECT_NEAR(a.intervals[1].baseDepthM, 8.0 * s60, 1e-12);
+    EXPECT_NEAR(a.intervals[0].midY, 200.0 - 1.0, 1e-12); // 2 m along: 1 m south
+    EXPECT_NEAR(a.intervals[0].midX, 100.0, 1e-9);
+    EXPECT_NEAR(a.y, 200.0 - 2.0, 1e-12); // half its 8 m length
+    EXPECT_NEAR(hole(set, "B").intervals[1].baseDepthM, 8.0, 1e-12);
+    EXPECT_NEAR(hole(set, "C").intervals[0].baseDepthM, 4.0, 1e-12);
+    std::size_t bad = 0, desurveyed = 0;
+    for (const auto& n : set.notes) {
+        bad += n.kind == field::ReadNoteKind::BadOrientation;
+        desurveyed += n.kind == field::ReadNoteKind::Desurveyed;
+    }
+    EXPECT_EQ(bad, 2u); // B's 9090 once (its first row decides), C's horizontal dip
+    EXPECT_EQ(desurveyed, 1u);
 }
 
 } // namespace

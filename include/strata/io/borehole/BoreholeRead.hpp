@@ -10,14 +10,17 @@
 ///   to measure; the layer-cake builder drops them);
 /// - gaps between intervals stay gaps (the builder makes them unknown); an empty unit code
 ///   means an interval of unknown material;
-/// - overlapping intervals within one hole are a ParseError naming the file and line, the
-///   hole and both depth ranges;
+/// - depths within options.depthToleranceM of the base above are snapped to it; duplicates
+///   are dropped, an interval overlapping the one above starts at its base (dropped if
+///   nothing is left), gaps are noted; each repair is a field::ReadNote naming hole, file
+///   and line, and a ParseError with the same message under options.strict;
 /// - two holes at the same position are not an error here (the builder has a rule for them);
 /// - a CSV hole whose x and y are both empty is left out with a MissingPosition note, one with
 ///   an empty ground level with a MissingGroundLevel note (unless keepMissingGroundLevel);
 /// - `units` maps every non-empty unit code used by an interval to Material{name, code}.
-/// Only vertical holes are supported: inclination / dip columns (CSV) or HOLE_INCL /
-/// HORN_INCL (AGS) that say otherwise are rejected. Errors are ParseError "<file>:<line>:
+/// Inclined holes (CSV inclination / dip and azimuth, AGS HOLE_INCL / HOLE_ORNT or HORN) are
+/// desurveyed (see field::Borehole); impossible or placeholder angles are taken as vertical
+/// with a BadOrientation note. Errors are ParseError "<file>:<line>:
 /// <problem>" for bad content, IoError for unreadable files, ValueError for values outside
 /// their domain (e.g. latitude 91 degrees).
 
@@ -88,13 +91,14 @@ struct BoreholeCsvColumns {
     std::string unit;
     /// Unit name; defaults legend_name, unit_name, lithology_name, geology_name, name.
     std::string unitName;
-    /// Hole inclination, degrees (0 from vertical or +-90 from horizontal = vertical);
-    /// defaults inclination, incl, inc.
+    /// Hole inclination, degrees: 0 and +-90 are vertical, a positive value in (0, 90) is
+    /// measured from vertical, a negative one in (-90, 0) below horizontal (the mining
+    /// convention); defaults inclination, incl, inc.
     std::string inclination;
     /// Hole dip, degrees from horizontal (+-90 = vertical); defaults dip.
     std::string dip;
-    /// Hole azimuth, degrees (meaningless for vertical holes, so only recognised and
-    /// ignored); defaults azimuth, azi, bearing.
+    /// Hole azimuth, degrees clockwise from grid north (for inclined holes); defaults
+    /// azimuth, azi, bearing.
     std::string azimuth;
 };
 
