@@ -2,6 +2,10 @@
 strata_add_layer(io_common SOURCES common/NetcdfFile.cpp common/InputLimits.cpp common/CfCrs.cpp
   PUBLIC_DEPS strata::core netCDF::netcdf
   PRIVATE_DEPS strata::srs)
+# io/common XML input: libxml2 with DTDs, entities and the network off, shared by io/gml and the
+# BRO XML borehole reader; its headers do not include libxml2.
+strata_add_layer(io_xml SOURCES common/Libxml.cpp common/XmlIn.cpp common/XmlLocation.cpp
+  PRIVATE_DEPS LibXml2::LibXml2)
 add_subdirectory(netcdf)
 add_subdirectory(voxel)
 add_subdirectory(gml)

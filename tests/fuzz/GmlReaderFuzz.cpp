@@ -11,7 +11,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view bytes(reinterpret_cast<const char*>(data), size);
     try {
-        (void)strata::io::gml::readGmlSource({"fuzz.gml", bytes}, {});
+        (void)strata::io::gml::readGmlSource({"fuzz.gml", bytes, "SBRT-GML"}, {});
     } catch (const strata::Error&) {
         // Refusing bad input is the expected outcome.
     }

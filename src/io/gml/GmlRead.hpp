@@ -6,7 +6,7 @@
 
 #include "io/gml/GmlCrs.hpp"
 #include "io/gml/GmlWrite.hpp"
-#include "io/gml/XmlIn.hpp"
+#include "io/common/XmlIn.hpp"
 #include "strata/io/gml/StackGml.hpp"
 
 #include <array>
@@ -15,6 +15,13 @@
 #include <vector>
 
 namespace strata::io::gml {
+
+// The hardened XML input, shared with the BRO XML borehole reader (io/common).
+using xml::resolveLocation;
+using xml::XmlIn;
+using xml::XmlLocation;
+using xml::XmlNode;
+using xml::XmlSource;
 
 /// The axes of the coverage, from the root cis:Envelope.
 struct AxisLayout {

@@ -17,7 +17,9 @@ void toRoot(XmlIn& in) {
 } // namespace
 
 StackGrid readGmlSource(const XmlSource& source, const GmlReadOptions& options) {
-    XmlIn in(source);
+    XmlSource named = source;
+    named.format = "SBRT-GML";
+    XmlIn in(std::move(named));
     toRoot(in);
     reportProgress(options.progress, "reading GML", 0.0);
     switch (rootKind(in)) {
@@ -45,12 +47,12 @@ StackGrid readGmlSource(const XmlSource& source, const GmlReadOptions& options) 
 } // namespace gml
 
 StackGrid readGml(const std::filesystem::path& path, const GmlReadOptions& options) {
-    return gml::readGmlSource(gml::XmlSource{path, std::nullopt}, options);
+    return gml::readGmlSource(gml::XmlSource{path, std::nullopt, "SBRT-GML"}, options);
 }
 
 bool isSbrtGml(const std::filesystem::path& path) {
     try {
-        gml::XmlIn in(gml::XmlSource{path, std::nullopt});
+        gml::XmlIn in(gml::XmlSource{path, std::nullopt, "SBRT-GML"});
         while (in.next())
             if (in.kind() == gml::XmlNode::Start)
                 return gml::rootKind(in) != gml::RootKind::Unknown;

@@ -4,7 +4,7 @@
 
 #include "io/gml/GmlNames.hpp"
 #include "io/gml/GmlRead.hpp"
-#include "io/gml/Libxml.hpp"
+#include "io/common/Libxml.hpp"
 #include "strata/io/gml/StackGml.hpp"
 #include "strata/util/Error.hpp"
 
@@ -45,9 +45,9 @@ struct SchemaDeleter {
 using SchemaPtr = std::unique_ptr<xmlSchema, SchemaDeleter>;
 
 SchemaPtr compileSchema(const GmlSchemaPaths& schemas) {
-    gml::loadCatalog(schemas.ogcCatalog);
+    xml::loadCatalog(schemas.ogcCatalog);
     if (!schemas.adeCatalog.empty())
-        gml::loadCatalog(schemas.adeCatalog);
+        xml::loadCatalog(schemas.adeCatalog);
     Messages errors;
     errors.file = schemas.adeSchema.string();
     xmlSchemaParserCtxtPtr parser = xmlSchemaNewParserCtxt(schemas.adeSchema.c_str());
@@ -66,7 +66,7 @@ SchemaPtr compileSchema(const GmlSchemaPaths& schemas) {
 /// The root kind, and whether a cis:GeneralGridCoverage carries an sbrt:StackModel; throws
 /// ParseError for malformed XML and DOCTYPEs (checked before any schema step).
 bool scanIsSbrt(const std::filesystem::path& path) {
-    gml::XmlIn in(gml::XmlSource{path, std::nullopt});
+    gml::XmlIn in(gml::XmlSource{path, std::nullopt, "SBRT-GML"});
     gml::RootKind kind = gml::RootKind::Unknown;
     while (in.next()) {
         if (in.kind() != gml::XmlNode::Start)
@@ -87,7 +87,7 @@ bool scanIsSbrt(const std::filesystem::path& path) {
 
 GmlValidation validateGml(const std::filesystem::path& path, const GmlSchemaPaths& schemas) {
     GmlValidation result;
-    gml::initLibxml();
+    xml::initLibxml();
     SchemaPtr schema = compileSchema(schemas);
     try {
         result.isSbrt = scanIsSbrt(path);
@@ -103,7 +103,7 @@ GmlValidation validateGml(const std::filesystem::path& path, const GmlSchemaPath
     xmlSchemaSetValidStructuredErrors(valid, collect, &problems);
     int rc = 0;
     {
-        gml::NoExternalLoads noLoads; // the document may load nothing, even locally
+        xml::NoExternalLoads noLoads; // the document may load nothing, even locally
         rc = xmlSchemaValidateFile(valid, path.c_str(), XML_PARSE_NONET);
     }
     xmlSchemaFreeValidCtxt(valid);

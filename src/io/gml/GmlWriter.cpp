@@ -3,7 +3,7 @@
 
 #include "io/gml/GmlNames.hpp"
 #include "io/gml/GmlWrite.hpp"
-#include "io/gml/Libxml.hpp"
+#include "io/common/Libxml.hpp"
 #include "strata/util/AtomicFile.hpp"
 #include "strata/util/Error.hpp"
 
@@ -96,7 +96,7 @@ void writeRoot(WriteContext& ctx, bool compact) {
 void writeGml(const StackGrid& grid, const std::filesystem::path& path,
               const GmlWriteOptions& options) {
     gml::checkWritable(grid, path, options);
-    gml::initLibxml();
+    xml::initLibxml();
     AtomicFile file(path);
     {
         gml::XmlOut out(file.tempPath(), path);

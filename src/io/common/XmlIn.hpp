@@ -1,7 +1,8 @@
 #pragma once
-// Private to io/gml: a pull cursor over libxml2's xmlTextReader for a file or a memory buffer,
-// with the safety options of SBRT-GML reading (no network, no DTD, no entity expansion, no
-// huge text) and errors "file:line:column: problem (in element path)".
+// Private to io: a pull cursor over libxml2's xmlTextReader for a file or a memory buffer, with
+// the safety options every XML input of Strata gets (SBRT-GML, BRO XML): no network, no DTD, no
+// entity expansion, no huge text nodes, so memory stays bounded by the input; errors
+// "file:line:column: problem (in element path)".
 
 #include <cstdint>
 #include <filesystem>
@@ -11,12 +12,13 @@
 #include <string_view>
 #include <vector>
 
-namespace strata::io::gml {
+namespace strata::io::xml {
 
 /// Where the bytes come from: a file, or memory (fuzzing) with a display name.
 struct XmlSource {
     std::filesystem::path path;             ///< the file (or the name shown for memory input)
     std::optional<std::string_view> memory; ///< the bytes, if not read from `path`
+    std::string format = "XML";             ///< format name for messages, e.g. "SBRT-GML"
     /// Size of the input in bytes (0 if the file cannot be sized).
     std::uint64_t size() const;
 };
@@ -89,4 +91,4 @@ class XmlIn {
 /// the text offset if any (1 if the tag is not found there).
 std::pair<long, long> resolveLocation(const XmlSource& source, const XmlLocation& where);
 
-} // namespace strata::io::gml
+} // namespace strata::io::xml

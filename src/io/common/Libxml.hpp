@@ -1,11 +1,11 @@
 #pragma once
-// Private to io/gml: process-wide libxml2 set-up. libxml2 keeps its entity loader and catalogs
+// Private to io (io/gml and the BRO XML reader of io/borehole): process-wide libxml2 set-up. libxml2 keeps its entity loader and catalogs
 // in global state, so they are set once here and never changed: the loader refuses every
 // network URL (after catalog resolution), so nothing Strata parses or validates can reach out.
 
 #include <filesystem>
 
-namespace strata::io::gml {
+namespace strata::io::xml {
 
 /// Initialise libxml2 and install the no-network entity loader (idempotent, thread-safe).
 void initLibxml();
@@ -24,4 +24,4 @@ class NoExternalLoads {
 /// IoError if it cannot be loaded.
 void loadCatalog(const std::filesystem::path& catalog);
 
-} // namespace strata::io::gml
+} // namespace strata::io::xml

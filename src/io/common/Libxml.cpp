@@ -1,4 +1,4 @@
-#include "io/gml/Libxml.hpp"
+#include "io/common/Libxml.hpp"
 
 #include "strata/util/Error.hpp"
 
@@ -10,7 +10,7 @@
 #include <set>
 #include <string>
 
-namespace strata::io::gml {
+namespace strata::io::xml {
 
 namespace {
 thread_local int t_noLoads = 0;
@@ -49,4 +49,4 @@ void loadCatalog(const std::filesystem::path& catalog) {
     loaded.insert(key);
 }
 
-} // namespace strata::io::gml
+} // namespace strata::io::xml

@@ -1,6 +1,6 @@
-#include "io/gml/XmlIn.hpp"
+#include "io/common/XmlIn.hpp"
 
-#include "io/gml/Libxml.hpp"
+#include "io/common/Libxml.hpp"
 #include "strata/util/Error.hpp"
 
 #include <libxml/xmlreader.h>
@@ -10,7 +10,7 @@
 #include <sstream>
 #include <system_error>
 
-namespace strata::io::gml {
+namespace strata::io::xml {
 
 namespace {
 const char* cc(const xmlChar* s) { return s ? reinterpret_cast<const char*>(s) : ""; }
@@ -105,9 +105,10 @@ bool XmlIn::next() {
             m_kind = XmlNode::Text;
             return true;
         case XML_READER_TYPE_DOCUMENT_TYPE:
-            fail("a DOCTYPE is not allowed in SBRT-GML (DTDs and entities are never processed)");
+            fail("a DOCTYPE is not allowed in " + m_source.format +
+                 " (DTDs and entities are never processed)");
         case XML_READER_TYPE_ENTITY_REFERENCE:
-            fail("entity references are not allowed in SBRT-GML");
+            fail("entity references are not allowed in " + m_source.format);
         default:
             break; // comments, processing instructions, white space
         }
@@ -216,4 +217,4 @@ double XmlIn::fractionRead() const {
     return size && consumed > 0 ? std::min(1.0, double(consumed) / double(size)) : 0.0;
 }
 
-} // namespace strata::io::gml
+} // namespace strata::io::xml

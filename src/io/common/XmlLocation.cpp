@@ -1,14 +1,14 @@
 // Column numbers for errors: libxml2 keeps only the line of an element, so the column of its
 // start tag is found by reading that line again (only when an error is reported).
 
-#include "io/gml/XmlIn.hpp"
+#include "io/common/XmlIn.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <sstream>
 
-namespace strata::io::gml {
+namespace strata::io::xml {
 
 namespace {
 /// Lines `first` .. `last` (1-based) of the source.
@@ -81,4 +81,4 @@ std::pair<long, long> resolveLocation(const XmlSource& source, const XmlLocation
     return {where.line, 1};
 }
 
-} // namespace strata::io::gml
+} // namespace strata::io::xml
