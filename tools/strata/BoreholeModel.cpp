@@ -16,7 +16,7 @@
 namespace strata::cli {
 
 void declareBoreholeOptions(CLI::App& app, BoreholeArgs& a) {
-    const char* group = "Borehole logs (IN is a .csv or .ags file)";
+    const char* group = "Borehole logs (IN is a .csv, .ags or BRO .xml file)";
     app.add_option("--intervals", a.intervals, "intervals CSV (id, from, to, lithology) when IN "
                    "is the collars CSV")->check(CLI::ExistingFile)->group(group);
     app.add_option("--strat-column", a.stratColumn, "file of unit codes, top to bottom, one per "

@@ -67,7 +67,7 @@ Runner declareConvert(CLI::App& app) {
     auto a = std::make_shared<ConvertArgs>();
     app.footer(
         "Convert a model between formats. Inputs: voxel NetCDF (GeoTOP style), raw voxels "
-        "(.json sidecar), stack NetCDF, SBRT-GML (.gml), borehole logs (.csv, .ags: a "
+        "(.json sidecar), stack NetCDF, SBRT-GML (.gml), borehole logs (.csv, .ags, BRO .xml: a "
         "layer-cake model is interpolated), layer models (NetCDF top/bot grids). Outputs: SBRT-GML (.gml), stack NetCDF (.nc, the default for voxel "
         "inputs), voxel NetCDF (.nc from a stack input, or --format voxels), raw voxels "
         "(.json), VTK unstructured grid of hexahedra for ParaView (.vtu). Writers replace OUT "

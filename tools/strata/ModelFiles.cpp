@@ -64,6 +64,9 @@ FileFormat detectInputFormat(const std::filesystem::path& path,
     if (f == FileFormat::Vtu)
         throw UnsupportedError(path.string() + ": VTK files are an export format; strata "
                                "writes them but does not read them");
+    // A .xml input that is not SBRT-GML is a BRO XML borehole delivery (BHR-GT, BHR-G, BHR-P).
+    if (!format && f == FileFormat::Gml && lowerExtension(path) == ".xml" && !io::isSbrtGml(path))
+        return FileFormat::Boreholes;
     return f;
 }
 

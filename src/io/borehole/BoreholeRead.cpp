@@ -42,6 +42,10 @@ BoreholeFormat detectBoreholeFormat(const std::filesystem::path& path) {
     head.resize(std::size_t(in.gcount()));
     if (head.starts_with("\xEF\xBB\xBF"))
         head.erase(0, 3);
+    // Markup first: XML (the BRO's deliveries); no CSV or AGS line starts with '<'.
+    if (auto first = head.find_first_not_of(" \t\r\n"); first != std::string::npos &&
+                                                         head[first] == '<')
+        return BoreholeFormat::BroXml;
     std::size_t pos = 0;
     while (pos < head.size()) {
         std::size_t end = head.find('\n', pos);
@@ -71,6 +75,8 @@ field::BoreholeSet readBoreholes(const std::filesystem::path& path,
     const BoreholeFormat format = options.format ? *options.format : detectBoreholeFormat(path);
     if (format == BoreholeFormat::Csv)
         return detail::readCombinedCsv(path, options);
+    if (format == BoreholeFormat::BroXml)
+        return detail::readBroXml(path, options);
     return detail::readAgs(path, format, options);
 }
 

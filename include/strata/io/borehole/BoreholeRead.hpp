@@ -1,7 +1,8 @@
 #pragma once
 /// @file BoreholeRead.hpp
-/// @brief Borehole logs from CSV tables and AGS 4.0 / 3.1 files into a field::BoreholeSet
-/// (thesis 3.3: each vertical hole is a stack of units at one (x, y)).
+/// @brief Borehole logs from CSV tables, AGS 4.0 / 3.1 files and BRO XML (the Dutch key
+/// register's BHR-GT, BHR-G and BHR-P boreholes) into a field::BoreholeSet (thesis 3.3: each
+/// vertical hole is a stack of units at one (x, y)).
 ///
 /// What every reader guarantees for the set it returns:
 /// - holes in file order; each hole's intervals sorted top to bottom, depths in metres below
@@ -33,6 +34,16 @@ enum class BoreholeFormat {
     Csv,  ///< collars and intervals as CSV (one file with all columns, or two files)
     Ags4, ///< AGS 4.x: quoted CSV with "GROUP" / "HEADING" / "UNIT" / "TYPE" / "DATA" rows
     Ags3, ///< AGS 3.x: quoted CSV with "**GROUP" / "*HEADING" / "<UNITS>" / "<CONT>" lines
+    /// BRO XML (GML 3.2 inside): BHR-GT, BHR-G or BHR-P objects in a dispatchDataResponse or a
+    /// registrationRequest. Position from the deliveredLocation in RD New (EPSG:28992) when
+    /// every hole has one, else the standardizedLocation in ETRS89 (EPSG:4258, x = longitude,
+    /// y = latitude, degrees, no datum shift, with an AssumedSrs note); collar elevation from
+    /// the deliveredVerticalPosition offset (metres, NAP; another or no datum is noted);
+    /// layers from upperBoundary / lowerBoundary (metres below the surface) of the first
+    /// descriptive log; unit = geotechnicalSoilName (BHR-GT), soilNameNEN5104 (BHR-G) or
+    /// standardSoilName (BHR-P), empty (unknown) without one. Read with DTDs, entities and
+    /// the network off; a DOCTYPE is a ParseError.
+    BroXml,
 };
 
 /// Unit of a length column.
@@ -93,7 +104,9 @@ struct BoreholeReadOptions {
     std::optional<BoreholeFormat> format; ///< force a format; default: detectBoreholeFormat()
     /// SRS of the collar x, y. Empty: the CSV srs column; else "OGC:CRS84" for lat/lon
     /// collars (x = longitude, y = latitude), "EPSG:27700" (British National Grid) for AGS,
-    /// empty for CSV x/y. A CSV srs column that disagrees with a given SRS is an error.
+    /// empty for CSV x/y, RD New else ETRS89 for BRO XML. A CSV srs column that disagrees with
+    /// a given SRS is an error; for BRO XML it picks the location in that SRS (every hole
+    /// must have one).
     std::string srs;
     LengthUnit depthUnit = LengthUnit::Metre;     ///< unit of CSV from/to depths
     LengthUnit elevationUnit = LengthUnit::Metre; ///< unit of CSV collar elevations
@@ -115,13 +128,14 @@ struct BoreholeReadOptions {
     bool keepMissingGroundLevel = false;
 };
 
-/// The format of a borehole file: Ags4 if a row starts with the field "GROUP", Ags3 if a
-/// line starts with a "**NAME" field, Csv otherwise (reads at most the first 64 KiB).
+/// The format of a borehole file: BroXml if its first non-blank character (after a UTF-8 BOM)
+/// is '<', Ags4 if a row starts with the field "GROUP", Ags3 if a line starts with a "**NAME"
+/// field, Csv otherwise (reads at most the first 64 KiB).
 /// Throws IoError if the file cannot be read.
 BoreholeFormat detectBoreholeFormat(const std::filesystem::path& path);
 
-/// Read one borehole file: an AGS 4 / AGS 3 file, or a CSV file with both collar and
-/// interval columns (collar values repeated on every row of a hole, rows without from/to
+/// Read one borehole file: a BRO XML file (all its boreholes), an AGS 4 / AGS 3 file, or a
+/// CSV file with both collar and interval columns (collar values repeated on every row of a hole, rows without from/to
 /// only place the collar).
 field::BoreholeSet readBoreholes(const std::filesystem::path& path,
                                  const BoreholeReadOptions& options = {});
