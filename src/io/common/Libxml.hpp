@@ -1,7 +1,8 @@
 #pragma once
-// Private to io (io/gml and the BRO XML reader of io/borehole): process-wide libxml2 set-up. libxml2 keeps its entity loader and catalogs
-// in global state, so they are set once here and never changed: the loader refuses every
-// network URL (after catalog resolution), so nothing Strata parses or validates can reach out.
+// Private to io (io/gml and the BRO XML reader of io/borehole): process-wide libxml2 set-up.
+// libxml2 keeps its entity loader and catalogs in global state, so they are set once here and
+// never changed: the loader refuses every network URL (after catalog resolution), so nothing
+// Strata parses or validates can reach out.
 
 #include <filesystem>
 
