@@ -104,9 +104,15 @@ bool XmlIn::next() {
         case XML_READER_TYPE_CDATA:
             m_kind = XmlNode::Text;
             return true;
-        case XML_READER_TYPE_DOCUMENT_TYPE:
-            fail("a DOCTYPE is not allowed in " + m_source.format +
-                 " (DTDs and entities are never processed)");
+        case XML_READER_TYPE_DOCUMENT_TYPE: {
+            // The parser has read ahead of the DOCTYPE (by up to a buffer): search the whole
+            // prolog for its line.
+            XmlLocation at = here();
+            at.qname = "!DOCTYPE";
+            at.lookBack = at.line;
+            failAt(at, "a DOCTYPE is not allowed in " + m_source.format +
+                           " (DTDs and entities are never processed)");
+        }
         case XML_READER_TYPE_ENTITY_REFERENCE:
             fail("entity references are not allowed in " + m_source.format);
         default:
@@ -192,8 +198,10 @@ std::string XmlIn::elementPath() const {
 
 void XmlIn::fail(const std::string& what, long textOffset) const {
     auto [line, column] = resolveLocation(m_source, here(textOffset));
+    const std::string path = elementPath();
     throw ParseError(m_source.path.string() + ":" + std::to_string(line) + ":" +
-                     std::to_string(column) + ": " + what + " (in " + elementPath() + ")");
+                     std::to_string(column) + ": " + what +
+                     (path.empty() ? std::string() : " (in " + path + ")"));
 }
 
 void XmlIn::failAt(const XmlLocation& where, const std::string& what) const {

@@ -29,6 +29,7 @@ struct XmlLocation {
     long line = 0;        ///< 1-based line (0: unknown)
     std::string qname;    ///< element name as written, used to find the column
     long textOffset = -1; ///< offset of the offending token in the element's text, or -1
+    long lookBack = 4;    ///< lines above `line` where the start tag may begin
 };
 
 /// Node kinds the cursor reports.

@@ -47,8 +47,7 @@ std::pair<long, long> resolveLocation(const XmlSource& source, const XmlLocation
     if (where.line <= 0 || where.qname.empty())
         return {where.line, 1};
     // A start tag written over several lines is recorded at its last line: look a few above.
-    constexpr long kLookBack = 4;
-    const long first = std::max(1L, where.line - kLookBack);
+    const long first = std::max(1L, where.line - std::max(0L, where.lookBack));
     const auto lines = sourceLines(source, first, where.line);
     for (long n = long(lines.size()) - 1; n >= 0; --n) {
         const std::string& text = lines[std::size_t(n)];

@@ -268,7 +268,7 @@ TEST(BroXmlRead, DoctypeAndExternalEntitiesAreRefused) {
         auto message = errorOf<ParseError>([&] { readBoreholes(path); });
         EXPECT_NE(message.find("DOCTYPE is not allowed in BRO XML"), std::string::npos)
             << message;
-        EXPECT_NE(message.find(path.string() + ":"), std::string::npos) << message;
+        EXPECT_NE(message.find(path.string() + ":2:1: "), std::string::npos) << message;
         EXPECT_EQ(message.find(secret), std::string::npos) << message;
     }
 }
