@@ -38,6 +38,20 @@ TEST(CliBoreholeTest, realAgsFileConvertsWithDefaultOptions) {
     EXPECT_LT(g.zBase(), 5.25 - 29.0);
 }
 
+TEST(CliBoreholeTest, realBroXmlRegistrationConvertsLikeAnyBoreholeFile) {
+    TempDir dir("cli_bro");
+    auto xml = realData("bro_xml_bhrgt_geost") / "bhrgt_wiertsema.xml";
+    auto r = strataCli("convert -q " + q(xml) + " " + q(dir / "model.nc") + " --cell 10");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto g = io::readStackNetcdf(dir / "model.nc");
+    EXPECT_EQ(g.grid().srs, "EPSG:28992");
+    // Surface 37.74 m NAP, final depth 2.20 m; the four soil names become materials.
+    EXPECT_NEAR(g.zBase() + g.maxTop(), 37.74, 0.01);
+    EXPECT_NEAR(g.zBase(), 37.74 - 2.20, 0.01);
+    for (const char* soil : {"zwakZandigSilt", "zwakZandigGrind", "klei", "zand"})
+        EXPECT_TRUE(g.materials().findByCode(soil)) << soil;
+}
+
 TEST(CliBoreholeTest, reportGivesLoocvErrorAndTimePerInterpolatorAndHorizon) {
     TempDir dir("cli_report");
     auto r = strataCli("convert -q " + q(sourceDir() / "samples" / "boreholes" / "collars.csv") + " " +
