@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Set up, build and run every test: Release, then AddressSanitizer + UBSan (build/asan), then
-# the GML reader's libFuzzer target for a bounded 60 s (clang, build/fuzz).
+# the libFuzzer targets for a bounded time (clang, build/fuzz): the SBRT-GML reader 60 s, the
+# BRO XML borehole reader 10 s.
 # Exits non-zero on any failure.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -15,7 +16,7 @@ echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 cmake --preset asan
 cmake --build --preset asan -j"$jobs"
 ctest --preset asan -j"$jobs"
-echo "== libFuzzer on the SBRT-GML reader for 60 s (clang, ASan + UBSan)"
+echo "== libFuzzer on the SBRT-GML (60 s) and BRO XML (10 s) readers (clang, ASan + UBSan)"
 cmake --preset fuzz
-cmake --build --preset fuzz -j"$jobs" --target gml_reader_fuzz
-ctest --preset fuzz -R gml_fuzz_60s
+cmake --build --preset fuzz -j"$jobs" --target gml_reader_fuzz bro_reader_fuzz
+ctest --preset fuzz -R "_fuzz_"

@@ -1,7 +1,8 @@
-# libFuzzer target of the SBRT-GML reader (added by tests/io/gml when STRATA_FUZZ=ON).
-# Needs clang: configure a separate build with CXX=clang++ -DSTRATA_FUZZ=ON (and
-# -DSTRATA_SANITIZE=ON for ASan/UBSan), build the target gml_reader_fuzz and run the ctest
-# test gml_fuzz_60s: 60 s of fuzzing from the seed corpus here (valid and broken documents).
+# libFuzzer targets of the SBRT-GML reader and the BRO XML borehole reader (added by tests/io/gml
+# when STRATA_FUZZ=ON). Needs clang: configure a separate build with CXX=clang++ -DSTRATA_FUZZ=ON
+# (and -DSTRATA_SANITIZE=ON for ASan/UBSan), build the targets gml_reader_fuzz and
+# bro_reader_fuzz and run the ctest tests gml_fuzz_60s and bro_fuzz_10s: fuzzing from the seed
+# corpora here (corpus/ and corpus-bro/: valid and broken documents).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "STRATA_FUZZ=ON needs clang (configure with CXX=clang++); this build uses "
                       "${CMAKE_CXX_COMPILER_ID}")
@@ -22,3 +23,16 @@ add_test(NAME gml_fuzz_60s
     -dict=${CMAKE_CURRENT_SOURCE_DIR}/gml.dict ${STRATA_FUZZ_WORK}
     ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set_tests_properties(gml_fuzz_60s PROPERTIES TIMEOUT 180)
+
+# The BRO XML borehole reader, through its in-memory entry point.
+add_executable(bro_reader_fuzz BroXmlFuzz.cpp)
+target_include_directories(bro_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bro_reader_fuzz PRIVATE strata::io_borehole)
+target_link_options(bro_reader_fuzz PRIVATE -fsanitize=fuzzer)
+set(STRATA_BRO_FUZZ_WORK ${CMAKE_CURRENT_BINARY_DIR}/corpus-bro)
+file(MAKE_DIRECTORY ${STRATA_BRO_FUZZ_WORK})
+add_test(NAME bro_fuzz_10s
+  COMMAND bro_reader_fuzz -max_total_time=10 -timeout=10 -rss_limit_mb=2048 -max_len=65536
+    -dict=${CMAKE_CURRENT_SOURCE_DIR}/bro.dict ${STRATA_BRO_FUZZ_WORK}
+    ${CMAKE_CURRENT_SOURCE_DIR}/corpus-bro)
+set_tests_properties(bro_fuzz_10s PROPERTIES TIMEOUT 120)
