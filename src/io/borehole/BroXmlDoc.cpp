@@ -131,8 +131,10 @@ class HoleReader {
         if ((delivered || within("standardizedLocation")) && (isBro(ns) || isGml(ns))) {
             if (auto srs = m_in.attr("srsName"))
                 m_srsName = xmlTrim(*srs);
-            if (isGml(ns) && local == "pos")
-                return readPosition(delivered ? m_hole.delivered : m_hole.standardized);
+            if (isGml(ns) && local == "pos") {
+                readPosition(delivered ? m_hole.delivered : m_hole.standardized);
+                return;
+            }
         }
         if (isBro(ns) && consumeBro(local))
             return;
