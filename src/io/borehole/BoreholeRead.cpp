@@ -43,8 +43,8 @@ BoreholeFormat detectBoreholeFormat(const std::filesystem::path& path) {
     if (head.starts_with("\xEF\xBB\xBF"))
         head.erase(0, 3);
     // Markup first: XML (the BRO's deliveries); no CSV or AGS line starts with '<'.
-    if (auto first = head.find_first_not_of(" \t\r\n"); first != std::string::npos &&
-                                                         head[first] == '<')
+    if (auto first = head.find_first_not_of(" \t\r\n");
+        first != std::string::npos && head[first] == '<')
         return BoreholeFormat::BroXml;
     std::size_t pos = 0;
     while (pos < head.size()) {

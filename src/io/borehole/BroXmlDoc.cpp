@@ -232,9 +232,9 @@ class HoleReader {
 
     XmlIn& m_in;
     BroHole m_hole;
-    std::vector<std::string> m_path; // local names of the open elements inside the object
-    std::string m_srsName;           // srsName seen in the open location element
-    std::string m_party;             // objectIdAccountableParty, the id if there is no broId
+    std::vector<std::string> m_path;      // local names of the open elements inside the object
+    std::string m_srsName;                // srsName seen in the open location element
+    std::string m_party;                  // objectIdAccountableParty, the id if there is no broId
     std::optional<std::size_t> m_layerAt; // m_path size where the open layer started
     BroLayer m_layer;
     std::size_t m_soilRank = std::size(kSoilNames); // rank of m_layer.soilName in kSoilNames
@@ -273,8 +273,7 @@ std::vector<BroHole> parseBroXml(const xml::XmlSource& source) {
     do {
         if (isObject(in))
             holes.push_back(HoleReader(in).read());
-        else if (in.kind() == XmlNode::Start && isBro(in.ns()) &&
-                 in.local() == "requestReference")
+        else if (in.kind() == XmlNode::Start && isBro(in.ns()) && in.local() == "requestReference")
             requestReference = xmlTrim(in.readText());
     } while (in.next());
     if (holes.empty())

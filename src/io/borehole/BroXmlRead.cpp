@@ -60,7 +60,8 @@ int chooseSrs(const std::vector<const BroHole*>& placed, const std::string& aske
     if (!asked.empty()) {
         auto code = srs::Srs::parse(asked).epsgCode();
         if (!code)
-            throw ValueError("--srs " + asked + ": BRO positions are EPSG SRSs (RD New EPSG:28992"
+            throw ValueError("--srs " + asked +
+                             ": BRO positions are EPSG SRSs (RD New EPSG:28992"
                              " or ETRS89 EPSG:4258)");
         order = {*code};
     } else {
@@ -78,9 +79,10 @@ int chooseSrs(const std::vector<const BroHole*>& placed, const std::string& aske
     }
     for (const BroHole* h : placed)
         if (!positionIn(*h, order.front()))
-            throw ParseError(h->source + ": borehole '" + h->id + "' has no position in EPSG:" +
-                             std::to_string(order.front()) + " (it gives " + codesOf(*h) +
-                             ") and " + file + " has no SRS every borehole gives; Strata does "
+            throw ParseError(h->source + ": borehole '" + h->id +
+                             "' has no position in EPSG:" + std::to_string(order.front()) +
+                             " (it gives " + codesOf(*h) + ") and " + file +
+                             " has no SRS every borehole gives; Strata does "
                              "not convert between RD New and ETRS89: read the holes separately");
     throw ParseError(file + ": the boreholes share no SRS");
 }
@@ -97,12 +99,13 @@ void place(const BroPosition& p, const srs::Srs& crs, field::Borehole& b) {
     }
     if (east < 0 || north < 0)
         throw UnsupportedError(p.source + ": Strata does not know the east and north axes of " +
-                               crs.shortId() + "; BRO positions are read in RD New (EPSG:28992)"
+                               crs.shortId() +
+                               "; BRO positions are read in RD New (EPSG:28992)"
                                " or ETRS89 (EPSG:4258)");
     b.x = p.coords[std::size_t(east)];
     b.y = p.coords[std::size_t(north)];
-    const bool geographic = crs.kind() == srs::SrsKind::Geographic2D ||
-                            crs.kind() == srs::SrsKind::Geographic3D;
+    const bool geographic =
+        crs.kind() == srs::SrsKind::Geographic2D || crs.kind() == srs::SrsKind::Geographic3D;
     if (geographic && !(std::fabs(b.y) <= 90.0 && std::fabs(b.x) <= 360.0))
         throw ValueError(p.source + ": latitude " + fmt(b.y) + ", longitude " + fmt(b.x) +
                          " degrees is not a position on the Earth");
@@ -111,10 +114,9 @@ void place(const BroPosition& p, const srs::Srs& crs, field::Borehole& b) {
 /// The file-level note of geographic positions: what happened to the datum.
 void noteGeographic(const srs::Srs& crs, std::size_t withoutRd, std::size_t placed,
                     const std::string& file, BoreholeCollector& out) {
-    std::string why = withoutRd == 0
-                          ? "as asked"
-                          : std::to_string(withoutRd) + " of " + std::to_string(placed) +
-                                " boreholes give no RD New (EPSG:28992) position";
+    std::string why = withoutRd == 0 ? "as asked"
+                                     : std::to_string(withoutRd) + " of " + std::to_string(placed) +
+                                           " boreholes give no RD New (EPSG:28992) position";
     out.note(field::ReadNoteKind::AssumedSrs, "", file,
              "positions are read as " + crs.name() + " latitude/longitude (" + crs.shortId() +
                  "), x = longitude and y = latitude in degrees (" + why +
@@ -131,8 +133,9 @@ bool surface(const BroHole& h, const BoreholeReadOptions& options, field::Boreho
             return true;
         }
         out.note(field::ReadNoteKind::MissingGroundLevel, h.id, h.source,
-                 "borehole '" + h.id + "' has no deliveredVerticalPosition offset (surface "
-                 "elevation), so it was left out");
+                 "borehole '" + h.id +
+                     "' has no deliveredVerticalPosition offset (surface "
+                     "elevation), so it was left out");
         return false;
     }
     b.collarZ = *h.offsetM;
@@ -143,8 +146,11 @@ bool surface(const BroHole& h, const BoreholeReadOptions& options, field::Boreho
     else if (asciiLower(h.verticalDatum) != "nap")
         out.note(field::ReadNoteKind::AssumedSrs, h.id, h.offsetSource,
                  "borehole '" + h.id + "': the surface elevation " + fmt(*h.offsetM) +
-                     " m is relative to " + h.verticalDatum + ", not NAP; it was kept as "
-                     "delivered (Strata has no " + h.verticalDatum + "-NAP model), so it is "
+                     " m is relative to " + h.verticalDatum +
+                     ", not NAP; it was kept as "
+                     "delivered (Strata has no " +
+                     h.verticalDatum +
+                     "-NAP model), so it is "
                      "not comparable with elevations on NAP");
     return true;
 }
@@ -182,8 +188,9 @@ field::BoreholeSet readBroXmlSource(const xml::XmlSource& source,
             placed.push_back(&h);
         else
             out.note(field::ReadNoteKind::MissingPosition, h.id, h.source,
-                     "borehole '" + h.id + "' has no deliveredLocation or standardizedLocation, "
-                     "so it was left out");
+                     "borehole '" + h.id +
+                         "' has no deliveredLocation or standardizedLocation, "
+                         "so it was left out");
     }
     if (placed.empty())
         return out.finish(legends, file);

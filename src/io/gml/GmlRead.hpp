@@ -4,9 +4,9 @@
 // at the end (GmlAssemble.cpp), when the sbrt:StackModel (which follows the partitions) is
 // known. See schema/README.md for the layout and the checks.
 
+#include "io/common/XmlIn.hpp"
 #include "io/gml/GmlCrs.hpp"
 #include "io/gml/GmlWrite.hpp"
-#include "io/common/XmlIn.hpp"
 #include "strata/io/gml/StackGml.hpp"
 
 #include <array>

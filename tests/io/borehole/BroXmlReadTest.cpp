@@ -195,8 +195,7 @@ TEST(BroXmlRead, LowerBoundaryAboveUpperIsAnErrorWithTheLine) {
     // The layer's start tag is the line before its upperBoundary 2.5.
     const long line = bro::lineOf(text, ">2.5<") - 1;
     auto message = errorOf<ParseError>([&] { doc.read(); });
-    EXPECT_NE(message.find(doc.path.string() + ":" + std::to_string(line) + ":"),
-              std::string::npos)
+    EXPECT_NE(message.find(doc.path.string() + ":" + std::to_string(line) + ":"), std::string::npos)
         << message;
     EXPECT_NE(message.find("base depth 1.5 m is above the top depth 2.5 m"), std::string::npos)
         << message;
@@ -226,8 +225,7 @@ TEST(BroXmlRead, BadValuesNameTheirElementAndLine) {
     text = bro::dispatch(bro::gt(), {bro::Hole{}});
     text.replace(text.find("155000.5 463000.25"), 18, "155000.5");
     message = errorOf<ParseError>([&] { Doc("pos.xml", text).read(); });
-    EXPECT_NE(message.find("gml:pos '155000.5' needs 2 coordinates"), std::string::npos)
-        << message;
+    EXPECT_NE(message.find("gml:pos '155000.5' needs 2 coordinates"), std::string::npos) << message;
 
     text = bro::dispatch(bro::gt(), {bro::Hole{}});
     text.replace(text.find("EPSG::28992"), 11, "EPSG::abc");
@@ -266,8 +264,7 @@ TEST(BroXmlRead, DoctypeAndExternalEntitiesAreRefused) {
         text.replace(text.find(">zand<"), 6, ">" + reference + "<");
         test::writeFile(path, text);
         auto message = errorOf<ParseError>([&] { readBoreholes(path); });
-        EXPECT_NE(message.find("DOCTYPE is not allowed in BRO XML"), std::string::npos)
-            << message;
+        EXPECT_NE(message.find("DOCTYPE is not allowed in BRO XML"), std::string::npos) << message;
         EXPECT_NE(message.find(path.string() + ":2:1: "), std::string::npos) << message;
         EXPECT_EQ(message.find(secret), std::string::npos) << message;
     }

@@ -17,9 +17,9 @@ using test::kTolM;
 
 std::filesystem::path broDir() { return test::realData() / "bro_xml_bhrgt_geost"; }
 
-#define REQUIRE_BRO_DATA(file)                                                                 \
-    if (!std::filesystem::exists(broDir() / file))                                             \
-    FAIL() << "the real test data (shared/data/real beside the checkout) is missing: expected " \
+#define REQUIRE_BRO_DATA(file)                                                                     \
+    if (!std::filesystem::exists(broDir() / file))                                                 \
+    FAIL() << "the real test data (shared/data/real beside the checkout) is missing: expected "    \
            << broDir() / file
 
 struct Expected {

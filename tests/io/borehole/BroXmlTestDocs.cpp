@@ -39,8 +39,8 @@ class Writer {
     void location(const std::string& wrapper, const std::string& srs, double a, double bb,
                   bool standardized) {
         line("<" + o(wrapper) + ">");
-        const std::string pos = "<" + gm("pos") + ">" + num(a) + " " + num(bb) + "</" +
-                                gm("pos") + ">";
+        const std::string pos =
+            "<" + gm("pos") + ">" + num(a) + " " + num(bb) + "</" + gm("pos") + ">";
         if (standardized) {
             line("<" + b("location") + " srsName=\"" + srs + "\" " + gm("id") + "=\"s1\">");
             line(pos);
@@ -77,7 +77,7 @@ class Writer {
     }
 
     void layer(const Layer& l) {
-        const std::string soilTag = m_d.kind == "gt" ? "geotechnicalSoilName"
+        const std::string soilTag = m_d.kind == "gt"  ? "geotechnicalSoilName"
                                     : m_d.kind == "g" ? "soilNameNEN5104"
                                                       : "standardSoilName";
         const std::string soil = "<" + c(soilTag) + " codeSpace=\"urn:bro:SoilName\">" + l.soil +
@@ -156,15 +156,17 @@ class Writer {
 } // namespace
 
 Dialect gt() {
-    return {kBro + "dsbhr-gt/2.1", kBro + "isbhr-gt/2.1", kBro + "bhrgtcommon/2.1",
-            "BHR_GT_O", "BHR_GT_CompleteReport_V1", "gt"};
+    return {kBro + "dsbhr-gt/2.1",      kBro + "isbhr-gt/2.1",
+            kBro + "bhrgtcommon/2.1",   "BHR_GT_O",
+            "BHR_GT_CompleteReport_V1", "gt"};
 }
 Dialect g() {
-    return {kBro + "dsbhrg/3.1", kBro + "isbhrg/3.1", kBro + "bhrgcommon/3.1", "BHR_G_O",
-            "BHR_G_CompleteReport", "g"};
+    return {kBro + "dsbhrg/3.1", kBro + "isbhrg/3.1",    kBro + "bhrgcommon/3.1",
+            "BHR_G_O",           "BHR_G_CompleteReport", "g"};
 }
 Dialect p() {
-    return {kBro + "dsbhr/2.0", kBro + "isbhr/2.0", kBro + "bhrcommon/2.0", "BHR_O",
+    return {kBro + "dsbhr/2.0",      kBro + "isbhr/2.0",
+            kBro + "bhrcommon/2.0",  "BHR_O",
             "BHR_CompleteReport_V1", "p"};
 }
 
@@ -198,8 +200,8 @@ std::string registration(const Dialect& d, const Hole& h, const Prefixes& px) {
     w.line("<?xml version=\"1.0\"?>");
     w.line("<" + w.o("registrationRequest") + " " + w.namespaces(d.isUri) + ">");
     w.line("<" + w.b("requestReference") + ">request-1</" + w.b("requestReference") + ">");
-    w.line("<" + w.b("deliveryAccountableParty") + ">27364178</" +
-           w.b("deliveryAccountableParty") + ">");
+    w.line("<" + w.b("deliveryAccountableParty") + ">27364178</" + w.b("deliveryAccountableParty") +
+           ">");
     w.line("<" + w.o("sourceDocument") + ">");
     w.line("<" + w.o(d.report) + " " + w.gm("id") + "=\"id_0001\">");
     // Contractors' software writes the description first, as in the real Wiertsema file.

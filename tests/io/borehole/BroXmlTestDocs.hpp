@@ -21,22 +21,22 @@ struct Layer {
 
 /// One borehole to write.
 struct Hole {
-    std::string id = "BHR000000000001";                          ///< broId (empty: none)
+    std::string id = "BHR000000000001";                                 ///< broId (empty: none)
     std::optional<std::pair<double, double>> rd{{155000.5, 463000.25}}; ///< RD New x, y
-    std::optional<std::pair<double, double>> etrs{{52.1, 5.3}};  ///< ETRS89 lat, lon
-    std::optional<double> offset = 1.25;                          ///< surface, metres (NAP)
-    std::string datum = "NAP";                                    ///< verticalDatum (empty: none)
+    std::optional<std::pair<double, double>> etrs{{52.1, 5.3}};         ///< ETRS89 lat, lon
+    std::optional<double> offset = 1.25;                                ///< surface, metres (NAP)
+    std::string datum = "NAP"; ///< verticalDatum (empty: none)
     std::vector<Layer> layers{{0.0, 1.2, "zand"}, {1.2, 3.5, "klei"}};
 };
 
 /// The namespace URIs and prefixes of one registration object.
 struct Dialect {
-    std::string dsUri;     ///< dispatch namespace, e.g. http://www.broservices.nl/xsd/dsbhr-gt/2.1
-    std::string isUri;     ///< registration request namespace
-    std::string comUri;    ///< common namespace of the object's elements
-    std::string object;    ///< dispatch object element, e.g. BHR_GT_O
-    std::string report;    ///< source document element of a registrationRequest
-    std::string kind;      ///< "gt", "g" or "p": element names of the layers and soil
+    std::string dsUri;  ///< dispatch namespace, e.g. http://www.broservices.nl/xsd/dsbhr-gt/2.1
+    std::string isUri;  ///< registration request namespace
+    std::string comUri; ///< common namespace of the object's elements
+    std::string object; ///< dispatch object element, e.g. BHR_GT_O
+    std::string report; ///< source document element of a registrationRequest
+    std::string kind;   ///< "gt", "g" or "p": element names of the layers and soil
 };
 
 /// BHR-GT (geotechnical), BHR-G (geological) and BHR-P (pedological) dialects.
@@ -46,8 +46,8 @@ Dialect p();
 
 /// Prefixes to write the document with ("" = default namespace where allowed).
 struct Prefixes {
-    std::string ds = "";          ///< object namespace (dispatch or registration)
-    std::string com = "bhrcom";   ///< the object's common namespace
+    std::string ds = "";        ///< object namespace (dispatch or registration)
+    std::string com = "bhrcom"; ///< the object's common namespace
     std::string brocom = "brocom";
     std::string gml = "gml";
 };
