@@ -155,6 +155,20 @@ bool surface(const BroHole& h, const BoreholeReadOptions& options, field::Boreho
     return true;
 }
 
+/// A readable name for a BRO soil code: its camelCase words spaced, "zwakZandigSilt" ->
+/// "zwak zandig silt" (the code stays the unit's code; a legend CSV can rename it).
+std::string soilWords(const std::string& code) {
+    std::string name;
+    for (char c : code) {
+        if (c >= 'A' && c <= 'Z' && !name.empty()) {
+            name += ' ';
+            c = char(c - 'A' + 'a');
+        }
+        name += c;
+    }
+    return name;
+}
+
 void addLayers(const BroHole& h, BoreholeCollector& out) {
     if (h.logs > 1)
         out.note(field::ReadNoteKind::ColumnChoice, h.id, h.ignoredLogSource,
@@ -169,6 +183,7 @@ void addLayers(const BroHole& h, BoreholeCollector& out) {
         v.topDepthM = *layer.upperM;
         v.baseDepthM = *layer.lowerM;
         v.unit = layer.soilName;
+        out.nameUnit(v.unit, soilWords(v.unit));
         v.source = layer.source;
         out.addInterval(h.id, std::move(v));
     }

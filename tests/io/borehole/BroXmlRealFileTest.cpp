@@ -85,7 +85,8 @@ TEST(BroXmlRealFile, WiertsemaRegistrationRequestReadsInRdNewOnNap) {
                      {0.70, 1.70, "zand"},
                      {1.70, 2.20, "zand"}});
     EXPECT_EQ(s.units.size(), 4u);
-    EXPECT_EQ(s.units.at("zwakZandigSilt").name, "zwakZandigSilt");
+    EXPECT_EQ(s.units.at("zwakZandigSilt").name, "zwak zandig silt");
+    EXPECT_EQ(s.units.at("klei").name, "klei");
     EXPECT_TRUE(s.notes.empty()) << s.notes.front().message;
 }
 

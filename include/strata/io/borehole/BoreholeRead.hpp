@@ -41,7 +41,8 @@ enum class BoreholeFormat {
     /// the deliveredVerticalPosition offset (metres, NAP; another or no datum is noted);
     /// layers from upperBoundary / lowerBoundary (metres below the surface) of the first
     /// descriptive log; unit = geotechnicalSoilName (BHR-GT), soilNameNEN5104 (BHR-G) or
-    /// standardSoilName (BHR-P), empty (unknown) without one. Read with DTDs, entities and
+    /// standardSoilName (BHR-P), empty (unknown) without one; unit names are the codes'
+    /// words ("zwakZandigSilt" is named "zwak zandig silt"). Read with DTDs, entities and
     /// the network off; a DOCTYPE is a ParseError.
     BroXml,
 };
