@@ -1,9 +1,9 @@
-# libFuzzer targets of the SBRT-GML reader, the AGS reader and the CSV readers (added by
-# tests/io/gml when STRATA_FUZZ=ON). Needs clang: configure a separate build with
+# libFuzzer targets of the SBRT-GML reader and the borehole readers (AGS, CSV, BRO XML), added
+# by tests/io/gml when STRATA_FUZZ=ON. Needs clang: configure a separate build with
 # CXX=clang++ -DSTRATA_FUZZ=ON (and -DSTRATA_SANITIZE=ON for ASan/UBSan), build the targets
-# gml_reader_fuzz, ags_reader_fuzz, csv_reader_fuzz and run the ctest tests gml_fuzz_60s,
-# ags_fuzz_10s, csv_fuzz_10s: bounded fuzzing from the seed corpora here (valid and broken
-# files written for these tests).
+# gml_reader_fuzz, ags_reader_fuzz, csv_reader_fuzz, bro_reader_fuzz and run the ctest tests
+# gml_fuzz_60s, ags_fuzz_10s, csv_fuzz_10s, bro_fuzz_10s: bounded fuzzing from the seed
+# corpora here (corpus*/: valid and broken files written for these tests).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "STRATA_FUZZ=ON needs clang (configure with CXX=clang++); this build uses "
                       "${CMAKE_CXX_COMPILER_ID}")
@@ -38,3 +38,16 @@ foreach(reader ags csv)
       -max_len=16384 ${work} ${CMAKE_CURRENT_SOURCE_DIR}/corpus-${reader})
   set_tests_properties(${reader}_fuzz_10s PROPERTIES TIMEOUT 120)
 endforeach()
+
+# The BRO XML borehole reader, through its in-memory entry point.
+add_executable(bro_reader_fuzz BroXmlFuzz.cpp)
+target_include_directories(bro_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bro_reader_fuzz PRIVATE strata::io_borehole)
+target_link_options(bro_reader_fuzz PRIVATE -fsanitize=fuzzer)
+set(STRATA_BRO_FUZZ_WORK ${CMAKE_CURRENT_BINARY_DIR}/corpus-bro)
+file(MAKE_DIRECTORY ${STRATA_BRO_FUZZ_WORK})
+add_test(NAME bro_fuzz_10s
+  COMMAND bro_reader_fuzz -max_total_time=10 -timeout=10 -rss_limit_mb=2048 -max_len=65536
+    -dict=${CMAKE_CURRENT_SOURCE_DIR}/bro.dict ${STRATA_BRO_FUZZ_WORK}
+    ${CMAKE_CURRENT_SOURCE_DIR}/corpus-bro)
+set_tests_properties(bro_fuzz_10s PROPERTIES TIMEOUT 120)

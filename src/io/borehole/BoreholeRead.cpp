@@ -9,6 +9,7 @@
 #include "strata/util/Error.hpp"
 
 #include <cmath>
+#include <fstream>
 
 namespace strata::io {
 
@@ -26,6 +27,20 @@ void checkOptions(const BoreholeReadOptions& o) {
         throw ValueError("borehole options: a quote or line break cannot be the CSV delimiter");
 }
 
+/// True if the first non-blank character (after a UTF-8 BOM) is '<': an XML document.
+bool startsWithMarkup(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw IoError(path.string() + ": cannot open the file");
+    std::string head(4096, '\0');
+    in.read(head.data(), std::streamsize(head.size()));
+    head.resize(std::size_t(in.gcount()));
+    if (head.starts_with("\xEF\xBB\xBF"))
+        head.erase(0, 3);
+    const auto first = head.find_first_not_of(" \t\r\n");
+    return first != std::string::npos && head[first] == '<';
+}
+
 } // namespace
 
 BoreholeFormat detectBoreholeFormat(const std::filesystem::path& path) {
@@ -36,7 +51,10 @@ BoreholeFormat detectBoreholeFormat(const std::filesystem::path& path) {
         throw IoError(path.string() + ": is a directory, expected a borehole file");
     // Only the first field of the first record decides; a broken quote or a first record
     // longer than the sniff is not an AGS descriptor, so the file is left to the CSV reader
-    // to report.
+    // to report. Markup first: XML (the BRO's deliveries); no CSV or AGS record starts
+    // with '<'.
+    if (startsWithMarkup(path))
+        return BoreholeFormat::BroXml;
     CsvReaderOptions options;
     options.delimiter = ',';
     options.maxRecordBytes = kSniffBytes;
@@ -60,6 +78,8 @@ field::BoreholeSet readBoreholes(const std::filesystem::path& path,
     const BoreholeFormat format = options.format ? *options.format : detectBoreholeFormat(path);
     if (format == BoreholeFormat::Csv)
         return detail::readCombinedCsv(path, options);
+    if (format == BoreholeFormat::BroXml)
+        return detail::readBroXml(path, options);
     return detail::readAgs(path, format, options);
 }
 

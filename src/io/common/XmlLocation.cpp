@@ -1,14 +1,14 @@
 // Column numbers for errors: libxml2 keeps only the line of an element, so the column of its
 // start tag is found by reading that line again (only when an error is reported).
 
-#include "io/gml/XmlIn.hpp"
+#include "io/common/XmlIn.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <sstream>
 
-namespace strata::io::gml {
+namespace strata::io::xml {
 
 namespace {
 /// Lines `first` .. `last` (1-based) of the source.
@@ -47,8 +47,7 @@ std::pair<long, long> resolveLocation(const XmlSource& source, const XmlLocation
     if (where.line <= 0 || where.qname.empty())
         return {where.line, 1};
     // A start tag written over several lines is recorded at its last line: look a few above.
-    constexpr long kLookBack = 4;
-    const long first = std::max(1L, where.line - kLookBack);
+    const long first = std::max(1L, where.line - std::max(0L, where.lookBack));
     const auto lines = sourceLines(source, first, where.line);
     for (long n = long(lines.size()) - 1; n >= 0; --n) {
         const std::string& text = lines[std::size_t(n)];
@@ -81,4 +80,4 @@ std::pair<long, long> resolveLocation(const XmlSource& source, const XmlLocation
     return {where.line, 1};
 }
 
-} // namespace strata::io::gml
+} // namespace strata::io::xml

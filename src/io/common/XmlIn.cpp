@@ -1,6 +1,6 @@
-#include "io/gml/XmlIn.hpp"
+#include "io/common/XmlIn.hpp"
 
-#include "io/gml/Libxml.hpp"
+#include "io/common/Libxml.hpp"
 #include "strata/util/Error.hpp"
 
 #include <libxml/xmlreader.h>
@@ -10,7 +10,7 @@
 #include <sstream>
 #include <system_error>
 
-namespace strata::io::gml {
+namespace strata::io::xml {
 
 namespace {
 const char* cc(const xmlChar* s) { return s ? reinterpret_cast<const char*>(s) : ""; }
@@ -104,10 +104,17 @@ bool XmlIn::next() {
         case XML_READER_TYPE_CDATA:
             m_kind = XmlNode::Text;
             return true;
-        case XML_READER_TYPE_DOCUMENT_TYPE:
-            fail("a DOCTYPE is not allowed in SBRT-GML (DTDs and entities are never processed)");
+        case XML_READER_TYPE_DOCUMENT_TYPE: {
+            // The parser has read ahead of the DOCTYPE (by up to a buffer): search the whole
+            // prolog for its line.
+            XmlLocation at = here();
+            at.qname = "!DOCTYPE";
+            at.lookBack = at.line;
+            failAt(at, "a DOCTYPE is not allowed in " + m_source.format +
+                           " (DTDs and entities are never processed)");
+        }
         case XML_READER_TYPE_ENTITY_REFERENCE:
-            fail("entity references are not allowed in SBRT-GML");
+            fail("entity references are not allowed in " + m_source.format);
         default:
             break; // comments, processing instructions, white space
         }
@@ -191,8 +198,10 @@ std::string XmlIn::elementPath() const {
 
 void XmlIn::fail(const std::string& what, long textOffset) const {
     auto [line, column] = resolveLocation(m_source, here(textOffset));
+    const std::string path = elementPath();
     throw ParseError(m_source.path.string() + ":" + std::to_string(line) + ":" +
-                     std::to_string(column) + ": " + what + " (in " + elementPath() + ")");
+                     std::to_string(column) + ": " + what +
+                     (path.empty() ? std::string() : " (in " + path + ")"));
 }
 
 void XmlIn::failAt(const XmlLocation& where, const std::string& what) const {
@@ -216,4 +225,4 @@ double XmlIn::fractionRead() const {
     return size && consumed > 0 ? std::min(1.0, double(consumed) / double(size)) : 0.0;
 }
 
-} // namespace strata::io::gml
+} // namespace strata::io::xml
