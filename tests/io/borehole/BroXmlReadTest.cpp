@@ -201,12 +201,20 @@ TEST(BroXmlRead, LowerBoundaryAboveUpperIsAnErrorWithTheLine) {
         << message;
 }
 
-TEST(BroXmlRead, OverlappingLayersAreAnError) {
+TEST(BroXmlRead, OverlappingLayersAreRepairedAndRefusedWhenStrict) {
     bro::Hole h;
     h.layers = {{0.0, 2.0, "zand"}, {1.0, 3.0, "klei"}};
     Doc doc("overlap.xml", bro::dispatch(bro::g(), {h}));
-    auto message = errorOf<ParseError>([&] { doc.read(); });
+    auto set = doc.read();
+    ASSERT_EQ(set.holes.size(), 1u);
+    ASSERT_EQ(set.holes[0].intervals.size(), 2u);
+    EXPECT_DOUBLE_EQ(set.holes[0].intervals[1].topDepthM, 2.0); // the upper layer is kept
+    EXPECT_TRUE(hasNote(set, field::ReadNoteKind::Overlap, "overlaps"));
+    BoreholeReadOptions strict;
+    strict.strict = true;
+    auto message = errorOf<ParseError>([&] { doc.read(strict); });
     EXPECT_NE(message.find("overlaps"), std::string::npos) << message;
+    EXPECT_NE(message.find("--strict"), std::string::npos) << message;
 }
 
 TEST(BroXmlRead, BadValuesNameTheirElementAndLine) {
