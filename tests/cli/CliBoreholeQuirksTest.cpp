@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <set>
+
 using namespace strata;
 using namespace strata::test;
 
@@ -91,6 +93,62 @@ TEST(CliBoreholeQuirks, severalFilesAndADirectoryMakeOneModel) {
                              q(dir / "n.nc"));
     EXPECT_EQ(missing.exitCode, 2);
     EXPECT_NE(missing.err.find("nothere.csv"), std::string::npos) << missing.err;
+}
+
+TEST(CliBoreholeQuirks, geostTableWithFloatNoiseConvertsAsExported) {
+    // geost's layout with a GeoTOP unit column; a depth written as 26.189999999999998.
+    TempDir dir("cli_geost");
+    writeFile(dir / "geost.csv",
+              ",nr,x,y,surface,end,top,bottom,lith,strat_2003\n"
+              "0,B1,150000,450000,1.2,-30,0,26.19,K,NAWA\n"
+              "1,B1,150000,450000,1.2,-30,26.189999999999998,31.2,Z,KR\n"
+              "2,B2,150100,450050,0.8,-30,0,24.5,K,NAWA\n"
+              "3,B2,150100,450050,0.8,-30,24.5,30.8,Z,KR\n");
+    for (const char* strict : {"", " --strict"}) {
+        auto r = strataCli("convert " + q(dir / "geost.csv") + " " + q(dir / "m.nc") +
+                           " --cell 10 --srs EPSG:28992" + strict);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        EXPECT_NE(r.err.find("unit codes read from column 'strat_2003'"), std::string::npos)
+            << r.err;
+        EXPECT_EQ(r.err.find("overlap"), std::string::npos) << r.err; // noise, not an overlap
+    }
+    auto g = io::readStackNetcdf(dir / "m.nc");
+    std::set<std::string> names;
+    for (const auto& m : g.materials().entries()) names.insert(m.code);
+    EXPECT_TRUE(names.contains("NAWA") && names.contains("KR"));
+    // The lithology instead, named on the command line.
+    auto lith = strataCli("convert " + q(dir / "geost.csv") + " " + q(dir / "l.nc") +
+                          " --cell 10 --columns unit=lith");
+    ASSERT_EQ(lith.exitCode, 0) << lith.err;
+    EXPECT_EQ(lith.err.find("strat_2003"), std::string::npos) << lith.err;
+    auto bad = strataCli("convert " + q(dir / "geost.csv") + " " + q(dir / "x.nc") +
+                         " --columns unit=colour");
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.err.find("no column 'colour'"), std::string::npos) << bad.err;
+}
+
+TEST(CliBoreholeQuirks, wellTopsWithNineMillimetreOverlapsAreRepaired) {
+    TempDir dir("cli_welltops");
+    writeFile(dir / "tops.csv", "name,x,y,altitude,top,base,formation,md\n"
+                                "W1,1000,2000,310,0,120.4,Ogallala,\n"
+                                "W1,1000,2000,310,120.391,300,Pierre,\n"
+                                "W2,1400,2300,305,0,110,Ogallala,\n"
+                                "W2,1400,2300,305,109.991,290,Pierre,\n");
+    auto r = strataCli("convert " + q(dir / "tops.csv") + " " + q(dir / "m.nc") + " --cell 50");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find(":3: borehole 'W1': interval 120.391-300 m overlaps interval "
+                         "0-120.4 m"),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("2 overlap"), std::string::npos) << r.err;
+    auto strict = strataCli("convert " + q(dir / "tops.csv") + " " + q(dir / "s.nc") +
+                            " --cell 50 --strict");
+    EXPECT_EQ(strict.exitCode, 1);
+    EXPECT_NE(strict.err.find("overlaps interval 0-120.4 m"), std::string::npos) << strict.err;
+    // A tolerance of 1 cm takes them as noise.
+    auto loose = strataCli("convert " + q(dir / "tops.csv") + " " + q(dir / "l.nc") +
+                           " --cell 50 --strict --depth-tolerance 0.01");
+    EXPECT_EQ(loose.exitCode, 0) << loose.err;
 }
 
 /// An ESRI ASCII DEM of n x n cells of 10 m from (x0, y0) at `height`, with a .prj naming

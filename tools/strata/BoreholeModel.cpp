@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <ostream>
 
@@ -74,6 +75,12 @@ void declareBoreholeOptions(CLI::App& app, BoreholeArgs& a) {
                    "the collar elevations")->check(CLI::ExistingFile)->group(group);
     app.add_option("--unit-legend", a.legends, "CSV code,name[,r,g,b] naming the units")
         ->check(CLI::ExistingFile)->group(group);
+    addColumnsOption(app, a.columns,
+                     {"id", "x", "y", "z", "lat", "lon", "srs", "from", "to", "unit", "unitName",
+                      "inclination", "dip", "azimuth"},
+                     "CSV columns by role when the defaults do not find them, e.g. --columns "
+                     "id=nr,z=surface,unit=strat_2003")
+        ->group(group);
     app.add_flag("--strict", a.strict, "every repair of the logs (overlaps, duplicates, gaps, "
                  "holes left out, placeholder inclinations) is an error")->group(group);
     app.add_option("--depth-tolerance", a.depthToleranceM, "depth differences up to this are "
@@ -82,8 +89,22 @@ void declareBoreholeOptions(CLI::App& app, BoreholeArgs& a) {
 }
 
 namespace {
+/// The --columns map as the library's column names.
+io::BoreholeCsvColumns csvColumns(const ColumnMap& m) {
+    io::BoreholeCsvColumns c;
+    std::map<std::string, std::string*> field = {
+        {"id", &c.id},       {"x", &c.x},         {"y", &c.y},
+        {"z", &c.z},         {"lat", &c.lat},     {"lon", &c.lon},
+        {"srs", &c.srs},     {"from", &c.from},   {"to", &c.to},
+        {"unit", &c.unit},   {"unitname", &c.unitName}, {"inclination", &c.inclination},
+        {"dip", &c.dip},     {"azimuth", &c.azimuth}};
+    for (const auto& [key, name] : m) *field.at(asciiLower(key)) = name;
+    return c;
+}
+
 field::BoreholeSet readSet(const std::vector<std::string>& inputs, const BoreholeArgs& a) {
     io::BoreholeReadOptions o;
+    o.columns = csvColumns(a.columns);
     o.srs = a.srs;
     o.depthUnit = a.depthUnit == "ft" ? io::LengthUnit::Foot : io::LengthUnit::Metre;
     o.strict = a.strict;

@@ -2,6 +2,7 @@
 // strata convert from borehole logs (CSV, AGS): reading, reprojection, the layer-cake
 // builder, warnings and the cross-validation report.
 
+#include "ColumnsOption.hpp"
 #include "Command.hpp"
 
 #include "strata/core/StackGrid.hpp"
@@ -35,6 +36,7 @@ struct BoreholeArgs {
     std::string depthUnit = "m";            ///< CSV depth unit: m or ft
     std::optional<std::string> dem;         ///< top surface raster
     std::vector<std::string> legends;       ///< unit legend CSVs
+    ColumnMap columns;                      ///< --columns: CSV column names by role
     bool strict = false;                    ///< every repair of the readers is an error
     double depthToleranceM = 0.001;         ///< depth differences snapped as noise, metres
 };

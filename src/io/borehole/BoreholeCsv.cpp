@@ -458,12 +458,11 @@ class LeftOut {
         if (!row.position)
             out.note(field::ReadNoteKind::MissingPosition, b.id, b.source,
                      "borehole '" + b.id + "' has no position (" + t.header[c.x] + " and " +
-                         t.header[c.y] + " are empty); it is left out");
+                         t.header[c.y] + " are empty): left out");
         else
             out.note(field::ReadNoteKind::MissingGroundLevel, b.id, b.source,
                      "borehole '" + b.id + "' has no ground level (" + t.header[c.z] +
-                         " is empty); it is left out (keepMissingGroundLevel keeps it with "
-                         "collarZ = NaN)");
+                         " is empty; a DEM given with --dem fills it in): left out");
         return false;
     }
     /// True if the hole was left out.
