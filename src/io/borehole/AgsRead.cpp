@@ -418,7 +418,8 @@ std::string resolveSrs(const AgsFile& file, const AgsGroup* locations, const Ags
     return kAgsDefaultSrs;
 }
 
-/// A placed collar, or the reason the hole cannot be placed.
+/// Add the collar of every logged hole; a hole without coordinates, or without ground level
+/// (unless options.keepMissingGroundLevel), is left out with a note.
 void readLocations(const AgsFile& file, const AgsGroup& g, const AgsDialect& d,
                    const BoreholeReadOptions& options, const std::set<std::string>& logged,
                    BoreholeCollector& out) {
@@ -518,11 +519,22 @@ field::BoreholeSet readAgs(const std::filesystem::path& path, BoreholeFormat for
     std::size_t withStrata = 0;
     for (const auto& h : set.holes)
         withStrata += h.intervals.empty() ? 0 : 1;
-    if (withStrata == 0)
-        throw ParseError(path.string() + ": no borehole left to model: " +
-                         std::to_string(set.notes.size()) +
-                         " note(s), e.g. " + (set.notes.empty() ? std::string("none")
-                                                                 : set.notes.front().message));
+    if (withStrata == 0) {
+        // The notes would not be printed after an error: the first repairs say why.
+        std::string why;
+        std::size_t shown = 0, repairs = 0;
+        for (const auto& n : set.notes) {
+            if (!field::isRepair(n.kind))
+                continue;
+            if (++repairs <= 3)
+                why += (shown++ ? "; " : ": ") + n.source + ": " + n.message;
+        }
+        if (repairs > 3)
+            why += "; and " + std::to_string(repairs - 3) + " more";
+        throw ParseError(path.string() + ": no borehole with a position, a ground level and "
+                         "strata is left to model" + (why.empty() ? std::string(" (GEOL has no "
+                         "rows of a placed hole)") : why));
+    }
     return set;
 }
 

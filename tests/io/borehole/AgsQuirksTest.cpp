@@ -262,3 +262,23 @@ TEST(AgsQuirks, AStratumWithoutBaseEndsAtTheFinalDepthOrIsLeftOut) {
 
 } // namespace
 } // namespace strata::io
+
+namespace strata::io {
+namespace {
+
+TEST(AgsQuirksFile, AFileWhoseEveryHoleIsLeftOutSaysWhy) {
+    test::TempDir dir("ags_allout");
+    test::writeFile(dir / "site.ags", "\"**HOLE\"\r\n\"*HOLE_ID\",\"*HOLE_NATE\",\"*HOLE_NATN\","
+                                      "\"*HOLE_GL\"\r\n\"A\",\"\",\"\",\"5\"\r\n"
+                                      "\"**GEOL\"\r\n\"*HOLE_ID\",\"*GEOL_TOP\",\"*GEOL_BASE\","
+                                      "\"*GEOL_LEG\"\r\n\"A\",\"0\",\"2\",\"CLAY\"\r\n");
+    auto m = test::errorOf<ParseError>([&] { readBoreholes(dir / "site.ags"); });
+    EXPECT_NE(m.find("site.ags: no borehole with a position, a ground level and strata is left "
+                     "to model: " +
+                     (dir / "site.ags").string() + ":3: borehole 'A' has no coordinates"),
+              std::string::npos)
+        << m;
+}
+
+} // namespace
+} // namespace strata::io
