@@ -82,7 +82,7 @@ void declareBoreholeOptions(CLI::App& app, BoreholeArgs& a) {
                      "id=nr,z=surface,unit=strat_2003")
         ->group(group);
     app.add_flag("--strict", a.strict, "every repair of the logs (overlaps, duplicates, gaps, "
-                 "holes left out, placeholder inclinations) is an error")->group(group);
+                 "holes left out, impossible inclinations) is an error")->group(group);
     app.add_option("--depth-tolerance", a.depthToleranceM, "depth differences up to this are "
                    "rounding noise and are snapped, metres (default 0.001)")
         ->check(nonNegativeNumber())->group(group);

@@ -45,7 +45,7 @@ enum class ReadNoteKind {
     MissingDepth,      ///< an interval without top or base was left out or closed (repair)
     MissingPosition,   ///< a hole without coordinates was left out (repair)
     MissingGroundLevel,///< a hole without ground level was left out, or filled from a DEM (repair)
-    BadOrientation,    ///< a placeholder or impossible inclination; the hole taken as vertical (repair)
+    BadOrientation,    ///< a filler or impossible inclination; the hole taken as vertical (repair)
     Desurveyed,        ///< a straight inclined hole was desurveyed (assumption)
     MergedGroups,      ///< a table split into several blocks was merged by its key (assumption)
     AssumedSrs,        ///< an SRS was assumed because the file gives none (assumption)

@@ -281,17 +281,17 @@ std::optional<AgsGroup> mergedGroup(const AgsFile& file, const char* name,
 
 /// What an inclination field says about a hole.
 struct Inclination {
-    enum class Kind { Vertical, Inclined, Placeholder } kind = Kind::Vertical;
+    enum class Kind { Vertical, Inclined, Filler } kind = Kind::Vertical;
     double degrees = 90.0; ///< below horizontal, for Inclined
 };
 
 /// Read an inclination (degrees below horizontal, 90 = vertical). 0 (a horizontal hole logs
-/// no strata: the field's placeholder on trial pits), more than 90 (9090, ...) and text are
-/// placeholders; within the vertical tolerance of +-90 it is vertical.
+/// no strata: the filler value of trial pits), more than 90 (9090, ...) and text are
+/// fillers; within the vertical tolerance of +-90 it is vertical.
 Inclination readInclination(const std::string& text, double toleranceDeg) {
     auto v = parseNumber(text);
     if (!v || *v == 0.0 || std::fabs(*v) > 90.0)
-        return {Inclination::Kind::Placeholder, 90.0};
+        return {Inclination::Kind::Filler, 90.0};
     const double a = std::fabs(*v);
     if (std::fabs(a - 90.0) <= toleranceDeg)
         return {};
@@ -299,7 +299,7 @@ Inclination readInclination(const std::string& text, double toleranceDeg) {
 }
 
 /// The orientation of every hole that has one: AGS 4 HORN rows (one per section) or AGS 3
-/// HOLE_INCL / HOLE_ORNT (one straight hole). Placeholders are noted and dropped.
+/// HOLE_INCL / HOLE_ORNT (one straight hole). Filler values are noted and dropped.
 using Orientations = HoleSections;
 
 void addSection(Orientations& all, const std::string& hole, const std::string& inclText,
@@ -309,11 +309,11 @@ void addSection(Orientations& all, const std::string& hole, const std::string& i
     if (trim(inclText).empty())
         return;
     const auto incl = readInclination(inclText, options.verticalToleranceDeg);
-    if (incl.kind == Inclination::Kind::Placeholder) {
+    if (incl.kind == Inclination::Kind::Filler) {
         out.note(field::ReadNoteKind::BadOrientation, hole, where,
                  "borehole '" + hole + "': " + heading + " = '" + trim(inclText) +
                      "' degrees is not a possible inclination of a logged hole (0 = "
-                     "horizontal, more than 90, or a placeholder): taken as vertical");
+                     "horizontal, more than 90, or a filler value): taken as vertical");
         return;
     }
     HoleSection s;

@@ -362,7 +362,7 @@ struct CollarRow {
 /// `inclination` 0 = vertical and +-90 = vertical (the from-horizontal convention, as a
 /// horizontal hole logs no strata), a negative value in (-90, 0) is below horizontal (the
 /// mining convention), a positive one in (0, 90) from vertical. Beyond 90 degrees, or text:
-/// a placeholder, taken as vertical with a note.
+/// a filler value, taken as vertical with a note.
 void readOrientation(const CsvTable& t, const CsvRow& r, const CollarColumns& c,
                      const BoreholeReadOptions& o, CollarRow& out) {
     RowReader rd(t);
@@ -373,7 +373,7 @@ void readOrientation(const CsvTable& t, const CsvRow& r, const CollarColumns& c,
         if (!v || std::fabs(*v) > 90.0) {
             out.badOrientation = "borehole '" + id + "': " + t.header[col] + " = '" + text +
                                  "' degrees is not a possible orientation of a logged hole "
-                                 "(more than 90, or a placeholder): taken as vertical";
+                                 "(more than 90, or a filler value): taken as vertical";
             return std::nullopt;
         }
         return *v;
@@ -434,7 +434,7 @@ CollarRow readCollar(const CsvTable& t, const CsvRow& r, std::size_t idColumn,
     return out;
 }
 
-/// Keep the orientation of a collar that is in the set: sections to desurvey, placeholders
+/// Keep the orientation of a collar that is in the set: sections to desurvey, filler values
 /// noted once.
 void keepOrientation(const CollarRow& c, HoleSections& sections, BoreholeCollector& out) {
     if (!c.badOrientation.empty())

@@ -20,7 +20,7 @@
 ///   an empty ground level with a MissingGroundLevel note (unless keepMissingGroundLevel);
 /// - `units` maps every non-empty unit code used by an interval to Material{name, code}.
 /// Inclined holes (CSV inclination / dip and azimuth, AGS HOLE_INCL / HOLE_ORNT or HORN) are
-/// desurveyed (see field::Borehole); impossible or placeholder angles are taken as vertical
+/// desurveyed (see field::Borehole); impossible or filler angles are taken as vertical
 /// with a BadOrientation note. Errors are ParseError "<file>:<line>:
 /// <problem>" for bad content, IoError for unreadable files, ValueError for values outside
 /// their domain (e.g. latitude 91 degrees).
