@@ -65,14 +65,15 @@ void declareBoreholeOptions(CLI::App& app, BoreholeArgs& a) {
     app.add_option("--report-json", a.reportJson, "write the same report as JSON")->group(group);
     app.add_flag("--strict-order", a.strictOrder, "logs that contradict the stratigraphic "
                  "column are an error")->group(group);
-    app.add_option("--srs", a.srs, "SRS of the collars (default: from the file, EPSG:27700 for "
-                   "AGS)")->group(group);
+    app.add_option("--srs", a.srs, "SRS of the collars (default: from the file; AGS: LOCA_GREF, "
+                   "else EPSG:27700)")->group(group);
     app.add_option("--grid-srs", a.gridSrs, "reproject the collars to this SRS (e.g. a UTM "
                    "zone, EPSG:32631) before gridding")->group(group);
     app.add_option("--depth-unit", a.depthUnit, "unit of CSV depths")->check(CLI::IsMember({"m", "ft"}))
         ->group(group);
-    app.add_option("--dem", a.dem, "top surface raster (GeoTIFF, ESRI ASCII grid) instead of "
-                   "the collar elevations")->check(CLI::ExistingFile)->group(group);
+    app.add_option("--dem", a.dem, "top surface raster (GeoTIFF, ESRI ASCII grid): the ground "
+                   "between the holes, and the ground level of holes that give none")
+        ->check(CLI::ExistingFile)->group(group);
     app.add_option("--unit-legend", a.legends, "CSV code,name[,r,g,b] naming the units")
         ->check(CLI::ExistingFile)->group(group);
     addColumnsOption(app, a.columns,
