@@ -6,6 +6,14 @@ function(strata_add_gtest name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} strata_test_support GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+  # The work is in the libraries, which keep their optimisation; test sources are assertions
+  # and file set-up, and optimising them under ASan took most of the sanitizer build's time
+  # (a CLI test source: 61 s at -O2, 19 s at -O0). Appended, so it wins over the build type's.
+  if(STRATA_SANITIZE)
+    target_compile_options(${name} PRIVATE -O0)
+  else()
+    target_compile_options(${name} PRIVATE -O1)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "STRATA_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp")
 endfunction()
