@@ -5,7 +5,9 @@
 #include "strata/util/Error.hpp"
 #include "strata/util/Text.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <ostream>
 
