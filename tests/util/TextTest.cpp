@@ -39,3 +39,18 @@ TEST(TextTest, shortestDecimalReadsBackExactly) {
         std::setlocale(LC_ALL, "C");
     }
 }
+
+TEST(TextTest, editDistanceCountsEdits) {
+    EXPECT_EQ(strata::editDistance("", ""), 0u);
+    EXPECT_EQ(strata::editDistance("klei", "klei"), 0u);
+    EXPECT_EQ(strata::editDistance("kitten", "sitting"), 3u);
+    EXPECT_EQ(strata::editDistance("", "abc"), 3u);
+}
+
+TEST(TextTest, closestMatchSuggestsOnlyNearNames) {
+    std::vector<std::string> names{"reclass", "overlay", "remove", "Zand fijn"};
+    EXPECT_EQ(strata::closestMatch("reclas", names), "reclass");
+    EXPECT_EQ(strata::closestMatch("zand fijn", names), "Zand fijn");
+    EXPECT_EQ(strata::closestMatch("granite", names), std::nullopt);
+    EXPECT_EQ(strata::closestMatch("x", {}), std::nullopt);
+}

@@ -1,0 +1,4 @@
+strata_add_layer(algebra
+  SOURCES MaterialRef.cpp
+  PUBLIC_DEPS strata::core strata::field strata::srs
+  PRIVATE_DEPS OpenMP::OpenMP_CXX)

@@ -1,0 +1,3 @@
+strata_add_gtest(algebra_tests
+  SOURCES MaterialRefTest.cpp
+  LIBS strata::algebra)
