@@ -1,3 +1,5 @@
+# One source per line: operators land from several branches.
 strata_add_gtest(algebra_tests
-  SOURCES MaterialRefTest.cpp
+  SOURCES
+    MaterialRefTest.cpp
   LIBS strata::algebra)
