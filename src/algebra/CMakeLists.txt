@@ -2,5 +2,7 @@
 strata_add_layer(algebra
   SOURCES
     MaterialRef.cpp
+    Normals.cpp
+    Flood.cpp
   PUBLIC_DEPS strata::core strata::field strata::srs
   PRIVATE_DEPS OpenMP::OpenMP_CXX)
