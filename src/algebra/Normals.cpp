@@ -40,7 +40,8 @@ Kernel makeKernel(int n, double kx, double ky, double kz) {
             for (int c = 0; c < n; ++c) {
                 std::array<double, 3> d{(a - half) * kx, (b - half) * ky, (c - half) * kz};
                 const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-                if (len > 0) d = {d[0] / len, d[1] / len, d[2] / len};
+                if (len > 0)
+                    d = {d[0] / len, d[1] / len, d[2] / len};
                 k.unit[std::size_t(c + n * (b + n * a))] = d;
             }
     return k;
@@ -60,7 +61,8 @@ std::array<double, 3> kernelSum(const StackGrid& grid, const Kernel& k, const Fa
             if (!cell) {
                 if (iso == kUnknownMaterial)
                     for (int c = 0; c < k.n; ++c)
-                        for (int q = 0; q < 3; ++q) sum[q] += u[c][q];
+                        for (int q = 0; q < 3; ++q)
+                            sum[q] += u[c][q];
                 continue;
             }
             const StackView s = grid.stack(*cell);
@@ -75,12 +77,15 @@ std::array<double, 3> kernelSum(const StackGrid& grid, const Kernel& k, const Fa
                         kk = s.intervalAt(h);
                         located = true;
                     } else {
-                        while (kk < s.size() && h > double(s.top[kk])) ++kk;
+                        while (kk < s.size() && h > double(s.top[kk]))
+                            ++kk;
                     }
-                    if (kk < s.size()) m = s.material[kk];
+                    if (kk < s.size())
+                        m = s.material[kk];
                 }
                 if (m == iso)
-                    for (int q = 0; q < 3; ++q) sum[q] += u[c][q];
+                    for (int q = 0; q < 3; ++q)
+                        sum[q] += u[c][q];
             }
         }
     }
@@ -107,16 +112,20 @@ void cellFaces(const StackGrid& grid, std::uint64_t cell, MaterialId iso,
         const MaterialId m = s.material[k];
         const double lo = bottomOf(k), hi = double(s.top[k]);
         // A zero-thickness interval (non-canonical input) has no cuboid and no faces.
-        if (m == iso || m == kUnknownMaterial || !(hi > lo)) continue;
+        if (m == iso || m == kUnknownMaterial || !(hi > lo))
+            continue;
         std::size_t kb = k;
-        while (kb > 0 && !(double(s.top[kb - 1]) > bottomOf(kb - 1))) --kb;
+        while (kb > 0 && !(double(s.top[kb - 1]) > bottomOf(kb - 1)))
+            --kb;
         const MaterialId below = kb ? s.material[kb - 1] : kUnknownMaterial;
-        if (below == iso) out.push_back({cx, cy, lo});
+        if (below == iso)
+            out.push_back({cx, cy, lo});
         for (const Side& d : sides) {
             const std::int64_t ni = std::int64_t(ci.i) + d.di, nj = std::int64_t(ci.j) + d.dj;
             const bool inside = ni >= 0 && nj >= 0 && ni < g.nx && nj < g.ny;
             if (!inside) {
-                if (iso == kUnknownMaterial) out.push_back({d.fx, d.fy, 0.5 * (lo + hi)});
+                if (iso == kUnknownMaterial)
+                    out.push_back({d.fx, d.fy, 0.5 * (lo + hi)});
                 continue;
             }
             const StackView t = grid.stack(CellIndex{std::uint32_t(ni), std::uint32_t(nj)});
@@ -141,14 +150,18 @@ void cellFaces(const StackGrid& grid, std::uint64_t cell, MaterialId iso,
                     inRun = false;
                 }
                 pos = end;
-                if (q < t.size()) ++q;
+                if (q < t.size())
+                    ++q;
             }
-            if (inRun) out.push_back({d.fx, d.fy, 0.5 * (runLo + hi)});
+            if (inRun)
+                out.push_back({d.fx, d.fy, 0.5 * (runLo + hi)});
         }
         std::size_t ka = k + 1;
-        while (ka < s.size() && !(double(s.top[ka]) > hi)) ++ka;
+        while (ka < s.size() && !(double(s.top[ka]) > hi))
+            ++ka;
         const MaterialId above = ka < s.size() ? s.material[ka] : kUnknownMaterial;
-        if (above == iso) out.push_back({cx, cy, hi});
+        if (above == iso)
+            out.push_back({cx, cy, hi});
     }
 }
 
@@ -166,17 +179,20 @@ double checkedSize(std::optional<double> v, double fallback, const char* what) {
 } // namespace
 
 double defaultKernelDz(const StackGrid& grid) {
-    if (grid.voxelSource() && grid.voxelSource()->dz > 0.0) return grid.voxelSource()->dz;
+    if (grid.voxelSource() && grid.voxelSource()->dz > 0.0)
+        return grid.voxelSource()->dz;
     std::vector<float> thick;
     thick.reserve(std::size_t(grid.intervalCount()));
     for (std::uint64_t c = 0; c < grid.cellCount(); ++c) {
         const StackView s = grid.stack(c);
         for (std::size_t k = 0; k < s.size(); ++k) {
             const float t = s.top[k] - (k ? s.top[k - 1] : 0.0f);
-            if (t > 0.0f) thick.push_back(t);
+            if (t > 0.0f)
+                thick.push_back(t);
         }
     }
-    if (thick.empty()) return 1.0;
+    if (thick.empty())
+        return 1.0;
     auto mid = thick.begin() + std::ptrdiff_t(thick.size() / 2);
     std::nth_element(thick.begin(), mid, thick.end());
     return double(*mid);
@@ -199,7 +215,8 @@ IsosurfaceNormals isosurfaceNormals(const StackGrid& grid, MaterialId isomateria
     }
     const Grid2D& g = grid.grid();
     NormalsOptions opt = options;
-    if (!opt.cellDzM) opt.cellDzM = defaultKernelDz(grid);
+    if (!opt.cellDzM)
+        opt.cellDzM = defaultKernelDz(grid);
     const Kernel kernel = makeKernel(int(n), checkedSize(opt.cellDxM, g.dx, "width dx"),
                                      checkedSize(opt.cellDyM, g.dy, "width dy"),
                                      checkedSize(opt.cellDzM, 0.0, "height dz"));
@@ -208,7 +225,8 @@ IsosurfaceNormals isosurfaceNormals(const StackGrid& grid, MaterialId isomateria
     const unsigned threads =
         options.threads ? options.threads : unsigned(std::max(1, omp_get_max_threads()));
     // Fixed chunks, concatenated in chunk order: the point order is independent of threads.
-    const std::uint64_t per = std::max<std::uint64_t>(64, (cells + threads * 16 - 1) / (threads * 16));
+    const std::uint64_t per =
+        std::max<std::uint64_t>(64, (cells + threads * 16 - 1) / (threads * 16));
     const std::int64_t nchunks = std::int64_t((cells + per - 1) / per);
     struct Chunk {
         std::vector<Point3> points;
@@ -246,7 +264,8 @@ IsosurfaceNormals isosurfaceNormals(const StackGrid& grid, MaterialId isomateria
     r.normals.unit = "";
     r.normals.components = 3;
     std::size_t total = 0;
-    for (const Chunk& ch : chunks) total += ch.points.size();
+    for (const Chunk& ch : chunks)
+        total += ch.points.size();
     r.normals.points.reserve(total);
     r.normals.values.reserve(3 * total);
     for (Chunk& ch : chunks) {

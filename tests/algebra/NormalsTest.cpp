@@ -9,9 +9,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <functional>
-#include <cmath>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -31,15 +31,18 @@ struct VoxelOracle {
     std::int64_t at(double x, double y, double h) const {
         const auto& geo = v.geometry;
         auto c = geo.grid.cellAt(x, y);
-        if (!c || !(h > 0.0)) return nodata;
+        if (!c || !(h > 0.0))
+            return nodata;
         // Voxel k spans (k dz, (k + 1) dz], the interval convention of the stacks.
         const double k = std::ceil(h / geo.dz) - 1.0;
-        if (k >= double(geo.nz)) return nodata;
+        if (k >= double(geo.nz))
+            return nodata;
         return v.label(c->i, c->j, std::uint32_t(k));
     }
     std::int64_t label(std::int64_t i, std::int64_t j, std::int64_t k) const {
         const auto& g = v.geometry;
-        if (i < 0 || j < 0 || k < 0 || i >= g.grid.nx || j >= g.grid.ny || k >= g.nz) return nodata;
+        if (i < 0 || j < 0 || k < 0 || i >= g.grid.nx || j >= g.grid.ny || k >= g.nz)
+            return nodata;
         return v.label(std::uint32_t(i), std::uint32_t(j), std::uint32_t(k));
     }
     bool solid(std::int64_t l) const { return l != iso && l != nodata; }
@@ -59,9 +62,11 @@ struct VoxelOracle {
                 while (k0 < nz) {
                     std::int64_t k1 = k0 + 1;
                     const auto l = label(i, j, k0);
-                    while (k1 < nz && label(i, j, k1) == l) ++k1;
+                    while (k1 < nz && label(i, j, k1) == l)
+                        ++k1;
                     if (solid(l)) {
-                        if (label(i, j, k0 - 1) == iso) pts.push_back({cx, cy, double(k0) * dz});
+                        if (label(i, j, k0 - 1) == iso)
+                            pts.push_back({cx, cy, double(k0) * dz});
                         for (auto d : dirs) {
                             const double fx = cx + 0.5 * d[0] * g.dx, fy = cy + 0.5 * d[1] * g.dy;
                             std::int64_t a = k0;
@@ -71,12 +76,14 @@ struct VoxelOracle {
                                     continue;
                                 }
                                 std::int64_t b = a;
-                                while (b < k1 && label(i + d[0], j + d[1], b) == iso) ++b;
+                                while (b < k1 && label(i + d[0], j + d[1], b) == iso)
+                                    ++b;
                                 pts.push_back({fx, fy, 0.5 * double(a + b) * dz});
                                 a = b;
                             }
                         }
-                        if (label(i, j, k1) == iso) pts.push_back({cx, cy, double(k1) * dz});
+                        if (label(i, j, k1) == iso)
+                            pts.push_back({cx, cy, double(k1) * dz});
                     }
                     k0 = k1;
                 }
@@ -87,11 +94,14 @@ struct VoxelOracle {
             for (int a = -half; a <= half; ++a)
                 for (int b = -half; b <= half; ++b)
                     for (int c = -half; c <= half; ++c) {
-                        if (!a && !b && !c) continue;
+                        if (!a && !b && !c)
+                            continue;
                         const double d[3] = {a * kx, b * ky, c * kz};
-                        if (at(p[0] + d[0], p[1] + d[1], p[2] + d[2]) != iso) continue;
+                        if (at(p[0] + d[0], p[1] + d[1], p[2] + d[2]) != iso)
+                            continue;
                         const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-                        for (int q = 0; q < 3; ++q) s[q] += d[q] / len;
+                        for (int q = 0; q < 3; ++q)
+                            s[q] += d[q] / len;
                     }
             const double len = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
             if (len <= 1e-9) {
@@ -99,7 +109,8 @@ struct VoxelOracle {
                 continue;
             }
             out.points.push_back({p[0], p[1], v.geometry.zBase + p[2]});
-            for (double c : s) out.values.push_back(c / len);
+            for (double c : s)
+                out.values.push_back(c / len);
         }
         return out;
     }
@@ -142,7 +153,8 @@ StackGrid columns(std::uint32_t nx, std::uint32_t ny, double dx,
     return buildStackGrid(spec, [&](std::uint64_t c, StackSink& s) {
         auto ci = spec.grid.cellIndex(c);
         s.push(1, float(top(ci.i, ci.j)));
-        if (airTop > 0) s.push(2, float(airTop));
+        if (airTop > 0)
+            s.push(2, float(airTop));
     });
 }
 
@@ -158,10 +170,12 @@ TEST(NormalsTest, matchesTheVoxelOracleOnSyntheticModels) {
         const auto spec = smallSpec(7, 6, seed);
         const auto vol = test::makeLayeredVolume(spec);
         const auto grid = buildStacks(vol);
-        const auto dense = toVoxels(grid, {spec.dz, spec.nz, VoxelType::UInt8, VoxelOrder::XFastest, 0});
+        const auto dense =
+            toVoxels(grid, {spec.dz, spec.nz, VoxelType::UInt8, VoxelOrder::XFastest, 0});
         // Air (unknown) and an internal formation as isomaterials.
         for (std::string iso : {"unknown", "3"}) {
-            const MaterialId id = iso == "unknown" ? kUnknownMaterial : *grid.materials().findByCode(iso);
+            const MaterialId id =
+                iso == "unknown" ? kUnknownMaterial : *grid.materials().findByCode(iso);
             const std::int64_t isoLabel = iso == "unknown" ? 0 : std::stoll(iso);
             for (std::uint32_t n : {3u, 5u}) {
                 NormalsOptions o;
@@ -169,8 +183,10 @@ TEST(NormalsTest, matchesTheVoxelOracleOnSyntheticModels) {
                 o.cellDzM = 0.5;
                 const auto got = isosurfaceNormals(grid, id, o);
                 std::uint64_t zero = 0;
-                const auto want = VoxelOracle{dense, 0, isoLabel}.normals(n, spec.dx, spec.dy, 0.5, zero);
-                SCOPED_TRACE("seed " + std::to_string(seed) + " iso " + iso + " n " + std::to_string(n));
+                const auto want =
+                    VoxelOracle{dense, 0, isoLabel}.normals(n, spec.dx, spec.dy, 0.5, zero);
+                SCOPED_TRACE("seed " + std::to_string(seed) + " iso " + iso + " n " +
+                             std::to_string(n));
                 EXPECT_GT(got.normals.size(), 0u);
                 EXPECT_EQ(got.zeroVectorPoints, zero);
                 expectSameField(got.normals, want);
@@ -184,11 +200,13 @@ TEST(NormalsTest, matchesTheVoxelOracleOnSyntheticModels) {
 
 TEST(NormalsTest, matchesTheVoxelOracleWithAnIsotropicKernelAndOnThinGrids) {
     // 1x1, 1xN and Nx1 grids: almost every point is near the edge, where outside is unknown.
-    for (auto [nx, ny] : std::vector<std::pair<std::uint32_t, std::uint32_t>>{{1, 1}, {1, 6}, {6, 1}}) {
+    for (auto [nx, ny] :
+         std::vector<std::pair<std::uint32_t, std::uint32_t>>{{1, 1}, {1, 6}, {6, 1}}) {
         const auto spec = smallSpec(nx, ny, 3);
         const auto vol = test::makeLayeredVolume(spec);
         const auto grid = buildStacks(vol);
-        const auto dense = toVoxels(grid, {spec.dz, spec.nz, VoxelType::UInt8, VoxelOrder::XFastest, 0});
+        const auto dense =
+            toVoxels(grid, {spec.dz, spec.nz, VoxelType::UInt8, VoxelOrder::XFastest, 0});
         NormalsOptions o;
         o.kernelSize = 3;
         o.cellDxM = o.cellDyM = o.cellDzM = 0.25;
@@ -202,7 +220,8 @@ TEST(NormalsTest, matchesTheVoxelOracleWithAnIsotropicKernelAndOnThinGrids) {
 }
 
 TEST(NormalsTest, aFlatGroundHasVerticalNormalsAwayFromTheEdges) {
-    const auto grid = columns(9, 9, 1.0, [](auto, auto) { return 5.0; }, 10.0);
+    const auto grid = columns(
+        9, 9, 1.0, [](auto, auto) { return 5.0; }, 10.0);
     for (std::uint32_t n : {3u, 5u, 7u}) {
         NormalsOptions o;
         o.kernelSize = n;
@@ -237,7 +256,8 @@ TEST(NormalsTest, unknownAsIsomaterialAlsoGivesTheOuterFacesOfTheModel) {
     // Cell (4, 4): bottom face first (below the base is unknown), pointing down; top last.
     std::size_t first = 0;
     for (; first < r.normals.size(); ++first)
-        if (r.normals.points[first].x == 4.5 && r.normals.points[first].y == 4.5) break;
+        if (r.normals.points[first].x == 4.5 && r.normals.points[first].y == 4.5)
+            break;
     ASSERT_LT(first + 1, r.normals.size());
     EXPECT_DOUBLE_EQ(r.normals.points[first].z, 0.0);
     EXPECT_NEAR(r.normals.values[3 * first + 2], -1.0, 1e-12);
@@ -255,9 +275,12 @@ TEST(NormalsTest, aStairStepTiltedPlaneGivesNormalsNearThePlanes) {
     // Ground h = 0.3 x + 0.2 y + 4 quantised to 0.25 m steps on a 1 m grid.
     const double a = 0.3, b = 0.2;
     const std::uint32_t N = 32;
-    const auto grid = columns(N, N, 1.0, [&](std::uint32_t i, std::uint32_t j) {
-        return std::ceil((a * (i + 0.5) + b * (j + 0.5) + 4.0) / 0.25) * 0.25;
-    }, 30.0);
+    const auto grid = columns(
+        N, N, 1.0,
+        [&](std::uint32_t i, std::uint32_t j) {
+            return std::ceil((a * (i + 0.5) + b * (j + 0.5) + 4.0) / 0.25) * 0.25;
+        },
+        30.0);
     const double len = std::sqrt(a * a + b * b + 1.0);
     const std::array<double, 3> truth{-a / len, -b / len, 1.0 / len};
     double errorAt3 = 0.0, errorAt11 = 0.0;
@@ -270,7 +293,8 @@ TEST(NormalsTest, aStairStepTiltedPlaneGivesNormalsNearThePlanes) {
         std::size_t count = 0;
         for (std::size_t p = 0; p < r.normals.size(); ++p) {
             const auto& pt = r.normals.points[p];
-            if (pt.x < 8 || pt.x > N - 8 || pt.y < 8 || pt.y > N - 8) continue;
+            if (pt.x < 8 || pt.x > N - 8 || pt.y < 8 || pt.y > N - 8)
+                continue;
             const double e = angleDeg(&r.normals.values[3 * p], truth);
             sum += e;
             worst = std::max(worst, e);
@@ -278,10 +302,13 @@ TEST(NormalsTest, aStairStepTiltedPlaneGivesNormalsNearThePlanes) {
         }
         ASSERT_GT(count, 0u);
         const double mean = sum / double(count);
-        std::printf("tilted plane: n = %2u, %zu interior points, mean error %.2f deg, worst %.2f deg\n",
-                    n, count, mean, worst);
-        if (n == 3) errorAt3 = mean;
-        if (n == 11) errorAt11 = mean;
+        std::printf(
+            "tilted plane: n = %2u, %zu interior points, mean error %.2f deg, worst %.2f deg\n", n,
+            count, mean, worst);
+        if (n == 3)
+            errorAt3 = mean;
+        if (n == 11)
+            errorAt11 = mean;
         EXPECT_LT(mean, 20.0) << "n = " << n;
     }
     EXPECT_LT(errorAt11, errorAt3);
@@ -295,7 +322,8 @@ TEST(NormalsTest, edgeCasesThinThickAndEmpty) {
     // Cell 0: 3000 alternating intervals of 1 cm; cell 1: a hair-thin layer of b.
     const auto grid = buildStackGrid(spec, [](std::uint64_t c, StackSink& s) {
         if (c == 0)
-            for (int k = 1; k <= 3000; ++k) s.push(MaterialId(1 + k % 2), float(k) * 0.01f);
+            for (int k = 1; k <= 3000; ++k)
+                s.push(MaterialId(1 + k % 2), float(k) * 0.01f);
         else {
             s.push(1, 0.01f);
             s.push(2, 0.01f + 1e-7f);
@@ -311,7 +339,8 @@ TEST(NormalsTest, edgeCasesThinThickAndEmpty) {
     // thin b and its face towards cell 0's lowest b.
     EXPECT_EQ(r.normals.size() + r.zeroVectorPoints, 1500u + 1499u + 1u + 3u);
     std::size_t cell1 = 0;
-    for (const auto& p : r.normals.points) cell1 += p.x > 1.0;
+    for (const auto& p : r.normals.points)
+        cell1 += p.x > 1.0;
     EXPECT_EQ(cell1, 2u);
     // Zero-thickness intervals of non-canonical input have no faces.
     OffsetArray off(2, OffsetWidth::Narrow32);
@@ -320,7 +349,9 @@ TEST(NormalsTest, edgeCasesThinThickAndEmpty) {
                          {1.0f, 1.0f, 2.0f});
     EXPECT_EQ(isosurfaceNormals(zero, "b", o).normals.size(), 0u);
     // No isomaterial anywhere, and an all-unknown model: empty results.
-    EXPECT_EQ(isosurfaceNormals(columns(3, 3, 1.0, [](auto, auto) { return 2.0; }), "air", o).normals.size(), 0u);
+    EXPECT_EQ(isosurfaceNormals(columns(3, 3, 1.0, [](auto, auto) { return 2.0; }), "air", o)
+                  .normals.size(),
+              0u);
     const auto empty = buildStackGrid(spec, [](std::uint64_t, StackSink&) {});
     EXPECT_EQ(isosurfaceNormals(empty, kUnknownMaterial, o).normals.size(), 0u);
 }
@@ -363,7 +394,9 @@ TEST(NormalsTest, defaultKernelHeightComesFromTheData) {
     const auto spec = smallSpec(4, 4, 1);
     EXPECT_DOUBLE_EQ(defaultKernelDz(buildStacks(test::makeLayeredVolume(spec))), 0.5);
     // Without a voxel source: the median thickness (here every interval is 2 m).
-    EXPECT_DOUBLE_EQ(defaultKernelDz(columns(3, 1, 1.0, [](auto, auto) { return 2.0; }, 4.0)), 2.0);
+    EXPECT_DOUBLE_EQ(defaultKernelDz(columns(
+                         3, 1, 1.0, [](auto, auto) { return 2.0; }, 4.0)),
+                     2.0);
     StackBuildSpec none;
     none.grid = Grid2D{0, 0, 1, 1, 1, 1, ""};
     EXPECT_DOUBLE_EQ(defaultKernelDz(buildStackGrid(none, [](std::uint64_t, StackSink&) {})), 1.0);

@@ -15,11 +15,11 @@ namespace strata::algebra {
 
 /// Setup values of the normal estimate: kernel dimension and kernel cell size.
 struct NormalsOptions {
-    std::uint32_t kernelSize = 5;     ///< n, cells per kernel edge: odd, >= 3
-    std::optional<double> cellDxM;    ///< kernel cell width along x, SRS units; default grid dx
-    std::optional<double> cellDyM;    ///< kernel cell width along y, SRS units; default grid dy
-    std::optional<double> cellDzM;    ///< kernel cell height, metres; default defaultKernelDz()
-    unsigned threads = 0;             ///< threads, 0 = all cores
+    std::uint32_t kernelSize = 5;  ///< n, cells per kernel edge: odd, >= 3
+    std::optional<double> cellDxM; ///< kernel cell width along x, SRS units; default grid dx
+    std::optional<double> cellDyM; ///< kernel cell width along y, SRS units; default grid dy
+    std::optional<double> cellDzM; ///< kernel cell height, metres; default defaultKernelDz()
+    unsigned threads = 0;          ///< threads, 0 = all cores
 };
 
 /// The normals and what had to be left out.
