@@ -187,78 +187,82 @@ FloodResult flood(const StackGrid& grid, const FloodOptions& options) {
     const bool open = options.boundary == FloodBoundary::Open;
     const std::int64_t nx = g.nx, ny = g.ny;
     const auto& ground = surf.ground;
-    // The neighbour of c in direction d, or -1 at the edge or a cell without ground.
-    auto neighbour = [&](std::int64_t i, std::int64_t j, int d) -> std::int64_t {
+    std::int64_t offset[8];
+    for (int d = 0; d < 8; ++d)
+        offset[d] = kDi[d] + nx * kDj[d];
+    // Head of every cell, NaN for a cell without ground: a NaN neighbour is the boundary.
+    std::vector<double> head(cells);
+    // Is neighbour d of (i, j) inside the grid?
+    auto inside = [&](std::int64_t i, std::int64_t j, int d) {
         const std::int64_t a = i + kDi[d], b = j + kDj[d];
-        if (a < 0 || b < 0 || a >= nx || b >= ny)
-            return -1;
-        const std::int64_t n = a + nx * b;
-        return std::isnan(ground[std::size_t(n)]) ? -1 : n;
+        return a >= 0 && b >= 0 && a < nx && b < ny;
     };
     const std::uint32_t every = std::max<std::uint32_t>(1, options.reportEvery);
-    const auto ncell = std::int64_t(cells);
-    const bool par = ncell > 4096;
+    // Two short passes per iteration: below this many cells, waking threads costs more.
+    const bool par = cells > 16384;
 
     for (std::uint32_t it = 1; it <= options.maxIterations; ++it) {
-        // Pass 1: the share of its planned outflow each cell can afford.
 #pragma omp parallel for schedule(static) num_threads(threads) if (par)
-        for (std::int64_t c = 0; c < ncell; ++c) {
-            const auto u = std::size_t(c);
-            if (std::isnan(ground[u]) || !(w[u] > 0.0)) {
-                scale[u] = 0.0;
-                continue;
-            }
-            const double h = ground[u] + w[u];
-            const std::int64_t i = c % nx, j = c / nx;
-            double planned = 0.0;
-            for (int d = 0; d < nn; ++d) {
-                const std::int64_t n = neighbour(i, j, d);
-                if (n < 0) {
-                    if (open)
-                        planned += w[u] * inv;
+        for (std::int64_t c = 0; c < std::int64_t(cells); ++c)
+            head[std::size_t(c)] = ground[std::size_t(c)] + w[std::size_t(c)];
+            // Pass 1: the share of its planned outflow each cell can afford.
+#pragma omp parallel for schedule(static) num_threads(threads) if (par)
+        for (std::int64_t j = 0; j < ny; ++j)
+            for (std::int64_t i = 0; i < nx; ++i) {
+                const auto u = std::size_t(i + nx * j);
+                const double h = head[u];
+                if (std::isnan(h) || !(w[u] > 0.0)) {
+                    scale[u] = 0.0;
                     continue;
                 }
-                const double hn = ground[std::size_t(n)] + w[std::size_t(n)];
-                if (h > hn)
-                    planned += (h - hn) * inv;
+                double planned = 0.0;
+                for (int d = 0; d < nn; ++d) {
+                    const double hn =
+                        inside(i, j, d) ? head[std::size_t(std::int64_t(u) + offset[d])] : kNaN;
+                    if (std::isnan(hn)) {
+                        if (open)
+                            planned += w[u] * inv;
+                    } else if (h > hn) {
+                        planned += (h - hn) * inv;
+                    }
+                }
+                scale[u] = planned > w[u] ? w[u] / planned : 1.0;
             }
-            scale[u] = planned > w[u] ? w[u] / planned : 1.0;
-        }
         // Pass 2: each cell gathers its own outflow and inflow (same expressions both sides of
         // a pair, so what leaves one cell is exactly what reaches the other).
         double residual = 0.0;
 #pragma omp parallel for schedule(static) num_threads(threads) if (par) reduction(max : residual)
-        for (std::int64_t c = 0; c < ncell; ++c) {
-            const auto u = std::size_t(c);
-            if (std::isnan(ground[u]))
-                continue;
-            const double h = ground[u] + w[u];
-            const std::int64_t i = c % nx, j = c / nx;
-            double delta = 0.0;
-            for (int d = 0; d < nn; ++d) {
-                const std::int64_t n = neighbour(i, j, d);
-                if (n < 0) {
-                    if (open) {
-                        const double f = scale[u] * (w[u] * inv);
-                        delta -= f;
-                        out[u] += f;
-                        residual = std::max(residual, f);
-                    }
+        for (std::int64_t j = 0; j < ny; ++j)
+            for (std::int64_t i = 0; i < nx; ++i) {
+                const auto u = std::size_t(i + nx * j);
+                const double h = head[u];
+                if (std::isnan(h)) {
+                    next[u] = 0.0;
                     continue;
                 }
-                const auto v = std::size_t(n);
-                const double hn = ground[v] + w[v];
-                if (h > hn) {
-                    const double f = scale[u] * ((h - hn) * inv);
-                    delta -= f;
-                    residual = std::max(residual, f);
-                } else if (hn > h) {
-                    delta += scale[v] * ((hn - h) * inv);
+                double delta = 0.0;
+                for (int d = 0; d < nn; ++d) {
+                    const auto v = std::size_t(std::int64_t(u) + offset[d]);
+                    const double hn = inside(i, j, d) ? head[v] : kNaN;
+                    if (std::isnan(hn)) {
+                        if (open) {
+                            const double f = scale[u] * (w[u] * inv);
+                            delta -= f;
+                            out[u] += f;
+                            residual = std::max(residual, f);
+                        }
+                    } else if (h > hn) {
+                        const double f = scale[u] * ((h - hn) * inv);
+                        delta -= f;
+                        residual = std::max(residual, f);
+                    } else if (hn > h) {
+                        delta += scale[v] * ((hn - h) * inv);
+                    }
                 }
+                // A cell that sends all it holds ends at exactly zero, not a rounding residue.
+                next[u] =
+                    scale[u] < 1.0 && delta < 0.0 ? std::max(0.0, w[u] + delta) : w[u] + delta;
             }
-            // A cell that sends all it holds ends at exactly zero, not at a rounding residue.
-            next[u] = scale[u] < 1.0 && delta < 0.0 ? std::max(0.0, w[u] + delta) : w[u] + delta;
-        }
         w.swap(next);
         r.iterations = it;
         r.converged = residual < options.toleranceM;

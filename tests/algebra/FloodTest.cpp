@@ -330,8 +330,8 @@ TEST(FloodTest, propertiesAndFlagsAreKept) {
 }
 
 TEST(FloodTest, sameResultForAnyThreadCount) {
-    // Large enough (> 4096 cells) for the parallel passes.
-    const auto grid = terrain(80, 70, hashHeight);
+    // Large enough (> 16384 cells) for the parallel passes.
+    const auto grid = terrain(140, 120, hashHeight);
     FloodOptions o;
     o.rainM = 0.2;
     o.maxIterations = 30;

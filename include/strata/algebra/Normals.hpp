@@ -48,6 +48,8 @@ double defaultKernelDz(const StackGrid& grid);
 /// is the normalised sum of the unit vectors from p to the kernel cell centres where f_m is
 /// the isomaterial (the centre cell contributes nothing). Kernel centres on a boundary belong
 /// to the cell or interval f_m assigns them (east/north cell; the interval below a top).
+/// The defaults follow the data (dx, dy, dz); where cells are much wider than tall the unit
+/// vectors are nearly horizontal, so for a direction estimate use equal cell sizes.
 /// Cost: O(faces * n^2 (n + log stack)). Throws ValueError for an even or too small kernel,
 /// or a cell size that is not finite and positive.
 IsosurfaceNormals isosurfaceNormals(const StackGrid& grid, MaterialId isomaterial,
