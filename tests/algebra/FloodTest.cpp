@@ -369,3 +369,33 @@ TEST(FloodTest, badInputIsRefused) {
     o.water = "unknown";
     EXPECT_THROW(flood(grid, o), ValueError);
 }
+
+TEST(FloodTest, thickStacksHairThinWaterAndNoWater) {
+    // 2000 alternating intervals below the ground; a 1e-7 m film on a 1 x 3 flat strip.
+    StackBuildSpec spec;
+    spec.grid = Grid2D{0.0, 0.0, 1.0, 1.0, 3, 1, ""};
+    spec.materials.add({"a", "1", std::nullopt});
+    spec.materials.add({"b", "2", std::nullopt});
+    const auto grid = buildStackGrid(spec, [](std::uint64_t, StackSink& s) {
+        for (int k = 1; k <= 2000; ++k)
+            s.push(MaterialId(1 + k % 2), float(k) * 1e-5f);
+    });
+    FloodOptions o;
+    o.rainM = 1e-7;
+    const auto r = flood(grid, o);
+    EXPECT_TRUE(r.converged);
+    for (std::uint64_t c = 0; c < 3; ++c) {
+        const auto s = r.grid.stack(c);
+        ASSERT_EQ(s.size(), 2001u);
+        EXPECT_EQ(s.material[2000], resolveMaterial(r.grid.materials(), "water"));
+        EXPECT_NEAR(double(s.top[2000]) - double(s.top[1999]), 1e-7, 1e-9);
+    }
+    // No water at all: the stacks come back as they were (the material table gains water).
+    o.rainM = 0.0;
+    const auto dry = flood(grid, o);
+    EXPECT_EQ(dry.volumeAfterM3, 0.0);
+    EXPECT_TRUE(std::equal(dry.grid.tops().begin(), dry.grid.tops().end(), grid.tops().begin(),
+                           grid.tops().end()));
+    EXPECT_TRUE(std::equal(dry.grid.materialIds().begin(), dry.grid.materialIds().end(),
+                           grid.materialIds().begin(), grid.materialIds().end()));
+}
