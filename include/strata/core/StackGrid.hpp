@@ -21,6 +21,7 @@ struct Point3 {
     double x = 0.0; ///< x, SRS units
     double y = 0.0; ///< y, SRS units
     double z = 0.0; ///< height, metres above the vertical datum
+    friend bool operator==(const Point3&, const Point3&) = default;
 };
 
 /// A per-interval property column (e.g. density), one float per interval.
