@@ -2,4 +2,5 @@
 strata_add_gtest(algebra_tests
   SOURCES
     MaterialRefTest.cpp
+    GeneralizeTest.cpp
   LIBS strata::algebra)
