@@ -3,5 +3,7 @@ strata_add_layer(algebra
   SOURCES
     MaterialRef.cpp
     Generalize.cpp
+    GeometricTransform.cpp
+    Reproject.cpp
   PUBLIC_DEPS strata::core strata::field strata::srs
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

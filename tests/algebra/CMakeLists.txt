@@ -3,4 +3,5 @@ strata_add_gtest(algebra_tests
   SOURCES
     MaterialRefTest.cpp
     GeneralizeTest.cpp
+    GeometricTransformTest.cpp
   LIBS strata::algebra)

@@ -5,6 +5,7 @@
 #include "strata/core/StackBuilder.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -19,12 +20,14 @@ struct RandomStacksSpec {
     bool properties = false;        ///< add a "density" column of random values
     bool flags = false;             ///< add random borehole flags
     std::uint64_t seed = 1;         ///< generator seed
+    /// Geometry (its nx, ny win over the fields above); default 10 x 20 m cells in UTM 31N.
+    std::optional<Grid2D> grid;
 };
 
 /// A random canonical grid with materials coded "1".."materials" (so voxel labels are ids).
 inline StackGrid randomStacks(const RandomStacksSpec& r) {
     StackBuildSpec spec;
-    spec.grid = {1000.0, 2000.0, 10.0, 20.0, r.nx, r.ny, "EPSG:32631"};
+    spec.grid = r.grid ? *r.grid : Grid2D{1000.0, 2000.0, 10.0, 20.0, r.nx, r.ny, "EPSG:32631"};
     spec.zBase = -30.0;
     for (std::uint32_t m = 1; m <= r.materials; ++m)
         spec.materials.add({"m" + std::to_string(m), std::to_string(m), std::nullopt});
