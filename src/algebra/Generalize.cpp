@@ -63,7 +63,8 @@ class BlockSweep {
 
     BlockStats run(StackSink& sink) {
         collectEvents();
-        for (std::uint32_t b = 0; b < m_s.cells.size(); ++b) enter(b);
+        for (std::uint32_t b = 0; b < m_s.cells.size(); ++b)
+            enter(b);
         BlockStats stats;
         const auto k = std::uint32_t(m_s.cells.size());
         double prev = 0.0;
@@ -73,7 +74,8 @@ class BlockSweep {
             const double h = double(t) - prev;
             if (h > 0.0) {
                 const MaterialId m = majority();
-                if (m != m_runMaterial) flush(sink, float(prev));
+                if (m != m_runMaterial)
+                    flush(sink, float(prev));
                 m_runMaterial = m;
                 m_runWeight += h * m_s.valueCount[m];
                 for (std::size_t q = 0; q < m_props; ++q)
@@ -100,7 +102,8 @@ class BlockSweep {
         m_s.events.clear();
         m_s.position.assign(m_s.cells.size(), 0);
         for (std::uint32_t b = 0; b < m_s.cells.size(); ++b)
-            for (float t : m_in.stack(m_s.cells[b]).top) m_s.events.push_back({t, b});
+            for (float t : m_in.stack(m_s.cells[b]).top)
+                m_s.events.push_back({t, b});
         // Ties by block member keep the order, and so every floating-point sum, fixed.
         std::sort(m_s.events.begin(), m_s.events.end(), [](const TopEvent& a, const TopEvent& b) {
             return a.top < b.top || (a.top == b.top && a.block < b.block);
@@ -129,7 +132,8 @@ class BlockSweep {
             m_s.present.push_back(m);
         }
         m_s.count[m] = std::uint32_t(std::int64_t(m_s.count[m]) + sign);
-        if (!inside) return;
+        if (!inside)
+            return;
         m_s.valueCount[m] = std::uint32_t(std::int64_t(m_s.valueCount[m]) + sign);
         const auto k = m_in.offsets()[m_s.cells[b]] + m_s.position[b];
         double* sum = m_s.propSum.data() + m * m_props;
@@ -150,9 +154,9 @@ class BlockSweep {
                 continue;
             }
             m_s.present[kept++] = m;
-            const bool better = c > bestCount ||
-                                (c == bestCount && (best == kUnknownMaterial || m < best) &&
-                                 m != kUnknownMaterial);
+            const bool better =
+                c > bestCount ||
+                (c == bestCount && (best == kUnknownMaterial || m < best) && m != kUnknownMaterial);
             if (better) {
                 best = m;
                 bestCount = c;
@@ -163,7 +167,8 @@ class BlockSweep {
     }
 
     void flush(StackSink& sink, float top) {
-        if (m_runMaterial == kNoRun) return;
+        if (m_runMaterial == kNoRun)
+            return;
         for (std::size_t q = 0; q < m_props; ++q)
             m_value[q] = m_runWeight > 0.0 ? float(m_runSum[q] / m_runWeight) : 0.0f;
         sink.push(MaterialId(m_runMaterial), top, m_value);
@@ -191,13 +196,15 @@ double knownVolume(const StackGrid& g, unsigned threads) {
         const auto s = g.stack(std::uint64_t(c));
         double sum = 0.0, below = 0.0;
         for (std::size_t k = 0; k < s.size(); ++k) {
-            if (s.material[k] != kUnknownMaterial) sum += double(s.top[k]) - below;
+            if (s.material[k] != kUnknownMaterial)
+                sum += double(s.top[k]) - below;
             below = s.top[k];
         }
         perCell[std::size_t(c)] = sum;
     }
     double total = 0.0; // summed in cell order: the same bytes for any thread count
-    for (double v : perCell) total += v;
+    for (double v : perCell)
+        total += v;
     return total * g.grid().dx * g.grid().dy;
 }
 
@@ -228,7 +235,8 @@ LodResult generalize(const StackGrid& input, const LodSpec& spec) {
     out.grid.ny = blocks(g.ny, spec.factorY);
     out.zBase = input.zBase();
     out.materials = input.materials();
-    for (const auto& p : input.properties()) out.properties.push_back({p.name, p.unit});
+    for (const auto& p : input.properties())
+        out.properties.push_back({p.name, p.unit});
     const auto flags = input.cellFlags();
     out.cellFlags = !flags.empty();
     out.threads = spec.threads;
@@ -247,15 +255,18 @@ LodResult generalize(const StackGrid& input, const LodSpec& spec) {
             for (std::uint64_t i = i0; i < i1; ++i) {
                 const auto c = i + std::uint64_t(g.nx) * j;
                 sweep.addCell(c);
-                if (!flags.empty()) common &= flags[c];
+                if (!flags.empty())
+                    common &= flags[c];
             }
         misclassified[cell] = sweep.run(sink).misclassifiedCellM;
-        if (!flags.empty()) sink.setFlags(common);
+        if (!flags.empty())
+            sink.setFlags(common);
     };
     result.grid = buildStackGrid(out, producer);
     result.grid.setVoxelSource(input.voxelSource()); // every output top is an input top
     double sum = 0.0;
-    for (double v : misclassified) sum += v;
+    for (double v : misclassified)
+        sum += v;
     result.misclassifiedVolumeM3 = sum * g.dx * g.dy;
     return result;
 }

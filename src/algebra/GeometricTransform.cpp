@@ -19,23 +19,27 @@ StackGrid remapStacks(const StackGrid& in, const Grid2D& outGrid, double zBaseM,
     spec.grid = outGrid;
     spec.zBase = zBaseM;
     spec.materials = in.materials();
-    for (const auto& p : in.properties()) spec.properties.push_back({p.name, p.unit});
+    for (const auto& p : in.properties())
+        spec.properties.push_back({p.name, p.unit});
     const auto flags = in.cellFlags();
     spec.cellFlags = !flags.empty();
     spec.threads = threads;
     const auto& props = in.properties();
     auto out = buildStackGrid(spec, [&](std::uint64_t cell, StackSink& sink) {
         const auto src = source(cell);
-        if (!src) return;
+        if (!src)
+            return;
         thread_local std::vector<float> values;
         values.resize(props.size());
         const auto s = in.stack(*src);
         const auto base = in.offsets()[*src];
         for (std::size_t k = 0; k < s.size(); ++k) {
-            for (std::size_t q = 0; q < props.size(); ++q) values[q] = props[q].values[base + k];
+            for (std::size_t q = 0; q < props.size(); ++q)
+                values[q] = props[q].values[base + k];
             sink.push(s.material[k], s.top[k], values);
         }
-        if (!flags.empty()) sink.setFlags(flags[*src]);
+        if (!flags.empty())
+            sink.setFlags(flags[*src]);
     });
     out.setVoxelSource(in.voxelSource()); // the vertical axis is untouched
     return out;
@@ -65,8 +69,7 @@ StackGrid translate(const StackGrid& grid, double dxSrs, double dySrs, double dz
         grid, g, grid.zBase() + dzM, [](std::uint64_t c) { return std::optional{c}; }, threads);
 }
 
-StackGrid rotate90(const StackGrid& grid, int quarterTurns, RotationPivot pivot,
-                   unsigned threads) {
+StackGrid rotate90(const StackGrid& grid, int quarterTurns, RotationPivot pivot, unsigned threads) {
     const Grid2D& in = grid.grid();
     const int q = ((quarterTurns % 4) + 4) % 4;
     const double w = double(in.nx) * in.dx, h = double(in.ny) * in.dy;
@@ -96,10 +99,14 @@ StackGrid rotate90(const StackGrid& grid, int quarterTurns, RotationPivot pivot,
         [q, nx, ny, onx](std::uint64_t c) -> std::optional<std::uint64_t> {
             const std::uint64_t i = c % onx, j = c / onx;
             switch (q) {
-            case 1: return j + nx * (ny - 1 - i);
-            case 2: return (nx - 1 - i) + nx * (ny - 1 - j);
-            case 3: return (nx - 1 - j) + nx * i;
-            default: return c;
+            case 1:
+                return j + nx * (ny - 1 - i);
+            case 2:
+                return (nx - 1 - i) + nx * (ny - 1 - j);
+            case 3:
+                return (nx - 1 - j) + nx * i;
+            default:
+                return c;
             }
         },
         threads);

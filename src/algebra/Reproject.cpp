@@ -18,7 +18,8 @@ namespace {
 /// Whether a CRS lists its northing (or latitude) first, so grid (x, y) must be swapped.
 bool isNorthingFirst(const srs::Srs& s) {
     const auto axes = s.axes();
-    return !axes.empty() && (axes.front().abbreviation == "Lat" || axes.front().abbreviation == "N");
+    return !axes.empty() &&
+           (axes.front().abbreviation == "Lat" || axes.front().abbreviation == "N");
 }
 
 /// Converts grid-plane points (x = easting or longitude, y = northing or latitude) between two
@@ -47,12 +48,12 @@ srs::Srs modelSrs(const Grid2D& g) {
 
 void requireConvertible(const srs::Srs& s, const char* role) {
     if (!s.isConvertible())
-        throw UnsupportedError(std::string("SRS conversion: the ") + role + " SRS " +
-                               s.shortId() + " (" + s.name() + ") is not one Strata converts; " +
+        throw UnsupportedError(std::string("SRS conversion: the ") + role + " SRS " + s.shortId() +
+                               " (" + s.name() + ") is not one Strata converts; " +
                                "it converts between " + srs::convertibleSrsList());
     if (s.kind() == srs::SrsKind::Geocentric)
-        throw UnsupportedError(std::string("SRS conversion: the ") + role + " SRS " +
-                               s.shortId() + " is geocentric: stacks need a horizontal grid "
+        throw UnsupportedError(std::string("SRS conversion: the ") + role + " SRS " + s.shortId() +
+                               " is geocentric: stacks need a horizontal grid "
                                "and a vertical axis; convert to a geographic, UTM, UPS or "
                                "local ENU SRS instead");
 }
@@ -60,13 +61,18 @@ void requireConvertible(const srs::Srs& s, const char* role) {
 /// The model's outline in the target plane: every cell corner along the boundary (at least
 /// 16 points a side), counterclockwise.
 std::vector<std::pair<double, double>> outline(const Grid2D& g, const PlaneTransform& t) {
-    const std::uint32_t sx = std::max<std::uint32_t>(16, g.nx), sy = std::max<std::uint32_t>(16, g.ny);
+    const std::uint32_t sx = std::max<std::uint32_t>(16, g.nx),
+                        sy = std::max<std::uint32_t>(16, g.ny);
     const double w = double(g.nx) * g.dx, h = double(g.ny) * g.dy;
     std::vector<std::pair<double, double>> src;
-    for (std::uint32_t k = 0; k < sx; ++k) src.emplace_back(g.x0 + w * k / sx, g.y0);
-    for (std::uint32_t k = 0; k < sy; ++k) src.emplace_back(g.x0 + w, g.y0 + h * k / sy);
-    for (std::uint32_t k = 0; k < sx; ++k) src.emplace_back(g.x0 + w - w * k / sx, g.y0 + h);
-    for (std::uint32_t k = 0; k < sy; ++k) src.emplace_back(g.x0, g.y0 + h - h * k / sy);
+    for (std::uint32_t k = 0; k < sx; ++k)
+        src.emplace_back(g.x0 + w * k / sx, g.y0);
+    for (std::uint32_t k = 0; k < sy; ++k)
+        src.emplace_back(g.x0 + w, g.y0 + h * k / sy);
+    for (std::uint32_t k = 0; k < sx; ++k)
+        src.emplace_back(g.x0 + w - w * k / sx, g.y0 + h);
+    for (std::uint32_t k = 0; k < sy; ++k)
+        src.emplace_back(g.x0, g.y0 + h - h * k / sy);
     std::vector<std::pair<double, double>> out;
     out.reserve(src.size());
     for (const auto& [x, y] : src) {
@@ -80,7 +86,8 @@ std::vector<std::pair<double, double>> outline(const Grid2D& g, const PlaneTrans
         }
         if (!std::isfinite(out.back().first) || !std::isfinite(out.back().second))
             throw ValueError("SRS conversion: the model's outline point (" + shortestDecimal(x) +
-                             ", " + shortestDecimal(y) + ") has no finite coordinates in the "
+                             ", " + shortestDecimal(y) +
+                             ") has no finite coordinates in the "
                              "target SRS; choose a target that covers the model");
     }
     return out;
@@ -114,7 +121,8 @@ StackGrid reproject(const StackGrid& grid, const srs::Srs& target, const Reproje
                          " target units is not > 0; give a positive cell size");
     const Grid2D& in = grid.grid();
     const auto from = modelSrs(in);
-    if (from == target && !spec.cellSize) return grid;
+    if (from == target && !spec.cellSize)
+        return grid;
     if (!(from == target)) {
         requireConvertible(from, "model's");
         requireConvertible(target, "target");
@@ -131,8 +139,8 @@ StackGrid reproject(const StackGrid& grid, const srs::Srs& target, const Reproje
     const double cell =
         spec.cellSize ? *spec.cellSize : std::sqrt(polygonArea(ring) / double(in.cellCount()));
     if (!(cell > 0.0))
-        throw ValueError("SRS conversion: the model's outline has no area in " +
-                         target.shortId() + "; give a cell size");
+        throw ValueError("SRS conversion: the model's outline has no area in " + target.shortId() +
+                         "; give a cell size");
     Grid2D out;
     out.x0 = minX;
     out.y0 = minY;
@@ -140,6 +148,12 @@ StackGrid reproject(const StackGrid& grid, const srs::Srs& target, const Reproje
     out.nx = cellsAcross(maxX - minX, cell, "x");
     out.ny = cellsAcross(maxY - minY, cell, "y");
     out.srs = target.shortId();
+    if (out.cellCount() > std::uint64_t(std::numeric_limits<std::uint32_t>::max()))
+        throw ValueError("SRS conversion: a cell size of " + shortestDecimal(cell) +
+                         " target units gives " + std::to_string(out.nx) + " x " +
+                         std::to_string(out.ny) +
+                         " cells, more than 2^32; give a larger "
+                         "cell size");
     const PlaneTransform back(target, from);
     return detail::remapStacks(
         grid, out, grid.zBase(),
@@ -152,7 +166,8 @@ StackGrid reproject(const StackGrid& grid, const srs::Srs& target, const Reproje
                 return std::nullopt; // outside the conversion's domain: no source stack
             }
             const auto src = in.cellAt(p.first, p.second);
-            if (!src) return std::nullopt;
+            if (!src)
+                return std::nullopt;
             return in.cellNumber(*src);
         },
         spec.threads);

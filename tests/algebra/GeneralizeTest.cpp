@@ -79,7 +79,8 @@ double naiveKnown(const VoxelVolume& in) {
     const auto& g = in.geometry;
     for (std::uint32_t j = 0; j < g.grid.ny; ++j)
         for (std::uint32_t i = 0; i < g.grid.nx; ++i)
-            for (std::uint32_t z = 0; z < g.nz; ++z) n += in.label(i, j, z) != kNodata;
+            for (std::uint32_t z = 0; z < g.nz; ++z)
+                n += in.label(i, j, z) != kNodata;
     return double(n) * g.grid.dx * g.grid.dy * g.dz;
 }
 
@@ -87,7 +88,8 @@ double naiveKnown(const VoxelVolume& in) {
 double valueAt(const StackGrid& g, std::uint64_t c, std::uint32_t z, double dzM) {
     const auto s = g.stack(c);
     const auto k = s.intervalAt((z + 0.5) * dzM);
-    if (k == s.size()) return NAN;
+    if (k == s.size())
+        return NAN;
     return g.properties()[0].values[g.offsets()[c] + k];
 }
 
@@ -282,12 +284,14 @@ TEST(GeneralizeTest, allUnknownGivesEmptyStacksAndNoError) {
 TEST(GeneralizeTest, tiesGoToTheSmallestKnownIdAndUnknownWinsOnlyAlone) {
     StackBuildSpec spec;
     spec.grid = {0.0, 0.0, 1.0, 1.0, 2, 2, ""};
-    for (int m = 1; m <= 3; ++m) spec.materials.add({"m" + std::to_string(m), "", {}});
+    for (int m = 1; m <= 3; ++m)
+        spec.materials.add({"m" + std::to_string(m), "", {}});
     // Heights 0-1: 3, 3, unknown, unknown -> 3 (a known material wins a tie with unknown);
     // 1-2: unknown x3 and 1 -> unknown; 2-3: 3, 2, 2, 3 -> 2 (the smaller id of a tie).
     const MaterialId col[4][3] = {{3, 0, 3}, {3, 0, 2}, {0, 0, 2}, {0, 1, 3}};
     auto in = buildStackGrid(spec, [&](std::uint64_t c, StackSink& s) {
-        for (int k = 0; k < 3; ++k) s.push(col[c][k], float(k + 1));
+        for (int k = 0; k < 3; ++k)
+            s.push(col[c][k], float(k + 1));
     });
     auto out = generalize(in, {2, 2, 0});
     const auto s = out.grid.stack(0);

@@ -58,7 +58,8 @@ void expectColumnsFrom(const StackGrid& in, const StackGrid& out, const SourceOf
             continue;
         }
         const auto s = in.grid().cellIndex(*src);
-        for (std::uint32_t z = 0; z < nz; ++z) expected.setLabel(o.i, o.j, z, vin.label(s.i, s.j, z));
+        for (std::uint32_t z = 0; z < nz; ++z)
+            expected.setLabel(o.i, o.j, z, vin.label(s.i, s.j, z));
         const auto a = out.stack(c), b = in.stack(*src);
         ASSERT_EQ(a.size(), b.size());
         for (std::size_t p = 0; p < in.properties().size(); ++p)
@@ -92,7 +93,8 @@ SourceOf byCentre(const StackGrid& in, const Grid2D& out,
         const auto ij = out.cellIndex(c);
         const auto [x, y] = inverse(out.centreX(ij.i), out.centreY(ij.j));
         const auto s = in.grid().cellAt(x, y);
-        if (!s) return std::nullopt;
+        if (!s)
+            return std::nullopt;
         return in.grid().cellNumber(*s);
     };
 }
@@ -151,7 +153,8 @@ TEST(RotateTest, compositionsAreExact) {
     const auto in = randomStacks(richSpec(5, 3, 7));
     for (auto pivot : {RotationPivot::GridCentre, RotationPivot::SrsOrigin}) {
         auto r = in;
-        for (int k = 0; k < 4; ++k) r = rotate90(r, 1, pivot);
+        for (int k = 0; k < 4; ++k)
+            r = rotate90(r, 1, pivot);
         EXPECT_EQ(r, in);
         EXPECT_EQ(rotate90(rotate90(in, 1, pivot), -1, pivot), in);
         EXPECT_EQ(rotate90(rotate90(in, 1, pivot), 1, pivot), rotate90(in, 2, pivot));
@@ -165,12 +168,14 @@ TEST(RotateTest, awkwardCoordinatesComeBackWithinRounding) {
     r.grid = Grid2D{123456.789, 456789.123, 0.3, 1.7, 4, 7, "EPSG:32631"};
     const auto in = randomStacks(r);
     auto back = in;
-    for (int k = 0; k < 4; ++k) back = rotate90(back, 1);
+    for (int k = 0; k < 4; ++k)
+        back = rotate90(back, 1);
     EXPECT_NEAR(back.grid().x0, in.grid().x0, 1e-9);
     EXPECT_NEAR(back.grid().y0, in.grid().y0, 1e-9);
     EXPECT_EQ(back.grid().dx, in.grid().dx);
     EXPECT_EQ(back.grid().nx, in.grid().nx);
-    EXPECT_TRUE(std::equal(back.tops().begin(), back.tops().end(), in.tops().begin(), in.tops().end()));
+    EXPECT_TRUE(
+        std::equal(back.tops().begin(), back.tops().end(), in.tops().begin(), in.tops().end()));
     EXPECT_EQ(back.properties(), in.properties());
 }
 
@@ -185,7 +190,8 @@ TEST(RotateTest, oneCellOneRowAndEmptyModels) {
     EXPECT_EQ(col.grid().nx, 1u);
     EXPECT_EQ(col.grid().ny, 6u);
     for (std::uint32_t j = 0; j < 6; ++j)
-        EXPECT_TRUE(std::ranges::equal(col.stack(CellIndex{0, j}).top, row.stack(CellIndex{j, 0}).top));
+        EXPECT_TRUE(
+            std::ranges::equal(col.stack(CellIndex{0, j}).top, row.stack(CellIndex{j, 0}).top));
     StackBuildSpec spec;
     spec.grid = {0.0, 4.0, 2.0, 1.0, 3, 2, ""};
     const auto empty = buildStackGrid(spec, [](std::uint64_t, StackSink&) {});
@@ -231,7 +237,8 @@ SourceOf nearestThroughSrs(const StackGrid& in, const Grid2D& out, bool outLatFi
                            bool inLatFirst = false) {
     const auto from = srs::Srs::parse(out.srs), to = srs::Srs::parse(in.grid().srs);
     return byCentre(in, out, [=](double x, double y) {
-        const auto p = srs::convert(from, to, outLatFirst ? srs::Coord3{y, x, 0} : srs::Coord3{x, y, 0});
+        const auto p =
+            srs::convert(from, to, outLatFirst ? srs::Coord3{y, x, 0} : srs::Coord3{x, y, 0});
         return inLatFirst ? std::pair{p.y, p.x} : std::pair{p.x, p.y};
     });
 }
@@ -290,13 +297,23 @@ TEST(ReprojectTest, oneCellAndOneRowModels) {
     expectColumnsFrom(row, r, nearestThroughSrs(row, r.grid(), false));
 }
 
+TEST(ReprojectTest, allUnknownModelGivesEmptyStacks) {
+    StackBuildSpec spec;
+    spec.grid = {600000.0, 5800000.0, 100.0, 100.0, 4, 3, "EPSG:32631"};
+    const auto empty = buildStackGrid(spec, [](std::uint64_t, StackSink&) {});
+    auto out = reproject(empty, srs::Srs::epsg(32632));
+    EXPECT_GE(out.cellCount(), 12u);
+    EXPECT_EQ(out.intervalCount(), 0u);
+}
+
 TEST(ReprojectTest, refusesWhatItCannotConvert) {
     auto in = utm31Model(3, 3, 6);
-    EXPECT_THROW(reproject(in, srs::Srs::epsg(4978)), UnsupportedError);   // geocentric
-    EXPECT_THROW(reproject(in, srs::Srs::epsg(28992)), UnsupportedError);  // RD New: datum
-    EXPECT_THROW(reproject(in, srs::Srs::utm(10, true)), ValueError);      // far outside zone 10
+    EXPECT_THROW(reproject(in, srs::Srs::epsg(4978)), UnsupportedError);  // geocentric
+    EXPECT_THROW(reproject(in, srs::Srs::epsg(28992)), UnsupportedError); // RD New: datum
+    EXPECT_THROW(reproject(in, srs::Srs::utm(10, true)), ValueError);     // far outside zone 10
     EXPECT_THROW(reproject(in, srs::Srs::epsg(32632), {0.0, 0}), ValueError);
     EXPECT_THROW(reproject(in, srs::Srs::epsg(32632), {NAN, 0}), ValueError);
+    EXPECT_THROW(reproject(in, srs::Srs::epsg(32632), {1e-6, 0}), ValueError); // 2^32 cells
     auto r = richSpec(3, 3, 6);
     r.grid = Grid2D{0.0, 0.0, 1.0, 1.0, 3, 3, ""};
     EXPECT_THROW(reproject(randomStacks(r), srs::Srs::epsg(32632)), ValueError); // no SRS

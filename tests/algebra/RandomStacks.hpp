@@ -31,7 +31,8 @@ inline StackGrid randomStacks(const RandomStacksSpec& r) {
     spec.zBase = -30.0;
     for (std::uint32_t m = 1; m <= r.materials; ++m)
         spec.materials.add({"m" + std::to_string(m), std::to_string(m), std::nullopt});
-    if (r.properties) spec.properties.push_back({"density", "kg/m3"});
+    if (r.properties)
+        spec.properties.push_back({"density", "kg/m3"});
     spec.cellFlags = r.flags;
     spec.threads = 1;
     return buildStackGrid(spec, [&](std::uint64_t cell, StackSink& sink) {
@@ -44,7 +45,8 @@ inline StackGrid randomStacks(const RandomStacksSpec& r) {
             const float value = float(rng() % 1000) / 8.0f;
             sink.push(m, float(voxel * r.dzM), std::span<const float>(&value, r.properties));
         }
-        if (r.flags) sink.setFlags(std::uint8_t(rng() % 4 == 0 ? 0 : kCellFlagBorehole));
+        if (r.flags)
+            sink.setFlags(std::uint8_t(rng() % 4 == 0 ? 0 : kCellFlagBorehole));
     });
 }
 
