@@ -4,5 +4,8 @@ strata_add_layer(algebra
     MaterialRef.cpp
     Normals.cpp
     Flood.cpp
+    Generalize.cpp
+    GeometricTransform.cpp
+    Reproject.cpp
   PUBLIC_DEPS strata::core strata::field strata::srs
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

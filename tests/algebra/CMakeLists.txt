@@ -4,4 +4,6 @@ strata_add_gtest(algebra_tests
     MaterialRefTest.cpp
     NormalsTest.cpp
     FloodTest.cpp
+    GeneralizeTest.cpp
+    GeometricTransformTest.cpp
   LIBS strata::algebra)
