@@ -2,5 +2,9 @@
 strata_add_layer(algebra
   SOURCES
     MaterialRef.cpp
+    AlgebraDetail.cpp
+    Zonal.cpp
+    Distance.cpp
+    MaterialDistanceIndex.cpp
   PUBLIC_DEPS strata::core strata::field strata::srs
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

@@ -1,0 +1,66 @@
+#include "AlgebraDetail.hpp"
+
+#include "strata/srs/Srs.hpp"
+#include "strata/util/Error.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace strata::algebra::detail {
+
+unsigned threadCount(unsigned requested) {
+    return requested ? requested : unsigned(std::max(1, omp_get_max_threads()));
+}
+
+void requireMetricHorizontal(const Grid2D& grid, std::string_view operation) {
+    if (grid.srs.empty()) return;
+    std::vector<srs::Axis> axes;
+    try {
+        auto parsed = srs::Srs::parse(grid.srs);
+        axes.assign(parsed.axes().begin(), parsed.axes().end());
+    } catch (const Error&) {
+        return; // an identifier Strata cannot read says nothing about units: carried as is
+    }
+    for (const auto& a : axes)
+        if (a.unit == "deg")
+            throw UnsupportedError(std::string(operation) +
+                                   " needs horizontal coordinates in metres, but the model's "
+                                   "SRS " + grid.srs +
+                                   " has them in degrees; reproject the model to a projected "
+                                   "SRS (e.g. its UTM zone) first");
+}
+
+StackGrid withColumn(const StackGrid& base, const PropertySpec& column, const ColumnValue& value,
+                     unsigned threads) {
+    StackBuildSpec spec;
+    spec.grid = base.grid();
+    spec.zBase = base.zBase();
+    spec.materials = base.materials();
+    spec.threads = threads;
+    std::vector<const PropertyColumn*> kept;
+    for (const auto& p : base.properties()) {
+        if (p.name == column.name) continue;
+        kept.push_back(&p);
+        spec.properties.push_back({p.name, p.unit});
+    }
+    spec.properties.push_back(column);
+    const auto flags = base.cellFlags();
+    spec.cellFlags = !flags.empty();
+    auto grid = buildStackGrid(spec, [&](std::uint64_t cell, StackSink& sink) {
+        std::vector<float> values(kept.size() + 1);
+        const std::uint64_t b = base.offsets()[cell], e = base.offsets()[cell + 1];
+        for (std::uint64_t k = b; k < e; ++k) {
+            for (std::size_t p = 0; p < kept.size(); ++p) values[p] = kept[p]->values[k];
+            values.back() = value(cell, k);
+            sink.push(base.materialIds()[k], base.tops()[k], values);
+        }
+        if (!flags.empty()) sink.setFlags(flags[cell]);
+    });
+    grid.setVoxelSource(base.voxelSource());
+    return grid;
+}
+
+} // namespace strata::algebra::detail
