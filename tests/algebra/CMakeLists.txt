@@ -2,4 +2,6 @@
 strata_add_gtest(algebra_tests
   SOURCES
     MaterialRefTest.cpp
+    ZonalTest.cpp
+    DistanceTest.cpp
   LIBS strata::algebra)
