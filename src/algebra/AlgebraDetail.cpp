@@ -16,7 +16,8 @@ unsigned threadCount(unsigned requested) {
 }
 
 void requireMetricHorizontal(const Grid2D& grid, std::string_view operation) {
-    if (grid.srs.empty()) return;
+    if (grid.srs.empty())
+        return;
     std::vector<srs::Axis> axes;
     try {
         auto parsed = srs::Srs::parse(grid.srs);
@@ -28,7 +29,8 @@ void requireMetricHorizontal(const Grid2D& grid, std::string_view operation) {
         if (a.unit == "deg")
             throw UnsupportedError(std::string(operation) +
                                    " needs horizontal coordinates in metres, but the model's "
-                                   "SRS " + grid.srs +
+                                   "SRS " +
+                                   grid.srs +
                                    " has them in degrees; reproject the model to a projected "
                                    "SRS (e.g. its UTM zone) first");
 }
@@ -42,7 +44,8 @@ StackGrid withColumn(const StackGrid& base, const PropertySpec& column, const Co
     spec.threads = threads;
     std::vector<const PropertyColumn*> kept;
     for (const auto& p : base.properties()) {
-        if (p.name == column.name) continue;
+        if (p.name == column.name)
+            continue;
         kept.push_back(&p);
         spec.properties.push_back({p.name, p.unit});
     }
@@ -53,11 +56,13 @@ StackGrid withColumn(const StackGrid& base, const PropertySpec& column, const Co
         std::vector<float> values(kept.size() + 1);
         const std::uint64_t b = base.offsets()[cell], e = base.offsets()[cell + 1];
         for (std::uint64_t k = b; k < e; ++k) {
-            for (std::size_t p = 0; p < kept.size(); ++p) values[p] = kept[p]->values[k];
+            for (std::size_t p = 0; p < kept.size(); ++p)
+                values[p] = kept[p]->values[k];
             values.back() = value(cell, k);
             sink.push(base.materialIds()[k], base.tops()[k], values);
         }
-        if (!flags.empty()) sink.setFlags(flags[cell]);
+        if (!flags.empty())
+            sink.setFlags(flags[cell]);
     });
     grid.setVoxelSource(base.voxelSource());
     return grid;

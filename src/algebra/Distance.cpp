@@ -58,8 +58,8 @@ field::PointField distanceToPoint(const StackGrid& model, const Point3& target,
     f.points = representativePoints(model);
     f.values.resize(f.points.size());
     const auto n = std::int64_t(f.points.size());
-#pragma omp parallel for num_threads(detail::threadCount(options.threads)) \
-    if (f.points.size() > kParallelIntervals)
+#pragma omp parallel for num_threads(detail::threadCount(options.threads)) if (f.points.size() >   \
+                                                                               kParallelIntervals)
     for (std::int64_t k = 0; k < n; ++k) {
         const Point3& p = f.points[std::size_t(k)];
         const double dx = p.x - target.x, dy = p.y - target.y, dz = p.z - target.z;
@@ -89,8 +89,8 @@ field::PointField distanceToMaterial(const StackGrid& model, MaterialId material
     f.values.resize(f.points.size());
     const auto n = std::int64_t(f.points.size());
     // Queries cost unequal amounts (near or far from the material): dynamic chunks.
-#pragma omp parallel for schedule(dynamic, 256) num_threads(detail::threadCount(options.threads)) \
-    if (f.points.size() > 256)
+#pragma omp parallel for schedule(dynamic, 256)                                                    \
+    num_threads(detail::threadCount(options.threads)) if (f.points.size() > 256)
     for (std::int64_t k = 0; k < n; ++k)
         f.values[std::size_t(k)] = index.distance(f.points[std::size_t(k)]);
     return f;

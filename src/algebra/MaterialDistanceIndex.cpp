@@ -29,7 +29,8 @@ MaterialDistanceIndex::MaterialDistanceIndex(const StackGrid& model, MaterialId 
         const auto s = model.stack(cell);
         const std::uint64_t first = m_lo.size();
         for (std::size_t k = 0; k < s.size(); ++k) {
-            if (s.material[k] != material) continue;
+            if (s.material[k] != material)
+                continue;
             const double lo = k ? zb + double(s.top[k - 1]) : zb;
             const double hi = zb + double(s.top[k]);
             if (m_lo.size() > first && m_hi.back() == lo)
@@ -39,13 +40,15 @@ MaterialDistanceIndex::MaterialDistanceIndex(const StackGrid& model, MaterialId 
                 m_hi.push_back(hi);
             }
         }
-        if (m_lo.size() == first) continue;
+        if (m_lo.size() == first)
+            continue;
         const auto ij = g.cellIndex(cell);
         m_columns.push_back({g.x0 + double(ij.i) * g.dx, g.x0 + double(ij.i + 1) * g.dx,
                              g.y0 + double(ij.j) * g.dy, g.y0 + double(ij.j + 1) * g.dy, first,
                              std::uint32_t(m_lo.size() - first)});
     }
-    if (m_columns.empty()) return;
+    if (m_columns.empty())
+        return;
     std::vector<std::uint32_t> order(m_columns.size());
     std::iota(order.begin(), order.end(), 0u);
     m_nodes.emplace_back();
@@ -53,18 +56,17 @@ MaterialDistanceIndex::MaterialDistanceIndex(const StackGrid& model, MaterialId 
     // Leaves name ranges of `order`: store the columns in that order.
     std::vector<Column> sorted;
     sorted.reserve(m_columns.size());
-    for (auto c : order) sorted.push_back(m_columns[c]);
+    for (auto c : order)
+        sorted.push_back(m_columns[c]);
     m_columns = std::move(sorted);
 }
 
 void MaterialDistanceIndex::fill(std::uint32_t node, std::vector<std::uint32_t>& order,
                                  std::size_t b, std::size_t e) {
-    double box[6] = {std::numeric_limits<double>::infinity(),
-                     -std::numeric_limits<double>::infinity(),
-                     std::numeric_limits<double>::infinity(),
-                     -std::numeric_limits<double>::infinity(),
-                     std::numeric_limits<double>::infinity(),
-                     -std::numeric_limits<double>::infinity()};
+    double box[6] = {
+        std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+        std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+        std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
     for (std::size_t k = b; k < e; ++k) {
         const Column& c = m_columns[order[k]];
         box[0] = std::min(box[0], c.x0);
@@ -110,21 +112,25 @@ double MaterialDistanceIndex::columnDistance2(const Column& c, const Point3& p) 
     const double* hi = m_hi.data() + c.first;
     const std::size_t t = std::size_t(std::lower_bound(hi, hi + c.count, p.z) - hi);
     double hz = std::numeric_limits<double>::infinity();
-    if (t < c.count) hz = std::max(0.0, lo[t] - p.z);
-    if (t > 0) hz = std::min(hz, p.z - hi[t - 1]);
+    if (t < c.count)
+        hz = std::max(0.0, lo[t] - p.z);
+    if (t > 0)
+        hz = std::min(hz, p.z - hi[t - 1]);
     return hx * hx + hy * hy + hz * hz;
 }
 
 double MaterialDistanceIndex::distance(const Point3& p) const {
     double best2 = std::numeric_limits<double>::infinity();
-    if (m_nodes.empty()) return best2;
+    if (m_nodes.empty())
+        return best2;
     // Depth is at most about log2(columns) + 1, and each level leaves at most one node behind.
     std::uint32_t stack[128];
     int sp = 0;
     stack[sp++] = 0;
     while (sp) {
         const Node& n = m_nodes[stack[--sp]];
-        if (!(boxDistance2(n.box, p) < best2)) continue;
+        if (!(boxDistance2(n.box, p) < best2))
+            continue;
         if (n.count) {
             for (std::uint32_t k = n.left; k < n.left + n.count; ++k)
                 best2 = std::min(best2, columnDistance2(m_columns[k], p));
@@ -134,11 +140,15 @@ double MaterialDistanceIndex::distance(const Point3& p) const {
         const double dr = boxDistance2(m_nodes[n.left + 1].box, p);
         // Nearer child on top of the stack: it is searched first and tightens best2.
         if (dl <= dr) {
-            if (dr < best2) stack[sp++] = n.left + 1;
-            if (dl < best2) stack[sp++] = n.left;
+            if (dr < best2)
+                stack[sp++] = n.left + 1;
+            if (dl < best2)
+                stack[sp++] = n.left;
         } else {
-            if (dl < best2) stack[sp++] = n.left;
-            if (dr < best2) stack[sp++] = n.left + 1;
+            if (dl < best2)
+                stack[sp++] = n.left;
+            if (dr < best2)
+                stack[sp++] = n.left + 1;
         }
     }
     return std::sqrt(best2);

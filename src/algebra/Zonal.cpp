@@ -76,7 +76,8 @@ std::vector<ZoneSums> sumZones(std::uint64_t cells, std::size_t zoneCount, unsig
         for (std::int64_t b = 0; b < nblocks; ++b) {
             const std::uint64_t first = std::uint64_t(b) * kCellsPerBlock;
             const std::uint64_t last = std::min(cells, first + kCellsPerBlock);
-            for (std::uint64_t c = first; c < last; ++c) cellFn(c, acc);
+            for (std::uint64_t c = first; c < last; ++c)
+                cellFn(c, acc);
             acc.flush(blocks[std::size_t(b)]);
         }
     }
@@ -128,16 +129,20 @@ void sweepCell(StackView m, double mBase, StackView z, double zBase, MaterialId 
     for (std::size_t q = 0; q < z.size(); ++q) {
         const double zhi = zBase + double(z.top[q]);
         if (z.material[q] != kUnknownMaterial) {
-            while (k < m.size() && mBase + double(m.top[k]) <= zlo) ++k;
+            while (k < m.size() && mBase + double(m.top[k]) <= zlo)
+                ++k;
             double known = 0.0, mat = 0.0;
             for (std::size_t t = k; t < m.size(); ++t) {
                 const double lo = t ? mBase + double(m.top[t - 1]) : mBase;
-                if (lo >= zhi) break;
-                if (m.material[t] == kUnknownMaterial) continue;
+                if (lo >= zhi)
+                    break;
+                if (m.material[t] == kUnknownMaterial)
+                    continue;
                 const double hi = mBase + double(m.top[t]);
                 const double overlap = std::min(hi, zhi) - std::max(lo, zlo);
                 known += overlap;
-                if (m.material[t] == target) mat += overlap;
+                if (m.material[t] == target)
+                    mat += overlap;
             }
             acc.add(z.material[q], zhi - zlo, known, mat);
         }
@@ -167,18 +172,18 @@ ZonalResult zonalPercentage(const StackGrid& model, MaterialId material, const S
     requireSameGrid(model.grid(), zones.grid(), "zone field's");
     const unsigned threads = detail::threadCount(options.threads);
     const std::size_t zoneCount = zones.materials().size();
-    auto sums = sumZones(model.cellCount(), zoneCount, threads,
-                         [&](std::uint64_t c, ZoneAccumulator& acc) {
-                             sweepCell(model.stack(c), model.zBase(), zones.stack(c),
-                                       zones.zBase(), material, acc);
-                         });
+    auto sums =
+        sumZones(model.cellCount(), zoneCount, threads, [&](std::uint64_t c, ZoneAccumulator& acc) {
+            sweepCell(model.stack(c), model.zBase(), zones.stack(c), zones.zBase(), material, acc);
+        });
     ZonalResult result;
     result.table.material = model.materials().at(material).name;
     const double area = model.grid().dx * model.grid().dy;
     std::vector<float> percent(zoneCount, kNoValue);
     for (std::size_t z = 1; z < zoneCount; ++z) {
         percent[z] = float(percentOf(sums[z]));
-        if (!(sums[z].total > 0.0)) continue;
+        if (!(sums[z].total > 0.0))
+            continue;
         auto row = rowOf(sums[z], area);
         row.zone = zones.materials().at(MaterialId(z)).name;
         row.code = zones.materials().at(MaterialId(z)).code;
@@ -186,8 +191,8 @@ ZonalResult zonalPercentage(const StackGrid& model, MaterialId material, const S
     }
     const auto ids = zones.materialIds();
     result.field = detail::withColumn(
-        zones, {"percent", "%"},
-        [&](std::uint64_t, std::uint64_t k) { return percent[ids[k]]; }, threads);
+        zones, {"percent", "%"}, [&](std::uint64_t, std::uint64_t k) { return percent[ids[k]]; },
+        threads);
     return result;
 }
 
@@ -202,7 +207,8 @@ ZonalResult zonalPercentage(const StackGrid& model, MaterialId material,
     std::vector<double> numbers;
     for (std::size_t c = 0; c < zones.values.size(); ++c) {
         const double v = zones.values[c];
-        if (std::isnan(v)) continue;
+        if (std::isnan(v))
+            continue;
         if (!std::isfinite(v)) {
             auto ij = model.grid().cellIndex(c);
             throw ValueError("zonal percentage: the zone raster holds " + shortestDecimal(v) +
@@ -216,22 +222,25 @@ ZonalResult zonalPercentage(const StackGrid& model, MaterialId material,
     std::vector<std::uint32_t> zoneOf(zones.values.size(), kNoZone);
     for (std::size_t c = 0; c < zones.values.size(); ++c)
         if (!std::isnan(zones.values[c]))
-            zoneOf[c] = std::uint32_t(
-                std::lower_bound(numbers.begin(), numbers.end(), zones.values[c]) -
-                numbers.begin());
+            zoneOf[c] =
+                std::uint32_t(std::lower_bound(numbers.begin(), numbers.end(), zones.values[c]) -
+                              numbers.begin());
 
     const unsigned threads = detail::threadCount(options.threads);
     auto sums = sumZones(model.cellCount(), numbers.size(), threads,
                          [&](std::uint64_t c, ZoneAccumulator& acc) {
-                             if (zoneOf[c] == kNoZone) return;
+                             if (zoneOf[c] == kNoZone)
+                                 return;
                              auto s = model.stack(c);
                              double known = 0.0, mat = 0.0, bottom = 0.0;
                              for (std::size_t k = 0; k < s.size(); ++k) {
                                  const double h = double(s.top[k]) - bottom;
                                  bottom = double(s.top[k]);
-                                 if (s.material[k] == kUnknownMaterial) continue;
+                                 if (s.material[k] == kUnknownMaterial)
+                                     continue;
                                  known += h;
-                                 if (s.material[k] == material) mat += h;
+                                 if (s.material[k] == material)
+                                     mat += h;
                              }
                              acc.add(zoneOf[c], bottom, known, mat);
                          });
@@ -241,7 +250,8 @@ ZonalResult zonalPercentage(const StackGrid& model, MaterialId material,
     std::vector<float> percent(numbers.size(), kNoValue);
     for (std::size_t z = 0; z < numbers.size(); ++z) {
         percent[z] = float(percentOf(sums[z]));
-        if (!(sums[z].total > 0.0)) continue;
+        if (!(sums[z].total > 0.0))
+            continue;
         auto row = rowOf(sums[z], area);
         row.zone = shortestDecimal(numbers[z]);
         result.table.rows.push_back(std::move(row));

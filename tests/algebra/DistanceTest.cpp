@@ -26,7 +26,8 @@ double bruteDistance(const VoxelIds& v, const Grid2D& g, MaterialId material, co
     for (std::uint32_t k = 0; k < v.nz; ++k)
         for (std::uint32_t j = 0; j < v.ny; ++j)
             for (std::uint32_t i = 0; i < v.nx; ++i) {
-                if (v.at(i, j, k) != material) continue;
+                if (v.at(i, j, k) != material)
+                    continue;
                 const double x0 = g.x0 + double(i) * g.dx, x1 = g.x0 + double(i + 1) * g.dx;
                 const double y0 = g.y0 + double(j) * g.dy, y1 = g.y0 + double(j + 1) * g.dy;
                 const double z0 = v.zBase + double(k) * v.dz, z1 = v.zBase + double(k + 1) * v.dz;
@@ -98,7 +99,8 @@ TEST(DistanceTest, representativePointsAreCellCentresAtMidHeight) {
     EXPECT_EQ(f.unit, "m");
     EXPECT_EQ(f.components, 1u);
     ASSERT_EQ(f.points.size(), pts.size());
-    for (std::size_t k = 0; k < pts.size(); ++k) EXPECT_EQ(f.points[k].z, pts[k].z);
+    for (std::size_t k = 0; k < pts.size(); ++k)
+        EXPECT_EQ(f.points[k].z, pts[k].z);
     EXPECT_EQ(f.values, (std::vector<double>{9.0, 6.0, std::sqrt(4.0 + 9.5 * 9.5)}));
 }
 
@@ -139,8 +141,8 @@ TEST(DistanceTest, nearestMaterialMatchesBruteForceExhaustivelyOnRandomGrids) {
                           Case{6, 6, 4, 1, 1, 4, 9, 5}}) {
         SCOPED_TRACE("seed " + std::to_string(c.seed));
         auto grid = gridOf(c.nx, c.ny, c.dx, c.dy, -50.0, 75.0);
-        expectMatchesBruteForce(
-            buildStacks(randomVolume(grid, -3.0, c.dz, c.nz, c.labels, c.seed)), c.dz);
+        expectMatchesBruteForce(buildStacks(randomVolume(grid, -3.0, c.dz, c.nz, c.labels, c.seed)),
+                                c.dz);
     }
 }
 
@@ -161,7 +163,8 @@ TEST(DistanceTest, aMaterialInOneFarCornerIsFoundAlongA1xNGrid) {
 
 TEST(DistanceTest, thousandsOfIntervalsInOneColumnAreSearchedInZ) {
     StackList column;
-    for (int k = 1; k <= 5000; ++k) column.push_back({MaterialId(1 + k % 2), 0.5f * float(k)});
+    for (int k = 1; k <= 5000; ++k)
+        column.push_back({MaterialId(1 + k % 2), 0.5f * float(k)});
     auto model = stacksOf(gridOf(1, 1), 0.0, tableOf({"a", "b"}), {column});
     auto f = distanceToMaterial(model, 1);
     for (std::size_t k = 0; k < f.values.size(); ++k)
@@ -175,8 +178,8 @@ TEST(DistanceTest, thousandsOfIntervalsInOneColumnAreSearchedInZ) {
 
 TEST(DistanceTest, hairThinIntervalsAreTargets) {
     const float thin = std::nextafter(1.0f, 2.0f); // 1 + 1.2e-7 m
-    auto model = stacksOf(gridOf(1, 1), 0.0, tableOf({"clay", "peat"}),
-                          {{{1, 1.0f}, {2, thin}, {1, 3.0f}}});
+    auto model =
+        stacksOf(gridOf(1, 1), 0.0, tableOf({"clay", "peat"}), {{{1, 1.0f}, {2, thin}, {1, 3.0f}}});
     auto f = distanceToMaterial(model, 2);
     ASSERT_EQ(f.values.size(), 3u);
     EXPECT_EQ(f.values[0], 0.5);
@@ -201,8 +204,8 @@ TEST(DistanceTest, resultsDoNotDependOnTheThreadCount) {
 }
 
 TEST(DistanceTest, distancesBecomeAPropertyColumn) {
-    auto model = stacksOf(gridOf(2, 1), 0.0, tableOf({"a", "b"}),
-                          {{{1, 1.0f}, {2, 2.0f}}, {{1, 2.0f}}});
+    auto model =
+        stacksOf(gridOf(2, 1), 0.0, tableOf({"a", "b"}), {{{1, 1.0f}, {2, 2.0f}}, {{1, 2.0f}}});
     model.addProperty({"distance", "m", {7.0f, 7.0f, 7.0f}});
     model.addProperty({"density", "kg/m3", {1.0f, 2.0f, 3.0f}});
     auto f = distanceToMaterial(model, 2);

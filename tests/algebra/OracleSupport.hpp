@@ -24,14 +24,16 @@ inline StackGrid stacksOf(const Grid2D& grid, double zBaseM, const MaterialTable
     spec.zBase = zBaseM;
     spec.materials = materials;
     return buildStackGrid(spec, [&](std::uint64_t c, StackSink& sink) {
-        for (auto [m, t] : stacks[c]) sink.push(m, t);
+        for (auto [m, t] : stacks[c])
+            sink.push(m, t);
     });
 }
 
 /// A table of materials named by the given names (ids 1, 2, ...), code = name.
 inline MaterialTable tableOf(std::initializer_list<const char*> names) {
     MaterialTable t;
-    for (auto n : names) t.add({n, n, std::nullopt});
+    for (auto n : names)
+        t.add({n, n, std::nullopt});
     return t;
 }
 
@@ -60,8 +62,10 @@ inline VoxelVolume randomVolume(const Grid2D& grid, double zBaseM, double dzM, s
             for (std::uint32_t i = 0; i < grid.nx; ++i) {
                 s = s * 6364136223846793005ull + 1442695040888963407ull;
                 // Runs of equal labels (about 3 voxels long) make multi-voxel intervals.
-                if ((s >> 60) < 11 && k > 0) v.setLabel(i, j, k, v.label(i, j, k - 1));
-                else v.setLabel(i, j, k, std::int64_t((s >> 33) % std::uint64_t(labels)));
+                if ((s >> 60) < 11 && k > 0)
+                    v.setLabel(i, j, k, v.label(i, j, k - 1));
+                else
+                    v.setLabel(i, j, k, std::int64_t((s >> 33) % std::uint64_t(labels)));
             }
     return v;
 }
@@ -73,7 +77,8 @@ struct VoxelIds {
     std::vector<MaterialId> ids; ///< i + nx (j + ny k)
     /// Id of voxel (i, j, k); unknown for k outside [0, nz).
     MaterialId at(std::uint32_t i, std::uint32_t j, std::int64_t k) const {
-        if (k < 0 || k >= std::int64_t(nz)) return kUnknownMaterial;
+        if (k < 0 || k >= std::int64_t(nz))
+            return kUnknownMaterial;
         return ids[i + std::size_t(nx) * (j + std::size_t(ny) * std::size_t(k))];
     }
 };
@@ -87,7 +92,8 @@ inline VoxelIds voxelIds(const StackGrid& model, double dzM) {
     auto vox = toVoxels(model, spec);
     auto labels = materialLabels(model.materials(), spec.type, spec.nodata);
     std::map<std::int64_t, MaterialId> idOf;
-    for (std::size_t id = labels.size(); id-- > 1;) idOf[labels[id]] = MaterialId(id);
+    for (std::size_t id = labels.size(); id-- > 1;)
+        idOf[labels[id]] = MaterialId(id);
     idOf[spec.nodata] = kUnknownMaterial;
     VoxelIds out{model.grid().nx, model.grid().ny, vox.geometry.nz, model.zBase(), dzM, {}};
     out.ids.resize(vox.geometry.voxelCount());

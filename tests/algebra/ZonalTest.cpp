@@ -40,11 +40,14 @@ std::vector<Counts> countStackZones(const StackGrid& model, MaterialId material,
         for (std::uint32_t i = 0; i < mv.nx; ++i)
             for (std::int64_t l = 0; l < layers; ++l) {
                 const MaterialId z = zv.at(i, j, l - zOff);
-                if (z == kUnknownMaterial) continue;
+                if (z == kUnknownMaterial)
+                    continue;
                 const MaterialId m = mv.at(i, j, l - mOff);
                 ++counts[z].total;
-                if (m != kUnknownMaterial) ++counts[z].known;
-                if (m == material) ++counts[z].material;
+                if (m != kUnknownMaterial)
+                    ++counts[z].known;
+                if (m == material)
+                    ++counts[z].material;
             }
     return counts;
 }
@@ -55,7 +58,8 @@ double percentOf(const Counts& c) {
 
 const PropertyColumn& column(const StackGrid& g, const std::string& name) {
     for (const auto& p : g.properties())
-        if (p.name == name) return p;
+        if (p.name == name)
+            return p;
     throw std::runtime_error("no column " + name);
 }
 
@@ -66,7 +70,8 @@ void expectMatchesOracle(const ZonalResult& r, const StackGrid& model, MaterialI
     const double area = model.grid().dx * model.grid().dy;
     std::size_t row = 0;
     for (std::size_t z = 1; z < counts.size(); ++z) {
-        if (!counts[z].total) continue;
+        if (!counts[z].total)
+            continue;
         ASSERT_LT(row, r.table.rows.size());
         const auto& got = r.table.rows[row++];
         SCOPED_TRACE("zone " + got.zone);
@@ -74,8 +79,10 @@ void expectMatchesOracle(const ZonalResult& r, const StackGrid& model, MaterialI
         EXPECT_EQ(got.code, zones.materials().at(MaterialId(z)).code);
         // dz is a power of two and heights are whole voxels: the sums are exact.
         const double want = percentOf(counts[z]);
-        if (std::isnan(want)) EXPECT_TRUE(std::isnan(got.percent));
-        else EXPECT_EQ(got.percent, want);
+        if (std::isnan(want))
+            EXPECT_TRUE(std::isnan(got.percent));
+        else
+            EXPECT_EQ(got.percent, want);
         EXPECT_EQ(got.volumeM3, double(counts[z].material) * dz * area);
         EXPECT_EQ(got.zoneVolumeM3, double(counts[z].total) * dz * area);
     }
@@ -89,8 +96,10 @@ void expectMatchesOracle(const ZonalResult& r, const StackGrid& model, MaterialI
         const MaterialId z = r.field.materialIds()[k];
         ASSERT_EQ(z, zones.materialIds()[k]);
         const float want = z ? float(percentOf(counts[z])) : float(kNaN);
-        if (std::isnan(want)) EXPECT_TRUE(std::isnan(pc.values[k])) << k;
-        else EXPECT_EQ(pc.values[k], want) << k;
+        if (std::isnan(want))
+            EXPECT_TRUE(std::isnan(pc.values[k])) << k;
+        else
+            EXPECT_EQ(pc.values[k], want) << k;
     }
     EXPECT_NO_THROW(r.field.validate());
     EXPECT_TRUE(r.field.isCanonical());
@@ -120,9 +129,9 @@ TEST(ZonalTest, stackZonesMatchTheVoxelOracleExhaustivelyOnRandomColumns) {
         double zoneShiftVoxels;
         std::uint64_t seed;
     };
-    for (const Case& c : {Case{1, 1, 12, 9, 3, 1}, Case{1, 6, 10, 14, -5, 2},
-                          Case{5, 1, 8, 8, 0, 3}, Case{4, 3, 20, 6, 18, 4},
-                          Case{2, 2, 6000, 5000, -700, 5}}) {
+    for (const Case& c :
+         {Case{1, 1, 12, 9, 3, 1}, Case{1, 6, 10, 14, -5, 2}, Case{5, 1, 8, 8, 0, 3},
+          Case{4, 3, 20, 6, 18, 4}, Case{2, 2, 6000, 5000, -700, 5}}) {
         SCOPED_TRACE("case seed " + std::to_string(c.seed));
         const double dz = 0.25;
         auto grid = gridOf(c.nx, c.ny, 3.0, 5.0, 1000.0, 2000.0);
@@ -148,13 +157,16 @@ TEST(ZonalTest, rasterZonesMatchTheVoxelOracle) {
     for (std::uint32_t j = 0; j < ms.ny; ++j)
         for (std::uint32_t i = 0; i < ms.nx; ++i) {
             const double z = zones.at(i, j);
-            if (std::isnan(z)) continue;
+            if (std::isnan(z))
+                continue;
             auto& c = counts[z];
             std::uint64_t highest = 0;
             for (std::uint32_t k = 0; k < vox.nz; ++k) {
                 const MaterialId m = vox.at(i, j, k);
-                if (m != kUnknownMaterial) highest = k + 1, ++c.known;
-                if (m == sand) ++c.material;
+                if (m != kUnknownMaterial)
+                    highest = k + 1, ++c.known;
+                if (m == sand)
+                    ++c.material;
             }
             c.total += highest; // the zone is the stack: z_base up to its last top
         }
@@ -179,8 +191,10 @@ TEST(ZonalTest, rasterZonesMatchTheVoxelOracle) {
     for (std::uint64_t cell = 0; cell < model.cellCount(); ++cell) {
         const double z = zones.values[cell];
         for (auto k = model.offsets()[cell]; k < model.offsets()[cell + 1]; ++k)
-            if (std::isnan(z)) EXPECT_TRUE(std::isnan(pc.values[k]));
-            else EXPECT_EQ(pc.values[k], float(percentOf(counts[z])));
+            if (std::isnan(z))
+                EXPECT_TRUE(std::isnan(pc.values[k]));
+            else
+                EXPECT_EQ(pc.values[k], float(percentOf(counts[z])));
     }
 }
 
@@ -194,17 +208,18 @@ TEST(ZonalTest, resultsDoNotDependOnTheThreadCount) {
     zs.palette = {21, 22, 23};
     auto zones = buildStacks(makeLayeredVolume(zs));
     field::ScalarRaster raster{model.grid(), "zone", "", {}};
-    for (std::uint64_t c = 0; c < model.cellCount(); ++c) raster.values.push_back(double(c % 7));
+    for (std::uint64_t c = 0; c < model.cellCount(); ++c)
+        raster.values.push_back(double(c % 7));
     for (MaterialId m : {MaterialId(1), MaterialId(3)}) {
         auto one = zonalPercentage(model, m, zones, {1});
         auto two = zonalPercentage(model, m, zones, {2});
         auto three = zonalPercentage(model, m, zones, {3});
         EXPECT_EQ(one.table, two.table);
         EXPECT_EQ(one.table, three.table);
-        EXPECT_TRUE(sameBits(column(one.field, "percent").values,
-                             column(two.field, "percent").values));
-        EXPECT_TRUE(sameBits(column(one.field, "percent").values,
-                             column(three.field, "percent").values));
+        EXPECT_TRUE(
+            sameBits(column(one.field, "percent").values, column(two.field, "percent").values));
+        EXPECT_TRUE(
+            sameBits(column(one.field, "percent").values, column(three.field, "percent").values));
         auto r1 = zonalPercentage(model, m, raster, {1});
         auto r2 = zonalPercentage(model, m, raster, {2});
         EXPECT_EQ(r1.table, r2.table);
@@ -260,7 +275,8 @@ TEST(ZonalTest, emptyAndAllUnknownZonesGiveAnEmptyTable) {
     field::ScalarRaster none{gridOf(1, 4), "zone", "", {kNaN, kNaN, kNaN, kNaN}};
     auto r = zonalPercentage(model, 1, none);
     EXPECT_TRUE(r.table.rows.empty());
-    for (float v : column(r.field, "percent").values) EXPECT_TRUE(std::isnan(v));
+    for (float v : column(r.field, "percent").values)
+        EXPECT_TRUE(std::isnan(v));
     auto noZones = stacksOf(gridOf(1, 4), 0.0, tableOf({"A"}), {{}, {}, {}, {}});
     auto s = zonalPercentage(model, 1, noZones);
     EXPECT_TRUE(s.table.rows.empty());
@@ -286,13 +302,15 @@ TEST(ZonalTest, thousandsOfIntervalsSumExactly) {
     // 4000 alternating 0.25 m intervals of sand and clay under one 1000 m zone, and under
     // 2000 alternating 0.5 m zones: every zone is half sand.
     StackList column4000, zones2000;
-    for (int k = 1; k <= 4000; ++k) column4000.push_back({MaterialId(1 + k % 2), 0.25f * float(k)});
-    for (int k = 1; k <= 2000; ++k) zones2000.push_back({MaterialId(1 + k % 2), 0.5f * float(k)});
+    for (int k = 1; k <= 4000; ++k)
+        column4000.push_back({MaterialId(1 + k % 2), 0.25f * float(k)});
+    for (int k = 1; k <= 2000; ++k)
+        zones2000.push_back({MaterialId(1 + k % 2), 0.5f * float(k)});
     auto model = stacksOf(gridOf(1, 1), 0.0, tableOf({"sand", "clay"}), {column4000});
     auto one = stacksOf(gridOf(1, 1), 0.0, tableOf({"A"}), {{{1, 1000.0f}}});
     EXPECT_EQ(zonalPercentage(model, 1, one).table.rows.at(0).percent, 50.0);
-    auto r = zonalPercentage(model, 1, stacksOf(gridOf(1, 1), 0.0, tableOf({"A", "B"}),
-                                                {zones2000}));
+    auto r =
+        zonalPercentage(model, 1, stacksOf(gridOf(1, 1), 0.0, tableOf({"A", "B"}), {zones2000}));
     ASSERT_EQ(r.table.rows.size(), 2u);
     EXPECT_EQ(r.table.rows[0].percent, 50.0);
     EXPECT_EQ(r.table.rows[1].percent, 50.0);
@@ -346,8 +364,8 @@ TEST(ZonalTest, badRequestsAreRefusedWithClearErrors) {
     expectError([&] { zonalPercentage(model, 7, narrower); }, "material id 7");
     field::ScalarRaster short3{gridOf(2, 2), "zone", "", {1.0, 2.0, 3.0}};
     expectError([&] { zonalPercentage(model, 1, short3); }, "3 values for 4 cells");
-    field::ScalarRaster inf{gridOf(2, 2), "zone", "",
-                            {1.0, 2.0, std::numeric_limits<double>::infinity(), 3.0}};
+    field::ScalarRaster inf{
+        gridOf(2, 2), "zone", "", {1.0, 2.0, std::numeric_limits<double>::infinity(), 3.0}};
     expectError([&] { zonalPercentage(model, 1, inf); }, "cell (0, 1)");
     auto geo = gridOf(2, 2);
     geo.srs = "EPSG:4326";

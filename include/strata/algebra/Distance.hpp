@@ -56,12 +56,11 @@ class MaterialDistanceIndex {
         std::uint32_t count;   // runs
     };
     struct Node {
-        double box[6];             // xmin, xmax, ymin, ymax, zmin, zmax
-        std::uint32_t left = 0;    // first child (right = left + 1), or first column of a leaf
-        std::uint32_t count = 0;   // columns of a leaf, 0 for an inner node
+        double box[6];           // xmin, xmax, ymin, ymax, zmin, zmax
+        std::uint32_t left = 0;  // first child (right = left + 1), or first column of a leaf
+        std::uint32_t count = 0; // columns of a leaf, 0 for an inner node
     };
-    void fill(std::uint32_t node, std::vector<std::uint32_t>& order, std::size_t b,
-              std::size_t e);
+    void fill(std::uint32_t node, std::vector<std::uint32_t>& order, std::size_t b, std::size_t e);
     double columnDistance2(const Column& c, const Point3& p) const;
 
     std::vector<Column> m_columns;
