@@ -7,5 +7,9 @@ strata_add_layer(algebra
     Generalize.cpp
     GeometricTransform.cpp
     Reproject.cpp
+    AlgebraDetail.cpp
+    Zonal.cpp
+    Distance.cpp
+    MaterialDistanceIndex.cpp
   PUBLIC_DEPS strata::core strata::field strata::srs
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

@@ -6,4 +6,6 @@ strata_add_gtest(algebra_tests
     FloodTest.cpp
     GeneralizeTest.cpp
     GeometricTransformTest.cpp
+    ZonalTest.cpp
+    DistanceTest.cpp
   LIBS strata::algebra)
