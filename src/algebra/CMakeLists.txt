@@ -2,5 +2,9 @@
 strata_add_layer(algebra
   SOURCES
     MaterialRef.cpp
+    SubsetClip.cpp
+    SubsetSection.cpp
+    SubsetSlice.cpp
+    SubsetSurface.cpp
   PUBLIC_DEPS strata::core strata::field strata::srs
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

@@ -2,4 +2,7 @@
 strata_add_gtest(algebra_tests
   SOURCES
     MaterialRefTest.cpp
+    SubsetClipTest.cpp
+    SubsetSectionTest.cpp
+    SubsetSliceSurfaceTest.cpp
   LIBS strata::algebra)
