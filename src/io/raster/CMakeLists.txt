@@ -2,5 +2,6 @@
 # grids, NetCDF variables) as float64 grids, and sampling. Only this layer sees GDAL.
 strata_add_layer(io_raster
   SOURCES GdalSupport.cpp GdalRaster.cpp AsciiGrid.cpp Raster.cpp
-  PUBLIC_DEPS strata::core
+    GeoTiffWriter.cpp
+  PUBLIC_DEPS strata::core strata::field
   PRIVATE_DEPS GDAL::GDAL strata::io_common)
