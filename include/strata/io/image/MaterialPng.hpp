@@ -1,0 +1,46 @@
+#pragma once
+/// @file MaterialPng.hpp
+/// @brief Categorical rasters (horizontal slices, vertical sections) as report-ready PNG
+/// images: material colours, a frame with labelled axes, a title and a legend.
+
+#include "strata/core/MaterialTable.hpp"
+#include "strata/field/GridRaster.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace strata::io {
+
+/// How writeMaterialPng() draws a raster.
+struct MaterialPngOptions {
+    std::uint32_t pixelScale = 4;      ///< image pixels per raster column, >= 1
+    double verticalExaggeration = 1.0; ///< sections only: height drawn this many times taller
+    bool legend = true;                ///< draw title, axes and legend (else the bare raster)
+    std::string title;                 ///< title line; empty = describe the slice or section
+};
+
+/// Largest width or height of the raster part of the image, pixels.
+inline constexpr std::uint32_t kMaxPngSidePx = 16384;
+
+/// The colour a material is drawn in: its table colour if it has one, else entry
+/// (id - 1) mod 12 of a fixed qualitative palette (ColorBrewer "Paired", in its order), so a
+/// material keeps its colour across images; unknown (id 0) is white.
+Rgb materialDisplayColour(const MaterialTable& materials, MaterialId id);
+
+/// Write `raster` as an 8-bit RGB PNG, north (or the top of a section) up. Each raster column is
+/// pixelScale pixels wide; rows are scaled by dy / dx (times the vertical exaggeration for a
+/// section) so distances are true to scale, each image pixel taking the cell under its centre.
+/// Unknown cells are white. With `legend`, the raster is framed, both axes carry tick labels
+/// (x, y in SRS units for a slice; distance along the path and height in metres for a
+/// section), a title sits above, and the materials present (id order) are listed with colour
+/// swatches on the right. Text is set in DejaVu Sans (Debian package fonts-dejavu-core)
+/// through OpenImageIO's render_text. The file appears only complete (temporary file +
+/// rename); same input, same bytes. Throws ValueError for an empty raster, a value count that
+/// is not nx * ny, an id missing from the table, a zero scale, a non-positive exaggeration or
+/// an image side over kMaxPngSidePx; UnsupportedError when no font can be loaded for a legend
+/// (install fonts-dejavu-core or set legend = false); IoError if the file cannot be written.
+void writeMaterialPng(const field::MaterialRaster& raster, const std::filesystem::path& path,
+                      const MaterialPngOptions& options = {});
+
+} // namespace strata::io
