@@ -5,4 +5,5 @@ strata_add_gtest(algebra_tests
     SubsetClipTest.cpp
     SubsetSectionTest.cpp
     SubsetSliceSurfaceTest.cpp
-  LIBS strata::algebra)
+    SubsetThreadsTest.cpp
+  LIBS strata::algebra OpenMP::OpenMP_CXX)
