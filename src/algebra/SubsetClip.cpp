@@ -60,7 +60,8 @@ StackGrid clip(const StackGrid& grid, const ClipBox& box) {
     spec.grid = Grid2D{g.x0 + i0 * g.dx, g.y0 + j0 * g.dy, g.dx, g.dy, i1 - i0, j1 - j0, g.srs};
     spec.zBase = std::max(box.zmin, grid.zBase());
     spec.materials = grid.materials();
-    for (const auto& p : grid.properties()) spec.properties.push_back({p.name, p.unit});
+    for (const auto& p : grid.properties())
+        spec.properties.push_back({p.name, p.unit});
     spec.cellFlags = !grid.cellFlags().empty();
     // Old tops are metres above the old base; the shift moves them above the new one.
     const double shift = grid.zBase() - spec.zBase;
@@ -69,18 +70,23 @@ StackGrid clip(const StackGrid& grid, const ClipBox& box) {
     const auto& props = grid.properties();
     const auto flags = grid.cellFlags();
     StackProducer producer = [&](std::uint64_t cell, StackSink& sink) {
-        const std::uint64_t src = g.cellNumber({i0 + std::uint32_t(cell % nx),
-                                                j0 + std::uint32_t(cell / nx)});
-        if (!flags.empty()) sink.setFlags(flags[src]);
-        if (!(topLimit > 0.0)) return; // the box lies wholly below the model's base
+        const std::uint64_t src =
+            g.cellNumber({i0 + std::uint32_t(cell % nx), j0 + std::uint32_t(cell / nx)});
+        if (!flags.empty())
+            sink.setFlags(flags[src]);
+        if (!(topLimit > 0.0))
+            return; // the box lies wholly below the model's base
         const std::uint64_t first = grid.offsets()[src], end = grid.offsets()[src + 1];
         std::vector<float> values(props.size());
         for (std::uint64_t k = first; k < end; ++k) {
             const double top = std::min(double(grid.tops()[k]) + shift, topLimit);
-            if (!(top > 0.0)) continue; // wholly below the box
-            for (std::size_t p = 0; p < props.size(); ++p) values[p] = props[p].values[k];
+            if (!(top > 0.0))
+                continue; // wholly below the box
+            for (std::size_t p = 0; p < props.size(); ++p)
+                values[p] = props[p].values[k];
             sink.push(grid.materialIds()[k], float(top), values);
-            if (top >= topLimit) break;
+            if (top >= topLimit)
+                break;
         }
     };
     return buildStackGrid(spec, producer);

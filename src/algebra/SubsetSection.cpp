@@ -27,7 +27,8 @@ std::vector<double> vertexDistances(std::span<const field::MapPoint> path) {
             throw ValueError("section: path point " + std::to_string(k + 1) + " (" +
                              shortestDecimal(path[k].x) + ", " + shortestDecimal(path[k].y) +
                              ") is not finite; give finite map coordinates");
-        if (k) d[k] = d[k - 1] + std::hypot(path[k].x - path[k - 1].x, path[k].y - path[k - 1].y);
+        if (k)
+            d[k] = d[k - 1] + std::hypot(path[k].x - path[k - 1].x, path[k].y - path[k - 1].y);
     }
     if (!(d.back() > 0.0))
         throw ValueError("section: all path points coincide, so the section has no length; "
@@ -40,7 +41,8 @@ field::MapPoint pointAt(std::span<const field::MapPoint> path, const std::vector
                         double s) {
     auto it = std::upper_bound(d.begin(), d.end(), s);
     std::size_t k = it == d.begin() ? 0 : std::size_t(it - d.begin()) - 1;
-    if (k + 1 >= path.size()) return path.back();
+    if (k + 1 >= path.size())
+        return path.back();
     const double len = d[k + 1] - d[k];
     const double t = len > 0.0 ? (s - d[k]) / len : 0.0;
     return {path[k].x + t * (path[k + 1].x - path[k].x),
@@ -54,7 +56,8 @@ double autoDz(const StackGrid& grid, const std::vector<std::optional<std::uint64
               double rangeM) {
     double finest = std::numeric_limits<double>::infinity();
     for (const auto& c : cells) {
-        if (!c) continue;
+        if (!c)
+            continue;
         auto s = grid.stack(*c);
         double below = 0.0;
         for (std::size_t k = 0; k < s.size(); ++k) {
@@ -104,14 +107,15 @@ field::MaterialRaster section(const StackGrid& grid, std::span<const field::MapP
         if (auto cell = g.cellAt(p.x, p.y)) {
             cells[c] = g.cellNumber(*cell);
             auto s = grid.stack(*cells[c]);
-            if (s.size()) highest = std::max(highest, s.top[s.size() - 1]);
+            if (s.size())
+                highest = std::max(highest, s.top[s.size() - 1]);
         }
     }
     // A path over nothing but empty stacks still gets one row, of unknown.
     const double range = highest > 0.0f ? double(highest) : 1.0;
     const double dz = options.dzM > 0.0 ? options.dzM
-                      : highest > 0.0f ? autoDz(grid, cells, range)
-                                       : range;
+                      : highest > 0.0f  ? autoDz(grid, cells, range)
+                                        : range;
     // The tolerance keeps range / (range / 4096) from rounding up to 4097 rows.
     const double rows = std::max(1.0, std::ceil(range / dz * (1.0 - 1e-12)));
     if (rows * nx > double(kMaxSectionPixels))

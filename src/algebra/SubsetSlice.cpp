@@ -24,7 +24,8 @@ field::MaterialRaster slice(const StackGrid& grid, double heightM) {
     const double h = heightM - grid.zBase();
     const long long n = static_cast<long long>(cells);
 #pragma omp parallel for schedule(static) if (cells > 16384)
-    for (long long c = 0; c < n; ++c) out.values[std::size_t(c)] = grid.stack(std::uint64_t(c)).materialAt(h);
+    for (long long c = 0; c < n; ++c)
+        out.values[std::size_t(c)] = grid.stack(std::uint64_t(c)).materialAt(h);
     return out;
 }
 

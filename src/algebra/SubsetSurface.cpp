@@ -15,9 +15,12 @@ namespace strata::algebra {
 
 std::string surfaceKindName(SurfaceKind kind) {
     switch (kind) {
-    case SurfaceKind::Top: return "top";
-    case SurfaceKind::Base: return "base";
-    case SurfaceKind::Thickness: return "thickness";
+    case SurfaceKind::Top:
+        return "top";
+    case SurfaceKind::Base:
+        return "base";
+    case SurfaceKind::Thickness:
+        return "thickness";
     }
     return "top";
 }
@@ -33,17 +36,22 @@ double stackValue(const StackView& s, const std::vector<bool>& selected, Surface
     for (std::size_t k = 0; k < s.size(); ++k) {
         const double t = s.top[k];
         if (selected[s.material[k]]) {
-            if (std::isnan(base)) base = below;
+            if (std::isnan(base))
+                base = below;
             top = t;
             thickness += t - below;
         }
         below = t;
     }
-    if (std::isnan(top)) return nan;
+    if (std::isnan(top))
+        return nan;
     switch (kind) {
-    case SurfaceKind::Top: return zBase + top;
-    case SurfaceKind::Base: return zBase + base;
-    case SurfaceKind::Thickness: return thickness;
+    case SurfaceKind::Top:
+        return zBase + top;
+    case SurfaceKind::Base:
+        return zBase + base;
+    case SurfaceKind::Thickness:
+        return thickness;
     }
     return nan;
 }
@@ -63,7 +71,8 @@ field::ScalarRaster surface(const StackGrid& grid, std::span<const MaterialId> m
             throw ValueError("surface: material id " + std::to_string(id) +
                              " is not in the model's table of " + std::to_string(table.size()) +
                              " materials; name a material of the model");
-        if (selected[id]) continue;
+        if (selected[id])
+            continue;
         selected[id] = true;
         name += (name.empty() ? "" : "+") + table.at(id).name;
     }
@@ -77,14 +86,16 @@ field::ScalarRaster surface(const StackGrid& grid, std::span<const MaterialId> m
     const double zBase = grid.zBase();
 #pragma omp parallel for schedule(static) if (cells > 16384)
     for (long long c = 0; c < n; ++c)
-        out.values[std::size_t(c)] = stackValue(grid.stack(std::uint64_t(c)), selected, kind, zBase);
+        out.values[std::size_t(c)] =
+            stackValue(grid.stack(std::uint64_t(c)), selected, kind, zBase);
     return out;
 }
 
 field::ScalarRaster surface(const StackGrid& grid, const std::vector<std::string>& materials,
                             SurfaceKind kind) {
     std::vector<MaterialId> ids;
-    for (const auto& m : materials) ids.push_back(resolveMaterial(grid.materials(), m));
+    for (const auto& m : materials)
+        ids.push_back(resolveMaterial(grid.materials(), m));
     return surface(grid, ids, kind);
 }
 

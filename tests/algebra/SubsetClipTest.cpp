@@ -28,7 +28,8 @@ void expectClipMatchesVoxels(const test::OracleModel& m, const ClipBox& box) {
             const bool in = x >= box.xmin && x <= box.xmax && y >= box.ymin && y <= box.ymax;
             inside += in;
             EXPECT_EQ(c.grid().cellAt(x, y).has_value(), in) << i << " " << j;
-            if (!in) continue;
+            if (!in)
+                continue;
             for (std::uint32_t k = 0; k < geo.nz + 2; ++k) {
                 const double z = geo.zBase + (k + 0.5) * geo.dz;
                 const bool zin = z > box.zmin && z <= box.zmax && k < geo.nz;
@@ -54,7 +55,8 @@ TEST(SubsetClipTest, boxesCutLikeTheVoxelOracle) {
         {x0 + 50, y0 + 50, zb + 3.3 * dz, x0 + 50, y0 + 50, zb + 3.7 * dz},
         {x0 + 420, y0 - 5, zb + 0.25, x0 + 999, y0 + 120, zb + 12.75},
     };
-    for (const auto& box : boxes) expectClipMatchesVoxels(m, box);
+    for (const auto& box : boxes)
+        expectClipMatchesVoxels(m, box);
 }
 
 TEST(SubsetClipTest, propertiesAndFlagsFollowTheCells) {
@@ -100,14 +102,16 @@ TEST(SubsetClipTest, emptyAndAllUnknownResults) {
     try {
         clip(m.grid, {x0 + 1e5, y0, -100, x0 + 2e5, y0 + 10, 100});
     } catch (const ValueError& e) {
-        EXPECT_NE(std::string(e.what()).find("the grid covers x 1e+05 to 100400, y 450000 to 450300"),
-                  std::string::npos)
+        EXPECT_NE(
+            std::string(e.what()).find("the grid covers x 1e+05 to 100400, y 450000 to 450300"),
+            std::string::npos)
             << e.what();
     }
 }
 
 TEST(SubsetClipTest, oneCellGridsAndHairThinCuts) {
-    auto g = test::handGrid({0, 0, 1, 1, 1, 1, ""}, 0.0, 3, {{{1, 0.01f}, {2, 0.0100001f}, {1, 1.0f}}});
+    auto g =
+        test::handGrid({0, 0, 1, 1, 1, 1, ""}, 0.0, 3, {{{1, 0.01f}, {2, 0.0100001f}, {1, 1.0f}}});
     auto c = clip(g, {0, 0, 0.01, 1, 1, 0.5});
     auto s = c.stack(0);
     ASSERT_EQ(s.size(), 2u);

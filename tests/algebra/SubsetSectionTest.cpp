@@ -34,7 +34,8 @@ int mismatchesAgainstSampling(const StackGrid& g, const field::MaterialRaster& r
     for (std::uint32_t c = 0; c < r.grid.nx; ++c) {
         const MapPoint p = along(r.path, r.grid.centreX(c));
         for (std::uint32_t k = 0; k < r.grid.ny; ++k)
-            if (r.at(c, k) != g.sample({p.x, p.y, r.grid.centreY(k)})) ++bad;
+            if (r.at(c, k) != g.sample({p.x, p.y, r.grid.centreY(k)}))
+                ++bad;
     }
     return bad;
 }
@@ -45,8 +46,8 @@ TEST(SubsetSectionTest, aSectionWithVoxelRowsEqualsTheVoxelsUnderThePath) {
     const auto m = test::oracleModel(12, 9, 40, 3);
     const Grid2D& g = m.grid.grid();
     // A polyline crossing the model diagonally then along x, vertices inside cells.
-    std::vector<MapPoint> path{{g.x0 + 50, g.y0 + 30}, {g.x0 + 1130, g.y0 + 870},
-                               {g.x0 + 250, g.y0 + 870}};
+    std::vector<MapPoint> path{
+        {g.x0 + 50, g.y0 + 30}, {g.x0 + 1130, g.y0 + 870}, {g.x0 + 250, g.y0 + 870}};
     const double dz = m.volume.geometry.dz;
     auto s = section(m.grid, path, {.stepM = 25.0, .dzM = dz});
     EXPECT_EQ(s.plane, field::RasterPlane::Vertical);
@@ -61,7 +62,8 @@ TEST(SubsetSectionTest, aSectionWithVoxelRowsEqualsTheVoxelsUnderThePath) {
         auto cell = *g.cellAt(p.x, p.y);
         for (std::uint32_t k = 0; k < s.grid.ny; ++k) {
             const MaterialId want = k < m.volume.geometry.nz ? m.idAt(cell.i, cell.j, k) : 0;
-            if (s.at(c, k) != want) ++bad;
+            if (s.at(c, k) != want)
+                ++bad;
         }
     }
     EXPECT_EQ(bad, 0);
@@ -92,7 +94,8 @@ TEST(SubsetSectionTest, aPathAlongTheGridEdgesSamplesTheEdgeCells) {
     auto s = section(m.grid, path, {.stepM = 10.0, .dzM = 0.5});
     EXPECT_EQ(mismatchesAgainstSampling(m.grid, s), 0);
     int known = 0;
-    for (auto v : s.values) known += v != kUnknownMaterial;
+    for (auto v : s.values)
+        known += v != kUnknownMaterial;
     EXPECT_GT(known, 0);
 }
 
@@ -109,14 +112,16 @@ TEST(SubsetSectionTest, oneCellAndOneRowGrids) {
     auto r = section(row.grid, std::vector<MapPoint>{{g.x0, g.y0 + 50}, {g.x0 + 900, g.y0 + 50}});
     EXPECT_EQ(mismatchesAgainstSampling(row.grid, r), 0);
     // A path shorter than one step still has one column.
-    auto tiny = section(row.grid, std::vector<MapPoint>{{g.x0 + 1, g.y0 + 1}, {g.x0 + 2, g.y0 + 1}});
+    auto tiny =
+        section(row.grid, std::vector<MapPoint>{{g.x0 + 1, g.y0 + 1}, {g.x0 + 2, g.y0 + 1}});
     EXPECT_EQ(tiny.grid.nx, 1u);
     EXPECT_EQ(mismatchesAgainstSampling(row.grid, tiny), 0);
 }
 
 TEST(SubsetSectionTest, thousandsOfThinIntervalsAreFilledExactly) {
     std::vector<std::pair<MaterialId, float>> stack;
-    for (int k = 1; k <= 5000; ++k) stack.push_back({MaterialId(1 + k % 3), float(k) * 0.01f});
+    for (int k = 1; k <= 5000; ++k)
+        stack.push_back({MaterialId(1 + k % 3), float(k) * 0.01f});
     auto g = test::handGrid({0, 0, 10, 10, 2, 1, ""}, 100.0, 4, {stack, {{2, 0.5f}}});
     ASSERT_EQ(g.stack(0).size(), 5000u);
     auto s = section(g, std::vector<MapPoint>{{0, 5}, {20, 5}}, {.stepM = 5.0, .dzM = 0.003});
@@ -129,7 +134,8 @@ TEST(SubsetSectionTest, thousandsOfThinIntervalsAreFilledExactly) {
 }
 
 TEST(SubsetSectionTest, hairThinIntervalsDoNotBlowUpTheAutomaticRows) {
-    auto g = test::handGrid({0, 0, 1, 1, 1, 1, ""}, 0.0, 3, {{{1, 0.01f}, {2, 0.0100001f}, {1, 2.0f}}});
+    auto g =
+        test::handGrid({0, 0, 1, 1, 1, 1, ""}, 0.0, 3, {{{1, 0.01f}, {2, 0.0100001f}, {1, 2.0f}}});
     auto s = section(g, std::vector<MapPoint>{{0, 0.5}, {1, 0.5}});
     EXPECT_EQ(s.grid.ny, 4096u);
     EXPECT_EQ(mismatchesAgainstSampling(g, s), 0);
@@ -139,7 +145,8 @@ TEST(SubsetSectionTest, emptyStacksGiveOneUnknownRow) {
     auto g = test::handGrid({0, 0, 1, 1, 3, 1, ""}, 5.0, 2, {{}, {}, {}});
     auto s = section(g, std::vector<MapPoint>{{0, 0.5}, {3, 0.5}});
     EXPECT_EQ(s.grid.ny, 1u);
-    for (auto v : s.values) EXPECT_EQ(v, kUnknownMaterial);
+    for (auto v : s.values)
+        EXPECT_EQ(v, kUnknownMaterial);
 }
 
 TEST(SubsetSectionTest, badPathsAndStepsAreRefused) {
@@ -149,6 +156,5 @@ TEST(SubsetSectionTest, badPathsAndStepsAreRefused) {
     EXPECT_THROW(section(g, std::vector<MapPoint>{{0, 0}, {NAN, 0}}), ValueError);
     EXPECT_THROW(section(g, std::vector<MapPoint>{{0, 0}, {1, 0}}, {.stepM = -1}), ValueError);
     EXPECT_THROW(section(g, std::vector<MapPoint>{{0, 0}, {1, 0}}, {.dzM = -1}), ValueError);
-    EXPECT_THROW(section(g, std::vector<MapPoint>{{0, 0}, {1e9, 0}}, {.stepM = 1e-3}),
-                 ValueError);
+    EXPECT_THROW(section(g, std::vector<MapPoint>{{0, 0}, {1e9, 0}}, {.stepM = 1e-3}), ValueError);
 }

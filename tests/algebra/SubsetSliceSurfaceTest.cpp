@@ -25,7 +25,8 @@ TEST(SubsetSliceTest, everyVoxelLayerSliceEqualsTheVoxels) {
         EXPECT_EQ(s.plane, field::RasterPlane::Horizontal);
         for (std::uint32_t j = 0; j < geo.grid.ny; ++j)
             for (std::uint32_t i = 0; i < geo.grid.nx; ++i)
-                ASSERT_EQ(s.at(i, j), k < geo.nz ? m.idAt(i, j, k) : 0) << i << " " << j << " " << k;
+                ASSERT_EQ(s.at(i, j), k < geo.nz ? m.idAt(i, j, k) : 0)
+                    << i << " " << j << " " << k;
     }
 }
 
@@ -36,7 +37,8 @@ TEST(SubsetSliceTest, aSliceExactlyAtAnIntervalTopTakesTheIntervalBelow) {
     EXPECT_EQ(slice(g, 13.0).at(0, 0), 2);
     EXPECT_EQ(slice(g, 13.0).at(1, 0), 0);
     EXPECT_EQ(slice(g, 10.0).at(0, 0), 0); // the base itself is outside every interval
-    for (auto v : slice(g, 1e6).values) EXPECT_EQ(v, kUnknownMaterial);
+    for (auto v : slice(g, 1e6).values)
+        EXPECT_EQ(v, kUnknownMaterial);
     EXPECT_THROW(slice(g, NAN), ValueError);
 }
 
@@ -47,7 +49,8 @@ TEST(SubsetSurfaceTest, topBaseAndThicknessEqualTheVoxelColumns) {
     for (const auto& chosen : choices) {
         std::vector<MaterialId> ids(chosen.begin(), chosen.end());
         for (auto id : ids)
-            if (!m.grid.materials().contains(id)) GTEST_SKIP() << "palette changed";
+            if (!m.grid.materials().contains(id))
+                GTEST_SKIP() << "palette changed";
         auto top = surface(m.grid, ids, SurfaceKind::Top);
         auto base = surface(m.grid, ids, SurfaceKind::Base);
         auto thick = surface(m.grid, ids, SurfaceKind::Thickness);
@@ -58,7 +61,8 @@ TEST(SubsetSurfaceTest, topBaseAndThicknessEqualTheVoxelColumns) {
                 int lo = -1, hi = -1, count = 0;
                 for (std::uint32_t k = 0; k < geo.nz; ++k)
                     if (chosen.count(m.idAt(i, j, k))) {
-                        if (lo < 0) lo = int(k);
+                        if (lo < 0)
+                            lo = int(k);
                         hi = int(k);
                         ++count;
                     }
@@ -77,9 +81,11 @@ TEST(SubsetSurfaceTest, topBaseAndThicknessEqualTheVoxelColumns) {
 }
 
 TEST(SubsetSurfaceTest, anAbsentMaterialIsNaNEverywhereAndNamesResolve) {
-    auto g = test::handGrid({0, 0, 1, 1, 2, 1, ""}, -5.0, 4, {{{1, 2.0f}, {2, 3.0f}, {1, 4.0f}}, {}});
+    auto g =
+        test::handGrid({0, 0, 1, 1, 2, 1, ""}, -5.0, 4, {{{1, 2.0f}, {2, 3.0f}, {1, 4.0f}}, {}});
     auto absent = surface(g, std::vector<MaterialId>{3}, SurfaceKind::Thickness);
-    for (double v : absent.values) EXPECT_TRUE(std::isnan(v));
+    for (double v : absent.values)
+        EXPECT_TRUE(std::isnan(v));
     auto t = surface(g, std::vector<std::string>{"m1"}, SurfaceKind::Thickness);
     EXPECT_EQ(t.name, "m1 thickness");
     EXPECT_DOUBLE_EQ(t.at(0, 0), 3.0);
@@ -95,13 +101,15 @@ TEST(SubsetSurfaceTest, anAbsentMaterialIsNaNEverywhereAndNamesResolve) {
 TEST(SubsetSurfaceTest, hairThinAndZeroThicknessIntervals) {
     // Built through the raw constructor, so the zero-thickness interval (m3 at 0.02) survives.
     MaterialTable t;
-    for (int k = 1; k <= 3; ++k) t.add({"m" + std::to_string(k), std::to_string(k), std::nullopt});
+    for (int k = 1; k <= 3; ++k)
+        t.add({"m" + std::to_string(k), std::to_string(k), std::nullopt});
     OffsetArray offsets(2, OffsetWidth::Narrow32);
     offsets.set(1, 4);
-    StackGrid g(Grid2D{0, 0, 1, 1, 1, 1, ""}, 0.0, t, offsets,
-                {1, 2, 3, 1}, {0.01f, 0.0100001f, 0.0100001f, 0.02f});
+    StackGrid g(Grid2D{0, 0, 1, 1, 1, 1, ""}, 0.0, t, offsets, {1, 2, 3, 1},
+                {0.01f, 0.0100001f, 0.0100001f, 0.02f});
     const double thin = double(0.0100001f) - double(0.01f);
-    EXPECT_NEAR(surface(g, std::vector<MaterialId>{2}, SurfaceKind::Thickness).at(0, 0), thin, 1e-12);
+    EXPECT_NEAR(surface(g, std::vector<MaterialId>{2}, SurfaceKind::Thickness).at(0, 0), thin,
+                1e-12);
     EXPECT_GT(thin, 5e-8);
     EXPECT_DOUBLE_EQ(surface(g, std::vector<MaterialId>{3}, SurfaceKind::Thickness).at(0, 0), 0.0);
     EXPECT_DOUBLE_EQ(surface(g, std::vector<MaterialId>{2}, SurfaceKind::Top).at(0, 0),

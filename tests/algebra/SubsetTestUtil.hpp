@@ -19,7 +19,8 @@ struct OracleModel {
     /// Material id of the label of voxel (i, j, k) in `grid`'s table (0 for nodata).
     MaterialId idAt(std::uint32_t i, std::uint32_t j, std::uint32_t k) const {
         const auto label = volume.label(i, j, k);
-        if (volume.nodata && label == *volume.nodata) return kUnknownMaterial;
+        if (volume.nodata && label == *volume.nodata)
+            return kUnknownMaterial;
         return *grid.materials().findByCode(std::to_string(label));
     }
 };
@@ -48,7 +49,8 @@ inline StackGrid handGrid(Grid2D g, double zBase, std::size_t materialCount,
     for (std::size_t m = 1; m < materialCount; ++m)
         spec.materials.add({"m" + std::to_string(m), std::to_string(m), std::nullopt});
     return buildStackGrid(spec, [&](std::uint64_t cell, StackSink& sink) {
-        for (auto [id, top] : stacks[cell]) sink.push(id, top);
+        for (auto [id, top] : stacks[cell])
+            sink.push(id, top);
     });
 }
 

@@ -21,7 +21,8 @@ namespace {
 
 /// NaN-aware equality of two scalar rasters.
 bool sameValues(const field::ScalarRaster& a, const field::ScalarRaster& b) {
-    if (a.values.size() != b.values.size()) return false;
+    if (a.values.size() != b.values.size())
+        return false;
     for (std::size_t k = 0; k < a.values.size(); ++k)
         if (!(a.values[k] == b.values[k] || (std::isnan(a.values[k]) && std::isnan(b.values[k]))))
             return false;

@@ -14,11 +14,13 @@ constexpr std::size_t kBlockBytes = 1 << 20;
 
 CsvOut::CsvOut(const std::filesystem::path& path) : m_file(path) {
     m_out.open(m_file.tempPath(), std::ios::binary | std::ios::trunc);
-    if (!m_out) throw IoError(path.string() + ": cannot open the file for writing");
+    if (!m_out)
+        throw IoError(path.string() + ": cannot open the file for writing");
 }
 
 void CsvOut::separate() {
-    if (!m_first) m_buffer += ',';
+    if (!m_first)
+        m_buffer += ',';
     m_first = false;
 }
 
@@ -33,7 +35,8 @@ void CsvOut::text(std::string_view value) {
     }
     m_buffer += '"';
     for (char c : value) {
-        if (c == '"') m_buffer += '"';
+        if (c == '"')
+            m_buffer += '"';
         m_buffer += c;
     }
     m_buffer += '"';
@@ -41,7 +44,8 @@ void CsvOut::text(std::string_view value) {
 
 void CsvOut::number(double value) {
     separate();
-    if (!std::isnan(value)) m_buffer += shortestDecimal(value);
+    if (!std::isnan(value))
+        m_buffer += shortestDecimal(value);
 }
 
 void CsvOut::endRecord() {
@@ -61,7 +65,8 @@ void CsvOut::header(std::string_view names) {
 void CsvOut::commit() {
     m_out.write(m_buffer.data(), std::streamsize(m_buffer.size()));
     m_out.close();
-    if (!m_out) throw IoError(m_file.target().string() + ": cannot write the file (disk full?)");
+    if (!m_out)
+        throw IoError(m_file.target().string() + ": cannot write the file (disk full?)");
     m_file.commit();
 }
 

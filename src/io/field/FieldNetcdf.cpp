@@ -36,7 +36,8 @@ void FieldNcWriter::number(int var, const char* name, double value) {
 }
 
 int FieldNcWriter::crs(const std::string& srs) {
-    if (srs.empty()) return -1;
+    if (srs.empty())
+        return -1;
     int v = var("crs", NC_INT, {});
     text(v, "long_name", "coordinate reference system");
     text(v, stacknc::kAttSrsId, srs);
@@ -54,7 +55,8 @@ int FieldNcWriter::crs(const std::string& srs) {
 }
 
 void FieldNcWriter::gridMapping(int var, int crsVar) {
-    if (crsVar >= 0) text(var, "grid_mapping", "crs");
+    if (crsVar >= 0)
+        text(var, "grid_mapping", "crs");
 }
 
 std::pair<int, int> FieldNcWriter::horizontalAxes(const Grid2D& grid) {
@@ -72,8 +74,10 @@ std::pair<int, int> FieldNcWriter::horizontalAxes(const Grid2D& grid) {
     text(vy, "axis", "Y");
     m_pending.push_back([this, vx, vy, grid] {
         std::vector<double> xs(grid.nx), ys(grid.ny);
-        for (std::uint32_t i = 0; i < grid.nx; ++i) xs[i] = grid.centreX(i);
-        for (std::uint32_t j = 0; j < grid.ny; ++j) ys[j] = grid.centreY(j);
+        for (std::uint32_t i = 0; i < grid.nx; ++i)
+            xs[i] = grid.centreX(i);
+        for (std::uint32_t j = 0; j < grid.ny; ++j)
+            ys[j] = grid.centreY(j);
         put(vx, xs);
         put(vy, ys);
     });
@@ -82,26 +86,31 @@ std::pair<int, int> FieldNcWriter::horizontalAxes(const Grid2D& grid) {
 
 void FieldNcWriter::endDefine() {
     m_file.check(nc_enddef(m_file.id()), "cannot finish the file header");
-    for (auto& f : m_pending) f();
+    for (auto& f : m_pending)
+        f();
     m_pending.clear();
 }
 
 void FieldNcWriter::put(int var, const std::vector<double>& values) {
-    if (values.empty()) return;
+    if (values.empty())
+        return;
     m_file.check(nc_put_var_double(m_file.id(), var, values.data()),
                  "cannot write variable " + m_file.varName(var));
 }
 
 void FieldNcWriter::put(int var, const std::vector<unsigned short>& values) {
-    if (values.empty()) return;
+    if (values.empty())
+        return;
     m_file.check(nc_put_var_ushort(m_file.id(), var, values.data()),
                  "cannot write variable " + m_file.varName(var));
 }
 
 void FieldNcWriter::put(int var, const std::vector<std::string>& values) {
-    if (values.empty()) return;
+    if (values.empty())
+        return;
     std::vector<const char*> p;
-    for (const auto& v : values) p.push_back(v.c_str());
+    for (const auto& v : values)
+        p.push_back(v.c_str());
     m_file.check(nc_put_var_string(m_file.id(), var, p.data()),
                  "cannot write variable " + m_file.varName(var));
 }
@@ -111,13 +120,19 @@ std::string ncVariableName(std::string_view text, const std::string& fallback,
     std::string out;
     for (char c : text) {
         const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9');
-        if (ok) out += c;
-        else if (!out.empty() && out.back() != '_') out += '_';
+        if (ok)
+            out += c;
+        else if (!out.empty() && out.back() != '_')
+            out += '_';
     }
-    while (!out.empty() && out.back() == '_') out.pop_back();
-    if (out.empty()) out = fallback;
-    if (!(out[0] >= 'A' && out[0] <= 'Z') && !(out[0] >= 'a' && out[0] <= 'z')) out = "v_" + out;
-    if (std::find(reserved.begin(), reserved.end(), out) != reserved.end()) out += "_value";
+    while (!out.empty() && out.back() == '_')
+        out.pop_back();
+    if (out.empty())
+        out = fallback;
+    if (!(out[0] >= 'A' && out[0] <= 'Z') && !(out[0] >= 'a' && out[0] <= 'z'))
+        out = "v_" + out;
+    if (std::find(reserved.begin(), reserved.end(), out) != reserved.end())
+        out += "_value";
     return out;
 }
 
@@ -138,14 +153,16 @@ void writeNetcdfAtomically(const std::filesystem::path& path,
 
 std::vector<field::MapPoint> sectionColumnPoints(const field::MaterialRaster& r) {
     std::vector<field::MapPoint> out;
-    if (r.plane != field::RasterPlane::Vertical || r.path.empty()) return out;
+    if (r.plane != field::RasterPlane::Vertical || r.path.empty())
+        return out;
     std::vector<double> d(r.path.size(), 0.0);
     for (std::size_t k = 1; k < r.path.size(); ++k)
         d[k] = d[k - 1] + std::hypot(r.path[k].x - r.path[k - 1].x, r.path[k].y - r.path[k - 1].y);
     std::size_t seg = 0;
     for (std::uint32_t c = 0; c < r.grid.nx; ++c) {
         const double s = r.grid.centreX(c);
-        while (seg + 2 < r.path.size() && s > d[seg + 1]) ++seg;
+        while (seg + 2 < r.path.size() && s > d[seg + 1])
+            ++seg;
         const auto& a = r.path[seg];
         const auto& b = r.path[std::min(seg + 1, r.path.size() - 1)];
         const double len = d[std::min(seg + 1, r.path.size() - 1)] - d[seg];

@@ -39,9 +39,9 @@ MaterialVars defineMaterials(detail::FieldNcWriter& w, const field::MaterialRast
     v.code = w.var(stacknc::kVarMaterialCode, NC_STRING, {table});
     w.text(v.code, "long_name", "material code in the source data");
     v.material = w.var(stacknc::kVarMaterial, NC_USHORT, std::move(dims));
-    w.text(v.material, "long_name", r.plane == field::RasterPlane::Vertical
-                                        ? "material in the section"
-                                        : "material in the slice");
+    w.text(v.material, "long_name",
+           r.plane == field::RasterPlane::Vertical ? "material in the section"
+                                                   : "material in the slice");
     std::vector<unsigned short> ids(entries.size());
     std::string meanings;
     for (std::size_t k = 0; k < entries.size(); ++k) {
@@ -106,10 +106,11 @@ void writeSection(detail::FieldNcWriter& w, const field::MaterialRaster& r) {
         const bool isX = name[std::string_view(name).size() - 1] == 'x';
         const int var = w.var(name, NC_DOUBLE, {column ? dd : dv});
         w.text(var, "standard_name", isX ? "projection_x_coordinate" : "projection_y_coordinate");
-        w.text(var, "long_name", std::string(isX ? "x" : "y") +
-                                     (column ? " of the column's point on the path"
-                                             : " of the path vertex"));
-        if (!g.srs.empty()) w.text(var, "srs_id", g.srs);
+        w.text(var, "long_name",
+               std::string(isX ? "x" : "y") +
+                   (column ? " of the column's point on the path" : " of the path vertex"));
+        if (!g.srs.empty())
+            w.text(var, "srs_id", g.srs);
         mapVars.push_back(var);
     }
     const auto v = defineMaterials(w, r, {dz, dd});
@@ -117,8 +118,10 @@ void writeSection(detail::FieldNcWriter& w, const field::MaterialRaster& r) {
     w.gridMapping(v.material, crs);
     w.endDefine();
     std::vector<double> ds(g.nx), zs(g.ny), cx, cy, px, py;
-    for (std::uint32_t i = 0; i < g.nx; ++i) ds[i] = g.centreX(i);
-    for (std::uint32_t j = 0; j < g.ny; ++j) zs[j] = g.centreY(j);
+    for (std::uint32_t i = 0; i < g.nx; ++i)
+        ds[i] = g.centreX(i);
+    for (std::uint32_t j = 0; j < g.ny; ++j)
+        zs[j] = g.centreY(j);
     for (const auto& p : detail::sectionColumnPoints(r)) {
         cx.push_back(p.x);
         cy.push_back(p.y);

@@ -32,7 +32,8 @@ void writePointFieldCsv(const field::PointField& f, const std::filesystem::path&
         out.number(f.points[p].x);
         out.number(f.points[p].y);
         out.number(f.points[p].z);
-        for (std::uint32_t c = 0; c < f.components; ++c) out.number(f.values[p * f.components + c]);
+        for (std::uint32_t c = 0; c < f.components; ++c)
+            out.number(f.values[p * f.components + c]);
         out.endRecord();
     }
     out.commit();
@@ -71,7 +72,8 @@ void writePointFieldNetcdf(const field::PointField& f, const std::filesystem::pa
             const std::string label = f.name.empty() ? "value" : f.name;
             w.text(v, "long_name",
                    f.components == 1 ? label : label + ", " + "xyz"[c] + " component");
-            if (!f.unit.empty()) w.text(v, "units", f.unit);
+            if (!f.unit.empty())
+                w.text(v, "units", f.unit);
             w.text(v, "coordinates", "x y z");
             w.gridMapping(v, crs);
             vars.push_back(v);
@@ -88,7 +90,8 @@ void writePointFieldNetcdf(const field::PointField& f, const std::filesystem::pa
         w.put(vz, zs);
         for (std::uint32_t c = 0; c < f.components; ++c) {
             std::vector<double> v(f.points.size());
-            for (std::size_t p = 0; p < v.size(); ++p) v[p] = f.values[p * f.components + c];
+            for (std::size_t p = 0; p < v.size(); ++p)
+                v[p] = f.values[p * f.components + c];
             w.put(vars[c], v);
         }
     });

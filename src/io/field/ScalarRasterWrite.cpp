@@ -46,8 +46,10 @@ void writeScalarRasterNetcdf(const field::ScalarRaster& raster, const std::files
                             NC_DOUBLE, {dy, dx});
         const double nan = std::numeric_limits<double>::quiet_NaN();
         w.file().check(nc_def_var_fill(w.file().id(), v, 0, &nan), "cannot set _FillValue");
-        if (!raster.name.empty()) w.text(v, "long_name", raster.name);
-        if (!raster.unit.empty()) w.text(v, "units", raster.unit);
+        if (!raster.name.empty())
+            w.text(v, "long_name", raster.name);
+        if (!raster.unit.empty())
+            w.text(v, "units", raster.unit);
         w.gridMapping(v, crs);
         w.endDefine();
         w.put(v, raster.values);

@@ -29,7 +29,8 @@ constexpr int kLegendLine = 20;
 /// `value` with `decimals` digits after the point, locale-independent; "-0" becomes "0".
 std::string fixed(double value, int decimals) {
     char buf[64];
-    if (std::abs(value) < 0.5 * std::pow(10.0, -decimals)) value = 0.0;
+    if (std::abs(value) < 0.5 * std::pow(10.0, -decimals))
+        value = 0.0;
     auto r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed, decimals);
     return std::string(buf, r.ptr);
 }
@@ -42,7 +43,8 @@ struct Ticks {
 Ticks niceTicks(double lo, double hi) {
     Ticks t;
     const double raw = (hi - lo) / 6.0;
-    if (!(raw > 0.0)) return t;
+    if (!(raw > 0.0))
+        return t;
     const double mag = std::pow(10.0, std::floor(std::log10(raw)));
     t.step = raw <= mag ? mag : raw <= 2 * mag ? 2 * mag : raw <= 5 * mag ? 5 * mag : 10 * mag;
     t.first = std::ceil(lo / t.step - 1e-9) * t.step;
@@ -64,7 +66,8 @@ RasterPx rasterPixels(const field::MaterialRaster& r, const MaterialPngOptions& 
     if (r.values.size() != r.grid.cellCount())
         throw ValueError(where + "the raster holds " + std::to_string(r.values.size()) +
                          " values for " + std::to_string(r.grid.cellCount()) + " cells");
-    if (o.pixelScale == 0) throw ValueError(where + "the pixel scale must be at least 1");
+    if (o.pixelScale == 0)
+        throw ValueError(where + "the pixel scale must be at least 1");
     if (!(o.verticalExaggeration > 0.0) || !std::isfinite(o.verticalExaggeration))
         throw ValueError(where + "vertical exaggeration " +
                          shortestDecimal(o.verticalExaggeration) + " must be a positive number");
@@ -75,8 +78,8 @@ RasterPx rasterPixels(const field::MaterialRaster& r, const MaterialPngOptions& 
     const double exaggeration =
         r.plane == field::RasterPlane::Vertical ? o.verticalExaggeration : 1.0;
     const double w = double(r.grid.nx) * o.pixelScale;
-    const double h = std::max(1.0, std::round(double(r.grid.ny) * o.pixelScale *
-                                              (r.grid.dy / r.grid.dx) * exaggeration));
+    const double h = std::max(
+        1.0, std::round(double(r.grid.ny) * o.pixelScale * (r.grid.dy / r.grid.dx) * exaggeration));
     if (w > kMaxPngSidePx || h > kMaxPngSidePx)
         throw ValueError(where + "the raster would be " + shortestDecimal(w) + " x " +
                          shortestDecimal(h) + " pixels, more than " +
@@ -117,19 +120,24 @@ std::string defaultTitle(const field::MaterialRaster& r, const MaterialPngOption
 /// The legend entries: materials present in id order, unknown last if present.
 std::vector<MaterialId> presentMaterials(const field::MaterialRaster& r) {
     std::vector<bool> seen(r.materials.size(), false);
-    for (MaterialId id : r.values) seen[id] = true;
+    for (MaterialId id : r.values)
+        seen[id] = true;
     std::vector<MaterialId> out;
     for (std::size_t id = 1; id < seen.size(); ++id)
-        if (seen[id]) out.push_back(MaterialId(id));
-    if (seen[0]) out.push_back(kUnknownMaterial);
+        if (seen[id])
+            out.push_back(MaterialId(id));
+    if (seen[0])
+        out.push_back(kUnknownMaterial);
     return out;
 }
 
 std::string legendName(const field::MaterialRaster& r, MaterialId id) {
-    if (id == kUnknownMaterial) return "unknown / no data";
+    if (id == kUnknownMaterial)
+        return "unknown / no data";
     const auto& m = r.materials.at(id);
     std::string name = m.name.empty() ? "material " + std::to_string(id) : m.name;
-    if (!m.code.empty() && m.code != m.name) name += " (" + m.code + ")";
+    if (!m.code.empty() && m.code != m.name)
+        name += " (" + m.code + ")";
     return name;
 }
 
@@ -171,7 +179,8 @@ void drawAxes(PngCanvas& c, const field::MaterialRaster& r, RasterPx px, const L
     }
     c.outline(l.left - 1, l.top - 1, px.width + 2, px.height + 2, kInk);
     c.text(l.left + px.width / 2, bottom + kTickLen + 2 * labelH + 12,
-           section ? "distance along the section (m)" : "x (" + (r.grid.srs.empty() ? std::string("map units") : r.grid.srs) + ")",
+           section ? "distance along the section (m)"
+                   : "x (" + (r.grid.srs.empty() ? std::string("map units") : r.grid.srs) + ")",
            kLabelPx, kInk, TextAnchor::Centre);
     c.text(l.left - kTickLen - 3, l.top - 8, section ? "height (m)" : "y", kLabelPx, kInk,
            TextAnchor::Right);
@@ -185,8 +194,8 @@ void drawLegend(PngCanvas& c, const field::MaterialRaster& r, const std::vector<
     for (MaterialId id : ids) {
         c.fill(l.legendLeft, y, kSwatchW, kSwatchH, materialDisplayColour(r.materials, id));
         c.outline(l.legendLeft, y, kSwatchW, kSwatchH, kInk);
-        c.text(l.legendLeft + kSwatchW + kGap, y + kSwatchH - 2, legendName(r, id), kLabelPx,
-               kInk, TextAnchor::Left);
+        c.text(l.legendLeft + kSwatchW + kGap, y + kSwatchH - 2, legendName(r, id), kLabelPx, kInk,
+               TextAnchor::Left);
         y += kLegendLine;
     }
 }
@@ -195,11 +204,14 @@ PngCanvas framedImage(const field::MaterialRaster& r, const MaterialPngOptions& 
     const auto ids = presentMaterials(r);
     int nameWidth = detail::textExtent("Materials", kLabelPx + 1).width;
     for (MaterialId id : ids)
-        nameWidth = std::max(nameWidth, kSwatchW + kGap + detail::textExtent(legendName(r, id), kLabelPx).width);
+        nameWidth = std::max(nameWidth, kSwatchW + kGap +
+                                            detail::textExtent(legendName(r, id), kLabelPx).width);
     const Ticks ty = niceTicks(r.grid.y0, r.grid.y0 + r.grid.ny * r.grid.dy);
     int tickWidth = detail::textExtent("height (m)", kLabelPx).width;
     for (int k = 0; k < ty.count; ++k)
-        tickWidth = std::max(tickWidth, detail::textExtent(fixed(ty.first + k * ty.step, ty.decimals), kLabelPx).width);
+        tickWidth = std::max(
+            tickWidth,
+            detail::textExtent(fixed(ty.first + k * ty.step, ty.decimals), kLabelPx).width);
     const std::string title = o.title.empty() ? defaultTitle(r, o) : o.title;
     const auto titleSize = detail::textExtent(title, kTitlePx);
     const int labelH = detail::textExtent("0", kLabelPx).height;
@@ -225,7 +237,8 @@ void writeMaterialPng(const field::MaterialRaster& raster, const std::filesystem
                       const MaterialPngOptions& options) {
     const RasterPx px = rasterPixels(raster, options, path);
     auto draw = [&] {
-        if (options.legend) return framedImage(raster, options, px);
+        if (options.legend)
+            return framedImage(raster, options, px);
         PngCanvas c(px.width, px.height);
         paintRaster(c, raster, px, 0, 0);
         return c;

@@ -40,7 +40,8 @@ OIIO::ImageSpec rgbSpec(int width, int height) {
 
 TextExtent textExtent(const std::string& text, int sizePx) {
     OIIO::ROI r = OIIO::ImageBufAlgo::text_size(text, sizePx, fontName());
-    if (!r.defined()) noFont();
+    if (!r.defined())
+        noFont();
     return {r.width(), r.height()};
 }
 
@@ -50,7 +51,8 @@ PngCanvas::PngCanvas(int width, int height)
 void PngCanvas::fill(int x, int y, int w, int h, Rgb c) {
     const int x1 = std::min(m_width, x + w), y1 = std::min(m_height, y + h);
     for (int yy = std::max(0, y); yy < y1; ++yy)
-        for (int xx = std::max(0, x); xx < x1; ++xx) set(xx, yy, c);
+        for (int xx = std::max(0, x); xx < x1; ++xx)
+            set(xx, yy, c);
 }
 
 void PngCanvas::outline(int x, int y, int w, int h, Rgb c) {

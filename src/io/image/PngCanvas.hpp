@@ -31,7 +31,8 @@ class PngCanvas {
     int height() const { return m_height; }
     /// Set one pixel (ignored outside the canvas).
     void set(int x, int y, Rgb c) {
-        if (x < 0 || y < 0 || x >= m_width || y >= m_height) return;
+        if (x < 0 || y < 0 || x >= m_width || y >= m_height)
+            return;
         auto* p = &m_rgb[3 * (std::size_t(y) * std::size_t(m_width) + std::size_t(x))];
         p[0] = c.r;
         p[1] = c.g;
@@ -44,7 +45,8 @@ class PngCanvas {
     /// Draw `text` with its baseline at y, anchored at x (UnsupportedError without a font).
     void text(int x, int y, const std::string& text, int sizePx, Rgb c, TextAnchor anchor);
     /// Write the canvas as PNG to `file` (errors name `displayName`).
-    void writePng(const std::filesystem::path& file, const std::filesystem::path& displayName) const;
+    void writePng(const std::filesystem::path& file,
+                  const std::filesystem::path& displayName) const;
 
   private:
     int m_width, m_height;

@@ -46,13 +46,13 @@ void checkWritable(const field::ScalarRaster& r, const std::filesystem::path& pa
 
 /// The CRS as WKT for GDAL, or "" for a raster without SRS.
 std::string crsWkt(const std::string& srs, const std::filesystem::path& path) {
-    if (srs.empty()) return {};
+    if (srs.empty())
+        return {};
     OGRSpatialReference ref;
     detail::GdalErrorScope errors;
     // Limitations: no URL and no file name is ever read on behalf of a model's SRS string.
-    if (ref.SetFromUserInput(srs.c_str(),
-                             OGRSpatialReference::SET_FROM_USER_INPUT_LIMITATIONS_get()) !=
-        OGRERR_NONE)
+    if (ref.SetFromUserInput(
+            srs.c_str(), OGRSpatialReference::SET_FROM_USER_INPUT_LIMITATIONS_get()) != OGRERR_NONE)
         throw ValueError(path.string() + ": cannot write GeoTIFF: GDAL does not know the SRS \"" +
                          srs + "\"" +
                          (errors.lastMessage().empty() ? "" : " (" + errors.lastMessage() + ")") +
@@ -74,7 +74,8 @@ void writeDataset(const field::ScalarRaster& r, const std::filesystem::path& tem
                       (errors.lastMessage().empty() ? "" : " (" + errors.lastMessage() + ")"));
     };
     GDALDriver* driver = GetGDALDriverManager()->GetDriverByName("GTiff");
-    if (!driver) fail("GDAL has no GTiff driver");
+    if (!driver)
+        fail("GDAL has no GTiff driver");
     CPLStringList create;
     if (options.deflateLevel > 0) {
         create.SetNameValue("COMPRESS", "DEFLATE");
@@ -83,19 +84,25 @@ void writeDataset(const field::ScalarRaster& r, const std::filesystem::path& tem
     }
     const GDALDataType type = options.float32 ? GDT_Float32 : GDT_Float64;
     Dataset ds(driver->Create(temp.string().c_str(), int(g.nx), int(g.ny), 1, type, create.List()));
-    if (!ds) fail("GDAL could not create the file");
+    if (!ds)
+        fail("GDAL could not create the file");
     // North-up: GDAL's first line is the northernmost row.
     double transform[6] = {g.x0, g.dx, 0.0, g.y0 + double(g.ny) * g.dy, 0.0, -g.dy};
-    if (ds->SetGeoTransform(transform) != CE_None) fail("cannot set the geotransform");
-    if (!wkt.empty() && ds->SetProjection(wkt.c_str()) != CE_None) fail("cannot set the CRS");
+    if (ds->SetGeoTransform(transform) != CE_None)
+        fail("cannot set the geotransform");
+    if (!wkt.empty() && ds->SetProjection(wkt.c_str()) != CE_None)
+        fail("cannot set the CRS");
     GDALRasterBand* band = ds->GetRasterBand(1);
     band->SetNoDataValue(std::numeric_limits<double>::quiet_NaN());
-    if (!r.name.empty()) band->SetDescription(r.name.c_str());
-    if (!r.unit.empty()) band->SetUnitType(r.unit.c_str());
+    if (!r.name.empty())
+        band->SetDescription(r.name.c_str());
+    if (!r.unit.empty())
+        band->SetUnitType(r.unit.c_str());
     std::vector<double> line(g.nx);
     for (std::uint32_t row = 0; row < g.ny; ++row) {
         const std::uint32_t j = g.ny - 1 - row;
-        for (std::uint32_t i = 0; i < g.nx; ++i) line[i] = r.at(i, j);
+        for (std::uint32_t i = 0; i < g.nx; ++i)
+            line[i] = r.at(i, j);
         if (band->RasterIO(GF_Write, 0, int(row), int(g.nx), 1, line.data(), int(g.nx), 1,
                            GDT_Float64, 0, 0) != CE_None)
             fail("cannot write row " + std::to_string(row));
@@ -103,7 +110,8 @@ void writeDataset(const field::ScalarRaster& r, const std::filesystem::path& tem
     // GDAL 3.6 reports flush and close failures only through its error state.
     CPLErrorReset();
     ds.reset();
-    if (CPLGetLastErrorType() >= CE_Failure) fail("cannot finish the file");
+    if (CPLGetLastErrorType() >= CE_Failure)
+        fail("cannot finish the file");
 }
 
 } // namespace

@@ -21,7 +21,8 @@ std::vector<std::vector<std::string>> readCsv(const std::filesystem::path& file)
     CsvReader reader(file, {.delimiter = ','});
     std::vector<std::vector<std::string>> rows;
     CsvRecord rec;
-    while (reader.next(rec)) rows.push_back(rec.fields);
+    while (reader.next(rec))
+        rows.push_back(rec.fields);
     return rows;
 }
 
@@ -63,7 +64,7 @@ TEST(FieldCsvTest, scalarRastersPointFieldsAndZoneTables) {
     EXPECT_EQ(t[2], (Row{"155037.5", "463012.5", ""})); // NaN: no value
     EXPECT_EQ(t[3], (Row{"155012.5", "463037.5", "0.1"}));
 
-    field::PointField normals{"EPSG:28992", "normal", "", 3, {{1, 2, -3.5}, {4, 5, 6}},
+    field::PointField normals{"EPSG:28992",          "normal", "", 3, {{1, 2, -3.5}, {4, 5, 6}},
                               {0, 0, 1, 0.6, 0.8, 0}};
     writePointFieldCsv(normals, dir / "n.csv");
     auto n = readCsv(dir / "n.csv");

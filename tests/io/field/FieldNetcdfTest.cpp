@@ -37,7 +37,8 @@ struct Nc {
     }
     std::string text(int v, const char* att) const {
         std::size_t len = 0;
-        if (nc_inq_attlen(id, v, att, &len) != NC_NOERR) return "<missing>";
+        if (nc_inq_attlen(id, v, att, &len) != NC_NOERR)
+            return "<missing>";
         std::string s(len, '\0');
         nc_get_att_text(id, v, att, s.data());
         return s;
@@ -131,7 +132,7 @@ TEST(FieldNetcdfTest, aScalarMapHasNaNFillAndItsName) {
 
 TEST(FieldNetcdfTest, pointFieldsAreCfPointFeatures) {
     test::TempDir dir("nc");
-    field::PointField normals{"EPSG:28992", "normal", "1", 3, {{1, 2, -3.5}, {4, 5, 6}},
+    field::PointField normals{"EPSG:28992",          "normal", "1", 3, {{1, 2, -3.5}, {4, 5, 6}},
                               {0, 0, 1, 0.6, 0.8, 0}};
     writePointFieldNetcdf(normals, dir / "n.nc");
     Nc nc(dir / "n.nc");

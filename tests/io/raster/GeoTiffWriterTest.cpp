@@ -54,11 +54,11 @@ TEST(GeoTiffWriterTest, gdalinfoSeesNodataOriginBandNameAndCrs) {
     writeGeoTiff(thicknessMap(), dir / "klei.tif", {.float32 = true});
     auto info = test::runCommand("gdalinfo " + test::shellQuote((dir / "klei.tif").string()));
     ASSERT_EQ(info.exitCode, 0) << info.err;
-    for (const char* want : {"Driver: GTiff/GeoTIFF", "Size is 7, 4", "Amersfoort / RD New",
-                             "Origin = (155000.000000000000000,463200.000000000000000)",
-                             "Pixel Size = (25.000000000000000,-50.000000000000000)",
-                             "Type=Float32", "NoData Value=nan", "Description = klei thickness",
-                             "Unit Type: m"})
+    for (const char* want :
+         {"Driver: GTiff/GeoTIFF", "Size is 7, 4", "Amersfoort / RD New",
+          "Origin = (155000.000000000000000,463200.000000000000000)",
+          "Pixel Size = (25.000000000000000,-50.000000000000000)", "Type=Float32",
+          "NoData Value=nan", "Description = klei thickness", "Unit Type: m"})
         EXPECT_NE(info.out.find(want), std::string::npos) << want << "\n" << info.out;
     auto back = readRaster(dir / "klei.tif");
     EXPECT_FLOAT_EQ(float(back.at(6, 3)), float(0.6 + 30.0 + 1.0 / 3.0));
