@@ -11,11 +11,11 @@
 
 namespace strata::test {
 
-/// A small layered model (labels 1..9, air above ground as nodata 0) and the volume it came
-/// from: the volume is the dense oracle every operator is checked against.
+/// A small layered model (labels 1..9, air above ground as nodata 0) and its stacks turned
+/// back into dense voxels (toVoxels): the dense oracle every operator is checked against.
 struct OracleModel {
-    VoxelVolume volume; ///< the dense labels
-    StackGrid grid;     ///< buildStacks(volume)
+    VoxelVolume volume; ///< toVoxels(grid): the dense labels
+    StackGrid grid;     ///< the stacks of a synthetic layered volume
     /// Material id of the label of voxel (i, j, k) in `grid`'s table (0 for nodata).
     MaterialId idAt(std::uint32_t i, std::uint32_t j, std::uint32_t k) const {
         const auto label = volume.label(i, j, k);
@@ -35,8 +35,9 @@ inline OracleModel oracleModel(std::uint32_t nx, std::uint32_t ny, std::uint32_t
     spec.seed = seed;
     spec.nodata = 0;
     spec.lenses = 3;
-    OracleModel m{makeLayeredVolume(spec), {}};
-    m.grid = buildStacks(m.volume);
+    OracleModel m{{}, buildStacks(makeLayeredVolume(spec))};
+    // The oracle is the stacks turned back into dense voxels, as every operator test does.
+    m.volume = toVoxels(m.grid, defaultVoxelSpec(m.grid));
     return m;
 }
 
