@@ -11,5 +11,9 @@ strata_add_layer(algebra
     Zonal.cpp
     Distance.cpp
     MaterialDistanceIndex.cpp
+    SubsetClip.cpp
+    SubsetSection.cpp
+    SubsetSlice.cpp
+    SubsetSurface.cpp
   PUBLIC_DEPS strata::core strata::field strata::srs
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

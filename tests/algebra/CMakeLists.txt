@@ -9,3 +9,8 @@ strata_add_gtest(algebra_tests
     ZonalTest.cpp
     DistanceTest.cpp
   LIBS strata::algebra)
+    SubsetClipTest.cpp
+    SubsetSectionTest.cpp
+    SubsetSliceSurfaceTest.cpp
+    SubsetThreadsTest.cpp
+  LIBS strata::algebra OpenMP::OpenMP_CXX)
