@@ -20,17 +20,25 @@ std::string trimBlanks(std::string_view text) {
     return std::string(text.substr(b, text.find_last_not_of(" \t") - b + 1));
 }
 
-std::string shortestDecimal(double value) {
-    char buf[32];
+namespace {
+// The shortest form picks "1e+05" over "100000" (one character less); people read map
+// coordinates and depths in fixed notation, so fixed is used whenever it is not long.
+template <class T> std::string shortestOf(T value) {
+    char buf[64];
     auto r = std::to_chars(buf, buf + sizeof buf, value);
-    return std::string(buf, r.ptr);
+    std::string s(buf, r.ptr);
+    const T mag = value < 0 ? -value : value;
+    if (s.find('e') != std::string::npos && mag >= T(1e-4) && mag < T(1e15)) {
+        r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed);
+        s.assign(buf, r.ptr);
+    }
+    return s;
 }
+} // namespace
 
-std::string shortestDecimal(float value) {
-    char buf[32];
-    auto r = std::to_chars(buf, buf + sizeof buf, value);
-    return std::string(buf, r.ptr);
-}
+std::string shortestDecimal(double value) { return shortestOf(value); }
+
+std::string shortestDecimal(float value) { return shortestOf(value); }
 
 std::size_t editDistance(std::string_view a, std::string_view b) {
     std::vector<std::size_t> row(b.size() + 1);

@@ -8,7 +8,6 @@ strata_add_gtest(algebra_tests
     GeometricTransformTest.cpp
     ZonalTest.cpp
     DistanceTest.cpp
-  LIBS strata::algebra)
     SubsetClipTest.cpp
     SubsetSectionTest.cpp
     SubsetSliceSurfaceTest.cpp

@@ -103,7 +103,7 @@ TEST(SubsetClipTest, emptyAndAllUnknownResults) {
         clip(m.grid, {x0 + 1e5, y0, -100, x0 + 2e5, y0 + 10, 100});
     } catch (const ValueError& e) {
         EXPECT_NE(
-            std::string(e.what()).find("the grid covers x 1e+05 to 100400, y 450000 to 450300"),
+            std::string(e.what()).find("the grid covers x 100000 to 100400, y 450000 to 450300"),
             std::string::npos)
             << e.what();
     }

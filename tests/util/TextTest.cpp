@@ -54,3 +54,12 @@ TEST(TextTest, closestMatchSuggestsOnlyNearNames) {
     EXPECT_EQ(strata::closestMatch("granite", names), std::nullopt);
     EXPECT_EQ(strata::closestMatch("x", {}), std::nullopt);
 }
+
+TEST(TextTest, shortestDecimalWritesMapCoordinatesInFixedNotation) {
+    EXPECT_EQ(strata::shortestDecimal(100000.0), "100000");
+    EXPECT_EQ(strata::shortestDecimal(-2000000.0), "-2000000");
+    EXPECT_EQ(strata::shortestDecimal(100000.0f), "100000");
+    EXPECT_EQ(strata::shortestDecimal(0.0001), "0.0001");
+    EXPECT_EQ(strata::shortestDecimal(1e20), "1e+20");
+    EXPECT_EQ(strata::shortestDecimal(1e-7), "1e-07");
+}

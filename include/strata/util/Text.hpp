@@ -17,7 +17,8 @@ std::string asciiLower(std::string_view text);
 std::string trimBlanks(std::string_view text);
 
 /// The shortest decimal form that reads back as exactly `value` ("538590", "0.1", "1e+20",
-/// "nan", "inf"), independent of the locale: for messages and text formats.
+/// "nan", "inf"), in fixed notation from 1e-4 to 1e15 ("100000", not "1e+05"), independent
+/// of the locale: for messages and text formats.
 std::string shortestDecimal(double value);
 
 /// The shortest decimal form that reads back as exactly the float `value` ("0.3" for 0.3f,
