@@ -2,5 +2,10 @@
 strata_add_layer(algebra
   SOURCES
     MaterialRef.cpp
+    ObjectOps.cpp
+    Overlay.cpp
+    PropertyOps.cpp
+    Reclass.cpp
+    Relabel.cpp
   PUBLIC_DEPS strata::core strata::field strata::srs
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

@@ -1,0 +1,52 @@
+#pragma once
+/// @file Overlay.hpp
+/// @brief Overlay (thesis table 4.2/4.3, local n-ary): congruent fields combined piece by
+/// piece by a rule over their materials and properties, e.g. thesis equation 4.3 (water wins
+/// over ground). Each cell's stacks are split at the union of their boundaries (the thesis'
+/// splitting operation), the rule is applied per piece, and the result is merged back to
+/// canonical form. Cost O(sum of the inputs' intervals) per cell, in parallel over cells.
+
+#include "strata/core/StackGrid.hpp"
+
+#include <functional>
+#include <span>
+
+namespace strata::algebra {
+
+/// One piece of a split cell, as the rule sees it: the inputs are constant over it.
+struct OverlayPiece {
+    CellIndex cell;                       ///< column and row of the cell
+    double bottomM = 0.0;                 ///< bottom of the piece, metres above the datum
+    double topM = 0.0;                    ///< top of the piece, metres above the datum
+    std::span<const MaterialId> material; ///< material of each input over the piece
+    /// Property values of each input over the piece, in that input's properties() order;
+    /// empty for an input with no interval there (below its base or above its last top).
+    std::span<const std::span<const float>> properties;
+};
+
+/// The rule: the result material of a piece, an id of the result table. Called concurrently
+/// for different cells, so it must only read shared data.
+using OverlayRule = std::function<MaterialId(const OverlayPiece&)>;
+
+/// Options of overlay().
+struct OverlayOptions {
+    /// Boundaries of different inputs closer than this (metres) are snapped together, to the
+    /// lowest of them, so the result has no sliver thinner than this that no input has.
+    /// 1e-4 m: above the float spacing of heights up to 1 km above z_base (6e-5 m at 1 km),
+    /// so two inputs' copies of one surface, rounded in different z_base frames, meet; and far
+    /// below any geological thickness. Boundaries of one input are never snapped to each other,
+    /// so its own hair-thin intervals survive. 0 snaps only equal heights.
+    double sliverM = 1e-4;
+    unsigned threads = 0; ///< threads, 0 = all cores
+};
+
+/// Combine congruent grids: the result has the grid of inputs[0], z_base the lowest of the
+/// inputs' (heights are compared in double-precision world heights, so inputs may have
+/// different z_base), the materials `resultTable`, no property columns and no cell flags.
+/// Throws ValueError if there are no inputs, the grids are not congruent (same nx, ny, x0,
+/// y0, dx, dy; the message names the first difference), sliverM is negative or not finite,
+/// or the rule returns an id not in `resultTable`; an exception from the rule is rethrown.
+StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable resultTable,
+                  const OverlayRule& rule, const OverlayOptions& options = {});
+
+} // namespace strata::algebra

@@ -1,0 +1,33 @@
+#pragma once
+// Internal: rebuild a grid with new per-interval materials and a compacted material table,
+// shared by reclass, classifyProperty, extractMaterial and removeMaterial.
+
+#include "strata/core/StackGrid.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string_view>
+
+namespace strata::algebra::detail {
+
+/// The material interval `interval` (global index) of the source grid takes, as an id of the
+/// extended table.
+using IntervalMaterial = std::function<MaterialId(std::uint64_t interval)>;
+
+/// Rebuild `grid` with the same tops, the materials `materialOf` gives (ids of `extended`),
+/// the property columns `keepColumns` (indices into grid.properties(); an interval that
+/// becomes unknown gets 0 in every column, as unknown holds no data), the cell flags and the
+/// voxel source. The result's table is unknown followed by the materials of `extended` that
+/// some result interval uses, in their `extended` id order (so ids are compact and the order
+/// does not depend on the data's layout).
+StackGrid buildRelabelled(const StackGrid& grid, const MaterialTable& extended,
+                          std::span<const std::size_t> keepColumns,
+                          const IntervalMaterial& materialOf);
+
+/// Index of the property column called `name`; throws ValueError naming the columns (and the
+/// nearest name) if there is none. `operation` names the caller in the message.
+std::size_t propertyIndex(const StackGrid& grid, std::string_view name,
+                          std::string_view operation);
+
+} // namespace strata::algebra::detail
