@@ -4,6 +4,7 @@
 #include "strata/util/Error.hpp"
 #include "strata/util/Text.hpp"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,7 @@ namespace strata::algebra::detail {
 
 StackGrid buildRelabelled(const StackGrid& grid, const MaterialTable& extended,
                           std::span<const std::size_t> keepColumns,
-                          const IntervalMaterial& materialOf) {
+                          const IntervalMaterial& materialOf, std::optional<Fill> fill) {
     const std::int64_t n = std::int64_t(grid.intervalCount());
     std::vector<MaterialId> mapped(static_cast<std::size_t>(n));
     std::exception_ptr failure;
@@ -28,6 +29,14 @@ StackGrid buildRelabelled(const StackGrid& grid, const MaterialTable& extended,
 
     std::vector<char> used(extended.size(), 0);
     for (auto m : mapped) used[m] = 1;
+    const auto& offsets = grid.offsets();
+    const auto tops = grid.tops();
+    auto stackTop = [&](std::uint64_t cell) {
+        return offsets[cell + 1] > offsets[cell] ? tops[offsets[cell + 1] - 1] : 0.0f;
+    };
+    if (fill)
+        for (std::uint64_t c = 0; c < grid.cellCount() && !used[fill->material]; ++c)
+            if (stackTop(c) < fill->top) used[fill->material] = 1;
     std::vector<MaterialId> compact(extended.size(), kUnknownMaterial);
     MaterialTable table;
     table.set(kUnknownMaterial, extended.at(kUnknownMaterial));
@@ -42,8 +51,6 @@ StackGrid buildRelabelled(const StackGrid& grid, const MaterialTable& extended,
         spec.properties.push_back({grid.properties()[c].name, grid.properties()[c].unit});
     const auto flags = grid.cellFlags();
     spec.cellFlags = !flags.empty();
-    const auto& offsets = grid.offsets();
-    const auto tops = grid.tops();
     const auto& columns = grid.properties();
     auto result = buildStackGrid(spec, [&](std::uint64_t cell, StackSink& sink) {
         thread_local std::vector<float> values;
@@ -53,6 +60,10 @@ StackGrid buildRelabelled(const StackGrid& grid, const MaterialTable& extended,
             for (std::size_t p = 0; p < keepColumns.size(); ++p)
                 values[p] = m == kUnknownMaterial ? 0.0f : columns[keepColumns[p]].values[k];
             sink.push(m, tops[k], values);
+        }
+        if (fill && stackTop(cell) < fill->top) {
+            std::fill(values.begin(), values.end(), 0.0f);
+            sink.push(compact[fill->material], fill->top, values);
         }
         if (!flags.empty()) sink.setFlags(flags[cell]);
     });

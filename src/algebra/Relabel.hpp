@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -20,10 +21,16 @@ using IntervalMaterial = std::function<MaterialId(std::uint64_t interval)>;
 /// becomes unknown gets 0 in every column, as unknown holds no data), the cell flags and the
 /// voxel source. The result's table is unknown followed by the materials of `extended` that
 /// some result interval uses, in their `extended` id order (so ids are compact and the order
-/// does not depend on the data's layout).
+/// does not depend on the data's layout). With `fill`, every stack that ends below
+/// fill->top gets one more interval of material fill->material (an id of `extended`) up to it.
+struct Fill {
+    MaterialId material = 0; ///< id in the extended table
+    float top = 0.0f;        ///< metres above z_base
+};
 StackGrid buildRelabelled(const StackGrid& grid, const MaterialTable& extended,
                           std::span<const std::size_t> keepColumns,
-                          const IntervalMaterial& materialOf);
+                          const IntervalMaterial& materialOf,
+                          std::optional<Fill> fill = std::nullopt);
 
 /// Index of the property column called `name`; throws ValueError naming the columns (and the
 /// nearest name) if there is none. `operation` names the caller in the message.

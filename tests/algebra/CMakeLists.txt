@@ -1,5 +1,7 @@
 # One source per line: operators land from several branches.
 strata_add_gtest(algebra_tests
   SOURCES
+    AlgebraOracle.cpp
     MaterialRefTest.cpp
-  LIBS strata::algebra)
+    ReclassTest.cpp
+  LIBS strata::algebra OpenMP::OpenMP_CXX)

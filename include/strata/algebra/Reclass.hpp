@@ -21,7 +21,10 @@ using ReclassRule = std::pair<std::string, std::string>;
 /// Map materials: an interval whose material is a source of `mapping` takes its target; any
 /// other known material keeps its own, or takes `defaultTo` when that is given. Unknown stays
 /// unknown unless "unknown" is mapped explicitly (thesis table 4.3: u maps to u); mapping a
-/// material to "unknown" clears it. Property columns, tops, cell flags and the voxel source
+/// material to "unknown" clears it. Mapping "unknown" also fills every stack above its last
+/// top up to the model's top, so binarization gives air up to the top of the model box: the
+/// top of the source voxel grid (nz dz above z_base) for a grid that came from voxels, else
+/// the highest top of the grid. Property columns, tops, cell flags and the voxel source
 /// are kept (an interval that becomes unknown gets 0 in every property column).
 ///
 /// Result table: unknown, then the materials of the input table, then the new targets (in
