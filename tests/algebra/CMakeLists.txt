@@ -3,5 +3,6 @@ strata_add_gtest(algebra_tests
   SOURCES
     AlgebraOracle.cpp
     MaterialRefTest.cpp
+    PropertyOpsTest.cpp
     ReclassTest.cpp
   LIBS strata::algebra OpenMP::OpenMP_CXX)
