@@ -3,6 +3,7 @@ strata_add_gtest(algebra_tests
   SOURCES
     AlgebraOracle.cpp
     MaterialRefTest.cpp
+    ObjectOpsTest.cpp
     OverlayTest.cpp
     PropertyOpsTest.cpp
     ReclassTest.cpp
