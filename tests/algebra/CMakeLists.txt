@@ -2,6 +2,7 @@
 strata_add_gtest(algebra_tests
   SOURCES
     AlgebraOracle.cpp
+    GeobodyTest.cpp
     MaterialRefTest.cpp
     ObjectOpsTest.cpp
     OverlayTest.cpp
