@@ -18,7 +18,8 @@ namespace {
 
 std::vector<std::size_t> allColumns(const StackGrid& grid) {
     std::vector<std::size_t> keep(grid.properties().size());
-    for (std::size_t c = 0; c < keep.size(); ++c) keep[c] = c;
+    for (std::size_t c = 0; c < keep.size(); ++c)
+        keep[c] = c;
     return keep;
 }
 
@@ -27,18 +28,21 @@ std::vector<std::size_t> allColumns(const StackGrid& grid) {
 StackGrid collapseOut(const StackGrid& grid, MaterialId removed) {
     const MaterialTable& source = grid.materials();
     std::vector<char> used(source.size(), 0);
-    for (auto m : grid.materialIds()) used[m] = 1;
+    for (auto m : grid.materialIds())
+        used[m] = 1;
     std::vector<MaterialId> compact(source.size(), kUnknownMaterial);
     MaterialTable table;
     table.set(kUnknownMaterial, source.at(kUnknownMaterial));
     for (std::size_t id = 1; id < source.size(); ++id)
-        if (used[id] && id != removed) compact[id] = table.add(source.at(MaterialId(id)));
+        if (used[id] && id != removed)
+            compact[id] = table.add(source.at(MaterialId(id)));
 
     StackBuildSpec spec;
     spec.grid = grid.grid();
     spec.zBase = grid.zBase();
     spec.materials = table;
-    for (const auto& c : grid.properties()) spec.properties.push_back({c.name, c.unit});
+    for (const auto& c : grid.properties())
+        spec.properties.push_back({c.name, c.unit});
     const auto flags = grid.cellFlags();
     spec.cellFlags = !flags.empty();
     const auto& offsets = grid.offsets();
@@ -54,12 +58,14 @@ StackGrid collapseOut(const StackGrid& grid, MaterialId removed) {
             if (materials[k] == removed) {
                 cut += top - below;
             } else {
-                for (std::size_t p = 0; p < columns.size(); ++p) values[p] = columns[p].values[k];
+                for (std::size_t p = 0; p < columns.size(); ++p)
+                    values[p] = columns[p].values[k];
                 sink.push(compact[materials[k]], float(top - cut), values);
             }
             below = top;
         }
-        if (!flags.empty()) sink.setFlags(flags[cell]);
+        if (!flags.empty())
+            sink.setFlags(flags[cell]);
     });
     result.setVoxelSource(grid.voxelSource());
     return result;
@@ -67,11 +73,11 @@ StackGrid collapseOut(const StackGrid& grid, MaterialId removed) {
 
 // Union-find over interval numbers whose root is always the lowest number of its set, so the
 // first interval of a body in storage order (cell, then height) is its root.
-template <class Index>
-struct MinRootSets {
+template <class Index> struct MinRootSets {
     std::vector<Index> parent;
     explicit MinRootSets(std::size_t n) : parent(n) {
-        for (std::size_t k = 0; k < n; ++k) parent[k] = Index(k);
+        for (std::size_t k = 0; k < n; ++k)
+            parent[k] = Index(k);
     }
     Index find(Index k) {
         while (parent[k] != k) {
@@ -83,8 +89,10 @@ struct MinRootSets {
     void unite(Index a, Index b) {
         a = find(a);
         b = find(b);
-        if (a == b) return;
-        if (a < b) std::swap(a, b);
+        if (a == b)
+            return;
+        if (a < b)
+            std::swap(a, b);
         parent[a] = b;
     }
 };
@@ -109,8 +117,10 @@ GeobodyResult label(const StackGrid& grid, const std::vector<char>& labelled,
             if (materials[ia] == materials[ib] && labelled[materials[ia]] &&
                 std::max(botA, botB) < std::min(topA, topB))
                 out.emplace_back(Index(ia), Index(ib));
-            if (topA <= topB) botA = topA, ++ia;
-            if (topB <= topA) botB = topB, ++ib;
+            if (topA <= topB)
+                botA = topA, ++ia;
+            if (topB <= topA)
+                botB = topB, ++ib;
         }
     };
     const bool eight = options.connectivity == Connectivity::Eight;
@@ -130,16 +140,20 @@ GeobodyResult label(const StackGrid& grid, const std::vector<char>& labelled,
                 for (auto k = offsets[c]; k + 1 < offsets[c + 1]; ++k)
                     if (materials[k] == materials[k + 1] && labelled[materials[k]])
                         out.emplace_back(Index(k), Index(k + 1));
-                if (i + 1 < g.nx) scan(c, c + 1, out);
+                if (i + 1 < g.nx)
+                    scan(c, c + 1, out);
                 if (j + 1 < g.ny) {
                     scan(c, c + g.nx, out);
-                    if (eight && i + 1 < g.nx) scan(c, c + g.nx + 1, out);
-                    if (eight && i > 0) scan(c, c + g.nx - 1, out);
+                    if (eight && i + 1 < g.nx)
+                        scan(c, c + g.nx + 1, out);
+                    if (eight && i > 0)
+                        scan(c, c + g.nx - 1, out);
                 }
             }
         }
         for (std::uint32_t j = j0; j < j1; ++j)
-            for (const auto& [a, b] : edges[j - j0]) sets.unite(a, b);
+            for (const auto& [a, b] : edges[j - j0])
+                sets.unite(a, b);
     }
 
     GeobodyResult result;
@@ -150,7 +164,8 @@ GeobodyResult label(const StackGrid& grid, const std::vector<char>& labelled,
     for (std::uint64_t c = 0; c < grid.cellCount(); ++c) {
         float bottom = 0.0f;
         for (auto k = offsets[c]; k < offsets[c + 1]; bottom = tops[k], ++k) {
-            if (!labelled[materials[k]]) continue;
+            if (!labelled[materials[k]])
+                continue;
             const Index root = sets.find(Index(k));
             if (root == Index(k)) {
                 if (result.bodies.size() >= (1u << 24))
@@ -173,7 +188,8 @@ GeobodyResult label(const StackGrid& grid, const std::vector<char>& labelled,
             Geobody& b = result.bodies[id - 1];
             b.volumeM3 += area * (double(tops[k]) - double(bottom));
             ++b.intervals;
-            if (lastCell[id - 1] != c) lastCell[id - 1] = c, ++b.cells;
+            if (lastCell[id - 1] != c)
+                lastCell[id - 1] = c, ++b.cells;
             b.zMinM = std::min(b.zMinM, grid.zBase() + double(bottom));
             b.zMaxM = std::max(b.zMaxM, grid.zBase() + double(tops[k]));
         }
@@ -198,11 +214,13 @@ GeobodyResult label(const StackGrid& grid, const std::vector<char>& labelled,
         thread_local std::vector<float> values;
         values.resize(keep.size() + 1);
         for (auto k = offsets[cell]; k < offsets[cell + 1]; ++k) {
-            for (std::size_t p = 0; p < keep.size(); ++p) values[p] = columns[keep[p]].values[k];
+            for (std::size_t p = 0; p < keep.size(); ++p)
+                values[p] = columns[keep[p]].values[k];
             values[keep.size()] = body[k];
             sink.push(materials[k], tops[k], values);
         }
-        if (!flags.empty()) sink.setFlags(flags[cell]);
+        if (!flags.empty())
+            sink.setFlags(flags[cell]);
     });
     result.grid.setVoxelSource(grid.voxelSource());
     return result;
@@ -213,10 +231,9 @@ GeobodyResult label(const StackGrid& grid, const std::vector<char>& labelled,
 StackGrid extractMaterial(const StackGrid& grid, std::string_view material) {
     const MaterialId id = resolveMaterial(grid.materials(), material);
     const auto materials = grid.materialIds();
-    return detail::buildRelabelled(grid, grid.materials(), allColumns(grid),
-                                   [&](std::uint64_t k) {
-                                       return materials[k] == id ? id : kUnknownMaterial;
-                                   });
+    return detail::buildRelabelled(grid, grid.materials(), allColumns(grid), [&](std::uint64_t k) {
+        return materials[k] == id ? id : kUnknownMaterial;
+    });
 }
 
 StackGrid removeMaterial(const StackGrid& grid, std::string_view material,
@@ -226,12 +243,12 @@ StackGrid removeMaterial(const StackGrid& grid, std::string_view material,
         throw ValueError("removeMaterial: \"" + std::string(material) +
                          "\" is the unknown material, which cannot be removed; name a material "
                          "of the model");
-    if (options.collapse) return collapseOut(grid, id);
+    if (options.collapse)
+        return collapseOut(grid, id);
     const auto materials = grid.materialIds();
-    return detail::buildRelabelled(grid, grid.materials(), allColumns(grid),
-                                   [&](std::uint64_t k) {
-                                       return materials[k] == id ? kUnknownMaterial : materials[k];
-                                   });
+    return detail::buildRelabelled(grid, grid.materials(), allColumns(grid), [&](std::uint64_t k) {
+        return materials[k] == id ? kUnknownMaterial : materials[k];
+    });
 }
 
 GeobodyResult labelGeobodies(const StackGrid& grid, std::optional<std::string_view> material,
@@ -246,7 +263,8 @@ GeobodyResult labelGeobodies(const StackGrid& grid, std::optional<std::string_vi
                              "material of the model");
         labelled[id] = 1;
     }
-    if (grid.intervalCount() <= UINT32_MAX) return label<std::uint32_t>(grid, labelled, options);
+    if (grid.intervalCount() <= UINT32_MAX)
+        return label<std::uint32_t>(grid, labelled, options);
     return label<std::uint64_t>(grid, labelled, options);
 }
 

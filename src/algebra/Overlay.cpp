@@ -21,12 +21,18 @@ void requireSameGrid(const Grid2D& a, const Grid2D& b, std::size_t inputB) {
                          " where input 1 has " + va +
                          "; resample it onto the grid of input 1 first");
     };
-    if (a.nx != b.nx) fail("nx", std::to_string(a.nx), std::to_string(b.nx));
-    if (a.ny != b.ny) fail("ny", std::to_string(a.ny), std::to_string(b.ny));
-    if (a.x0 != b.x0) fail("x0", shortestDecimal(a.x0), shortestDecimal(b.x0));
-    if (a.y0 != b.y0) fail("y0", shortestDecimal(a.y0), shortestDecimal(b.y0));
-    if (a.dx != b.dx) fail("dx", shortestDecimal(a.dx), shortestDecimal(b.dx));
-    if (a.dy != b.dy) fail("dy", shortestDecimal(a.dy), shortestDecimal(b.dy));
+    if (a.nx != b.nx)
+        fail("nx", std::to_string(a.nx), std::to_string(b.nx));
+    if (a.ny != b.ny)
+        fail("ny", std::to_string(a.ny), std::to_string(b.ny));
+    if (a.x0 != b.x0)
+        fail("x0", shortestDecimal(a.x0), shortestDecimal(b.x0));
+    if (a.y0 != b.y0)
+        fail("y0", shortestDecimal(a.y0), shortestDecimal(b.y0));
+    if (a.dx != b.dx)
+        fail("dx", shortestDecimal(a.dx), shortestDecimal(b.dx));
+    if (a.dy != b.dy)
+        fail("dy", shortestDecimal(a.dy), shortestDecimal(b.dy));
 }
 
 // One boundary of one input's stack in world metres; interval -1 is the stack's base.
@@ -39,21 +45,22 @@ struct Boundary {
 // Per-thread buffers of one cell's split, reused from cell to cell.
 struct Scratch {
     std::vector<Boundary> boundaries;
-    std::vector<double> reps;                 // snapped boundary heights, increasing
-    std::vector<double> base;                 // snapped base of each input
-    std::vector<std::vector<double>> top;     // snapped tops of each input
-    std::vector<std::size_t> cursor;          // interval of each input at the current piece
-    std::vector<MaterialId> material;         // each input's material over the piece
-    std::vector<std::vector<float>> values;   // each input's properties over the piece
+    std::vector<double> reps;               // snapped boundary heights, increasing
+    std::vector<double> base;               // snapped base of each input
+    std::vector<std::vector<double>> top;   // snapped tops of each input
+    std::vector<std::size_t> cursor;        // interval of each input at the current piece
+    std::vector<MaterialId> material;       // each input's material over the piece
+    std::vector<std::vector<float>> values; // each input's properties over the piece
     std::vector<std::span<const float>> spans;
-    std::vector<std::uint64_t> stamp;         // cluster an input last joined, + 1
+    std::vector<std::uint64_t> stamp; // cluster an input last joined, + 1
 };
 
 } // namespace
 
 StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable resultTable,
                   const OverlayRule& rule, const OverlayOptions& options) {
-    if (inputs.empty()) throw ValueError("overlay: no input fields were given; give at least one");
+    if (inputs.empty())
+        throw ValueError("overlay: no input fields were given; give at least one");
     for (std::size_t i = 1; i < inputs.size(); ++i)
         requireSameGrid(inputs[0]->grid(), inputs[i]->grid(), i);
     const double sliver = options.sliverM;
@@ -62,7 +69,8 @@ StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable result
                          " m; give a finite tolerance of 0 m or more");
     const std::size_t n = inputs.size();
     double zBase = inputs[0]->zBase();
-    for (auto* in : inputs) zBase = std::min(zBase, in->zBase());
+    for (auto* in : inputs)
+        zBase = std::min(zBase, in->zBase());
     const std::size_t tableSize = resultTable.size();
 
     StackBuildSpec spec;
@@ -87,16 +95,19 @@ StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable result
             const auto st = in.stack(cell);
             s.boundaries.push_back({in.zBase(), std::uint32_t(i), -1});
             for (std::size_t k = 0; k < st.size(); ++k)
-                s.boundaries.push_back({in.zBase() + double(st.top[k]), std::uint32_t(i),
-                                        std::int64_t(k)});
+                s.boundaries.push_back(
+                    {in.zBase() + double(st.top[k]), std::uint32_t(i), std::int64_t(k)});
             s.top[i].resize(st.size());
             s.values[i].resize(in.properties().size());
         }
-        std::sort(s.boundaries.begin(), s.boundaries.end(), [](const Boundary& a, const Boundary& b) {
-            if (a.z != b.z) return a.z < b.z;
-            if (a.input != b.input) return a.input < b.input;
-            return a.interval < b.interval;
-        });
+        std::sort(s.boundaries.begin(), s.boundaries.end(),
+                  [](const Boundary& a, const Boundary& b) {
+                      if (a.z != b.z)
+                          return a.z < b.z;
+                      if (a.input != b.input)
+                          return a.input < b.input;
+                      return a.interval < b.interval;
+                  });
         // Cluster boundaries within `sliver` of a cluster's lowest one, never two of one
         // input in a cluster (so no input's interval collapses); snap each to its cluster's
         // lowest. Cluster starts strictly increase, as one input has no two equal boundaries
@@ -118,12 +129,14 @@ StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable result
         piece.properties = s.spans;
         for (std::size_t c = 0; c + 1 < s.reps.size(); ++c) {
             const double lo = s.reps[c], hi = s.reps[c + 1];
-            if (!(hi > lo)) continue;
+            if (!(hi > lo))
+                continue;
             for (std::size_t i = 0; i < n; ++i) {
                 const auto& in = *inputs[i];
                 auto& k = s.cursor[i];
                 const auto& top = s.top[i];
-                while (k < top.size() && top[k] < hi) ++k;
+                while (k < top.size() && top[k] < hi)
+                    ++k;
                 if (s.base[i] > lo || k == top.size()) {
                     s.material[i] = kUnknownMaterial;
                     s.spans[i] = {};
@@ -140,12 +153,11 @@ StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable result
             piece.topM = hi;
             const MaterialId m = rule(piece);
             if (m >= tableSize)
-                throw ValueError("overlay: the rule gave material id " + std::to_string(m) +
-                                 " in cell (" + std::to_string(piece.cell.i) + ", " +
-                                 std::to_string(piece.cell.j) + ") at " + shortestDecimal(lo) +
-                                 " m, but the result table has only ids 0 to " +
-                                 std::to_string(tableSize - 1) +
-                                 "; add the material to the result table");
+                throw ValueError(
+                    "overlay: the rule gave material id " + std::to_string(m) + " in cell (" +
+                    std::to_string(piece.cell.i) + ", " + std::to_string(piece.cell.j) + ") at " +
+                    shortestDecimal(lo) + " m, but the result table has only ids 0 to " +
+                    std::to_string(tableSize - 1) + "; add the material to the result table");
             sink.push(m, float(hi - zBase));
         }
     });

@@ -24,8 +24,10 @@ StackGrid transformColumn(const StackGrid& grid, std::size_t column,
     spec.grid = grid.grid();
     spec.zBase = grid.zBase();
     spec.materials = grid.materials();
-    for (const auto& c : grid.properties()) spec.properties.push_back({c.name, c.unit});
-    if (unit) spec.properties[column].unit = *unit;
+    for (const auto& c : grid.properties())
+        spec.properties.push_back({c.name, c.unit});
+    if (unit)
+        spec.properties[column].unit = *unit;
     const auto flags = grid.cellFlags();
     spec.cellFlags = !flags.empty();
     const auto& offsets = grid.offsets();
@@ -36,11 +38,14 @@ StackGrid transformColumn(const StackGrid& grid, std::size_t column,
         thread_local std::vector<float> values;
         values.resize(columns.size());
         for (auto k = offsets[cell]; k < offsets[cell + 1]; ++k) {
-            for (std::size_t p = 0; p < columns.size(); ++p) values[p] = columns[p].values[k];
-            if (materials[k] != kUnknownMaterial) values[column] = f(values[column]);
+            for (std::size_t p = 0; p < columns.size(); ++p)
+                values[p] = columns[p].values[k];
+            if (materials[k] != kUnknownMaterial)
+                values[column] = f(values[column]);
             sink.push(materials[k], tops[k], values);
         }
-        if (!flags.empty()) sink.setFlags(flags[cell]);
+        if (!flags.empty())
+            sink.setFlags(flags[cell]);
     });
     result.setVoxelSource(grid.voxelSource());
     return result;
@@ -58,8 +63,8 @@ StackGrid scaleProperty(const StackGrid& grid, std::string_view property, double
                         std::optional<std::string> unit) {
     const auto c = detail::propertyIndex(grid, property, "scaleProperty");
     requireFinite(factor, "factor", "scaleProperty");
-    return transformColumn(grid, c, [factor](float v) { return float(double(v) * factor); },
-                           unit);
+    return transformColumn(
+        grid, c, [factor](float v) { return float(double(v) * factor); }, unit);
 }
 
 StackGrid offsetProperty(const StackGrid& grid, std::string_view property, double offset) {
@@ -87,17 +92,20 @@ StackGrid classifyProperty(const StackGrid& grid, std::string_view property,
                          " class names were given; give one name per class");
     MaterialTable extended = grid.materials();
     std::vector<MaterialId> classId;
-    for (const auto& name : classNames) classId.push_back(findOrAddMaterial(extended, name));
+    for (const auto& name : classNames)
+        classId.push_back(findOrAddMaterial(extended, name));
     std::vector<std::size_t> keep;
     for (std::size_t p = 0; p < grid.properties().size(); ++p)
-        if (p != c) keep.push_back(p);
+        if (p != c)
+            keep.push_back(p);
     const auto materials = grid.materialIds();
     const auto& values = grid.properties()[c].values;
     return detail::buildRelabelled(grid, extended, keep, [&](std::uint64_t k) -> MaterialId {
         const double v = values[k];
-        if (materials[k] == kUnknownMaterial || std::isnan(v)) return kUnknownMaterial;
-        const auto cls = std::upper_bound(thresholds.begin(), thresholds.end(), v) -
-                         thresholds.begin();
+        if (materials[k] == kUnknownMaterial || std::isnan(v))
+            return kUnknownMaterial;
+        const auto cls =
+            std::upper_bound(thresholds.begin(), thresholds.end(), v) - thresholds.begin();
         return classId[std::size_t(cls)];
     });
 }

@@ -24,16 +24,19 @@ StackGrid reclass(const StackGrid& grid, const std::vector<ReclassRule>& mapping
         from.push_back(id);
     }
     std::vector<MaterialId> to;
-    for (const auto& rule : mapping) to.push_back(findOrAddMaterial(extended, rule.second));
+    for (const auto& rule : mapping)
+        to.push_back(findOrAddMaterial(extended, rule.second));
     const MaterialId fallback =
         defaultTo ? findOrAddMaterial(extended, *defaultTo) : kUnknownMaterial;
     std::vector<MaterialId> target(source.size());
     for (std::size_t id = 0; id < source.size(); ++id)
         target[id] = id == kUnknownMaterial || !defaultTo ? MaterialId(id) : fallback;
-    for (std::size_t r = 0; r < mapping.size(); ++r) target[from[r]] = to[r];
+    for (std::size_t r = 0; r < mapping.size(); ++r)
+        target[from[r]] = to[r];
 
     std::vector<std::size_t> keep(grid.properties().size());
-    for (std::size_t c = 0; c < keep.size(); ++c) keep[c] = c;
+    for (std::size_t c = 0; c < keep.size(); ++c)
+        keep[c] = c;
     const auto materials = grid.materialIds();
     std::optional<detail::Fill> fill;
     if (target[kUnknownMaterial] != kUnknownMaterial) {

@@ -22,13 +22,16 @@ StackGrid buildRelabelled(const StackGrid& grid, const MaterialTable& extended,
             mapped[std::size_t(k)] = materialOf(std::uint64_t(k));
         } catch (...) {
 #pragma omp critical(strata_relabel_failure)
-            if (!failure) failure = std::current_exception();
+            if (!failure)
+                failure = std::current_exception();
         }
     }
-    if (failure) std::rethrow_exception(failure);
+    if (failure)
+        std::rethrow_exception(failure);
 
     std::vector<char> used(extended.size(), 0);
-    for (auto m : mapped) used[m] = 1;
+    for (auto m : mapped)
+        used[m] = 1;
     const auto& offsets = grid.offsets();
     const auto tops = grid.tops();
     auto stackTop = [&](std::uint64_t cell) {
@@ -36,12 +39,14 @@ StackGrid buildRelabelled(const StackGrid& grid, const MaterialTable& extended,
     };
     if (fill)
         for (std::uint64_t c = 0; c < grid.cellCount() && !used[fill->material]; ++c)
-            if (stackTop(c) < fill->top) used[fill->material] = 1;
+            if (stackTop(c) < fill->top)
+                used[fill->material] = 1;
     std::vector<MaterialId> compact(extended.size(), kUnknownMaterial);
     MaterialTable table;
     table.set(kUnknownMaterial, extended.at(kUnknownMaterial));
     for (std::size_t id = 1; id < extended.size(); ++id)
-        if (used[id]) compact[id] = table.add(extended.at(MaterialId(id)));
+        if (used[id])
+            compact[id] = table.add(extended.at(MaterialId(id)));
 
     StackBuildSpec spec;
     spec.grid = grid.grid();
@@ -65,7 +70,8 @@ StackGrid buildRelabelled(const StackGrid& grid, const MaterialTable& extended,
             std::fill(values.begin(), values.end(), 0.0f);
             sink.push(compact[fill->material], fill->top, values);
         }
-        if (!flags.empty()) sink.setFlags(flags[cell]);
+        if (!flags.empty())
+            sink.setFlags(flags[cell]);
     });
     result.setVoxelSource(grid.voxelSource());
     return result;
@@ -76,11 +82,12 @@ std::size_t propertyIndex(const StackGrid& grid, std::string_view name,
     const auto& columns = grid.properties();
     std::vector<std::string> names;
     for (std::size_t c = 0; c < columns.size(); ++c) {
-        if (columns[c].name == name) return c;
+        if (columns[c].name == name)
+            return c;
         names.push_back(columns[c].name);
     }
-    std::string message = std::string(operation) + ": the model has no property \"" +
-                          std::string(name) + "\"";
+    std::string message =
+        std::string(operation) + ": the model has no property \"" + std::string(name) + "\"";
     if (names.empty()) {
         message += "; it has no property columns at all";
     } else if (auto near = closestMatch(name, names)) {

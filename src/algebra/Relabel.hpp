@@ -34,7 +34,6 @@ StackGrid buildRelabelled(const StackGrid& grid, const MaterialTable& extended,
 
 /// Index of the property column called `name`; throws ValueError naming the columns (and the
 /// nearest name) if there is none. `operation` names the caller in the message.
-std::size_t propertyIndex(const StackGrid& grid, std::string_view name,
-                          std::string_view operation);
+std::size_t propertyIndex(const StackGrid& grid, std::string_view name, std::string_view operation);
 
 } // namespace strata::algebra::detail

@@ -13,7 +13,8 @@ SerialScope::~SerialScope() { omp_set_num_threads(previous); }
 
 std::uint32_t NameVolume::intern(const std::string& name) {
     for (std::size_t k = 0; k < names.size(); ++k)
-        if (names[k] == name) return std::uint32_t(k);
+        if (names[k] == name)
+            return std::uint32_t(k);
     names.push_back(name);
     return std::uint32_t(names.size() - 1);
 }
@@ -65,18 +66,21 @@ std::vector<std::vector<std::pair<std::string, float>>> namedStacks(const StackG
 }
 
 std::string fieldDifference(const StackGrid& a, const StackGrid& b) {
-    if (!(a.grid() == b.grid())) return "grids differ";
+    if (!(a.grid() == b.grid()))
+        return "grids differ";
     if (a.zBase() != b.zBase())
         return "z_base " + std::to_string(a.zBase()) + " vs " + std::to_string(b.zBase());
     const auto sa = namedStacks(a), sb = namedStacks(b);
     for (std::size_t c = 0; c < sa.size(); ++c) {
-        if (sa[c] == sb[c]) continue;
+        if (sa[c] == sb[c])
+            continue;
         std::string d = "cell " + std::to_string(c) + ":";
         auto dump = [&](const auto& s) {
             std::string t;
             for (std::size_t k = 0; k < s.size() && k < 12; ++k)
                 t += " <" + s[k].first + "," + std::to_string(s[k].second) + ">";
-            if (s.size() > 12) t += " ... (" + std::to_string(s.size()) + ")";
+            if (s.size() > 12)
+                t += " ... (" + std::to_string(s.size()) + ")";
             return t;
         };
         return d + dump(sa[c]) + "\n   vs" + dump(sb[c]);
@@ -84,12 +88,10 @@ std::string fieldDifference(const StackGrid& a, const StackGrid& b) {
     return {};
 }
 
-VoxelVolume randomRuns(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz,
-                       std::uint32_t labels, std::uint32_t maxRun, std::uint64_t seed,
-                       double dz, double zBase) {
+VoxelVolume randomRuns(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz, std::uint32_t labels,
+                       std::uint32_t maxRun, std::uint64_t seed, double dz, double zBase) {
     Grid2D grid{1000.0, 2000.0, 10.0, 20.0, nx, ny, ""};
-    auto vol = VoxelVolume::allocate({grid, zBase, dz, nz}, VoxelType::UInt8,
-                                     VoxelOrder::XFastest);
+    auto vol = VoxelVolume::allocate({grid, zBase, dz, nz}, VoxelType::UInt8, VoxelOrder::XFastest);
     vol.nodata = 0;
     std::mt19937_64 rng(seed);
     for (std::uint32_t j = 0; j < ny; ++j)
@@ -98,7 +100,8 @@ VoxelVolume randomRuns(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz,
             while (k < nz) {
                 const auto label = std::int64_t(rng() % (labels + 1));
                 const auto run = std::uint32_t(1 + rng() % maxRun);
-                for (std::uint32_t r = 0; r < run && k < nz; ++r, ++k) vol.setLabel(i, j, k, label);
+                for (std::uint32_t r = 0; r < run && k < nz; ++r, ++k)
+                    vol.setLabel(i, j, k, label);
             }
         }
     return vol;
@@ -107,8 +110,7 @@ VoxelVolume randomRuns(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz,
 VoxelVolume enumeratedVolume(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz,
                              std::uint32_t labels, std::uint64_t number) {
     Grid2D grid{0.0, 0.0, 2.0, 3.0, nx, ny, ""};
-    auto vol = VoxelVolume::allocate({grid, 0.0, 0.5, nz}, VoxelType::UInt8,
-                                     VoxelOrder::XFastest);
+    auto vol = VoxelVolume::allocate({grid, 0.0, 0.5, nz}, VoxelType::UInt8, VoxelOrder::XFastest);
     vol.nodata = 0;
     for (std::uint32_t k = 0; k < nz; ++k)
         for (std::uint32_t j = 0; j < ny; ++j)
@@ -128,7 +130,8 @@ StackGrid handGrid(const Grid2D& grid, double zBase, const MaterialTable& table,
     spec.materials = table;
     spec.properties = properties;
     return buildStackGrid(spec, [&](std::uint64_t cell, StackSink& sink) {
-        for (const auto& iv : stacks.at(cell)) sink.push(iv.material, iv.top, iv.values);
+        for (const auto& iv : stacks.at(cell))
+            sink.push(iv.material, iv.top, iv.values);
     });
 }
 

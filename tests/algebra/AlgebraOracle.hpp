@@ -18,10 +18,10 @@ namespace strata::test {
 /// Dense voxels holding an index into `names` (0 = "unknown"); voxel (cell, k) is at
 /// labels[cell * nz + k].
 struct NameVolume {
-    Grid2D grid;                     ///< horizontal grid
-    double zBase = 0.0;              ///< bottom of voxel 0, metres above datum
-    double dz = 1.0;                 ///< voxel height, metres
-    std::uint32_t nz = 0;            ///< voxel layers
+    Grid2D grid;                               ///< horizontal grid
+    double zBase = 0.0;                        ///< bottom of voxel 0, metres above datum
+    double dz = 1.0;                           ///< voxel height, metres
+    std::uint32_t nz = 0;                      ///< voxel layers
     std::vector<std::string> names{"unknown"}; ///< distinct names, "unknown" first
     std::vector<std::uint32_t> labels;         ///< cellCount * nz indices into names
     /// Index of a name, added if new.
@@ -47,9 +47,9 @@ std::string fieldDifference(const StackGrid& a, const StackGrid& b);
 
 /// A volume of `nx` x `ny` x `nz` uint8 voxels whose columns are runs of labels 0..labels
 /// (0 is nodata) of random length 1..maxRun; deterministic in `seed`.
-VoxelVolume randomRuns(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz,
-                       std::uint32_t labels, std::uint32_t maxRun, std::uint64_t seed,
-                       double dz = 0.5, double zBase = -10.0);
+VoxelVolume randomRuns(std::uint32_t nx, std::uint32_t ny, std::uint32_t nz, std::uint32_t labels,
+                       std::uint32_t maxRun, std::uint64_t seed, double dz = 0.5,
+                       double zBase = -10.0);
 
 /// All volumes of nx x ny x nz voxels with labels 0..labels (0 = nodata), one per number
 /// 0 .. (labels + 1)^(voxels) - 1: the exhaustive set of small cases.

@@ -25,7 +25,8 @@ struct VoxelBodies {
 };
 
 std::size_t findRoot(std::vector<std::size_t>& p, std::size_t k) {
-    while (p[k] != k) k = p[k] = p[p[k]];
+    while (p[k] != k)
+        k = p[k] = p[p[k]];
     return k;
 }
 
@@ -39,24 +40,28 @@ VoxelBodies voxelBodies(const NameVolume& v, const std::string& only, Connectivi
     std::vector<std::size_t> parent(n);
     std::iota(parent.begin(), parent.end(), std::size_t(0));
     auto join = [&](std::size_t a, std::size_t b) {
-        if (!labelled(a) || v.labels[a] != v.labels[b]) return;
+        if (!labelled(a) || v.labels[a] != v.labels[b])
+            return;
         a = findRoot(parent, a);
         b = findRoot(parent, b);
-        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+        if (a != b)
+            parent[std::max(a, b)] = std::min(a, b);
     };
     for (std::uint32_t j = 0; j < g.ny; ++j)
         for (std::uint32_t i = 0; i < g.nx; ++i) {
             const std::uint64_t c = g.cellNumber({i, j});
             for (std::uint32_t k = 0; k < v.nz; ++k) {
                 const std::size_t x = c * v.nz + k;
-                if (k + 1 < v.nz) join(x, x + 1);
+                if (k + 1 < v.nz)
+                    join(x, x + 1);
                 for (int di = -1; di <= 1; ++di)
                     for (int dj = -1; dj <= 1; ++dj) {
                         if ((di == 0 && dj == 0) ||
                             (conn == Connectivity::Four && di != 0 && dj != 0))
                             continue;
                         const long ii = long(i) + di, jj = long(j) + dj;
-                        if (ii < 0 || jj < 0 || ii >= long(g.nx) || jj >= long(g.ny)) continue;
+                        if (ii < 0 || jj < 0 || ii >= long(g.nx) || jj >= long(g.ny))
+                            continue;
                         join(x, g.cellNumber({std::uint32_t(ii), std::uint32_t(jj)}) * v.nz + k);
                     }
             }
@@ -65,7 +70,8 @@ VoxelBodies voxelBodies(const NameVolume& v, const std::string& only, Connectivi
     out.id.assign(n, 0);
     std::vector<std::uint64_t> lastCell;
     for (std::size_t x = 0; x < n; ++x) {
-        if (!labelled(x)) continue;
+        if (!labelled(x))
+            continue;
         const auto r = findRoot(parent, x);
         const auto c = x / v.nz;
         const auto k = std::uint32_t(x % v.nz);
@@ -82,8 +88,10 @@ VoxelBodies voxelBodies(const NameVolume& v, const std::string& only, Connectivi
         out.id[x] = r == x ? out.bodies.back().id : out.id[r];
         auto& b = out.bodies[out.id[x] - 1];
         b.volumeM3 += g.dx * g.dy * v.dz;
-        if (k == 0 || out.id[x - 1] != out.id[x]) ++b.intervals;
-        if (lastCell[b.id - 1] != c) lastCell[b.id - 1] = c, ++b.cells;
+        if (k == 0 || out.id[x - 1] != out.id[x])
+            ++b.intervals;
+        if (lastCell[b.id - 1] != c)
+            lastCell[b.id - 1] = c, ++b.cells;
         b.zMinM = std::min(b.zMinM, lo);
         b.zMaxM = std::max(b.zMaxM, hi);
     }
@@ -144,7 +152,8 @@ TEST(GeobodyTest, matchesVoxelComponentsOnRandomRuns) {
     const auto vol = randomRuns(60, 40, 90, 3, 3, 21);
     const auto grid = buildStacks(vol);
     ASSERT_GT(grid.intervalCount(), 65536u);
-    for (auto conn : {Connectivity::Four, Connectivity::Eight}) expectOracle(grid, vol.geometry, "", conn);
+    for (auto conn : {Connectivity::Four, Connectivity::Eight})
+        expectOracle(grid, vol.geometry, "", conn);
     EXPECT_EQ(labelGeobodies(grid, std::nullopt, {Connectivity::Eight, 1}).grid,
               labelGeobodies(grid, std::nullopt, {Connectivity::Eight, 2}).grid);
 }
@@ -160,7 +169,8 @@ TEST(GeobodyTest, exhaustiveOnTwoByTwoCellsOfTwoVoxels) {
             for (std::size_t id = 1; id < grid.materials().size(); ++id)
                 expectOracle(grid, vol.geometry, grid.materials().at(MaterialId(id)).name, conn);
         }
-        if (HasFailure()) break;
+        if (HasFailure())
+            break;
     }
 }
 
@@ -209,8 +219,8 @@ TEST(GeobodyTest, cornersConnectOnlyWithEightNeighbours) {
 
 TEST(GeobodyTest, relabellingReplacesTheBodyColumnAndKeepsOthers) {
     Grid2D g{0, 0, 1, 1, 1, 1, ""};
-    const auto grid = handGrid(g, 0.0, namedTable({"sand"}), {{{1, 1.0f, {4.0f}}}},
-                               {{"density", "kg/m3"}});
+    const auto grid =
+        handGrid(g, 0.0, namedTable({"sand"}), {{{1, 1.0f, {4.0f}}}}, {{"density", "kg/m3"}});
     const auto once = labelGeobodies(grid);
     const auto twice = labelGeobodies(once.grid);
     ASSERT_EQ(twice.grid.properties().size(), 2u);

@@ -31,7 +31,8 @@ StackGrid voxelKeep(const StackGrid& grid, const VoxelGeometry& g,
                 out.labels[c * g.nz + to++] = 0;
             }
         }
-        for (; to < g.nz; ++to) out.labels[c * g.nz + to] = 0;
+        for (; to < g.nz; ++to)
+            out.labels[c * g.nz + to] = 0;
     }
     return stacksOf(out);
 }
@@ -40,8 +41,8 @@ void expectOps(const StackGrid& grid, const VoxelGeometry& g, const std::string&
     const auto extracted = extractMaterial(grid, name);
     EXPECT_TRUE(extracted.isCanonical());
     EXPECT_EQ(fieldDifference(extracted,
-                              voxelKeep(grid, g, [&](const std::string& n) { return n == name; },
-                                        false)),
+                              voxelKeep(
+                                  grid, g, [&](const std::string& n) { return n == name; }, false)),
               "");
     EXPECT_LE(extracted.materials().size(), 2u);
     for (bool collapse : {false, true}) {
@@ -49,13 +50,13 @@ void expectOps(const StackGrid& grid, const VoxelGeometry& g, const std::string&
         const auto removed = removeMaterial(grid, name, {.collapse = collapse});
         EXPECT_TRUE(removed.isCanonical());
         EXPECT_NO_THROW(removed.validate());
-        for (const auto& m : removed.materials().entries()) EXPECT_NE(m.name, name);
-        EXPECT_EQ(fieldDifference(removed, voxelKeep(grid, g,
-                                                     [&](const std::string& n) {
-                                                         return n != name;
-                                                     },
-                                                     collapse)),
-                  "");
+        for (const auto& m : removed.materials().entries())
+            EXPECT_NE(m.name, name);
+        EXPECT_EQ(
+            fieldDifference(
+                removed, voxelKeep(
+                             grid, g, [&](const std::string& n) { return n != name; }, collapse)),
+            "");
     }
 }
 
@@ -99,8 +100,12 @@ TEST(ObjectOpsTest, keepsPropertiesAndCollapsesInDoublePrecision) {
     Grid2D g{0, 0, 1, 1, 1, 1, ""};
     MaterialTable t = namedTable({"clay", "peat", "sand"});
     const auto grid = handGrid(g, -3.0, t,
-                               {{{1, 0.1f, {1.0f}}, {2, 0.3f, {2.0f}}, {0, 0.7f, {0.0f}},
-                                 {3, 1.1f, {4.0f}}, {2, 1.3f, {5.0f}}, {1, 2.0f, {6.0f}}}},
+                               {{{1, 0.1f, {1.0f}},
+                                 {2, 0.3f, {2.0f}},
+                                 {0, 0.7f, {0.0f}},
+                                 {3, 1.1f, {4.0f}},
+                                 {2, 1.3f, {5.0f}},
+                                 {1, 2.0f, {6.0f}}}},
                                {{"density", "kg/m3"}});
     const auto r = removeMaterial(grid, "peat", {.collapse = true});
     ASSERT_EQ(r.intervalCount(), 4u);

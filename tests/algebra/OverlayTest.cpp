@@ -34,7 +34,8 @@ struct NameMap {
 OverlayRule lastKnownWins(const NameMap& names) {
     return [&names](const OverlayPiece& p) {
         for (std::size_t i = p.material.size(); i-- > 0;)
-            if (p.material[i] != kUnknownMaterial) return names.ids[i][p.material[i]];
+            if (p.material[i] != kUnknownMaterial)
+                return names.ids[i][p.material[i]];
         return kUnknownMaterial;
     };
 }
@@ -51,7 +52,8 @@ StackGrid voxelOverlay(const std::vector<const StackGrid*>& inputs, double zBase
     for (auto* in : inputs) {
         const auto s = sampleNames(*in, zBase, dz, nz);
         for (std::size_t v = 0; v < s.labels.size(); ++v)
-            if (s.labels[v]) out.labels[v] = out.intern(s.names[s.labels[v]]);
+            if (s.labels[v])
+                out.labels[v] = out.intern(s.names[s.labels[v]]);
     }
     return stacksOf(out);
 }
@@ -65,7 +67,8 @@ void expectOracle(const std::vector<const StackGrid*>& inputs, double dz, std::u
     EXPECT_TRUE(r.isCanonical());
     EXPECT_NO_THROW(r.validate());
     double zBase = inputs[0]->zBase();
-    for (auto* in : inputs) zBase = std::min(zBase, in->zBase());
+    for (auto* in : inputs)
+        zBase = std::min(zBase, in->zBase());
     EXPECT_EQ(r.zBase(), zBase);
     EXPECT_EQ(fieldDifference(r, voxelOverlay(inputs, zBase, dz, nz)), "");
 }
@@ -124,17 +127,20 @@ TEST(OverlayTest, thousandsOfIntervalsAndThinGrids) {
 
 TEST(OverlayTest, rulesSeeEachInputsProperties) {
     Grid2D g{0, 0, 1, 1, 1, 1, ""};
-    const auto a = handGrid(g, 0.0, namedTable({"clay"}),
-                            {{{1, 1.0f, {5.0f}}, {1, 2.0f, {50.0f}}}}, {{"density", ""}});
+    const auto a = handGrid(g, 0.0, namedTable({"clay"}), {{{1, 1.0f, {5.0f}}, {1, 2.0f, {50.0f}}}},
+                            {{"density", ""}});
     const auto b = handGrid(g, 0.0, namedTable({"x"}), {{{0, 0.5f}, {1, 3.0f}}});
     MaterialTable t = namedTable({"light", "heavy", "outside"});
     std::vector<const StackGrid*> inputs{&a, &b};
     std::vector<std::pair<double, double>> seen;
-    const auto r = overlay(inputs, t, [&](const OverlayPiece& p) -> MaterialId {
-        EXPECT_TRUE(p.properties[1].empty()); // b has no columns
-        if (p.properties[0].empty()) return 3;
-        return p.properties[0][0] > 10.0f ? 2 : 1;
-    }, {.sliverM = 1e-4, .threads = 1});
+    const auto r = overlay(inputs, t,
+                           [&](const OverlayPiece& p) -> MaterialId {
+                               EXPECT_TRUE(p.properties[1].empty()); // b has no columns
+                               if (p.properties[0].empty())
+                                   return 3;
+                               return p.properties[0][0] > 10.0f ? 2 : 1;
+                           },
+                           {.sliverM = 1e-4, .threads = 1});
     const auto st = r.stack(0);
     ASSERT_EQ(st.size(), 3u);
     EXPECT_EQ(st.material[0], 1);
@@ -204,8 +210,8 @@ TEST(OverlayTest, emptyAndAllUnknownResults) {
     EXPECT_EQ(none.intervalCount(), 0u);
     EXPECT_EQ(none.zBase(), 0.0);
     const auto copy = overlay(inputs, t, [](const OverlayPiece& p) { return p.material[1]; });
-    EXPECT_EQ(fieldDifference(copy, handGrid(g, 0.0, t, {{{0, 2.0f}, {1, 3.0f}}, {},
-                                                         {{0, 3.0f}, {1, 5.0f}}})),
+    EXPECT_EQ(fieldDifference(
+                  copy, handGrid(g, 0.0, t, {{{0, 2.0f}, {1, 3.0f}}, {}, {{0, 3.0f}, {1, 5.0f}}})),
               "");
     const auto both = overlay(std::vector<const StackGrid*>{&empty, &empty}, t,
                               [](const OverlayPiece&) { return MaterialId(1); });

@@ -34,9 +34,11 @@ StackGrid withProperties(const VoxelVolume& vol, std::uint64_t nanEvery = 0) {
 
 float valueAt(const StackGrid& grid, const std::string& name, std::uint64_t cell, double h) {
     const auto k = grid.stack(cell).intervalAt(h);
-    if (k == grid.stack(cell).size()) return std::numeric_limits<float>::quiet_NaN();
+    if (k == grid.stack(cell).size())
+        return std::numeric_limits<float>::quiet_NaN();
     for (const auto& c : grid.properties())
-        if (c.name == name) return c.values[grid.offsets()[cell] + k];
+        if (c.name == name)
+            return c.values[grid.offsets()[cell] + k];
     ADD_FAILURE() << "no column " << name;
     return 0.0f;
 }
@@ -51,7 +53,8 @@ void expectTransformed(const StackGrid& in, const StackGrid& out, const VoxelGeo
             const double h = (k + 0.5) * g.dz;
             const auto m = in.stack(c).materialAt(h);
             ASSERT_EQ(out.stack(c).materialAt(h), m) << c << " " << k;
-            if (in.stack(c).intervalAt(h) == in.stack(c).size()) continue;
+            if (in.stack(c).intervalAt(h) == in.stack(c).size())
+                continue;
             const float v = valueAt(in, "density", c, h);
             ASSERT_EQ(valueAt(out, "density", c, h), m == kUnknownMaterial ? v : f(v))
                 << c << " " << k;
@@ -62,8 +65,8 @@ void expectTransformed(const StackGrid& in, const StackGrid& out, const VoxelGeo
 } // namespace
 
 TEST(PropertyOpsTest, scaleAndOffsetMatchTheVoxelOracle) {
-    for (auto [nx, ny, nz] : {std::tuple{6u, 5u, 40u}, std::tuple{1u, 1u, 3000u},
-                              std::tuple{1u, 7u, 20u}}) {
+    for (auto [nx, ny, nz] :
+         {std::tuple{6u, 5u, 40u}, std::tuple{1u, 1u, 3000u}, std::tuple{1u, 7u, 20u}}) {
         const auto vol = randomRuns(nx, ny, nz, 3, 4, nx + 10 * ny);
         const auto grid = withProperties(vol);
         expectTransformed(grid, scaleProperty(grid, "density", 2.5), vol.geometry,
@@ -76,8 +79,9 @@ TEST(PropertyOpsTest, scaleAndOffsetMatchTheVoxelOracle) {
 TEST(PropertyOpsTest, aZeroFactorMergesNeighboursThatBecomeEqual) {
     MaterialTable t = namedTable({"clay"});
     Grid2D g{0, 0, 1, 1, 1, 1, ""};
-    const auto grid = handGrid(g, 0.0, t, {{{1, 1.0f, {3.0f}}, {1, 2.0f, {4.0f}}, {0, 3.0f, {5.0f}}, {1, 4.0f, {6.0f}}}},
-                               {{"density", "kg/m3"}});
+    const auto grid = handGrid(
+        g, 0.0, t, {{{1, 1.0f, {3.0f}}, {1, 2.0f, {4.0f}}, {0, 3.0f, {5.0f}}, {1, 4.0f, {6.0f}}}},
+        {{"density", "kg/m3"}});
     ASSERT_EQ(grid.intervalCount(), 4u);
     const auto r = scaleProperty(grid, "density", 0.0);
     EXPECT_EQ(r.intervalCount(), 3u);
@@ -96,8 +100,8 @@ TEST(PropertyOpsTest, scaleCanRenameTheUnit) {
 TEST(PropertyOpsTest, classifyMatchesTheVoxelOracle) {
     const std::vector<double> thresholds{-1.0, 0.5, 1.0};
     const std::vector<std::string> names{"low", "mid", "2", "top"}; // "2" is a material
-    for (auto [nx, ny, nz] : {std::tuple{6u, 5u, 40u}, std::tuple{1u, 1u, 3000u},
-                              std::tuple{9u, 1u, 12u}}) {
+    for (auto [nx, ny, nz] :
+         {std::tuple{6u, 5u, 40u}, std::tuple{1u, 1u, 3000u}, std::tuple{9u, 1u, 12u}}) {
         const auto vol = randomRuns(nx, ny, nz, 3, 4, 3 * nx + ny);
         auto grid = withProperties(vol, 5);
         // The oracle compares named stacks, so the other column must go first.
@@ -106,8 +110,8 @@ TEST(PropertyOpsTest, classifyMatchesTheVoxelOracle) {
             for (auto k = grid.offsets()[c]; k < grid.offsets()[c + 1]; ++k)
                 stacks[c].emplace_back(grid.materialIds()[k], grid.tops()[k],
                                        std::vector<float>{grid.properties()[0].values[k]});
-        const auto only = handGrid(grid.grid(), grid.zBase(), grid.materials(), stacks,
-                                   {{"density", "kg/m3"}});
+        const auto only =
+            handGrid(grid.grid(), grid.zBase(), grid.materials(), stacks, {{"density", "kg/m3"}});
         const auto r = classifyProperty(only, "density", thresholds, names);
         EXPECT_TRUE(r.properties().empty());
         EXPECT_TRUE(r.isCanonical());
@@ -124,7 +128,8 @@ TEST(PropertyOpsTest, classifyMatchesTheVoxelOracle) {
                     continue;
                 }
                 std::size_t cls = 0;
-                while (cls < thresholds.size() && thresholds[cls] <= v) ++cls;
+                while (cls < thresholds.size() && thresholds[cls] <= v)
+                    ++cls;
                 label = out.intern(names[cls]);
             }
         EXPECT_EQ(fieldDifference(r, stacksOf(out)), "");
@@ -153,7 +158,6 @@ TEST(PropertyOpsTest, badArgumentsSayWhatIsWrong) {
         offsetProperty(bare, "density", 1.0);
         FAIL();
     } catch (const ValueError& e) {
-        EXPECT_NE(std::string(e.what()).find("no property columns"), std::string::npos)
-            << e.what();
+        EXPECT_NE(std::string(e.what()).find("no property columns"), std::string::npos) << e.what();
     }
 }

@@ -26,7 +26,7 @@ StackGrid voxelReclass(const StackGrid& grid, const VoxelGeometry& g,
     for (auto& label : out.labels) {
         const std::string& name = names.names[label];
         auto it = mapping.find(name);
-        std::string to = it != mapping.end() ? it->second
+        std::string to = it != mapping.end()               ? it->second
                          : name == "unknown" || !defaultTo ? name
                                                            : *defaultTo;
         label = to == "unknown" ? 0 : out.intern(to);
@@ -93,8 +93,8 @@ TEST(ReclassTest, binarizationGivesSolidAndAirOnly) {
 TEST(ReclassTest, unknownStaysUnknownUnlessMappedAndUnusedMaterialsLeaveTheTable) {
     MaterialTable t = namedTable({"clay", "sand", "peat"});
     Grid2D g{0, 0, 1, 1, 2, 1, ""};
-    const auto grid = handGrid(g, 5.0, t,
-                               {{{0, 1.0f}, {1, 2.0f}, {2, 3.0f}}, {{2, 1.0f}, {0, 2.0f}, {3, 4.0f}}});
+    const auto grid =
+        handGrid(g, 5.0, t, {{{0, 1.0f}, {1, 2.0f}, {2, 3.0f}}, {{2, 1.0f}, {0, 2.0f}, {3, 4.0f}}});
     const auto r = reclass(grid, {{"clay", "peat"}}, "gravel");
     ASSERT_EQ(r.materials().size(), 3u); // unknown, peat, gravel: clay and sand are gone
     EXPECT_EQ(r.materials().at(1).name, "peat");
@@ -114,8 +114,9 @@ TEST(ReclassTest, unknownStaysUnknownUnlessMappedAndUnusedMaterialsLeaveTheTable
 TEST(ReclassTest, keepsPropertiesAndZeroesThemWhereTheResultIsUnknown) {
     MaterialTable t = namedTable({"clay", "sand"});
     Grid2D g{0, 0, 1, 1, 1, 1, ""};
-    const auto grid = handGrid(g, 0.0, t, {{{1, 1.0f, {7.0f}}, {2, 2.0f, {8.0f}}, {1, 3.0f, {9.0f}}}},
-                               {{"density", "kg/m3"}});
+    const auto grid =
+        handGrid(g, 0.0, t, {{{1, 1.0f, {7.0f}}, {2, 2.0f, {8.0f}}, {1, 3.0f, {9.0f}}}},
+                 {{"density", "kg/m3"}});
     const auto r = reclass(grid, {{"sand", "unknown"}}, std::nullopt);
     ASSERT_EQ(r.properties().size(), 1u);
     EXPECT_EQ(r.properties()[0].unit, "kg/m3");
@@ -123,8 +124,8 @@ TEST(ReclassTest, keepsPropertiesAndZeroesThemWhereTheResultIsUnknown) {
     // Merged when the mapped materials and properties agree.
     const auto m = reclass(grid, {{"sand", "clay"}}, std::nullopt);
     EXPECT_EQ(m.intervalCount(), 3u); // densities differ, so nothing merges
-    const auto flat = handGrid(g, 0.0, t, {{{1, 1.0f, {7.0f}}, {2, 2.0f, {7.0f}}}},
-                               {{"density", "kg/m3"}});
+    const auto flat =
+        handGrid(g, 0.0, t, {{{1, 1.0f, {7.0f}}, {2, 2.0f, {7.0f}}}}, {{"density", "kg/m3"}});
     EXPECT_EQ(reclass(flat, {{"sand", "clay"}}, std::nullopt).intervalCount(), 1u);
 }
 
@@ -145,7 +146,8 @@ TEST(ReclassTest, exhaustiveOnTwoCellsOfThreeVoxels) {
         const auto vol = enumeratedVolume(2, 1, 3, 2, number);
         const auto grid = buildStacks(vol);
         SCOPED_TRACE(number);
-        if (grid.materials().size() < 3) continue; // both labels must exist to be named
+        if (grid.materials().size() < 3)
+            continue; // both labels must exist to be named
         expectOracle(grid, vol.geometry, {{"1", "2"}}, std::nullopt);
         expectOracle(grid, vol.geometry, {{"2", "unknown"}}, std::string("x"));
         expectOracle(grid, vol.geometry, {{"unknown", "1"}}, std::nullopt);

@@ -48,20 +48,20 @@ struct GeobodyOptions {
 
 /// One connected body.
 struct Geobody {
-    std::uint32_t id = 0;         ///< 1..N, the value of the "body" property
-    MaterialId material = 0;      ///< its material
-    double volumeM3 = 0.0;        ///< sum of dx dy thickness over its intervals, cubic metres
-    std::uint64_t intervals = 0;  ///< number of intervals
-    std::uint64_t cells = 0;      ///< number of stacks it occupies
-    double zMinM = 0.0;           ///< lowest bottom, metres above the datum
-    double zMaxM = 0.0;           ///< highest top, metres above the datum
-    CellIndex firstCell;          ///< cell of its first interval (the one that set its id)
+    std::uint32_t id = 0;        ///< 1..N, the value of the "body" property
+    MaterialId material = 0;     ///< its material
+    double volumeM3 = 0.0;       ///< sum of dx dy thickness over its intervals, cubic metres
+    std::uint64_t intervals = 0; ///< number of intervals
+    std::uint64_t cells = 0;     ///< number of stacks it occupies
+    double zMinM = 0.0;          ///< lowest bottom, metres above the datum
+    double zMaxM = 0.0;          ///< highest top, metres above the datum
+    CellIndex firstCell;         ///< cell of its first interval (the one that set its id)
 };
 
 /// The labelled stacks and their bodies.
 struct GeobodyResult {
-    StackGrid grid;               ///< the input with a property column "body" appended
-    std::vector<Geobody> bodies;  ///< bodies[b - 1] has id b
+    StackGrid grid;              ///< the input with a property column "body" appended
+    std::vector<Geobody> bodies; ///< bodies[b - 1] has id b
 };
 
 /// Label connected geobodies: two intervals of the same material belong to one body if their
