@@ -137,9 +137,18 @@ GeobodyResult label(const StackGrid& grid, const std::vector<char>& labelled,
             out.clear();
             for (std::uint32_t i = 0; i < g.nx; ++i) {
                 const std::uint64_t c = g.cellNumber({i, j});
-                for (auto k = offsets[c]; k + 1 < offsets[c + 1]; ++k)
-                    if (materials[k] == materials[k + 1] && labelled[materials[k]])
-                        out.emplace_back(Index(k), Index(k + 1));
+                // Vertical neighbours: the next interval with thickness above (a zero-thickness
+                // one between holds no volume and separates nothing).
+                std::uint64_t below = UINT64_MAX;
+                float bottom = 0.0f;
+                for (auto k = offsets[c]; k < offsets[c + 1]; bottom = tops[k], ++k) {
+                    if (!(tops[k] > bottom))
+                        continue;
+                    if (below != UINT64_MAX && materials[below] == materials[k] &&
+                        labelled[materials[k]])
+                        out.emplace_back(Index(below), Index(k));
+                    below = k;
+                }
                 if (i + 1 < g.nx)
                     scan(c, c + 1, out);
                 if (j + 1 < g.ny) {
@@ -163,9 +172,14 @@ GeobodyResult label(const StackGrid& grid, const std::vector<char>& labelled,
     const double area = g.dx * g.dy;
     for (std::uint64_t c = 0; c < grid.cellCount(); ++c) {
         float bottom = 0.0f;
+        std::uint32_t under = 0; // body of the interval with thickness below, 0 if none
         for (auto k = offsets[c]; k < offsets[c + 1]; bottom = tops[k], ++k) {
-            if (!labelled[materials[k]])
+            if (!(tops[k] > bottom))
+                continue; // no volume: the output drops it, so it belongs to no body
+            if (!labelled[materials[k]]) {
+                under = 0;
                 continue;
+            }
             const Index root = sets.find(Index(k));
             if (root == Index(k)) {
                 if (result.bodies.size() >= (1u << 24))
@@ -187,7 +201,9 @@ GeobodyResult label(const StackGrid& grid, const std::vector<char>& labelled,
             body[k] = float(id);
             Geobody& b = result.bodies[id - 1];
             b.volumeM3 += area * (double(tops[k]) - double(bottom));
-            ++b.intervals;
+            if (under != id)
+                ++b.intervals; // else it continues the interval below (non-canonical input)
+            under = id;
             if (lastCell[id - 1] != c)
                 lastCell[id - 1] = c, ++b.cells;
             b.zMinM = std::min(b.zMinM, grid.zBase() + double(bottom));

@@ -4,6 +4,7 @@ strata_add_gtest(algebra_tests
     AlgebraOracle.cpp
     GeobodyTest.cpp
     MaterialRefTest.cpp
+    NonCanonicalInputTest.cpp
     ObjectOpsTest.cpp
     OverlayTest.cpp
     PropertyOpsTest.cpp

@@ -51,7 +51,7 @@ struct Geobody {
     std::uint32_t id = 0;        ///< 1..N, the value of the "body" property
     MaterialId material = 0;     ///< its material
     double volumeM3 = 0.0;       ///< sum of dx dy thickness over its intervals, cubic metres
-    std::uint64_t intervals = 0; ///< number of intervals
+    std::uint64_t intervals = 0; ///< number of its intervals in the (canonical) output grid
     std::uint64_t cells = 0;     ///< number of stacks it occupies
     double zMinM = 0.0;          ///< lowest bottom, metres above the datum
     double zMaxM = 0.0;          ///< highest top, metres above the datum
@@ -72,7 +72,9 @@ struct GeobodyResult {
 /// given in order of each body's first interval in cell order then height, so they do not
 /// depend on threads. The result is the input with a float column "body" (the id, 0 for
 /// intervals not labelled; exact up to 2^24 bodies) appended, replacing any column of that
-/// name. Union-find over intervals; O(n alpha(n)), neighbour scans in parallel.
+/// name; a zero-thickness interval (non-canonical input) belongs to no body. Union-find over
+/// intervals (path halving, root = lowest interval), near-linear in the number of intervals;
+/// neighbour scans in parallel over rows; about 10 bytes per interval of working memory.
 /// Throws ValueError for an unknown material name or more than 2^24 bodies.
 GeobodyResult labelGeobodies(const StackGrid& grid,
                              std::optional<std::string_view> material = std::nullopt,
