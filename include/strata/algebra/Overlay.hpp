@@ -25,17 +25,19 @@ struct OverlayPiece {
 };
 
 /// The rule: the result material of a piece, an id of the result table. Called concurrently
-/// for different cells, so it must only read shared data.
+/// for different cells, so it must only read shared data; the piece's spans are valid only
+/// during the call.
 using OverlayRule = std::function<MaterialId(const OverlayPiece&)>;
 
 /// Options of overlay().
 struct OverlayOptions {
     /// Boundaries of different inputs closer than this (metres) are snapped together, to the
-    /// lowest of them, so the result has no sliver thinner than this that no input has.
-    /// 1e-4 m: above the float spacing of heights up to 1 km above z_base (6e-5 m at 1 km),
-    /// so two inputs' copies of one surface, rounded in different z_base frames, meet; and far
-    /// below any geological thickness. Boundaries of one input are never snapped to each other,
-    /// so its own hair-thin intervals survive. 0 snaps only equal heights.
+    /// lowest of them, so a piece thinner than this appears only where some input has an
+    /// interval thinner than this. Boundaries of one input are never snapped to each other, so
+    /// its own hair-thin intervals survive. 1e-4 m: above the float spacing of heights up to
+    /// 1 km above z_base (6e-5 m at 1 km), so two inputs' copies of one surface, rounded in
+    /// different z_base frames, meet; and far below any geological thickness. 0 snaps only
+    /// equal heights.
     double sliverM = 1e-4;
     unsigned threads = 0; ///< threads, 0 = all cores
 };
