@@ -15,5 +15,10 @@ strata_add_layer(algebra
     SubsetSection.cpp
     SubsetSlice.cpp
     SubsetSurface.cpp
+    ObjectOps.cpp
+    Overlay.cpp
+    PropertyOps.cpp
+    Reclass.cpp
+    Relabel.cpp
   PUBLIC_DEPS strata::core strata::field strata::srs
   PRIVATE_DEPS OpenMP::OpenMP_CXX)
