@@ -27,3 +27,8 @@ target_compile_definitions(bench_interpolation PRIVATE
 add_executable(bench_gml GmlBench.cpp)
 target_link_libraries(bench_gml PRIVATE strata_bench_support strata::io_gml strata::io_netcdf
   benchmark::benchmark)
+
+# Map algebra on stacks against the same operations as naive loops over the dense volume.
+add_executable(bench_algebra AlgebraBench.cpp VoxelAlgebra.cpp)
+target_link_libraries(bench_algebra PRIVATE strata_bench_support strata::algebra
+  benchmark::benchmark OpenMP::OpenMP_CXX)
