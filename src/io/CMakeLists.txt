@@ -13,3 +13,9 @@ add_subdirectory(gml)
 add_subdirectory(vtk)
 add_subdirectory(borehole)
 add_subdirectory(raster)
+# io: the one table of model formats (name, extensions, detection, read, write) over every io
+# sub-library, used by the CLI commands and by calc's load/save.
+strata_add_layer(io
+  SOURCES ModelFormats.cpp ModelFormatsRead.cpp ModelFormatsWrite.cpp
+  PUBLIC_DEPS strata::core strata::io_gml strata::io_voxel
+  PRIVATE_DEPS strata::io_netcdf strata::io_vtk strata::io_borehole)

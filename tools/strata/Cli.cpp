@@ -1,6 +1,7 @@
 #include "Cli.hpp"
 
 #include "Command.hpp"
+#include "strata/io/ModelFormats.hpp"
 #include "strata/util/Error.hpp"
 
 #include <iostream>
@@ -27,6 +28,7 @@ int runStrata(int argc, char** argv, std::ostream& out, std::ostream& err) {
     CLI::App app{"strata: layered geological volumes as Stack-Based Representations of Terrains "
                  "(SBRT).\nFormats follow from file extensions; every command has --help.",
                  "strata"};
+    app.footer("Model formats (--format names, extensions, use):\n" + io::modelFormatsHelp());
     app.require_subcommand(1);
     app.set_version_flag("--version", "strata 0.1.0");
     std::vector<std::pair<CLI::App*, Runner>> runners;

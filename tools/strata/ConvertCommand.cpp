@@ -6,12 +6,8 @@
 #include "NumberChecks.hpp"
 #include "TerminalProgress.hpp"
 
-#include "strata/core/VoxelConversion.hpp"
+#include "strata/io/ModelFormats.hpp"
 #include "strata/io/gml/StackGml.hpp"
-#include "strata/io/netcdf/StackNetcdf.hpp"
-#include "strata/io/voxel/RawVoxels.hpp"
-#include "strata/io/voxel/VoxelNetcdf.hpp"
-#include "strata/io/vtk/VtuExport.hpp"
 #include "strata/util/Error.hpp"
 
 #include <chrono>
@@ -40,41 +36,35 @@ struct ConvertArgs {
 
 void writeOutput(const StackGrid& grid, const ConvertArgs& a, FileFormat out,
                  const ProgressFn& progress) {
-    if (out == FileFormat::StackNetcdf) {
-        io::writeStackNetcdf(grid, a.output, {a.deflate, progress});
-        return;
-    }
-    if (out == FileFormat::Vtu) {
-        io::writeVtu(grid, a.output);
-        return;
-    }
-    if (out == FileFormat::Gml) {
-        io::GmlWriteOptions gml;
-        gml.encoding = io::parseGmlEncoding(a.gmlEncoding);
-        gml.tileSize = a.tile;
-        gml.keepAllMaterials = a.keepAllMaterials;
-        gml.progress = progress;
-        io::writeGml(grid, a.output, gml);
-        return;
-    }
-    auto spec = defaultVoxelSpec(grid, a.dz);
-    auto volume = toVoxels(grid, spec);
-    if (out == FileFormat::VoxelNetcdf)
-        io::writeVoxelNetcdf(volume, a.output, {a.varName, a.deflate, progress});
-    else
-        io::writeRawVoxels(volume, a.output);
+    io::ModelWriteOptions write;
+    write.format = out;
+    write.deflateLevel = a.deflate;
+    write.voxelVariable = a.varName;
+    write.dzM = a.dz;
+    write.gmlEncoding = io::parseGmlEncoding(a.gmlEncoding);
+    write.gmlTileSize = a.tile;
+    write.gmlKeepAllMaterials = a.keepAllMaterials;
+    write.progress = progress;
+    io::writeModel(grid, a.output, write);
+}
+
+// The --format names of the formats that can be written (or read), comma separated.
+std::string formatList(bool writable) {
+    std::string list;
+    for (const auto& f : io::modelFormats())
+        if (writable ? f.canWrite : f.canRead) list += (list.empty() ? "" : ", ") + std::string(f.name);
+    return list;
 }
 } // namespace
 
 Runner declareConvert(CLI::App& app) {
     auto a = std::make_shared<ConvertArgs>();
     app.footer(
-        "Convert a model between formats. Inputs: voxel NetCDF (GeoTOP style), raw voxels "
-        "(.json sidecar), stack NetCDF, SBRT-GML (.gml), borehole logs (.csv, .ags, BRO .xml: a "
-        "layer-cake model is interpolated), layer models (NetCDF top/bot grids). Outputs: SBRT-GML (.gml), stack NetCDF (.nc, the default for voxel "
-        "inputs), voxel NetCDF (.nc from a stack input, or --format voxels), raw voxels "
-        "(.json), VTK unstructured grid of hexahedra for ParaView (.vtu). Writers replace OUT "
-        "only when complete.");
+        "Convert a model between formats. Borehole logs (.csv, .ags, BRO .xml; one or more "
+        "files or directories) become a layer-cake model by interpolation. A .nc output is "
+        "stack NetCDF, the default for voxel inputs, or voxel NetCDF from a stack input (or "
+        "--format voxels). Writers replace OUT only when complete.\n\nFormats (--format, "
+        "--input-format; extensions; use):\n" + io::modelFormatsHelp());
     // CLI11 2.1 gives a vector positional every argument, so IN... OUT is split here.
     app.add_option("IN... OUT", a->files, "the input model file (borehole logs: one or more "
                    "files or directories of them), then the output file")
@@ -92,10 +82,10 @@ Runner declareConvert(CLI::App& app) {
     });
     app.add_option("--var", a->variable, "categorical voxel variable (default: the only "
                                          "integer 3-D variable)");
-    app.add_option("--format", a->format, "output format: stacks, voxels, raw, vtu, gml")
+    app.add_option("--format", a->format, "output format: " + formatList(true))
         ->check(CLI::IsMember(formatNames())); // an unknown name is a usage error (exit 2)
-    app.add_option("--input-format", a->inputFormat, "input format: stacks, voxels, raw, gml, "
-                   "boreholes, layers")->check(CLI::IsMember(formatNames()));
+    app.add_option("--input-format", a->inputFormat, "input format: " + formatList(false))
+        ->check(CLI::IsMember(formatNames()));
     app.add_option("--coords", a->coords, "voxel coordinates give cell centres or corners")
         ->check(CLI::IsMember({"centre", "center", "corner"}));
     app.add_option("--legend", a->legend, "legend CSV code,name[,r,g,b] naming the materials")
