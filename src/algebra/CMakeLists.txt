@@ -2,5 +2,6 @@
 strata_add_layer(algebra
   SOURCES
     MaterialRef.cpp
+    Congruence.cpp
   PUBLIC_DEPS strata::core strata::field strata::srs
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

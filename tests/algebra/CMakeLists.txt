@@ -2,4 +2,5 @@
 strata_add_gtest(algebra_tests
   SOURCES
     MaterialRefTest.cpp
+    CongruenceTest.cpp
   LIBS strata::algebra)
