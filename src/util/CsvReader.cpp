@@ -184,16 +184,24 @@ bool CsvReader::readRecord(CsvRecord& r) {
     }
 }
 
-std::string CsvReader::where(std::size_t line) const { return m_name + ":" + std::to_string(line); }
+SourceLocation CsvReader::location(std::size_t line, std::size_t column) const {
+    return {m_name, std::uint32_t(line), std::uint32_t(column)};
+}
+
+SourceLocation CsvReader::location(const CsvRecord& record, std::size_t index) const {
+    if (index >= record.fields.size())
+        return location(record.line);
+    return location(record.lines[index], record.columns[index]);
+}
+
+std::string CsvReader::where(std::size_t line) const { return location(line).str(); }
 
 std::string CsvReader::where(std::size_t line, std::size_t column) const {
-    return where(line) + ":" + std::to_string(column);
+    return location(line, column).str();
 }
 
 std::string CsvReader::where(const CsvRecord& record, std::size_t index) const {
-    if (index >= record.fields.size())
-        return where(record.line);
-    return where(record.lines[index], record.columns[index]);
+    return location(record, index).str();
 }
 
 char detectCsvDelimiter(std::string_view header) {

@@ -127,3 +127,15 @@ TEST(CsvReaderTest, streamsAFileAndNamesItInErrors) {
     std::filesystem::remove(path);
     EXPECT_THROW(CsvReader{path}, IoError);
 }
+
+TEST(CsvReaderTest, fieldLocationsAreSourceLocations) {
+    CsvReader reader("t.csv", "a,b\n1,\"x\ny\",3\n", {});
+    CsvRecord header, row;
+    ASSERT_TRUE(reader.next(header));
+    ASSERT_TRUE(reader.next(row));
+    EXPECT_EQ(reader.location(row, 0), (SourceLocation{"t.csv", 2, 1}));
+    EXPECT_EQ(reader.location(row, 2), (SourceLocation{"t.csv", 3, 4}));
+    EXPECT_EQ(reader.location(row, 9), (SourceLocation{"t.csv", 2, 0})); // past the end: its line
+    EXPECT_EQ(reader.where(row, 2), "t.csv:3:4");
+    EXPECT_EQ(reader.where(5), "t.csv:5");
+}

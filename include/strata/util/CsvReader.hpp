@@ -14,6 +14,8 @@
 /// record is bounded (maxRecordBytes), so a quote never closed in a big file is reported at
 /// the opening quote instead of reading the rest of the file into one field.
 
+#include "strata/util/SourceLocation.hpp"
+
 #include <cstddef>
 #include <filesystem>
 #include <istream>
@@ -64,6 +66,10 @@ class CsvReader {
     bool decimalComma() const { return m_delimiter == ';'; }
     /// The file name used in messages.
     const std::string& name() const { return m_name; }
+    /// The place of line `line` (and column `column`, 0 = none) of the file.
+    SourceLocation location(std::size_t line, std::size_t column = 0) const;
+    /// The place of field `index` of `record` (its line when out of range).
+    SourceLocation location(const CsvRecord& record, std::size_t index) const;
     /// "<name>:<line>" for messages.
     std::string where(std::size_t line) const;
     /// "<name>:<line>:<column>" for messages.

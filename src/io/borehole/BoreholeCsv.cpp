@@ -10,6 +10,7 @@
 
 #include "strata/util/CsvReader.hpp"
 #include "strata/util/Error.hpp"
+#include "strata/util/SourceLocation.hpp"
 #include "strata/util/Text.hpp"
 
 #include <algorithm>
@@ -42,7 +43,8 @@ struct CsvTable {
     std::string where(const CsvRow& r, std::size_t c) const {
         if (r.columns[c] == 0)
             return where(r.line);
-        return where(r.line) + ":" + std::to_string(r.columns[c]);
+        return SourceLocation{path.string(), std::uint32_t(r.line), std::uint32_t(r.columns[c])}
+            .str();
     }
     /// "the file's columns are a, b, c" for messages.
     std::string listColumns() const { return "the file's columns are " + joinCsvNames(header); }

@@ -8,6 +8,7 @@
 #include "io/borehole/TextTable.hpp"
 
 #include "strata/util/Error.hpp"
+#include "strata/util/SourceLocation.hpp"
 
 #include <algorithm>
 #include <string_view>
@@ -58,7 +59,9 @@ std::string xmlTrim(std::string_view s) {
 }
 
 std::string where(const XmlIn& in) {
-    return in.source().path.string() + ":" + std::to_string(in.here().line);
+    const SourceLocation at{in.source().path.string(),
+                            std::uint32_t(std::max(0L, in.here().line))};
+    return at.str();
 }
 
 /// A length in metres: BRO writes uom="m" on every depth and offset; another unit is refused

@@ -1,6 +1,7 @@
 #include "io/borehole/TextTable.hpp"
 
 #include "strata/util/CsvReader.hpp"
+#include "strata/util/SourceLocation.hpp"
 #include "strata/util/Text.hpp"
 
 #include <cstdio>
@@ -22,7 +23,7 @@ std::string normalName(std::string_view text) {
 }
 
 std::string where(const std::filesystem::path& file, std::size_t line) {
-    return file.string() + ":" + std::to_string(line);
+    return SourceLocation{file.string(), std::uint32_t(line)}.str();
 }
 
 std::string fmt(double value) {

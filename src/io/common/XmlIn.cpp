@@ -5,6 +5,7 @@
 
 #include <libxml/xmlreader.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -197,26 +198,23 @@ std::string XmlIn::elementPath() const {
 }
 
 void XmlIn::fail(const std::string& what, long textOffset) const {
-    auto [line, column] = resolveLocation(m_source, here(textOffset));
+    const auto at = resolveLocation(m_source, here(textOffset));
     const std::string path = elementPath();
-    throw ParseError(m_source.path.string() + ":" + std::to_string(line) + ":" +
-                     std::to_string(column) + ": " + what +
+    throw ParseError(at.str() + ": " + what +
                      (path.empty() ? std::string() : " (in " + path + ")"));
 }
 
 void XmlIn::failAt(const XmlLocation& where, const std::string& what) const {
-    auto [line, column] = resolveLocation(m_source, where);
-    throw ParseError(m_source.path.string() + ":" + std::to_string(line) + ":" +
-                     std::to_string(column) + ": " + what);
+    throw ParseError(resolveLocation(m_source, where).str() + ": " + what);
 }
 
 void XmlIn::failLibxml() const {
     const FirstError& e = m_impl->error;
     const long line = e.set ? e.line : xmlTextReaderGetParserLineNumber(m_impl->reader);
     const long column = e.set ? e.column : xmlTextReaderGetParserColumnNumber(m_impl->reader);
-    throw ParseError(m_source.path.string() + ":" + std::to_string(line) + ":" +
-                     std::to_string(column) +
-                     ": malformed XML: " + (e.set ? e.message : std::string("the parser stopped")));
+    const SourceLocation at{m_source.path.string(), std::uint32_t(std::max(0L, line)),
+                            std::uint32_t(std::max(0L, column))};
+    throw ParseError(at.str() + ": malformed XML: " + (e.set ? e.message : std::string("the parser stopped")));
 }
 
 double XmlIn::fractionRead() const {

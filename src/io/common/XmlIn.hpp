@@ -4,6 +4,8 @@
 // entity expansion, no huge text nodes, so memory stays bounded by the input; errors
 // "file:line:column: problem (in element path)".
 
+#include "strata/util/SourceLocation.hpp"
+
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -88,8 +90,8 @@ class XmlIn {
     bool m_popPending = false;
 };
 
-/// Line and column of a location: the column of the start tag "<qname" on its line, moved by
-/// the text offset if any (1 if the tag is not found there).
-std::pair<long, long> resolveLocation(const XmlSource& source, const XmlLocation& where);
+/// File, line and column of a location: the column of the start tag "<qname" on its line,
+/// moved by the text offset if any (1 if the tag is not found there).
+SourceLocation resolveLocation(const XmlSource& source, const XmlLocation& where);
 
 } // namespace strata::io::xml

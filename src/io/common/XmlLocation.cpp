@@ -43,7 +43,8 @@ std::size_t findTag(const std::string& line, const std::string& qname) {
 }
 } // namespace
 
-std::pair<long, long> resolveLocation(const XmlSource& source, const XmlLocation& where) {
+namespace {
+std::pair<long, long> lineAndColumn(const XmlSource& source, const XmlLocation& where) {
     if (where.line <= 0 || where.qname.empty())
         return {where.line, 1};
     // A start tag written over several lines is recorded at its last line: look a few above.
@@ -78,6 +79,13 @@ std::pair<long, long> resolveLocation(const XmlSource& source, const XmlLocation
         return {line, column};
     }
     return {where.line, 1};
+}
+} // namespace
+
+SourceLocation resolveLocation(const XmlSource& source, const XmlLocation& where) {
+    const auto [line, column] = lineAndColumn(source, where);
+    return {source.path.string(), std::uint32_t(std::max(0L, line)),
+            std::uint32_t(std::max(0L, column))};
 }
 
 } // namespace strata::io::xml

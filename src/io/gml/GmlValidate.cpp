@@ -7,9 +7,11 @@
 #include "io/common/Libxml.hpp"
 #include "strata/io/gml/StackGml.hpp"
 #include "strata/util/Error.hpp"
+#include "strata/util/SourceLocation.hpp"
 
 #include <libxml/xmlschemas.h>
 
+#include <algorithm>
 #include <memory>
 
 namespace strata::io {
@@ -35,8 +37,9 @@ void collect(void* data, xmlErrorPtr e) {
     std::string text = e->message ? e->message : "schema error";
     while (!text.empty() && text.back() == '\n')
         text.pop_back();
-    m->list.push_back((e->file ? std::string(e->file) : m->file) + ":" + std::to_string(e->line) +
-                      ": " + text);
+    const SourceLocation at{e->file ? std::string(e->file) : m->file,
+                            std::uint32_t(std::max(0, e->line))};
+    m->list.push_back(at.str() + ": " + text);
 }
 
 struct SchemaDeleter {
