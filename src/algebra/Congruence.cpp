@@ -24,16 +24,19 @@ bool closeRel(double a, double b, double cell) {
 
 // The nearest integer to `v` if `v` is one within the tolerance (in cells), else nothing.
 std::optional<std::int64_t> wholeNumber(double v) {
-    if (!std::isfinite(v)) return std::nullopt;
+    if (!std::isfinite(v))
+        return std::nullopt;
     const double r = std::round(v);
-    if (std::abs(v - r) > kGridToleranceRel || std::abs(r) > 9.0e15) return std::nullopt;
+    if (std::abs(v - r) > kGridToleranceRel || std::abs(r) > 9.0e15)
+        return std::nullopt;
     return std::int64_t(r);
 }
 
 // N if `coarse` is N >= 2 times `fine` along both axes, else nothing.
 std::optional<std::int64_t> cellFactor(const Grid2D& fine, const Grid2D& coarse) {
     auto fx = wholeNumber(coarse.dx / fine.dx), fy = wholeNumber(coarse.dy / fine.dy);
-    if (!fx || !fy || *fx != *fy || *fx < 2) return std::nullopt;
+    if (!fx || !fy || *fx != *fy || *fx < 2)
+        return std::nullopt;
     return fx;
 }
 
@@ -44,7 +47,8 @@ std::span<const float> propertiesOf(const StackGrid& grid, std::uint64_t k) {
     thread_local std::vector<float> values;
     const auto& props = grid.properties();
     values.resize(props.size());
-    for (std::size_t p = 0; p < props.size(); ++p) values[p] = props[p].values[k];
+    for (std::size_t p = 0; p < props.size(); ++p)
+        values[p] = props[p].values[k];
     return values;
 }
 
@@ -54,14 +58,16 @@ StackBuildSpec specLike(const StackGrid& grid, Grid2D target, double zBase,
     spec.grid = std::move(target);
     spec.zBase = zBase;
     spec.materials = std::move(materials);
-    for (const auto& p : grid.properties()) spec.properties.push_back({p.name, p.unit});
+    for (const auto& p : grid.properties())
+        spec.properties.push_back({p.name, p.unit});
     spec.cellFlags = !grid.cellFlags().empty();
     return spec;
 }
 } // namespace
 
 bool sameSrs(std::string_view a, std::string_view b) {
-    if (a.empty() || b.empty() || a == b) return true;
+    if (a.empty() || b.empty() || a == b)
+        return true;
     try {
         return srs::Srs::parse(a) == srs::Srs::parse(b);
     } catch (const Error&) {
@@ -74,13 +80,13 @@ GridDifference compareGrids(const Grid2D& a, const Grid2D& b) {
     const double cell = std::min(std::min(a.dx, a.dy), std::min(b.dx, b.dy));
     if (!closeRel(a.x0, b.x0, cell) || !closeRel(a.y0, b.y0, cell)) {
         d.origin = true;
-        d.details.push_back("origin (" + num(a.x0) + ", " + num(a.y0) + ") against (" +
-                            num(b.x0) + ", " + num(b.y0) + ")");
+        d.details.push_back("origin (" + num(a.x0) + ", " + num(a.y0) + ") against (" + num(b.x0) +
+                            ", " + num(b.y0) + ")");
     }
     if (!closeRel(a.dx, b.dx, cell) || !closeRel(a.dy, b.dy, cell)) {
         d.cellSize = true;
-        d.details.push_back("cell size " + num(a.dx) + " x " + num(a.dy) + " against " +
-                            num(b.dx) + " x " + num(b.dy));
+        d.details.push_back("cell size " + num(a.dx) + " x " + num(a.dy) + " against " + num(b.dx) +
+                            " x " + num(b.dy));
     }
     if (a.nx != b.nx || a.ny != b.ny) {
         d.counts = true;
@@ -98,10 +104,12 @@ GridDifference compareGrids(const Grid2D& a, const Grid2D& b) {
 void requireCongruent(const Grid2D& a, const Grid2D& b, std::string_view nameA,
                       std::string_view nameB) {
     const auto d = compareGrids(a, b);
-    if (d.congruent()) return;
+    if (d.congruent())
+        return;
     const std::string A(nameA), B(nameB);
     std::string text = A + " and " + B + " are not on the same grid: ";
-    for (std::size_t k = 0; k < d.details.size(); ++k) text += (k ? "; " : "") + d.details[k];
+    for (std::size_t k = 0; k < d.details.size(); ++k)
+        text += (k ? "; " : "") + d.details[k];
     const std::string alignCall = "align(" + B + ", " + A + ")";
     if (d.srs) {
         text += ". Convert one of them to the other's SRS first";
@@ -110,10 +118,11 @@ void requireCongruent(const Grid2D& a, const Grid2D& b, std::string_view nameA,
         if (coarserB || coarserA) {
             const auto& fine = coarserB ? A : B;
             const auto& coarse = coarserB ? B : A;
-            text += ". generalize(" + fine + ", factor = " +
-                    std::to_string(coarserB ? *coarserB : *coarserA) + ") gives " + fine +
-                    " the cells of " + coarse;
-            if (d.origin || d.counts) text += "; then " + alignCall + " if the extents still differ";
+            text += ". generalize(" + fine +
+                    ", factor = " + std::to_string(coarserB ? *coarserB : *coarserA) + ") gives " +
+                    fine + " the cells of " + coarse;
+            if (d.origin || d.counts)
+                text += "; then " + alignCall + " if the extents still differ";
         } else {
             text += ". Neither cell size is a whole multiple of the other, so no generalize "
                     "factor makes them match; resample one model onto the other's grid";
@@ -157,18 +166,21 @@ StackGrid align(const StackGrid& grid, const Grid2D& target) {
                          " cells off the model's cell corners; align moves a model by whole "
                          "cells only, so resample it onto the target grid instead");
     Grid2D out = target;
-    if (out.srs.empty()) out.srs = g.srs;
+    if (out.srs.empty())
+        out.srs = g.srs;
     const auto flags = grid.cellFlags();
-    auto result = buildStackGrid(
-        specLike(grid, out, grid.zBase(), grid.materials()),
-        [&](std::uint64_t cell, StackSink& sink) {
+    auto result =
+        buildStackGrid(specLike(grid, out, grid.zBase(), grid.materials()), [&](std::uint64_t cell,
+                                                                                StackSink& sink) {
             const auto c = out.cellIndex(cell);
             const std::int64_t si = std::int64_t(c.i) + *ox, sj = std::int64_t(c.j) + *oy;
-            if (si < 0 || sj < 0 || si >= std::int64_t(g.nx) || sj >= std::int64_t(g.ny)) return;
+            if (si < 0 || sj < 0 || si >= std::int64_t(g.nx) || sj >= std::int64_t(g.ny))
+                return;
             const auto src = std::uint64_t(si) + std::uint64_t(g.nx) * std::uint64_t(sj);
             for (auto k = grid.offsets()[src]; k < grid.offsets()[src + 1]; ++k)
                 sink.push(grid.materialIds()[k], grid.tops()[k], propertiesOf(grid, k));
-            if (!flags.empty()) sink.setFlags(flags[src]);
+            if (!flags.empty())
+                sink.setFlags(flags[src]);
         });
     result.setVoxelSource(grid.voxelSource()); // heights are unchanged
     return result;
@@ -205,11 +217,11 @@ StackGrid remapMaterials(const StackGrid& grid, std::span<const MaterialId> rema
                              std::to_string(table.size()) + " materials) does not have");
     const auto flags = grid.cellFlags();
     auto result = buildStackGrid(
-        specLike(grid, grid.grid(), grid.zBase(), table),
-        [&](std::uint64_t cell, StackSink& sink) {
+        specLike(grid, grid.grid(), grid.zBase(), table), [&](std::uint64_t cell, StackSink& sink) {
             for (auto k = grid.offsets()[cell]; k < grid.offsets()[cell + 1]; ++k)
                 sink.push(remap[grid.materialIds()[k]], grid.tops()[k], propertiesOf(grid, k));
-            if (!flags.empty()) sink.setFlags(flags[cell]);
+            if (!flags.empty())
+                sink.setFlags(flags[cell]);
         });
     result.setVoxelSource(grid.voxelSource()); // heights are unchanged
     return result;
@@ -223,20 +235,22 @@ StackGrid rebase(const StackGrid& grid, double newZBaseM) {
     const std::vector<float> noProperties(grid.properties().size(),
                                           std::numeric_limits<float>::quiet_NaN());
     const auto flags = grid.cellFlags();
-    auto result = buildStackGrid(
-        specLike(grid, grid.grid(), newZBaseM, grid.materials()),
-        [&](std::uint64_t cell, StackSink& sink) {
-            const auto b = grid.offsets()[cell], e = grid.offsets()[cell + 1];
-            // An unknown first interval simply extends down to the new base.
-            if (shift > 0 && b < e && grid.materialIds()[b] != kUnknownMaterial)
-                sink.push(kUnknownMaterial, float(shift), noProperties);
-            for (auto k = b; k < e; ++k) {
-                const double top = double(grid.tops()[k]) + shift;
-                if (top <= 0) continue; // at or below the new base: cut away
-                sink.push(grid.materialIds()[k], float(top), propertiesOf(grid, k));
-            }
-            if (!flags.empty()) sink.setFlags(flags[cell]);
-        });
+    auto result =
+        buildStackGrid(specLike(grid, grid.grid(), newZBaseM, grid.materials()),
+                       [&](std::uint64_t cell, StackSink& sink) {
+                           const auto b = grid.offsets()[cell], e = grid.offsets()[cell + 1];
+                           // An unknown first interval simply extends down to the new base.
+                           if (shift > 0 && b < e && grid.materialIds()[b] != kUnknownMaterial)
+                               sink.push(kUnknownMaterial, float(shift), noProperties);
+                           for (auto k = b; k < e; ++k) {
+                               const double top = double(grid.tops()[k]) + shift;
+                               if (top <= 0)
+                                   continue; // at or below the new base: cut away
+                               sink.push(grid.materialIds()[k], float(top), propertiesOf(grid, k));
+                           }
+                           if (!flags.empty())
+                               sink.setFlags(flags[cell]);
+                       });
     // The source voxels still describe the model when the base moved by whole voxels.
     if (const auto& src = grid.voxelSource()) {
         const auto layers = wholeNumber(shift / src->dz);

@@ -35,28 +35,63 @@ ModelFormat fromExtension(const std::filesystem::path& path) {
 
 const std::vector<ModelFormatInfo>& modelFormats() {
     static const std::vector<ModelFormatInfo> table = {
-        {ModelFormat::StackNetcdf, "stacks", {".nc", ".nc4"},
-         "SBRT stacks as NetCDF-4/CF ragged arrays", true, true, false},
-        {ModelFormat::VoxelNetcdf, "voxels", {".nc", ".nc4"},
-         "dense CF voxel NetCDF (GeoTOP style)", true, true, false},
-        {ModelFormat::RawVoxels, "raw", {".json", ".raw"},
-         "raw voxel labels with a JSON sidecar", true, true, false},
-        {ModelFormat::Vtu, "vtu", {".vtu"},
-         "VTK XML unstructured grid of hexahedra, for ParaView", false, true, false},
-        {ModelFormat::Gml, "gml", {".gml", ".xml"},
-         "SBRT-GML: OGC CIS 1.1 coverage with the Strata ADE", true, true, false},
-        {ModelFormat::Boreholes, "boreholes", {".csv", ".ags", ".txt", ".xml"},
+        {ModelFormat::StackNetcdf,
+         "stacks",
+         {".nc", ".nc4"},
+         "SBRT stacks as NetCDF-4/CF ragged arrays",
+         true,
+         true,
+         false},
+        {ModelFormat::VoxelNetcdf,
+         "voxels",
+         {".nc", ".nc4"},
+         "dense CF voxel NetCDF (GeoTOP style)",
+         true,
+         true,
+         false},
+        {ModelFormat::RawVoxels,
+         "raw",
+         {".json", ".raw"},
+         "raw voxel labels with a JSON sidecar",
+         true,
+         true,
+         false},
+        {ModelFormat::Vtu,
+         "vtu",
+         {".vtu"},
+         "VTK XML unstructured grid of hexahedra, for ParaView",
+         false,
+         true,
+         false},
+        {ModelFormat::Gml,
+         "gml",
+         {".gml", ".xml"},
+         "SBRT-GML: OGC CIS 1.1 coverage with the Strata ADE",
+         true,
+         true,
+         false},
+        {ModelFormat::Boreholes,
+         "boreholes",
+         {".csv", ".ags", ".txt", ".xml"},
          "borehole logs (CSV, AGS 4.0 / 3.1, BRO XML): a layer-cake model is interpolated",
-         true, false, true},
-        {ModelFormat::LayerModel, "layers", {".nc", ".nc4"},
-         "layer model: per-unit top/bottom grids in NetCDF (REGIS, nlmod)", true, false, false},
+         true,
+         false,
+         true},
+        {ModelFormat::LayerModel,
+         "layers",
+         {".nc", ".nc4"},
+         "layer model: per-unit top/bottom grids in NetCDF (REGIS, nlmod)",
+         true,
+         false,
+         false},
     };
     return table;
 }
 
 const ModelFormatInfo& modelFormatInfo(ModelFormat format) {
     for (const auto& f : modelFormats())
-        if (f.format == format) return f;
+        if (f.format == format)
+            return f;
     throw ValueError("unknown model format " + std::to_string(int(format)));
 }
 
@@ -64,14 +99,16 @@ const char* modelFormatName(ModelFormat format) { return modelFormatInfo(format)
 
 std::vector<std::string> modelFormatNames() {
     std::vector<std::string> names;
-    for (const auto& f : modelFormats()) names.emplace_back(f.name);
+    for (const auto& f : modelFormats())
+        names.emplace_back(f.name);
     return names;
 }
 
 ModelFormat parseModelFormat(const std::string& name) {
     std::string list;
     for (const auto& f : modelFormats()) {
-        if (name == f.name) return f.format;
+        if (name == f.name)
+            return f.format;
         list += (list.empty() ? "" : ", ") + std::string(f.name);
     }
     throw ValueError("--format '" + name + "' is not one of " + list);
@@ -82,7 +119,8 @@ std::string modelFormatsHelp() {
     std::vector<std::string> exts;
     for (const auto& f : modelFormats()) {
         std::string e;
-        for (const auto& x : f.extensions) e += (e.empty() ? "" : " ") + x;
+        for (const auto& x : f.extensions)
+            e += (e.empty() ? "" : " ") + x;
         exts.push_back(e);
         nameWidth = std::max(nameWidth, std::string(f.name).size());
         extWidth = std::max(extWidth, e.size());
@@ -103,13 +141,13 @@ ModelFormat detectReadFormat(const std::filesystem::path& path,
                              const std::optional<std::string>& format) {
     const auto e = lowerExtension(path);
     auto f = format                 ? parseModelFormat(*format)
-             : isNetcdfExtension(e) ? (isStackNetcdf(path)         ? ModelFormat::StackNetcdf
+             : isNetcdfExtension(e) ? (isStackNetcdf(path)        ? ModelFormat::StackNetcdf
                                        : isLayerModelNetcdf(path) ? ModelFormat::LayerModel
                                                                   : ModelFormat::VoxelNetcdf)
                                     : fromExtension(path);
     if (!modelFormatInfo(f).canRead)
         throw UnsupportedError(path.string() + ": VTK files are an export format; strata "
-                               "writes them but does not read them");
+                                               "writes them but does not read them");
     // A .xml input that is not SBRT-GML is a BRO XML borehole delivery (BHR-GT, BHR-G, BHR-P).
     if (!format && f == ModelFormat::Gml && e == ".xml" && !isSbrtGml(path))
         return ModelFormat::Boreholes;

@@ -17,13 +17,15 @@ StackGrid readModel(const std::filesystem::path& path, const ModelReadOptions& o
     build.threads = options.threads;
     build.progress = options.progress;
     switch (format) {
-    case ModelFormat::StackNetcdf: return readStackNetcdf(path);
+    case ModelFormat::StackNetcdf:
+        return readStackNetcdf(path);
     case ModelFormat::VoxelNetcdf: {
         auto voxel = options.voxel;
         voxel.progress = options.progress;
         return readVoxelNetcdfAsStacks(path, voxel, build);
     }
-    case ModelFormat::RawVoxels: return buildStacks(readRawVoxels(path), build);
+    case ModelFormat::RawVoxels:
+        return buildStacks(readRawVoxels(path), build);
     case ModelFormat::Gml: {
         GmlReadOptions gml;
         gml.progress = options.progress;
@@ -35,12 +37,14 @@ StackGrid readModel(const std::filesystem::path& path, const ModelReadOptions& o
         return readLayerModel(path, layers);
     }
     case ModelFormat::Boreholes:
-        throw UnsupportedError(path.string() + ": borehole logs become a model through "
+        throw UnsupportedError(path.string() +
+                               ": borehole logs become a model through "
                                "'strata convert' (layer-cake interpolation), not directly");
-    case ModelFormat::Vtu: break;
+    case ModelFormat::Vtu:
+        break;
     }
     throw UnsupportedError(path.string() + ": VTK files are an export format; strata writes "
-                           "them but does not read them");
+                                           "them but does not read them");
 }
 
 } // namespace strata::io

@@ -19,7 +19,9 @@ void writeModel(const StackGrid& grid, const std::filesystem::path& path,
     case ModelFormat::StackNetcdf:
         writeStackNetcdf(grid, path, {options.deflateLevel, options.progress});
         return;
-    case ModelFormat::Vtu: writeVtu(grid, path); return;
+    case ModelFormat::Vtu:
+        writeVtu(grid, path);
+        return;
     case ModelFormat::Gml: {
         GmlWriteOptions gml;
         gml.encoding = options.gmlEncoding;
@@ -40,7 +42,8 @@ void writeModel(const StackGrid& grid, const std::filesystem::path& path,
         return;
     }
     case ModelFormat::Boreholes:
-    case ModelFormat::LayerModel: break;
+    case ModelFormat::LayerModel:
+        break;
     }
     throw UnsupportedError(path.string() + ": " + modelFormatName(format) +
                            " files are inputs only; write stacks (.nc), .gml or voxels");

@@ -39,7 +39,8 @@ StackGrid fromStacks(const Grid2D& g, double zBase, const MaterialTable& t,
     spec.zBase = zBase;
     spec.materials = t;
     return buildStackGrid(spec, [&](std::uint64_t cell, StackSink& sink) {
-        for (auto [m, top] : stacks[cell]) sink.push(m, top);
+        for (auto [m, top] : stacks[cell])
+            sink.push(m, top);
     });
 }
 
@@ -55,8 +56,8 @@ StackGrid layered(std::uint32_t nx, std::uint32_t ny, std::uint64_t seed = 3) {
 }
 
 // f_m at every voxel centre (dz = 0.5 m from zLow to zHigh) of every cell of `g`.
-std::vector<MaterialId> sampleAll(const StackGrid& m, const Grid2D& g, double zLow,
-                                  double zHigh, double dz) {
+std::vector<MaterialId> sampleAll(const StackGrid& m, const Grid2D& g, double zLow, double zHigh,
+                                  double dz) {
     std::vector<MaterialId> out;
     for (std::uint32_t j = 0; j < g.ny; ++j)
         for (std::uint32_t i = 0; i < g.nx; ++i)
@@ -125,8 +126,10 @@ TEST(CongruenceTest, requireCongruentNamesTheCallThatMatchesThem) {
     EXPECT_NE(msg.find("align(b, a)"), std::string::npos) << msg;
     msg = messageOf([&] { requireCongruent(a, grid(8, 6, 1002.5, 2000), "a", "b"); });
     EXPECT_NE(msg.find("0.25 x 0 cells off whole cells, so align cannot match them"),
-              std::string::npos) << msg;
-    msg = messageOf([&] { requireCongruent(a, grid(8, 6, 1000, 2000, 10, "EPSG:4326"), "a", "b"); });
+              std::string::npos)
+        << msg;
+    msg =
+        messageOf([&] { requireCongruent(a, grid(8, 6, 1000, 2000, 10, "EPSG:4326"), "a", "b"); });
     EXPECT_NE(msg.find("SRS EPSG:28992 against EPSG:4326. Convert one"), std::string::npos) << msg;
     // The StackGrid overload checks the same grids.
     auto m = layered(3, 2);
@@ -153,8 +156,8 @@ TEST(CongruenceTest, alignMatchesReindexedVoxelsForEveryOffset) {
                         for (std::uint32_t i = 0; i < nx; ++i)
                             for (std::uint32_t k = 0; k < spec.nz; ++k) {
                                 const int si = int(i) + ox, sj = int(j) + oy;
-                                const bool inside = si >= 0 && sj >= 0 && si < int(g.nx) &&
-                                                    sj < int(g.ny);
+                                const bool inside =
+                                    si >= 0 && sj >= 0 && si < int(g.nx) && sj < int(g.ny);
                                 const auto want = inside ? dense.label(si, sj, k) : spec.nodata;
                                 ASSERT_EQ(got.label(i, j, k), want)
                                     << nx << "x" << ny << " offset " << ox << "," << oy;
@@ -205,14 +208,15 @@ TEST(CongruenceTest, alignRefusesWhatWholeCellsCannotMatch) {
 TEST(CongruenceTest, mergeKeepsTheFirstTableAndAppendsTheRest) {
     auto a = threeMaterials();
     MaterialTable b;
-    b.add({"peat", "3", Rgb{9, 9, 9}});  // same name and code as a's 3 (colour ignored)
-    b.add({"sand", "S", std::nullopt});  // same name, other code: a new material
+    b.add({"peat", "3", Rgb{9, 9, 9}}); // same name and code as a's 3 (colour ignored)
+    b.add({"sand", "S", std::nullopt}); // same name, other code: a new material
     b.add({"gravel", "4", std::nullopt});
     b.add({"gravel", "4", std::nullopt}); // repeated in b: one merged material
     b.add({"clay", "1", std::nullopt});
     auto m = mergeMaterials(a, b);
     ASSERT_EQ(m.table.size(), 6u);
-    for (std::size_t id = 0; id < a.size(); ++id) EXPECT_EQ(m.table.entries()[id], a.entries()[id]);
+    for (std::size_t id = 0; id < a.size(); ++id)
+        EXPECT_EQ(m.table.entries()[id], a.entries()[id]);
     EXPECT_EQ(m.remap, (std::vector<MaterialId>{0, 3, 4, 5, 5, 1}));
     EXPECT_EQ(m.table.at(4).code, "S");
     EXPECT_EQ(m.table.at(5).name, "gravel");
@@ -228,7 +232,8 @@ TEST(CongruenceTest, remapMatchesPointByPointAndMergesEqualNeighbours) {
     t.add({"low", "L", std::nullopt});
     t.add({"high", "H", std::nullopt});
     std::vector<MaterialId> remap(model.materials().size());
-    for (std::size_t id = 1; id < remap.size(); ++id) remap[id] = MaterialId(1 + id % 2);
+    for (std::size_t id = 1; id < remap.size(); ++id)
+        remap[id] = MaterialId(1 + id % 2);
     auto r = remapMaterials(model, remap, t);
     EXPECT_TRUE(r.isCanonical());
     EXPECT_EQ(r.materials(), t);
@@ -236,12 +241,15 @@ TEST(CongruenceTest, remapMatchesPointByPointAndMergesEqualNeighbours) {
     auto before = sampleAll(model, g, model.zBase() - 1, model.zBase() + 16, 0.5);
     auto after = sampleAll(r, g, model.zBase() - 1, model.zBase() + 16, 0.5);
     ASSERT_EQ(before.size(), after.size());
-    for (std::size_t k = 0; k < before.size(); ++k) ASSERT_EQ(after[k], remap[before[k]]) << k;
+    for (std::size_t k = 0; k < before.size(); ++k)
+        ASSERT_EQ(after[k], remap[before[k]]) << k;
     // All to unknown: an all-unknown model is empty stacks.
     std::vector<MaterialId> none(model.materials().size(), kUnknownMaterial);
     EXPECT_EQ(remapMaterials(model, none, t).intervalCount(), 0u);
-    EXPECT_NE(messageOf([&] { remapMaterials(model, std::vector<MaterialId>{0}, t); })
-                  .find("give one new id per material id"), std::string::npos);
+    EXPECT_NE(messageOf([&] {
+                  remapMaterials(model, std::vector<MaterialId>{0}, t);
+              }).find("give one new id per material id"),
+              std::string::npos);
     remap[1] = 9;
     EXPECT_NE(messageOf([&] { remapMaterials(model, remap, t); }).find("maps to id 9"),
               std::string::npos);
@@ -253,8 +261,8 @@ TEST(CongruenceTest, rebaseKeepsEveryWorldHeightAboveTheNewBase) {
     const auto model = layered(4, 3, 5);
     const auto& g = model.grid();
     const double z0 = model.zBase();
-    for (double newBase : {z0 - 7.25, z0 - 0.5, z0, z0 + 1e-7, z0 + 0.5, z0 + 3.75, z0 + 14.9,
-                           z0 + 100}) {
+    for (double newBase :
+         {z0 - 7.25, z0 - 0.5, z0, z0 + 1e-7, z0 + 0.5, z0 + 3.75, z0 + 14.9, z0 + 100}) {
         auto r = rebase(model, newBase);
         EXPECT_EQ(r.zBase(), newBase);
         EXPECT_TRUE(r.isCanonical());
@@ -294,7 +302,8 @@ TEST(CongruenceTest, rebaseHandlesHairThinAndThousandsOfIntervals) {
     auto t = threeMaterials();
     Stack thin = {{1, 1.0f}, {2, 1.0000001f}, {3, 2.0f}};
     Stack many;
-    for (int k = 1; k <= 5000; ++k) many.push_back({MaterialId(1 + k % 3), float(k) * 0.01f});
+    for (int k = 1; k <= 5000; ++k)
+        many.push_back({MaterialId(1 + k % 3), float(k) * 0.01f});
     Stack unknownFirst = {{0, 1.0f}, {1, 2.0f}};
     auto m = fromStacks(grid(4, 1), 0.0, t, {thin, many, {}, unknownFirst});
     auto low = rebase(m, -2.0);
@@ -310,8 +319,8 @@ TEST(CongruenceTest, rebaseHandlesHairThinAndThousandsOfIntervals) {
     EXPECT_EQ(high.stack(std::uint64_t(0)).material[1], 2);
     EXPECT_GT(high.stack(std::uint64_t(0)).top[1], high.stack(std::uint64_t(0)).top[0]);
     EXPECT_EQ(low.stack(std::uint64_t(1)).size(), 5001u);
-    EXPECT_EQ(low.stack(std::uint64_t(2)).size(), 0u);   // empty stays empty
-    EXPECT_EQ(low.stack(std::uint64_t(3)).size(), 2u);   // the unknown extends down
+    EXPECT_EQ(low.stack(std::uint64_t(2)).size(), 0u); // empty stays empty
+    EXPECT_EQ(low.stack(std::uint64_t(3)).size(), 2u); // the unknown extends down
     EXPECT_FLOAT_EQ(low.stack(std::uint64_t(3)).top[0], 3.0f);
     // Cut exactly at a top: nothing of zero thickness remains.
     auto cut = rebase(m, 1.0);

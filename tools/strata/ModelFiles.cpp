@@ -9,7 +9,8 @@ StackGrid loadStacks(const std::filesystem::path& path, FileFormat format,
     read.voxel = options.voxel;
     read.threads = options.threads;
     read.progress = options.progress;
-    for (const auto& l : options.legends) read.legendCsvs.emplace_back(l);
+    for (const auto& l : options.legends)
+        read.legendCsvs.emplace_back(l);
     return io::readModel(path, read);
 }
 

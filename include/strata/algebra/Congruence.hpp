@@ -26,7 +26,8 @@ struct GridDifference {
     bool cellSize = false; ///< dx or dy differ by more than the tolerance
     bool counts = false;   ///< nx or ny differ
     bool srs = false;      ///< both SRSs given and not the same CRS
-    std::vector<std::string> details; ///< one phrase per difference, e.g. "cell size 10 x 10 against 20 x 20"
+    std::vector<std::string>
+        details; ///< one phrase per difference, e.g. "cell size 10 x 10 against 20 x 20"
     /// True if the grids are congruent.
     bool congruent() const { return !origin && !cellSize && !counts && !srs; }
 };
@@ -61,8 +62,8 @@ StackGrid align(const StackGrid& grid, const StackGrid& target);
 
 /// Two material tables merged: `a`'s ids unchanged, `b`'s materials mapped onto them.
 struct MaterialMerge {
-    MaterialTable table;            ///< `a`'s materials, then those of `b` not in `a`
-    std::vector<MaterialId> remap;  ///< merged id of each id of `b` (remap[0] = 0)
+    MaterialTable table;           ///< `a`'s materials, then those of `b` not in `a`
+    std::vector<MaterialId> remap; ///< merged id of each id of `b` (remap[0] = 0)
 };
 
 /// Merge `b`'s table into `a`'s: a material of `b` is the one of `a` (or one appended before

@@ -39,9 +39,9 @@ struct ModelFormatInfo {
     const char* name;                    ///< as --format spells it, e.g. "stacks"
     std::vector<std::string> extensions; ///< lower-case file extensions with the dot, e.g. ".nc"
     const char* description;             ///< one line for --help
-    bool canRead;                        ///< a model can be read from it (by readModel or the caller)
-    bool canWrite;                       ///< writeModel writes it
-    bool readByCaller;                   ///< readable, but needs the model layer (boreholes)
+    bool canRead;      ///< a model can be read from it (by readModel or the caller)
+    bool canWrite;     ///< writeModel writes it
+    bool readByCaller; ///< readable, but needs the model layer (boreholes)
 };
 
 /// Every format, in the order --help lists them.
@@ -73,11 +73,11 @@ ModelFormat detectWriteFormat(const std::filesystem::path& path,
 
 /// How readModel reads a file.
 struct ModelReadOptions {
-    std::optional<ModelFormat> format;              ///< default: detectReadFormat(path)
-    VoxelNetcdfReadOptions voxel;                   ///< voxel NetCDF: variable, coordinates, legend
-    std::vector<std::filesystem::path> legendCsvs;  ///< layer model: unit legend CSVs
-    unsigned threads = 0;                           ///< voxel encoding threads, 0 = all cores
-    ProgressFn progress;                            ///< progress callback
+    std::optional<ModelFormat> format;             ///< default: detectReadFormat(path)
+    VoxelNetcdfReadOptions voxel;                  ///< voxel NetCDF: variable, coordinates, legend
+    std::vector<std::filesystem::path> legendCsvs; ///< layer model: unit legend CSVs
+    unsigned threads = 0;                          ///< voxel encoding threads, 0 = all cores
+    ProgressFn progress;                           ///< progress callback
 };
 
 /// Read a model file of any readable format as stacks (validated). Throws UnsupportedError
@@ -87,15 +87,15 @@ StackGrid readModel(const std::filesystem::path& path, const ModelReadOptions& o
 
 /// How writeModel writes a file.
 struct ModelWriteOptions {
-    std::optional<ModelFormat> format;          ///< default: detectWriteFormat(path)
-    int deflateLevel = 4;                       ///< NetCDF zlib level 0-9, 0 = uncompressed
-    std::string voxelVariable = "lithok";       ///< voxel NetCDF: name of the label variable
-    std::optional<double> dzM;                  ///< voxel outputs: voxel height, metres, when
-                                                ///< the grid does not come from voxels
+    std::optional<ModelFormat> format;              ///< default: detectWriteFormat(path)
+    int deflateLevel = 4;                           ///< NetCDF zlib level 0-9, 0 = uncompressed
+    std::string voxelVariable = "lithok";           ///< voxel NetCDF: name of the label variable
+    std::optional<double> dzM;                      ///< voxel outputs: voxel height, metres, when
+                                                    ///< the grid does not come from voxels
     GmlEncoding gmlEncoding = GmlEncoding::Compact; ///< GML: standard or compact
-    std::uint32_t gmlTileSize = 64;             ///< compact GML: cells per tile side, 1-4096
-    bool gmlKeepAllMaterials = false;           ///< GML: every material, not only those used
-    ProgressFn progress;                        ///< progress callback
+    std::uint32_t gmlTileSize = 64;                 ///< compact GML: cells per tile side, 1-4096
+    bool gmlKeepAllMaterials = false;               ///< GML: every material, not only those used
+    ProgressFn progress;                            ///< progress callback
 };
 
 /// Write a grid as stack NetCDF, voxel NetCDF, raw voxels, SBRT-GML or VTU, atomically (a

@@ -1,8 +1,8 @@
 // The format table: names, detection by extension and content, and every writable format
 // read back through readModel to the same stacks (or voxels) as were written.
 
-#include "strata/core/VoxelConversion.hpp"
 #include "strata/io/ModelFormats.hpp"
+#include "strata/core/VoxelConversion.hpp"
 #include "strata/io/netcdf/StackNetcdf.hpp"
 #include "strata/util/Error.hpp"
 #include "support/SyntheticModel.hpp"
@@ -44,22 +44,23 @@ TEST(ModelFormatsTest, namesAreUniqueAndParseBack) {
         EXPECT_FALSE(f.extensions.empty()) << f.name;
         EXPECT_TRUE(f.canRead || f.canWrite) << f.name;
     }
-    EXPECT_EQ(modelFormatNames(),
-              (std::vector<std::string>{"stacks", "voxels", "raw", "vtu", "gml", "boreholes",
-                                        "layers"}));
+    EXPECT_EQ(modelFormatNames(), (std::vector<std::string>{"stacks", "voxels", "raw", "vtu", "gml",
+                                                            "boreholes", "layers"}));
     try {
         parseModelFormat("tiff");
         FAIL() << "no throw";
     } catch (const ValueError& e) {
-        EXPECT_STREQ(e.what(),
-                     "--format 'tiff' is not one of stacks, voxels, raw, vtu, gml, boreholes, layers");
+        EXPECT_STREQ(
+            e.what(),
+            "--format 'tiff' is not one of stacks, voxels, raw, vtu, gml, boreholes, layers");
     }
 }
 
 TEST(ModelFormatsTest, helpListsEveryFormatOnItsOwnLine) {
     auto help = modelFormatsHelp();
     EXPECT_EQ(std::count(help.begin(), help.end(), '\n'), std::ptrdiff_t(modelFormats().size()));
-    for (const auto& f : modelFormats()) EXPECT_NE(help.find(std::string("  ") + f.name), std::string::npos);
+    for (const auto& f : modelFormats())
+        EXPECT_NE(help.find(std::string("  ") + f.name), std::string::npos);
 }
 
 TEST(ModelFormatsTest, outputFormatFollowsExtensionAndInput) {
@@ -77,8 +78,10 @@ TEST(ModelFormatsTest, outputFormatFollowsExtensionAndInput) {
         detectWriteFormat("model.tif");
         FAIL() << "no throw";
     } catch (const UnsupportedError& e) {
-        EXPECT_NE(std::string(e.what()).find("model.tif: cannot tell the format from the extension '.tif'"),
-                  std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(
+                      "model.tif: cannot tell the format from the extension '.tif'"),
+                  std::string::npos)
+            << e.what();
     }
 }
 
@@ -105,16 +108,19 @@ TEST(ModelFormatsTest, everyWritableFormatReadsBackTheSameModel) {
     const auto g = smallModel();
     const auto voxels = toVoxels(g, defaultVoxelSpec(g));
     for (const auto& f : modelFormats()) {
-        if (!f.canWrite) continue;
+        if (!f.canWrite)
+            continue;
         const auto path = dir / (std::string("model") + f.extensions.front());
         writeModel(g, path, writeAs(f.format));
         ASSERT_TRUE(std::filesystem::exists(path)) << f.name;
-        if (!f.canRead) continue;
+        if (!f.canRead)
+            continue;
         auto r = readModel(path, readAs(f.format));
         EXPECT_EQ(r.grid(), g.grid()) << f.name;
         if (f.format == ModelFormat::StackNetcdf || f.format == ModelFormat::Gml) {
             EXPECT_EQ(r.offsets(), g.offsets()) << f.name;
-            EXPECT_TRUE(std::equal(r.tops().begin(), r.tops().end(), g.tops().begin(), g.tops().end()))
+            EXPECT_TRUE(
+                std::equal(r.tops().begin(), r.tops().end(), g.tops().begin(), g.tops().end()))
                 << f.name;
         }
         // Every format: the same material names at every voxel centre.
