@@ -71,3 +71,14 @@ TEST(CliGmlTest, invalidDocumentsFailValidation) {
     EXPECT_NE(c.err.find("cut.gml:"), std::string::npos) << c.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "x.nc"));
 }
+
+TEST(CliGmlTest, validateRefusesAFileOfAnotherFormatSayingHowToConvertIt) {
+    TempDir dir("cli_gml_other");
+    makeModel(dir);
+    auto v = strataCli("validate " + q(dir / "stacks.nc"));
+    EXPECT_EQ(v.exitCode, 1);
+    EXPECT_NE(v.err.find("stacks.nc: validate checks GML documents, not '.nc' files (formats "
+                         "stacks, voxels, layers); convert it to .gml first"),
+              std::string::npos)
+        << v.err;
+}

@@ -3,7 +3,12 @@
 
 #include "Command.hpp"
 
+#include "strata/io/ModelFormats.hpp"
 #include "strata/io/gml/GmlValidation.hpp"
+#include "strata/util/Error.hpp"
+
+#include <algorithm>
+#include <cctype>
 
 #include <ostream>
 
@@ -15,6 +20,23 @@ struct ValidateArgs {
     std::string ogcSchemas, schemaDir;
     bool quiet = false;
 };
+
+// Refuse a file whose extension names only other formats of the table (a .nc, .json, .vtu,
+// ...): schema validation of it would only report that it is not XML.
+void requireGmlExtension(const std::string& file) {
+    auto e = std::filesystem::path(file).extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::string names;
+    for (const auto& f : io::modelFormats()) {
+        if (std::find(f.extensions.begin(), f.extensions.end(), e) == f.extensions.end()) continue;
+        if (f.format == io::ModelFormat::Gml) return;
+        names += (names.empty() ? "" : ", ") + std::string(f.name);
+    }
+    if (!names.empty())
+        throw UnsupportedError(file + ": validate checks GML documents, not '" + e +
+                               "' files (formats " + names + "); convert it to .gml first "
+                               "('strata convert " + file + " model.gml')");
+}
 } // namespace
 
 Runner declareValidate(CLI::App& app) {
@@ -31,6 +53,7 @@ Runner declareValidate(CLI::App& app) {
         ->check(CLI::ExistingDirectory);
     app.add_flag("-q,--quiet", a->quiet, "print only the verdict");
     return [a](const Streams& s) {
+        requireGmlExtension(a->input);
         auto schemas = io::findGmlSchemas({a->ogcSchemas, a->schemaDir});
         auto v = io::validateGml(a->input, schemas);
         if (!a->quiet)
