@@ -228,8 +228,8 @@ TEST(OverlayTest, badInputsSayWhatIsWrong) {
         FAIL();
     } catch (const ValueError& e) {
         const std::string m = e.what();
-        EXPECT_NE(m.find("input 2"), std::string::npos) << m;
-        EXPECT_NE(m.find("nx is 4"), std::string::npos) << m;
+        EXPECT_NE(m.find("a and b are not on the same grid"), std::string::npos) << m;
+        EXPECT_NE(m.find("3 x 2 cells against 4 x 2. align(b, a)"), std::string::npos) << m;
     }
     EXPECT_THROW(overlay(std::vector<const StackGrid*>{}, a.materials(), keep), ValueError);
     std::vector<const StackGrid*> one{&a};

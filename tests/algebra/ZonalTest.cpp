@@ -347,7 +347,7 @@ TEST(ZonalTest, badRequestsAreRefusedWithClearErrors) {
         }
     };
     auto narrower = stacksOf(gridOf(1, 2), 0.0, units, {{}, {}});
-    expectError([&] { zonalPercentage(model, 1, narrower); }, "is not the model's grid");
+    expectError([&] { zonalPercentage(model, 1, narrower); }, "model and zones are not on the same grid");
     auto shifted = stacksOf(gridOf(2, 2, 1.0, 1.0, 0.5), 0.0, units, {{}, {}, {}, {}});
     expectError([&] { zonalPercentage(model, 1, shifted); }, "resample");
     auto other = gridOf(2, 2);
