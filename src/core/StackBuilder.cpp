@@ -1,11 +1,14 @@
 #include "strata/core/StackBuilder.hpp"
 
+#include "StackAssembly.hpp"
+
 #include "strata/util/Error.hpp"
 #include "strata/util/Text.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <string>
 
@@ -17,6 +20,7 @@ StackSink::StackSink(std::size_t propertyCount, const Grid2D* grid)
 void StackSink::beginStack(std::uint64_t cell) {
     m_cell = cell;
     m_stackStart = m_material.size();
+    m_pushed = 0;
     m_lastTop = 0.0f;
     m_counts.push_back(0);
     m_flags.push_back(0);
@@ -38,12 +42,13 @@ void StackSink::throwBadTop(float top) const {
         auto ij = m_grid->cellIndex(m_cell);
         where = "cell (" + std::to_string(ij.i) + ", " + std::to_string(ij.j) + ")";
     }
-    throw ValueError(where + ", interval " + std::to_string(currentSize()) + ": top " +
-                     shortestDecimal(top) + " m is " +
-                     (top != top ? std::string("not a number")
-                                 : "below the interval under it (" + shortestDecimal(m_lastTop) +
-                                       " m)") +
-                     "; tops must be numbers that do not decrease");
+    // The same words as canonicalize() and validate(), so a user sees one message per problem.
+    const std::string what =
+        std::isfinite(top) ? "is below the interval under it (" + shortestDecimal(m_lastTop) +
+                                 " m); tops must not decrease"
+                           : "is not finite; tops must be finite numbers";
+    throw ValueError(where + ", interval " + std::to_string(m_pushed - 1) + ": top " +
+                     shortestDecimal(top) + " m " + what);
 }
 
 /// Reads a sink's arrays for assembly (the sink keeps them private from producers).
@@ -118,11 +123,7 @@ StackGrid buildStackGrid(const StackBuildSpec& spec, const StackProducer& produc
         const auto& mats = StackSinkAccess::material(sink);
         const auto base = start[std::size_t(p)];
         const auto firstCell = std::uint64_t(p) * per;
-        std::uint64_t pos = base;
-        for (std::size_t c = 0; c < counts.size(); ++c) {
-            offsets.set(firstCell + c, pos);
-            pos += counts[c];
-        }
+        detail::writeOffsets<std::uint32_t>(offsets, firstCell, counts, base);
         for (std::size_t k = 0; k < mats.size(); ++k)
             if (mats[k] >= nmat) badMaterial[std::size_t(p)] = 1;
         std::copy(mats.begin(), mats.end(), material.begin() + std::ptrdiff_t(base));

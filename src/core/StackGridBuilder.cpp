@@ -1,5 +1,7 @@
 #include "strata/core/StackGridBuilder.hpp"
 
+#include "StackAssembly.hpp"
+
 #include "strata/util/Error.hpp"
 
 #include <string>
@@ -30,13 +32,10 @@ StackGrid StackGridBuilder::finish(std::uint64_t narrowLimit) {
     if (m_counts.size() != m_grid.cellCount())
         throw ValueError("only " + std::to_string(m_counts.size()) + " of " +
                          std::to_string(m_grid.cellCount()) + " stacks were given");
+    // Verbatim, unlike buildStackGrid: readers must keep a file's stacks as written.
     OffsetArray offsets(m_counts.size() + 1, offsetWidthFor(m_material.size(), narrowLimit));
-    std::uint64_t sum = 0;
-    for (std::size_t c = 0; c < m_counts.size(); ++c) {
-        offsets.set(c, sum);
-        sum += m_counts[c];
-    }
-    offsets.set(m_counts.size(), sum);
+    offsets.set(m_counts.size(),
+                detail::writeOffsets<std::uint64_t>(offsets, 0, m_counts, 0));
     StackGrid g(std::move(m_grid), m_zBase, std::move(m_materials), std::move(offsets),
                 std::move(m_material), std::move(m_top));
     g.validate();

@@ -1,3 +1,9 @@
 strata_add_gtest(core_tests
-  SOURCES Grid2DTest.cpp StackGridTest.cpp VoxelConversionTest.cpp ExtremeCasesTest.cpp
+  SOURCES
+    Grid2DTest.cpp
+    StackGridTest.cpp
+    StackBuilderTest.cpp
+    CanonicalizeTest.cpp
+    VoxelConversionTest.cpp
+    ExtremeCasesTest.cpp
   LIBS strata::core)

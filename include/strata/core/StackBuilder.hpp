@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -47,11 +48,13 @@ class StackSink {
     /// Finish the current stack: drops its unknown intervals at the top.
     void endStack();
     /// Append interval <material, top>: it spans from the previous top (0 for the first) to
-    /// `top`, metres above z_base; `properties` holds one value per property column (may be
-    /// empty when there are none). Throws ValueError naming the cell for a NaN top or a top
-    /// below the previous one.
+    /// `top`, metres above z_base; `properties` holds one value per property column (missing
+    /// values are 0; empty when there are none). Throws ValueError naming the cell (i, j) and
+    /// the interval (pushes so far in this stack) for a top that is not finite or is below the
+    /// previous one.
     void push(MaterialId material, float top, std::span<const float> properties = {}) {
-        if (!(top >= m_lastTop)) throwBadTop(top);
+        ++m_pushed;
+        if (!(top >= m_lastTop && top <= std::numeric_limits<float>::max())) throwBadTop(top);
         if (top == m_lastTop) return; // zero thickness: the interval holds no volume
         m_lastTop = top;
         if (m_material.size() > m_stackStart && m_material.back() == material &&
@@ -88,6 +91,7 @@ class StackSink {
     const Grid2D* m_grid;
     std::uint64_t m_cell = 0;
     std::size_t m_stackStart = 0;
+    std::size_t m_pushed = 0; // pushes to the current stack, to name an interval in errors
     float m_lastTop = 0.0f;
     std::vector<std::uint32_t> m_counts;
     std::vector<std::uint8_t> m_flags;
@@ -101,8 +105,11 @@ class StackSink {
 using StackProducer = std::function<void(std::uint64_t cell, StackSink& sink)>;
 
 /// Build a grid by running `producer` for every cell, in parallel over chunks of cells. The
-/// result is canonical, identical for any thread count, and validated against the material
-/// table. An exception thrown by a producer is rethrown (the one of the lowest chunk).
+/// result is canonical, identical for any thread count, and its material ids are checked
+/// against the table (ValueError naming the cell). An exception thrown by a producer is
+/// rethrown (the one of the lowest cell). With spec.cellsPerChunk = n > 0 the chunks are
+/// exactly [p n, (p + 1) n), and the cells of one chunk are produced in increasing order by
+/// one thread, so a producer may keep per-chunk state indexed by cell / n.
 StackGrid buildStackGrid(const StackBuildSpec& spec, const StackProducer& producer);
 
 } // namespace strata
