@@ -2,7 +2,7 @@
 
 #include "LayerData.hpp"
 
-#include "strata/core/StackGridBuilder.hpp"
+#include "strata/core/StackBuilder.hpp"
 #include "strata/util/Error.hpp"
 #include "strata/util/Text.hpp"
 
@@ -17,25 +17,17 @@ namespace {
 using detail::PreparedData;
 using detail::PreparedHole;
 
-// Appends intervals bottom-up in canonical form: zero-thickness (after float rounding)
-// intervals vanish and equal neighbours merge, so no canonicalize pass is needed.
+// Appends intervals bottom-up into the builder's sink, which keeps them canonical. A top at
+// or below the one under it (after float rounding) is skipped, not an error: clipped horizons
+// and hole logs that overlap the model below meet there.
 struct StackOut {
     double zBase = 0.0;
-    std::vector<MaterialId> material;
-    std::vector<float> top;
+    StackSink& sink;
 
     void push(MaterialId id, double topElevationM) {
         auto t = static_cast<float>(topElevationM - zBase);
-        if (!(t > (top.empty() ? 0.0f : top.back())))
-            return;
-        if (!material.empty() && material.back() == id)
-            top.back() = t;
-        else
-            material.push_back(id), top.push_back(t);
-    }
-    void finish() { // unknown above the last top is implied: drop trailing unknown intervals
-        while (!material.empty() && material.back() == kUnknownMaterial)
-            material.pop_back(), top.pop_back();
+        if (t > sink.currentTop())
+            sink.push(id, t);
     }
 };
 
@@ -76,11 +68,10 @@ struct Cake {
     }
 
     // A borehole's cell: the model below its last interval, its log (gaps unknown) above.
-    StackOut holeStack(const PreparedHole& p, double x, double y) const {
+    void holeStack(const PreparedHole& p, double x, double y, StackOut& out) const {
         const auto& h = *p.hole;
         std::vector<double> e;
         horizons(x, y, NAN, &p, e);
-        StackOut out{data->zBase, {}, {}};
         double current = h.collarZ - p.totalDepthM;
         cakeStack(e, current, out);
         std::vector<const field::LogInterval*> ivs;
@@ -97,8 +88,6 @@ struct Cake {
             out.push(m, h.collarZ - iv.topDepthM);
             current = h.collarZ - iv.topDepthM;
         }
-        out.finish();
-        return out;
     }
 };
 
@@ -215,48 +204,27 @@ LayerCakeResult buildLayerCake(const field::BoreholeSet& set, const LayerCakeOpt
         if (d.holes[k].cell)
             holeOf[*d.holes[k].cell] = std::int64_t(k);
 
-    auto K = d.cakeUnits;
-    std::vector<MaterialId> slotMaterial(ncells * K);
-    std::vector<float> slotTop(ncells * K);
-    std::vector<std::uint32_t> slotCount(ncells);
+    StackBuildSpec spec;
+    spec.grid = g;
+    spec.zBase = d.zBase;
+    spec.materials = d.materials;
+    spec.cellFlags = true;
     // Small grids run serially: on a loaded machine waking threads costs milliseconds.
-#pragma omp parallel if (ncells * K >= 16384)
-    {
-        std::vector<double> e;
-        StackOut out{d.zBase, {}, {}};
-#pragma omp for schedule(dynamic, 256)
-        for (std::int64_t c = 0; c < std::int64_t(ncells); ++c) {
-            if (holeOf[std::size_t(c)] >= 0)
-                continue;
-            auto ij = g.cellIndex(std::uint64_t(c));
-            cake.horizons((ij.i + 0.5) * g.dx, (ij.j + 0.5) * g.dy, surface[std::size_t(c)],
-                          nullptr, e);
-            out.material.clear(), out.top.clear();
-            cake.cakeStack(e, INFINITY, out);
-            out.finish();
-            auto base = std::size_t(c) * K;
-            std::copy(out.material.begin(), out.material.end(),
-                      slotMaterial.begin() + std::ptrdiff_t(base));
-            std::copy(out.top.begin(), out.top.end(), slotTop.begin() + std::ptrdiff_t(base));
-            slotCount[std::size_t(c)] = std::uint32_t(out.material.size());
-        }
-    }
-    StackGridBuilder builder(g, d.zBase, d.materials);
-    std::vector<std::uint8_t> flags(ncells, 0);
-    for (std::uint64_t c = 0; c < ncells; ++c) {
+    if (ncells * d.cakeUnits < 16384)
+        spec.threads = 1;
+    result.grid = buildStackGrid(spec, [&](std::uint64_t c, StackSink& sink) {
+        thread_local std::vector<double> e;
+        StackOut out{d.zBase, sink};
+        auto ij = g.cellIndex(c);
+        const double x = (ij.i + 0.5) * g.dx, y = (ij.j + 0.5) * g.dy;
         if (holeOf[c] >= 0) {
-            auto ij = g.cellIndex(c);
-            auto s = cake.holeStack(d.holes[std::size_t(holeOf[c])], (ij.i + 0.5) * g.dx,
-                                    (ij.j + 0.5) * g.dy);
-            builder.appendStack(s.material, s.top);
-            flags[c] = kCellFlagBorehole;
-            continue;
+            cake.holeStack(d.holes[std::size_t(holeOf[c])], x, y, out);
+            sink.setFlags(kCellFlagBorehole);
+            return;
         }
-        builder.appendStack({slotMaterial.data() + c * K, slotCount[c]},
-                            {slotTop.data() + c * K, slotCount[c]});
-    }
-    result.grid = builder.finish();
-    result.grid.setCellFlags(std::move(flags));
+        cake.horizons(x, y, surface[c], nullptr, e);
+        cake.cakeStack(e, INFINITY, out);
+    });
     result.column = d.column;
     result.warnings = std::move(d.warnings);
     for (const auto& p : d.holes)

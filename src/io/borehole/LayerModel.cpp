@@ -6,7 +6,7 @@
 #include "io/borehole/LayerModelGrid.hpp"
 #include "io/borehole/TextTable.hpp"
 
-#include "strata/core/StackGridBuilder.hpp"
+#include "strata/core/StackBuilder.hpp"
 #include "strata/io/borehole/UnitLegend.hpp"
 #include "strata/util/Error.hpp"
 
@@ -238,29 +238,29 @@ StackGrid readLayerModel(const std::filesystem::path& path, const LayerModelRead
         idOf[k] = materials.add(std::move(m));
     }
 
-    StackGridBuilder builder(grid, zBase, materials);
-    std::vector<std::vector<float>> props(d.properties.size());
-    std::vector<MaterialId> ids;
-    for (std::uint64_t c = 0; c < grid.cellCount(); ++c) {
-        const auto b = cells.offsets[c], e = cells.offsets[c + 1];
+    StackBuildSpec spec;
+    spec.grid = grid;
+    spec.zBase = zBase;
+    spec.materials = std::move(materials);
+    for (std::size_t p = 0; p < d.properties.size(); ++p)
+        spec.properties.push_back({d.properties[p].name, d.propertyUnits[p]});
+    // The cells are canonical already (one material per layer, unknowns merged), so the
+    // builder's merging leaves them as they are; it assembles them with their properties.
+    return buildStackGrid(spec, [&](std::uint64_t c, StackSink& sink) {
+        thread_local std::vector<float> values;
+        values.resize(d.properties.size());
         const auto ij = grid.cellIndex(c);
-        ids.clear();
-        for (auto k = b; k < e; ++k) {
+        for (auto k = cells.offsets[c]; k < cells.offsets[c + 1]; ++k) {
             const int layer = cells.layer[k];
-            ids.push_back(layer == kUnknownLayer ? kUnknownMaterial : idOf[std::size_t(layer)]);
-            for (std::size_t p = 0; p < props.size(); ++p)
-                props[p].push_back(
-                    layer == kUnknownLayer
-                        ? std::nanf("")
-                        : float(d.properties[p].at(std::size_t(layer), d.axes.fileX(ij.i),
-                                                   d.axes.fileY(ij.j))));
+            for (std::size_t p = 0; p < values.size(); ++p)
+                values[p] = layer == kUnknownLayer
+                                ? std::nanf("")
+                                : float(d.properties[p].at(std::size_t(layer), d.axes.fileX(ij.i),
+                                                           d.axes.fileY(ij.j)));
+            sink.push(layer == kUnknownLayer ? kUnknownMaterial : idOf[std::size_t(layer)],
+                      cells.top[k], values);
         }
-        builder.appendStack(ids, std::span<const float>(cells.top.data() + b, e - b));
-    }
-    StackGrid out = builder.finish();
-    for (std::size_t p = 0; p < props.size(); ++p)
-        out.addProperty({d.properties[p].name, d.propertyUnits[p], std::move(props[p])});
-    return out;
+    });
 }
 
 bool isLayerModelNetcdf(const std::filesystem::path& path) {
