@@ -7,6 +7,11 @@ target_link_libraries(strata_bench_support PUBLIC strata::core strata_test_suppo
 add_executable(bench_build BuildBench.cpp)
 target_link_libraries(bench_build PRIVATE strata_bench_support benchmark::benchmark)
 
+# The parallel stack builder: canonicalize and voxels -> stacks on dataset B at 1 and 2 threads.
+add_executable(bench_stack_builder StackBuilderBench.cpp)
+target_link_libraries(bench_stack_builder PRIVATE strata_bench_support benchmark::benchmark
+  OpenMP::OpenMP_CXX)
+
 add_executable(bench_sample SampleBench.cpp)
 target_link_libraries(bench_sample PRIVATE strata_bench_support benchmark::benchmark)
 

@@ -20,7 +20,6 @@ StackSink::StackSink(std::size_t propertyCount, const Grid2D* grid)
 void StackSink::beginStack(std::uint64_t cell) {
     m_cell = cell;
     m_stackStart = m_material.size();
-    m_pushed = 0;
     m_lastTop = 0.0f;
     m_counts.push_back(0);
     m_flags.push_back(0);
@@ -48,13 +47,14 @@ void StackSink::throwBadTop(float top) const {
         auto ij = m_grid->cellIndex(m_cell);
         where = "cell (" + std::to_string(ij.i) + ", " + std::to_string(ij.j) + ")";
     }
-    // The same words as canonicalize() and validate(), so a user sees one message per problem.
+    // No push counter names the producer's interval: it would cost a store on every push. The
+    // position in the built (canonical) stack is what the sink knows.
     const std::string what =
-        std::isfinite(top) ? "is below the interval under it (" + shortestDecimal(m_lastTop) +
+        std::isfinite(top) ? "is below the top under it (" + shortestDecimal(m_lastTop) +
                                  " m); tops must not decrease"
                            : "is not finite; tops must be finite numbers";
-    throw ValueError(where + ", interval " + std::to_string(m_pushed - 1) + ": top " +
-                     shortestDecimal(top) + " m " + what);
+    throw ValueError(where + ", above the " + std::to_string(currentSize()) +
+                     " interval(s) built so far: top " + shortestDecimal(top) + " m " + what);
 }
 
 /// Reads a sink's arrays for assembly (the sink keeps them private from producers).

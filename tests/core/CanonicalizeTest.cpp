@@ -195,6 +195,6 @@ TEST(CanonicalizeTest, nanTopIsRefused) {
     off.set(1, 2);
     StackGrid raw({0, 0, 1, 1, 1, 1, ""}, 0.0, materials(2), off, {1, 2}, {1.0f, std::nanf("")});
     auto msg = messageOf([&] { canonicalize(raw); });
-    EXPECT_NE(msg.find("cell (0, 0), interval 1: top"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("cell (0, 0), above the 1 interval(s) built so far: top"), std::string::npos) << msg;
     EXPECT_NE(msg.find("not finite"), std::string::npos) << msg;
 }

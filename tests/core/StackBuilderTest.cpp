@@ -230,7 +230,7 @@ TEST(StackBuilderTest, nanTopNamesTheCell) {
             if (c == 6) sink.push(2, std::nanf(""));
         });
     });
-    EXPECT_NE(msg.find("cell (2, 1), interval 1"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("cell (2, 1), above the 1 interval(s) built so far"), std::string::npos) << msg;
     EXPECT_NE(msg.find("not finite"), std::string::npos) << msg;
 }
 
@@ -241,20 +241,21 @@ TEST(StackBuilderTest, infiniteTopIsRefused) {
             if (c == 3) sink.push(1, std::numeric_limits<float>::infinity());
         });
     });
-    EXPECT_NE(msg.find("cell (1, 1), interval 0"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("cell (1, 1), above the 0 interval(s) built so far"), std::string::npos) << msg;
     EXPECT_NE(msg.find("not finite"), std::string::npos) << msg;
 }
 
-TEST(StackBuilderTest, decreasingTopNamesTheCellAndThePush) {
+TEST(StackBuilderTest, decreasingTopNamesTheCellAndThePosition) {
     auto spec = specOf(3, 3);
     auto msg = messageOf([&] {
         buildStackGrid(spec, [](std::uint64_t c, StackSink& sink) {
             sink.push(1, 2.0f);
-            sink.push(1, 3.0f); // merged, but still the push numbered 1
+            sink.push(1, 3.0f); // merged: the built stack has one interval
             if (c == 5) sink.push(2, 2.5f);
         });
     });
-    EXPECT_NE(msg.find("cell (2, 1), interval 2: top 2.5 m is below the interval under it (3 m)"),
+    EXPECT_NE(msg.find("cell (2, 1), above the 1 interval(s) built so far: top 2.5 m is below the "
+                       "top under it (3 m)"),
               std::string::npos)
         << msg;
 }

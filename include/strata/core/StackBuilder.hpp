@@ -50,10 +50,9 @@ class StackSink {
     /// Append interval <material, top>: it spans from the previous top (0 for the first) to
     /// `top`, metres above z_base; `properties` holds one value per property column (missing
     /// values are 0; empty when there are none). Throws ValueError naming the cell (i, j) and
-    /// the interval (pushes so far in this stack) for a top that is not finite or is below the
-    /// previous one.
+    /// the position in the built stack for a top that is not finite or is below the previous
+    /// one.
     void push(MaterialId material, float top, std::span<const float> properties = {}) {
-        ++m_pushed;
         if (!(top >= m_lastTop && top <= std::numeric_limits<float>::max())) throwBadTop(top);
         if (top == m_lastTop) return; // zero thickness: the interval holds no volume
         m_lastTop = top;
@@ -93,7 +92,6 @@ class StackSink {
     const Grid2D* m_grid;
     std::uint64_t m_cell = 0;
     std::size_t m_stackStart = 0;
-    std::size_t m_pushed = 0; // pushes to the current stack, to name an interval in errors
     float m_lastTop = 0.0f;
     std::vector<std::uint32_t> m_counts;
     std::vector<std::uint8_t> m_flags;
