@@ -47,8 +47,7 @@ class LabelSet {
     std::unordered_set<std::int32_t> m_set;
 };
 
-/// Split [0, cellCount) into at most `pieces` contiguous ranges of equal size (the last one
-/// shorter): the chunks of buildStackGrid with cellsPerChunk = the first range's size.
+/// Split [0, cellCount) into about `pieces` contiguous ranges.
 std::vector<std::pair<std::uint64_t, std::uint64_t>> splitCells(std::uint64_t cellCount,
                                                                 std::size_t pieces);
 /// Number of threads for the options (0 = all).

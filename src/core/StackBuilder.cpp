@@ -25,12 +25,6 @@ void StackSink::beginStack(std::uint64_t cell) {
     m_flags.push_back(0);
 }
 
-void StackSink::reserve(std::size_t intervals) {
-    m_material.reserve(m_material.size() + intervals);
-    m_top.reserve(m_top.size() + intervals);
-    for (auto& v : m_values) v.reserve(v.size() + intervals);
-}
-
 void StackSink::endStack() {
     // Above the last top is unknown anyway, so an unknown interval at the top says nothing.
     while (m_material.size() > m_stackStart && m_material.back() == kUnknownMaterial) {

@@ -2,8 +2,7 @@
 // contiguous cell ranges, reading the volume in place (no transposed copy).
 
 #include "EncodingDetail.hpp"
-
-#include "strata/core/StackBuilder.hpp"
+#include "StackAssembly.hpp"
 
 #include "strata/util/Error.hpp"
 
@@ -40,12 +39,9 @@ std::vector<std::int64_t> LabelSet::sorted() const {
 std::vector<std::pair<std::uint64_t, std::uint64_t>> splitCells(std::uint64_t cellCount,
                                                                 std::size_t pieces) {
     pieces = std::max<std::size_t>(1, std::min<std::uint64_t>(pieces, cellCount));
-    // Equal ranges (the last one shorter) are the chunks of buildStackGrid with cellsPerChunk
-    // = per, so assembly can read each range's runs in order.
-    const std::uint64_t per = (cellCount + pieces - 1) / pieces;
     std::vector<std::pair<std::uint64_t, std::uint64_t>> ranges;
-    for (std::uint64_t c = 0; c < cellCount; c += per)
-        ranges.emplace_back(c, std::min(cellCount, c + per));
+    for (std::size_t p = 0; p < pieces; ++p)
+        ranges.emplace_back(cellCount * p / pieces, cellCount * (p + 1) / pieces);
     return ranges;
 }
 
@@ -192,35 +188,38 @@ StackGrid assembleStacks(const VoxelGeometry& geometry, VoxelType type,
                          std::optional<std::int64_t> nodata, std::vector<ChunkRuns>& chunks,
                          const LabelSet& labels, const Legend& legend,
                          const StackBuildOptions& options) {
+    // Not buildStackGrid: runs of voxels are canonical by construction (neighbours differ in
+    // label, nodata on top is gone), and converting them straight into the final arrays is
+    // 1.5 times faster on dataset B than pushing them through sinks and copying those
+    // (bench_stack_builder, bench_build). The offsets are the builder's prefix sum.
     auto mapping = makeMapping(type, nodata, labels, legend);
-    StackBuildSpec spec;
-    spec.grid = geometry.grid;
-    spec.zBase = geometry.zBase;
-    spec.materials = std::move(mapping.table); // idOf needs only the labels
-    spec.threads = threadCount(options);
-    spec.narrowOffsetLimit = options.narrowOffsetLimit;
-    spec.cellsPerChunk = chunks.front().endCell - chunks.front().firstCell;
-    // The builder's chunk p is chunks[p] (splitCells makes equal ranges), produced in cell
-    // order by one thread: a cursor per chunk walks its runs.
-    std::vector<std::size_t> cursor(chunks.size(), 0);
+    const auto cells = geometry.grid.cellCount();
+    std::vector<std::uint64_t> chunkStart(chunks.size() + 1, 0);
+    for (std::size_t p = 0; p < chunks.size(); ++p)
+        chunkStart[p + 1] = chunkStart[p] + chunks[p].label.size();
+    const std::uint64_t total = chunkStart.back();
+    OffsetArray offsets(cells + 1, offsetWidthFor(total, options.narrowOffsetLimit));
+    std::vector<MaterialId> material(total);
+    std::vector<float> top(total);
     const double dz = geometry.dz;
-    StackGrid g = buildStackGrid(spec, [&](std::uint64_t c, StackSink& sink) {
-        const auto p = std::size_t(c / spec.cellsPerChunk);
-        auto& ch = chunks[p];
-        if (c == ch.firstCell) sink.reserve(ch.label.size());
-        // Locals: what the loop reads through references would be reloaded after every push.
-        const std::int32_t* label = ch.label.data();
-        const std::uint32_t* end = ch.end.data();
-        const double step = dz;
-        const bool hasNodata = nodata.has_value();
-        const std::int64_t nd = hasNodata ? *nodata : 0;
-        std::size_t r = cursor[p];
-        for (const auto stop = r + ch.count[c - ch.firstCell]; r < stop; ++r)
-            sink.push((hasNodata && label[r] == nd) ? kUnknownMaterial : mapping.idOf(label[r]),
-                      float(double(end[r]) * step));
-        cursor[p] = r;
-        if (c + 1 == ch.endCell) ch = ChunkRuns{}; // its runs are in the sink: free them
-    });
+    const int nchunks = int(chunks.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threadCount(options))
+    for (int p = 0; p < nchunks; ++p) {
+        auto& ch = chunks[std::size_t(p)];
+        writeOffsets<std::uint32_t>(offsets, ch.firstCell, ch.count, chunkStart[std::size_t(p)]);
+        const std::uint64_t base = chunkStart[std::size_t(p)];
+        for (std::size_t r = 0; r < ch.label.size(); ++r) {
+            auto id = (nodata && ch.label[r] == *nodata) ? kUnknownMaterial
+                                                          : mapping.idOf(ch.label[r]);
+            material[base + r] = id;
+            top[base + r] = float(double(ch.end[r]) * dz);
+        }
+        std::vector<std::int32_t>().swap(ch.label);
+        std::vector<std::uint32_t>().swap(ch.end);
+    }
+    offsets.set(cells, total);
+    StackGrid g(geometry.grid, geometry.zBase, std::move(mapping.table), std::move(offsets),
+                std::move(material), std::move(top));
     g.setVoxelSource(VoxelSource{dz, geometry.nz, type, nodata});
     return g;
 }

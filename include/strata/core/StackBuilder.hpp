@@ -66,8 +66,6 @@ class StackSink {
         for (std::size_t p = 0; p < m_values.size(); ++p)
             m_values[p].push_back(p < properties.size() ? properties[p] : 0.0f);
     }
-    /// Make room for `intervals` more intervals (a hint for producers that know their count).
-    void reserve(std::size_t intervals);
     /// Set the flag bits (CellFlag) of the current cell.
     void setFlags(std::uint8_t flags) { m_flags.back() = flags; }
     /// Number of intervals pushed so far to the current stack (after canonicalisation).
