@@ -159,7 +159,9 @@ class StackGrid {
 };
 
 /// Return the canonical form of a grid: zero-thickness intervals removed, adjacent intervals
-/// with equal material and properties merged, trailing unknown intervals dropped.
+/// with equal material and properties merged, trailing unknown intervals dropped; flags and
+/// voxel source kept. Throws ValueError naming the cell (i, j) and interval for a top below
+/// the one under it or a top that is not finite.
 StackGrid canonicalize(const StackGrid& grid);
 
 } // namespace strata
