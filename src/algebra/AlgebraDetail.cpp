@@ -52,8 +52,29 @@ StackGrid withColumn(const StackGrid& base, const PropertySpec& column, const Co
     spec.properties.push_back(column);
     const auto flags = base.cellFlags();
     spec.cellFlags = !flags.empty();
+    if (base.isCanonical()) {
+        // A new column cannot merge intervals of a canonical grid (neighbours already differ
+        // in material or another property) and cannot split them: the arrays are copied and
+        // only the column is computed, instead of rebuilding every stack.
+        const auto cells = std::int64_t(base.cellCount());
+        std::vector<float> values(base.intervalCount());
+        const auto& offsets = base.offsets();
+#pragma omp parallel for schedule(static, 4096) num_threads(threadCount(threads)) if (cells > 16384)
+        for (std::int64_t c = 0; c < cells; ++c)
+            for (auto k = offsets[std::uint64_t(c)]; k < offsets[std::uint64_t(c) + 1]; ++k)
+                values[k] = value(std::uint64_t(c), k);
+        StackGrid grid(base.grid(), base.zBase(), base.materials(), base.offsets(),
+                       {base.materialIds().begin(), base.materialIds().end()},
+                       {base.tops().begin(), base.tops().end()});
+        for (const auto* p : kept) grid.addProperty(*p);
+        grid.addProperty({column.name, column.unit, std::move(values)});
+        grid.setCellFlags({flags.begin(), flags.end()});
+        grid.setVoxelSource(base.voxelSource());
+        return grid;
+    }
     auto grid = buildStackGrid(spec, [&](std::uint64_t cell, StackSink& sink) {
-        std::vector<float> values(kept.size() + 1);
+        thread_local std::vector<float> values;
+        values.resize(kept.size() + 1);
         const std::uint64_t b = base.offsets()[cell], e = base.offsets()[cell + 1];
         for (std::uint64_t k = b; k < e; ++k) {
             for (std::size_t p = 0; p < kept.size(); ++p)

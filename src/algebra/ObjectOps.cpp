@@ -246,10 +246,10 @@ GeobodyResult label(const StackGrid& grid, const std::vector<char>& labelled,
 
 StackGrid extractMaterial(const StackGrid& grid, std::string_view material) {
     const MaterialId id = resolveMaterial(grid.materials(), material);
-    const auto materials = grid.materialIds();
-    return detail::buildRelabelled(grid, grid.materials(), allColumns(grid), [&](std::uint64_t k) {
-        return materials[k] == id ? id : kUnknownMaterial;
-    });
+    std::vector<MaterialId> lut(grid.materials().size(), kUnknownMaterial);
+    lut[id] = id;
+    return detail::buildRelabelled(grid, grid.materials(), allColumns(grid),
+                                   std::span<const MaterialId>(lut));
 }
 
 StackGrid removeMaterial(const StackGrid& grid, std::string_view material,
@@ -261,10 +261,11 @@ StackGrid removeMaterial(const StackGrid& grid, std::string_view material,
                          "of the model");
     if (options.collapse)
         return collapseOut(grid, id);
-    const auto materials = grid.materialIds();
-    return detail::buildRelabelled(grid, grid.materials(), allColumns(grid), [&](std::uint64_t k) {
-        return materials[k] == id ? kUnknownMaterial : materials[k];
-    });
+    std::vector<MaterialId> lut(grid.materials().size());
+    for (std::size_t m = 0; m < lut.size(); ++m) lut[m] = MaterialId(m);
+    lut[id] = kUnknownMaterial;
+    return detail::buildRelabelled(grid, grid.materials(), allColumns(grid),
+                                   std::span<const MaterialId>(lut));
 }
 
 GeobodyResult labelGeobodies(const StackGrid& grid, std::optional<std::string_view> material,

@@ -15,7 +15,6 @@ namespace strata::algebra {
 
 namespace {
 
-
 // One boundary of one input's stack in world metres; interval -1 is the stack's base.
 struct Boundary {
     double z;
@@ -34,6 +33,8 @@ struct Scratch {
     std::vector<std::vector<float>> values; // each input's properties over the piece
     std::vector<std::span<const float>> spans;
     std::vector<std::uint64_t> stamp; // cluster an input last joined, + 1
+    std::vector<std::int64_t> next;   // next boundary of each input in the merge
+    std::vector<StackView> stacks;    // each input's stack of the cell
 };
 
 } // namespace
@@ -61,6 +62,7 @@ StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable result
     spec.zBase = zBase;
     spec.materials = std::move(resultTable);
     spec.threads = options.threads;
+    for (auto* in : inputs) spec.intervalHint += in->intervalCount();
     const Grid2D& grid = spec.grid;
 
     return buildStackGrid(spec, [&](std::uint64_t cell, StackSink& sink) {
@@ -73,24 +75,29 @@ StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable result
         s.values.resize(n);
         s.spans.resize(n);
         s.stamp.assign(n, 0);
+        s.next.assign(n, -1);
+        s.stacks.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
             const auto& in = *inputs[i];
-            const auto st = in.stack(cell);
-            s.boundaries.push_back({in.zBase(), std::uint32_t(i), -1});
-            for (std::size_t k = 0; k < st.size(); ++k)
-                s.boundaries.push_back(
-                    {in.zBase() + double(st.top[k]), std::uint32_t(i), std::int64_t(k)});
-            s.top[i].resize(st.size());
+            s.stacks[i] = in.stack(cell);
+            s.top[i].resize(s.stacks[i].size());
             s.values[i].resize(in.properties().size());
         }
-        std::sort(s.boundaries.begin(), s.boundaries.end(),
-                  [](const Boundary& a, const Boundary& b) {
-                      if (a.z != b.z)
-                          return a.z < b.z;
-                      if (a.input != b.input)
-                          return a.input < b.input;
-                      return a.interval < b.interval;
-                  });
+        // Each input's boundaries (base, then tops) are sorted already: an n-way merge orders
+        // them by height, then input, then interval, in O(m n) instead of a sort's O(m log m).
+        for (;;) {
+            std::size_t best = n;
+            double bestZ = 0.0;
+            for (std::size_t i = 0; i < n; ++i) {
+                const auto k = s.next[i];
+                if (k >= std::int64_t(s.stacks[i].size())) continue;
+                const double z =
+                    inputs[i]->zBase() + (k < 0 ? 0.0 : double(s.stacks[i].top[std::size_t(k)]));
+                if (best == n || z < bestZ) best = i, bestZ = z;
+            }
+            if (best == n) break;
+            s.boundaries.push_back({bestZ, std::uint32_t(best), s.next[best]++});
+        }
         // Cluster boundaries within `sliver` of a cluster's lowest one, never two of one
         // input in a cluster (so no input's interval collapses); snap each to its cluster's
         // lowest. Cluster starts strictly increase, as one input has no two equal boundaries

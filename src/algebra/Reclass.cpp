@@ -37,15 +37,14 @@ StackGrid reclass(const StackGrid& grid, const std::vector<ReclassRule>& mapping
     std::vector<std::size_t> keep(grid.properties().size());
     for (std::size_t c = 0; c < keep.size(); ++c)
         keep[c] = c;
-    const auto materials = grid.materialIds();
     std::optional<detail::Fill> fill;
     if (target[kUnknownMaterial] != kUnknownMaterial) {
         const auto& voxels = grid.voxelSource();
         const float top = voxels ? float(double(voxels->nz) * voxels->dz) : grid.maxTop();
         fill = detail::Fill{target[kUnknownMaterial], top};
     }
-    return detail::buildRelabelled(
-        grid, extended, keep, [&](std::uint64_t k) { return target[materials[k]]; }, fill);
+    return detail::buildRelabelled(grid, extended, keep, std::span<const MaterialId>(target),
+                                   fill);
 }
 
 } // namespace strata::algebra

@@ -32,6 +32,14 @@ StackGrid buildRelabelled(const StackGrid& grid, const MaterialTable& extended,
                           const IntervalMaterial& materialOf,
                           std::optional<Fill> fill = std::nullopt);
 
+/// buildRelabelled where the new material depends on the old one only: `byMaterial[m]` is
+/// the id in `extended` that material m of the grid becomes (one entry per grid material).
+/// A table lookup instead of a call per interval: the operators it serves are bound by it.
+StackGrid buildRelabelled(const StackGrid& grid, const MaterialTable& extended,
+                          std::span<const std::size_t> keepColumns,
+                          std::span<const MaterialId> byMaterial,
+                          std::optional<Fill> fill = std::nullopt);
+
 /// Index of the property column called `name`; throws ValueError naming the columns (and the
 /// nearest name) if there is none. `operation` names the caller in the message.
 std::size_t propertyIndex(const StackGrid& grid, std::string_view name, std::string_view operation);

@@ -58,6 +58,13 @@ struct StackSinkAccess {
     static const std::vector<MaterialId>& material(const StackSink& s) { return s.m_material; }
     static const std::vector<float>& top(const StackSink& s) { return s.m_top; }
     static const std::vector<std::vector<float>>& values(const StackSink& s) { return s.m_values; }
+    static void reserve(StackSink& s, std::size_t stacks, std::size_t intervals) {
+        s.m_counts.reserve(stacks);
+        s.m_flags.reserve(stacks);
+        s.m_material.reserve(intervals);
+        s.m_top.reserve(intervals);
+        for (auto& v : s.m_values) v.reserve(intervals);
+    }
 };
 
 namespace {
@@ -92,6 +99,11 @@ StackGrid buildStackGrid(const StackBuildSpec& spec, const StackProducer& produc
         auto& sink = sinks[std::size_t(p)];
         try {
             const auto end = std::min<std::uint64_t>(cells, std::uint64_t(p + 1) * per);
+            const auto n = end - std::uint64_t(p) * per;
+            // Growing the buffers by doubling cost ~8% of a relabelling; a hint sizes them once.
+            if (spec.intervalHint)
+                StackSinkAccess::reserve(
+                    sink, n, std::size_t(double(spec.intervalHint) * double(n) / double(cells) * 1.05) + 16);
             for (auto c = std::uint64_t(p) * per; c < end; ++c) {
                 sink.beginStack(c);
                 producer(c, sink);
@@ -124,8 +136,9 @@ StackGrid buildStackGrid(const StackBuildSpec& spec, const StackProducer& produc
         const auto base = start[std::size_t(p)];
         const auto firstCell = std::uint64_t(p) * per;
         detail::writeOffsets<std::uint32_t>(offsets, firstCell, counts, base);
-        for (std::size_t k = 0; k < mats.size(); ++k)
-            if (mats[k] >= nmat) badMaterial[std::size_t(p)] = 1;
+        MaterialId highest = 0;
+        for (auto m : mats) highest = std::max(highest, m);
+        if (!mats.empty() && highest >= nmat) badMaterial[std::size_t(p)] = 1;
         std::copy(mats.begin(), mats.end(), material.begin() + std::ptrdiff_t(base));
         const auto& tops = StackSinkAccess::top(sink);
         std::copy(tops.begin(), tops.end(), top.begin() + std::ptrdiff_t(base));

@@ -31,6 +31,9 @@ struct StackBuildSpec {
     unsigned threads = 0;                 ///< threads, 0 = all cores
     std::uint64_t narrowOffsetLimit = UINT32_MAX; ///< largest count with 32-bit offsets
     std::uint64_t cellsPerChunk = 0;      ///< cells per work unit, 0 = chosen from the grid
+    /// Expected number of intervals of the result (e.g. the input's for an operator that
+    /// keeps the topology), to size each chunk's buffers once; 0 = grow as needed.
+    std::uint64_t intervalHint = 0;
 };
 
 /// The stacks of one range of cells, stored contiguously. Intervals are pushed bottom to top
@@ -52,7 +55,8 @@ class StackSink {
     /// values are 0; empty when there are none). Throws ValueError naming the cell (i, j) and
     /// the position in the built stack for a top that is not finite or is below the previous
     /// one.
-    void push(MaterialId material, float top, std::span<const float> properties = {}) {
+    [[gnu::always_inline]] void push(MaterialId material, float top,
+                                     std::span<const float> properties = {}) {
         if (!(top >= m_lastTop && top <= std::numeric_limits<float>::max())) throwBadTop(top);
         if (top == m_lastTop) return; // zero thickness: the interval holds no volume
         m_lastTop = top;
