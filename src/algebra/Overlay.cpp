@@ -37,6 +37,89 @@ struct Scratch {
     std::vector<StackView> stacks;    // each input's stack of the cell
 };
 
+[[noreturn]] void badRuleId(MaterialId m, CellIndex cell, double lo, std::size_t tableSize) {
+    throw ValueError("overlay: the rule gave material id " + std::to_string(m) + " in cell (" +
+                     std::to_string(cell.i) + ", " + std::to_string(cell.j) + ") at " +
+                     shortestDecimal(lo) + " m, but the result table has only ids 0 to " +
+                     std::to_string(tableSize - 1) + "; add the material to the result table");
+}
+
+// Two inputs, the common case: the same split, clusters and pieces as the general sweep
+// below, by a two-pointer walk over both stacks without gathering and sorting boundaries.
+// A cluster opened by one input's boundary takes the other's next boundary when that comes
+// next in (height, input) order and lies within `sliver` of the opening one.
+void sweepPair(const StackGrid* const* in, std::uint64_t cell, double zBase, double sliver,
+               const OverlayRule& rule, std::size_t tableSize, const Grid2D& grid,
+               StackSink& sink) {
+    const StackView st[2] = {in[0]->stack(cell), in[1]->stack(cell)};
+    const double zb[2] = {in[0]->zBase(), in[1]->zBase()};
+    const std::uint64_t first[2] = {in[0]->offsets()[cell], in[1]->offsets()[cell]};
+    std::int64_t next[2] = {-1, -1}; // next boundary of each input; -1 is its base
+    bool started[2] = {false, false}; // base passed in an earlier cluster
+    std::size_t cur[2] = {0, 0};      // interval of each input over the coming piece
+    thread_local std::vector<float> values[2];
+    MaterialId material[2];
+    std::span<const float> spans[2];
+    OverlayPiece piece;
+    piece.cell = grid.cellIndex(cell);
+    piece.material = material;
+    piece.properties = spans;
+    auto has = [&](int i) { return next[i] < std::int64_t(st[i].size()); };
+    auto zOf = [&](int i) {
+        return zb[i] + (next[i] < 0 ? 0.0 : double(st[i].top[std::size_t(next[i])]));
+    };
+    double lo = 0.0;
+    bool haveLo = false;
+    while (has(0) || has(1)) {
+        const int i = !has(0) ? 1 : !has(1) ? 0 : (zOf(1) < zOf(0) ? 1 : 0);
+        const int o = 1 - i;
+        const double rep = zOf(i);
+        bool joins = false;
+        if (has(o)) {
+            const double zo = zOf(o);
+            const bool iHasNext = next[i] + 1 < std::int64_t(st[i].size());
+            const double zin =
+                iHasNext ? zb[i] + double(st[i].top[std::size_t(next[i] + 1)]) : INFINITY;
+            const bool otherIsNext = zo < zin || (zo == zin && o < i);
+            joins = otherIsNext && zo - rep <= sliver;
+        }
+        if (haveLo && rep > lo) {
+            for (int j = 0; j < 2; ++j) {
+                if (!started[j] || cur[j] >= st[j].size()) {
+                    material[j] = kUnknownMaterial;
+                    spans[j] = {};
+                    continue;
+                }
+                material[j] = st[j].material[cur[j]];
+                const auto& columns = in[j]->properties();
+                if (columns.empty()) {
+                    spans[j] = {};
+                    continue;
+                }
+                values[j].resize(columns.size());
+                for (std::size_t p = 0; p < columns.size(); ++p)
+                    values[j][p] = columns[p].values[first[j] + cur[j]];
+                spans[j] = values[j];
+            }
+            piece.bottomM = lo;
+            piece.topM = rep;
+            const MaterialId m = rule(piece);
+            if (m >= tableSize) badRuleId(m, piece.cell, lo, tableSize);
+            sink.push(m, float(rep - zBase));
+        }
+        for (int j : {i, o}) {
+            if (j == o && !joins) continue;
+            if (next[j] < 0)
+                started[j] = true;
+            else
+                ++cur[j];
+            ++next[j];
+        }
+        lo = rep;
+        haveLo = true;
+    }
+}
+
 } // namespace
 
 StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable resultTable,
@@ -66,6 +149,8 @@ StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable result
     const Grid2D& grid = spec.grid;
 
     return buildStackGrid(spec, [&](std::uint64_t cell, StackSink& sink) {
+        if (n == 2 && !options.generalSweep)
+            return sweepPair(inputs.data(), cell, zBase, sliver, rule, tableSize, grid, sink);
         thread_local Scratch s;
         s.boundaries.clear();
         s.base.assign(n, 0.0);
@@ -142,12 +227,7 @@ StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable result
             piece.bottomM = lo;
             piece.topM = hi;
             const MaterialId m = rule(piece);
-            if (m >= tableSize)
-                throw ValueError(
-                    "overlay: the rule gave material id " + std::to_string(m) + " in cell (" +
-                    std::to_string(piece.cell.i) + ", " + std::to_string(piece.cell.j) + ") at " +
-                    shortestDecimal(lo) + " m, but the result table has only ids 0 to " +
-                    std::to_string(tableSize - 1) + "; add the material to the result table");
+            if (m >= tableSize) badRuleId(m, piece.cell, lo, tableSize);
             sink.push(m, float(hi - zBase));
         }
     });

@@ -241,3 +241,28 @@ TEST(OverlayTest, badInputsSayWhatIsWrong) {
         EXPECT_NE(std::string(e.what()).find("result table"), std::string::npos) << e.what();
     }
 }
+
+TEST(OverlayTest, theTwoInputWalkAgreesWithTheGeneralSweep) {
+    // Float noise between the inputs' z_base frames and tolerances around it exercise the
+    // clustering: the two-input walk must split, snap and label exactly as the n-way sweep.
+    for (double shift : {0.0, 1e-7, 3e-5, 0.25, 0.2500001}) {
+        const auto a = buildStacks(randomRuns(9, 7, 60, 4, 3, 11, 0.5, -10.0));
+        const auto b = water(randomRuns(9, 7, 60, 2, 4, 12, 0.5, -10.0 + shift));
+        const NameMap names({&a, &b});
+        const StackGrid* inputs[] = {&a, &b};
+        for (double sliver : {0.0, 1e-6, 1e-4, 0.3}) {
+            OverlayOptions fast, general;
+            fast.sliverM = general.sliverM = sliver;
+            general.generalSweep = true;
+            const auto x = overlay(inputs, names.table, lastKnownWins(names), fast);
+            const auto y = overlay(inputs, names.table, lastKnownWins(names), general);
+            EXPECT_EQ(x, y) << "shift " << shift << " sliver " << sliver;
+        }
+        const StackGrid* reversed[] = {&b, &a};
+        const NameMap back({&b, &a});
+        OverlayOptions general;
+        general.generalSweep = true;
+        EXPECT_EQ(overlay(reversed, back.table, lastKnownWins(back)),
+                  overlay(reversed, back.table, lastKnownWins(back), general));
+    }
+}

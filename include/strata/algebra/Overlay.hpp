@@ -40,6 +40,9 @@ struct OverlayOptions {
     /// equal heights.
     double sliverM = 1e-4;
     unsigned threads = 0; ///< threads, 0 = all cores
+    /// Use the n-input sweep even for two inputs (the two-input walk gives the same result
+    /// faster; this exists so tests can compare the two).
+    bool generalSweep = false;
 };
 
 /// Combine congruent grids: the result has the grid of inputs[0], z_base the lowest of the
