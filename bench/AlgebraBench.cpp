@@ -79,6 +79,32 @@ void stackCounters(benchmark::State& state, const StackGrid& in, const StackGrid
     state.counters["result_intervals"] = double(out.intervalCount());
 }
 
+// The strongest naive baseline: the same loop into an output allocated and touched once, so
+// no page faults are timed (a GIS returning a new volume pays them, as the stack operators
+// pay for their new arrays).
+void voxelReclassReuseBench(benchmark::State& state, char d) {
+    const auto& v = voxels(d);
+    const auto map = sandMap();
+    std::vector<std::uint8_t> out(v.data.size(), 1);
+    for (auto _ : state) {
+        for (std::size_t k = 0; k < v.data.size(); ++k) out[k] = map[v.data[k]];
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    voxelCounters(state, v, out.size());
+}
+void voxelRemoveReuseBench(benchmark::State& state, char d) {
+    const auto& v = voxels(d);
+    std::vector<std::uint8_t> out(v.data.size(), 1);
+    for (auto _ : state) {
+        for (std::size_t k = 0; k < v.data.size(); ++k)
+            out[k] = v.data[k] == kRemoved ? 0 : v.data[k];
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    voxelCounters(state, v, out.size());
+}
+
 void voxelReclassBench(benchmark::State& state, char d) {
     const auto& v = voxels(d);
     const auto map = sandMap();
@@ -218,6 +244,8 @@ int main(int argc, char** argv) {
         reg("voxel_reclass/" + D, voxelReclassBench, d);
         reg("voxel_overlay/" + D, voxelOverlayBench, d);
         reg("voxel_remove/" + D, voxelRemoveBench, d);
+        reg("voxel_reclass_reused_output/" + D, voxelReclassReuseBench, d);
+        reg("voxel_remove_reused_output/" + D, voxelRemoveReuseBench, d);
         reg("voxel_zonal/" + D, voxelZonalBench, d);
         reg("voxel_majority2/" + D, voxelMajorityBench, d, 2u);
         for (unsigned n : {1u, 0u}) {
