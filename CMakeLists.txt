@@ -45,5 +45,6 @@ if(STRATA_BUILD_TESTS)
 endif()
 if(STRATA_BUILD_BENCH AND NOT STRATA_SANITIZE)
   find_package(benchmark REQUIRED)
-  add_subdirectory(bench)
+  # Built by bench/run.sh (by target name), not by every build: tools/test.sh must fit CI.
+  add_subdirectory(bench EXCLUDE_FROM_ALL)
 endif()
