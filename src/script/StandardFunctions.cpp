@@ -1,0 +1,16 @@
+// The one explicit table of script functions (no self-registration).
+
+#include "Builtins.hpp"
+
+namespace strata::script {
+
+const FunctionRegistry& standardFunctions() {
+    static const FunctionRegistry registry = [] {
+        FunctionRegistry r;
+        detail::addCoreFunctions(r);
+        return r;
+    }();
+    return registry;
+}
+
+} // namespace strata::script
