@@ -12,6 +12,8 @@ namespace {
 // The one explicit table of subcommands (no self-registration).
 const std::vector<Command>& commandTable() {
     static const std::vector<Command> table = {
+        {"calc", "Run a map-algebra script over models (reclass, overlay, zonal, sections, ...)",
+         declareCalc},
         {"convert", "Convert between voxel models (NetCDF, raw), SBRT stacks (NetCDF, GML) and VTK",
          declareConvert},
         {"info", "Describe a model: grid, SRS, materials, stack statistics, memory", declareInfo},

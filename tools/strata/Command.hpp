@@ -26,6 +26,8 @@ struct Command {
     std::function<Runner(CLI::App&)> declare;   ///< add options to the subcommand, return runner
 };
 
+/// `strata calc`.
+Runner declareCalc(CLI::App& app);
 /// `strata convert`.
 Runner declareConvert(CLI::App& app);
 /// `strata info`.
