@@ -2,4 +2,10 @@
 strata_add_gtest(algebra_tests
   SOURCES
     MaterialRefTest.cpp
+    NormalsTest.cpp
+    FloodTest.cpp
+    GeneralizeTest.cpp
+    GeometricTransformTest.cpp
+    ZonalTest.cpp
+    DistanceTest.cpp
   LIBS strata::algebra)
