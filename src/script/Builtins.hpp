@@ -23,3 +23,31 @@ constexpr TypeSet kZonesT = bit(Type::Zones);
 constexpr TypeSet kNothingT = bit(Type::Nothing);
 
 } // namespace strata::script::detail
+
+namespace strata::script::detail {
+
+/// zonal_percent, distance, add_column.
+void addZonalFunctions(FunctionRegistry& registry);
+/// generalize, translate, rotate, mirror, reproject.
+void addTransformFunctions(FunctionRegistry& registry);
+/// normals, flood.
+void addFocalFunctions(FunctionRegistry& registry);
+
+/// A function declaration in one expression.
+FunctionSpec declare(std::string name, std::string group, std::vector<ParamSpec> params,
+                     TypeSet result, std::string summary, std::string example, FunctionImpl impl);
+
+/// The material an argument names in `table` (resolveMaterial), errors at the argument.
+MaterialId materialArg(const CallArgs& args, std::string_view param, const MaterialTable& table);
+/// A number argument that must be a whole number in [lo, hi], errors at the argument.
+std::int64_t integerArg(const CallArgs& args, std::string_view param, std::int64_t lo,
+                        std::int64_t hi);
+/// A number argument that must be finite (and > 0 if `positive`), errors at the argument.
+double finiteArg(const CallArgs& args, std::string_view param, bool positive = false);
+/// A string argument that must be one of `choices`, errors at the argument listing them.
+std::string choiceArg(const CallArgs& args, std::string_view param,
+                      const std::vector<std::string>& choices);
+/// A list argument whose elements must all be strings.
+std::vector<std::string> stringListArg(const CallArgs& args, std::string_view param);
+
+} // namespace strata::script::detail

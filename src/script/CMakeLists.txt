@@ -9,7 +9,11 @@ strata_add_layer(script
     Checker.cpp
     Interpreter.cpp
     Rule.cpp
+    ArgHelpers.cpp
     CoreFunctions.cpp
+    ZonalFunctions.cpp
+    TransformFunctions.cpp
+    FocalFunctions.cpp
     StandardFunctions.cpp
   PUBLIC_DEPS strata::core strata::field strata::algebra
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

@@ -8,6 +8,9 @@ const FunctionRegistry& standardFunctions() {
     static const FunctionRegistry registry = [] {
         FunctionRegistry r;
         detail::addCoreFunctions(r);
+        detail::addZonalFunctions(r);
+        detail::addTransformFunctions(r);
+        detail::addFocalFunctions(r);
         return r;
     }();
     return registry;
