@@ -74,3 +74,15 @@ std::vector<std::string> stringListArg(const CallArgs& args, std::string_view pa
 }
 
 } // namespace strata::script::detail
+
+namespace strata::script::detail {
+
+field::MapPoint mapPointArg(const CallArgs& args, std::string_view param, bool allowZ) {
+    const auto& c = args[param].asPoint();
+    if (c.size() != 2 && !(allowZ && c.size() == 3))
+        args.fail(param, std::string(param) + " must be a map point (x, y) in the model's SRS "
+                                              "units");
+    return {c[0], c[1]};
+}
+
+} // namespace strata::script::detail

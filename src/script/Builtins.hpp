@@ -51,3 +51,18 @@ std::string choiceArg(const CallArgs& args, std::string_view param,
 std::vector<std::string> stringListArg(const CallArgs& args, std::string_view param);
 
 } // namespace strata::script::detail
+
+namespace strata::script::detail {
+
+/// reclass, overlay, extract, remove, geobodies, scale_property, offset_property, classify.
+void addLocalFunctions(FunctionRegistry& registry);
+/// section, slice, clip, surface.
+void addSubsetFunctions(FunctionRegistry& registry);
+/// load, save.
+void addIoFunctions(FunctionRegistry& registry);
+
+/// A point argument as (x, y) map coordinates; errors at the argument unless it has 2
+/// coordinates (or 3 when `allowZ`, z ignored).
+field::MapPoint mapPointArg(const CallArgs& args, std::string_view param, bool allowZ = false);
+
+} // namespace strata::script::detail

@@ -11,9 +11,11 @@ strata_add_layer(script
     Rule.cpp
     ArgHelpers.cpp
     CoreFunctions.cpp
+    LocalFunctions.cpp
     ZonalFunctions.cpp
     TransformFunctions.cpp
     FocalFunctions.cpp
+    SubsetFunctions.cpp
     StandardFunctions.cpp
   PUBLIC_DEPS strata::core strata::field strata::algebra
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

@@ -8,6 +8,7 @@
 #include "strata/util/Error.hpp"
 #include "strata/util/Text.hpp"
 
+#include <limits>
 #include <optional>
 
 namespace strata::script {
@@ -202,7 +203,10 @@ struct CompiledRule::Impl {
         case Op::String: { RV r; r.kind = RV::Str; r.index = n.str; return r; }
         case Op::Bool: return boolean(n.boolean);
         case Op::Operand: { RV r; r.kind = RV::Mat; r.index = n.operand; r.id = ids[n.operand]; return r; }
-        case Op::Property: return num(props[n.operand][n.column]);
+        case Op::Property: // no value where the operand has no interval: NaN compares false
+            return num(n.operand < props.size() && n.column < props[n.operand].size()
+                           ? double(props[n.operand][n.column])
+                           : std::numeric_limits<double>::quiet_NaN());
         case Op::Not: return boolean(!truth(kid(0), n));
         case Op::Negate: return num(-number(kid(0), n));
         case Op::And: return boolean(truth(kid(0), n) && truth(kid(1), n));

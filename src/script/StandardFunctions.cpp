@@ -8,9 +8,11 @@ const FunctionRegistry& standardFunctions() {
     static const FunctionRegistry registry = [] {
         FunctionRegistry r;
         detail::addCoreFunctions(r);
+        detail::addLocalFunctions(r);
         detail::addZonalFunctions(r);
         detail::addTransformFunctions(r);
         detail::addFocalFunctions(r);
+        detail::addSubsetFunctions(r);
         return r;
     }();
     return registry;
