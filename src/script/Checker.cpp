@@ -116,8 +116,9 @@ class Checker {
         if (m_registry.find(e.text))
             fail(e.loc, "'" + e.text + "' is a function; expected a call, " + e.text + "(...)");
         std::vector<std::string> candidates;
-        for (const auto& [n, t] : m_vars) candidates.push_back(n);
         for (std::size_t k = 0; k < m_ruleOperands; ++k) candidates.push_back(ruleOperandName(k));
+        for (const auto& [n, t] : m_vars)
+            if (!m_ruleOperands || (t & (kNumber | kString | kBool))) candidates.push_back(n);
         auto near = closestMatch(e.text, candidates);
         std::string hint = near ? " (did you mean '" + *near + "'?)" : "";
         if (m_ruleOperands)
@@ -176,9 +177,16 @@ class Checker {
         TypeSet t = check(arg);
         m_ruleOperands = saved;
         if (!(t & p.ruleResult))
-            fail(arg.loc, "the rule of " + spec.name + "() yields " + typeSetName(t) +
+            fail(startOf(arg), "the rule of " + spec.name + "() yields " + typeSetName(t) +
                               "; expected " + typeSetName(p.ruleResult) + " per piece (" +
                               p.doc + ")");
+    }
+
+    // Where an expression's text begins (a binary node's own place is its operator).
+    static const SourceLocation& startOf(const Expr& e) {
+        if ((e.kind == ExprKind::Binary || e.kind == ExprKind::Member) && !e.items.empty())
+            return startOf(*e.items[0]);
+        return e.loc;
     }
 
     TypeSet binary(const Expr& e) {
