@@ -38,7 +38,7 @@ TEST(ScriptInterpreterTest, ifAndAndOrEvaluateOnlyWhatTheyNeed) {
     EXPECT_EQ(r.vars.at("x").asNumber(), 1.0);
     EXPECT_FALSE(r.vars.at("y").asBool());
     EXPECT_EQ(scriptError("x = if(false, 1, generalize(m, factor = 0))", modelVars()),
-              "t.sma:1:42: generalize: factor = 0 must be a whole number from 1 to 1048576");
+              "t.sma:1:41: generalize: factor = 0 must be a whole number from 1 to 1048576");
 }
 
 TEST(ScriptInterpreterTest, setValuesAreNumbersWhenTheyReadAsNumbers) {
