@@ -42,7 +42,7 @@ std::vector<std::uint8_t> voxelMajority(const VoxelVolume& v, std::uint32_t f) {
     for (std::uint32_t k = 0; k < nz; ++k)
         for (std::uint32_t j = 0; j < ny; ++j)
             for (std::uint32_t i = 0; i < nx; ++i) {
-                std::uint8_t labels[64];
+                std::uint8_t labels[64] = {};
                 std::uint32_t n = 0;
                 for (std::uint32_t b = 0; b < f; ++b)
                     for (std::uint32_t a = 0; a < f; ++a)

@@ -20,5 +20,6 @@ strata_add_layer(algebra
     PropertyOps.cpp
     Reclass.cpp
     Relabel.cpp
+    Congruence.cpp
   PUBLIC_DEPS strata::core strata::field strata::srs
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

@@ -1,5 +1,7 @@
 #include "strata/algebra/Overlay.hpp"
 
+#include "strata/algebra/Congruence.hpp"
+
 #include "strata/core/StackBuilder.hpp"
 #include "strata/util/Error.hpp"
 #include "strata/util/Text.hpp"
@@ -13,27 +15,6 @@ namespace strata::algebra {
 
 namespace {
 
-// Until algebra/Congruence.hpp (requireCongruent) lands: the grids must match exactly.
-void requireSameGrid(const Grid2D& a, const Grid2D& b, std::size_t inputB) {
-    auto fail = [&](const char* what, const std::string& va, const std::string& vb) {
-        throw ValueError("overlay: input " + std::to_string(inputB + 1) +
-                         " is not congruent with input 1: its " + what + " is " + vb +
-                         " where input 1 has " + va +
-                         "; resample it onto the grid of input 1 first");
-    };
-    if (a.nx != b.nx)
-        fail("nx", std::to_string(a.nx), std::to_string(b.nx));
-    if (a.ny != b.ny)
-        fail("ny", std::to_string(a.ny), std::to_string(b.ny));
-    if (a.x0 != b.x0)
-        fail("x0", shortestDecimal(a.x0), shortestDecimal(b.x0));
-    if (a.y0 != b.y0)
-        fail("y0", shortestDecimal(a.y0), shortestDecimal(b.y0));
-    if (a.dx != b.dx)
-        fail("dx", shortestDecimal(a.dx), shortestDecimal(b.dx));
-    if (a.dy != b.dy)
-        fail("dy", shortestDecimal(a.dy), shortestDecimal(b.dy));
-}
 
 // One boundary of one input's stack in world metres; interval -1 is the stack's base.
 struct Boundary {
@@ -62,7 +43,9 @@ StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable result
     if (inputs.empty())
         throw ValueError("overlay: no input fields were given; give at least one");
     for (std::size_t i = 1; i < inputs.size(); ++i)
-        requireSameGrid(inputs[0]->grid(), inputs[i]->grid(), i);
+        // Named as the rule names the operands: a, b, c, ...
+        requireCongruent(inputs[0]->grid(), inputs[i]->grid(), "a",
+                         std::string(1, char('a' + std::min<std::size_t>(i, 25))));
     const double sliver = options.sliverM;
     if (!(sliver >= 0.0) || !std::isfinite(sliver))
         throw ValueError("overlay: the sliver tolerance is " + shortestDecimal(sliver) +

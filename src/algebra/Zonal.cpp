@@ -1,5 +1,7 @@
 #include "strata/algebra/Zonal.hpp"
 
+#include "strata/algebra/Congruence.hpp"
+
 #include "AlgebraDetail.hpp"
 
 #include "strata/util/Error.hpp"
@@ -91,24 +93,6 @@ std::vector<ZoneSums> sumZones(std::uint64_t cells, std::size_t zoneCount, unsig
     return sums;
 }
 
-// Should become algebra::requireCongruent once Congruence.hpp lands.
-void requireSameGrid(const Grid2D& model, const Grid2D& other, std::string_view otherName) {
-    auto describe = [](const Grid2D& g) {
-        return std::to_string(g.nx) + " x " + std::to_string(g.ny) + " cells of " +
-               shortestDecimal(g.dx) + " x " + shortestDecimal(g.dy) + " from (" +
-               shortestDecimal(g.x0) + ", " + shortestDecimal(g.y0) + ")";
-    };
-    const bool sameCells = model.nx == other.nx && model.ny == other.ny && model.dx == other.dx &&
-                           model.dy == other.dy && model.x0 == other.x0 && model.y0 == other.y0;
-    if (!sameCells)
-        throw ValueError("zonal percentage: the " + std::string(otherName) + " grid (" +
-                         describe(other) + ") is not the model's grid (" + describe(model) +
-                         "); zones must be on the model's cells: resample one onto the other");
-    if (!model.srs.empty() && !other.srs.empty() && model.srs != other.srs)
-        throw ValueError("zonal percentage: the " + std::string(otherName) + " SRS " + other.srs +
-                         " is not the model's SRS " + model.srs +
-                         "; reproject one onto the other first");
-}
 
 void requireMeasurable(const StackGrid& model, MaterialId material) {
     if (material == kUnknownMaterial)
@@ -169,7 +153,7 @@ constexpr float kNoValue = std::numeric_limits<float>::quiet_NaN();
 ZonalResult zonalPercentage(const StackGrid& model, MaterialId material, const StackGrid& zones,
                             const ZonalOptions& options) {
     requireMeasurable(model, material);
-    requireSameGrid(model.grid(), zones.grid(), "zone field's");
+    requireCongruent(model.grid(), zones.grid(), "model", "zones");
     const unsigned threads = detail::threadCount(options.threads);
     const std::size_t zoneCount = zones.materials().size();
     auto sums =
@@ -199,7 +183,7 @@ ZonalResult zonalPercentage(const StackGrid& model, MaterialId material, const S
 ZonalResult zonalPercentage(const StackGrid& model, MaterialId material,
                             const field::ScalarRaster& zones, const ZonalOptions& options) {
     requireMeasurable(model, material);
-    requireSameGrid(model.grid(), zones.grid, "zone raster's");
+    requireCongruent(model.grid(), zones.grid, "model", "zones");
     if (zones.values.size() != model.cellCount())
         throw ValueError("zonal percentage: the zone raster has " +
                          std::to_string(zones.values.size()) + " values for " +
