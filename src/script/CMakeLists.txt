@@ -16,6 +16,8 @@ strata_add_layer(script
     TransformFunctions.cpp
     FocalFunctions.cpp
     SubsetFunctions.cpp
+    IoFunctions.cpp
     StandardFunctions.cpp
   PUBLIC_DEPS strata::core strata::field strata::algebra
-  PRIVATE_DEPS OpenMP::OpenMP_CXX)
+  PRIVATE_DEPS strata::io strata::io_field strata::io_image strata::io_raster strata::io_netcdf
+    OpenMP::OpenMP_CXX)

@@ -7,6 +7,7 @@ namespace strata::script {
 const FunctionRegistry& standardFunctions() {
     static const FunctionRegistry registry = [] {
         FunctionRegistry r;
+        detail::addIoFunctions(r);
         detail::addCoreFunctions(r);
         detail::addLocalFunctions(r);
         detail::addZonalFunctions(r);
