@@ -2,6 +2,7 @@
 // The groups of script functions; standardFunctions() adds them in this order.
 
 #include "strata/script/Functions.hpp"
+#include "strata/util/Error.hpp"
 
 namespace strata::script::detail {
 
@@ -60,6 +61,17 @@ void addLocalFunctions(FunctionRegistry& registry);
 void addSubsetFunctions(FunctionRegistry& registry);
 /// load, save.
 void addIoFunctions(FunctionRegistry& registry);
+
+/// Run `f`; a ValueError it throws is rethrown at argument `param` (a material or property
+/// name the operator did not find is the argument's fault, not the call's).
+template <class F>
+auto atArgument(const CallArgs& args, std::string_view param, F&& f) -> decltype(f()) {
+    try {
+        return f();
+    } catch (const ValueError& e) {
+        args.fail(param, e.what());
+    }
+}
 
 /// A point argument as (x, y) map coordinates; errors at the argument unless it has 2
 /// coordinates (or 3 when `allowZ`, z ignored).

@@ -85,8 +85,9 @@ void addLocalFunctions(FunctionRegistry& r) {
         "extract", group, {kModel, param("material", kStringT, "the material to keep")},
         kStacksT, "Object identification: only the material is kept, the rest is unknown.",
         "klei = extract(m, \"klei\")", [](const CallArgs& a) {
-            return Value::stacks(
-                algebra::extractMaterial(a["model"].asStacks(), a["material"].asString()));
+            return Value::stacks(atArgument(a, "material", [&] {
+                return algebra::extractMaterial(a["model"].asStacks(), a["material"].asString());
+            }));
         }));
     r.add(declare(
         "remove", group,
@@ -98,8 +99,9 @@ void addLocalFunctions(FunctionRegistry& r) {
         "r = remove(m, \"antropogeen\", collapse = true)", [](const CallArgs& a) {
             algebra::RemoveOptions o;
             o.collapse = a["collapse"].asBool();
-            return Value::stacks(
-                algebra::removeMaterial(a["model"].asStacks(), a["material"].asString(), o));
+            return Value::stacks(atArgument(a, "material", [&] {
+                return algebra::removeMaterial(a["model"].asStacks(), a["material"].asString(), o);
+            }));
         }));
     r.add(declare(
         "geobodies", group,
@@ -117,7 +119,9 @@ void addLocalFunctions(FunctionRegistry& r) {
             o.threads = a.context().threads;
             std::optional<std::string_view> material;
             if (a.given("material")) material = a["material"].asString();
-            return Value::stacks(algebra::labelGeobodies(a["model"].asStacks(), material, o).grid);
+            return Value::stacks(atArgument(a, "material", [&] {
+                return algebra::labelGeobodies(a["model"].asStacks(), material, o).grid;
+            }));
         }));
     r.add(declare(
         "scale_property", group,
@@ -128,8 +132,11 @@ void addLocalFunctions(FunctionRegistry& r) {
         "g = scale_property(m, \"density\", 0.001, unit = \"g/cm3\")", [](const CallArgs& a) {
             std::optional<std::string> unit;
             if (a.given("unit")) unit = a["unit"].asString();
-            return Value::stacks(algebra::scaleProperty(
-                a["model"].asStacks(), a["property"].asString(), finiteArg(a, "factor"), unit));
+            double factor = finiteArg(a, "factor");
+            return Value::stacks(atArgument(a, "property", [&] {
+                return algebra::scaleProperty(a["model"].asStacks(), a["property"].asString(),
+                                              factor, unit);
+            }));
         }));
     r.add(declare(
         "offset_property", group,
@@ -137,8 +144,11 @@ void addLocalFunctions(FunctionRegistry& r) {
          param("offset", kNumberT, "added value, in the column's unit")},
         kStacksT, "A value added to a property column on every known interval.",
         "t = offset_property(m, \"temperature\", -273.15)", [](const CallArgs& a) {
-            return Value::stacks(algebra::offsetProperty(
-                a["model"].asStacks(), a["property"].asString(), finiteArg(a, "offset")));
+            double offset = finiteArg(a, "offset");
+            return Value::stacks(atArgument(a, "property", [&] {
+                return algebra::offsetProperty(a["model"].asStacks(), a["property"].asString(),
+                                               offset);
+            }));
         }));
     r.add(declare(
         "classify", group,

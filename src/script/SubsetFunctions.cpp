@@ -77,7 +77,9 @@ void addSubsetFunctions(FunctionRegistry& r) {
                 a["material"].type() == Type::String
                     ? std::vector<std::string>{a["material"].asString()}
                     : stringListArg(a, "material");
-            return Value::raster(algebra::surface(a["model"].asStacks(), materials, k));
+            return Value::raster(atArgument(a, "material", [&] {
+                return algebra::surface(a["model"].asStacks(), materials, k);
+            }));
         }));
 }
 
