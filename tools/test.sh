@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Set up, build and run every test: Release, then AddressSanitizer + UBSan (build/asan), then
 # the libFuzzer targets for a bounded time (clang, build/fuzz): the SBRT-GML reader 60 s, the
-# AGS, borehole CSV and BRO XML readers 10 s each.
+# AGS, borehole CSV and BRO XML readers and the map-algebra script parser 10 s each.
 # Exits non-zero on any failure.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -19,5 +19,5 @@ ctest --preset asan -j"$jobs"
 echo "== libFuzzer on the SBRT-GML (60 s), AGS, CSV and BRO XML (10 s each) readers (clang, ASan + UBSan)"
 cmake --preset fuzz
 cmake --build --preset fuzz -j"$jobs" --target gml_reader_fuzz ags_reader_fuzz csv_reader_fuzz \
-  bro_reader_fuzz
+  bro_reader_fuzz script_parser_fuzz
 ctest --preset fuzz -R "_fuzz_[0-9]+s$"

@@ -8,6 +8,8 @@
 #include <charconv>
 #include <cmath>
 
+#include <omp.h>
+
 namespace strata::script {
 
 Value parseSetValue(std::string_view text) {
@@ -68,7 +70,14 @@ class Interpreter {
     }
 
     std::map<std::string, Value> run() {
-        for (const auto& s : m_program.statements) {
+        const auto& statements = m_program.statements;
+        for (std::size_t k = 0; k < statements.size(); ++k) {
+            const auto& s = statements[k];
+            // Per statement, so a long script shows where it is even between operators.
+            reportProgress(m_context.progress,
+                           "calc line " + std::to_string(s.value->loc.line) +
+                               (s.value->kind == ExprKind::Call ? " " + s.value->text + "()" : ""),
+                           double(k) / double(statements.size()));
             Value v = eval(*s.value);
             if (!s.target.empty()) m_vars[s.target] = std::move(v);
         }
@@ -231,6 +240,8 @@ class Interpreter {
 std::map<std::string, Value> runProgram(const Program& program, const FunctionRegistry& registry,
                                         std::map<std::string, Value> predefined,
                                         const RunOptions& options) {
+    // Operators without a threads option use OpenMP's default team: --threads bounds it too.
+    if (options.threads > 0) omp_set_num_threads(int(options.threads));
     return Interpreter(program, registry, std::move(predefined), options).run();
 }
 

@@ -96,6 +96,28 @@ std::string functionHelp(const FunctionRegistry& registry) {
     return s;
 }
 
+std::string functionReference(const FunctionRegistry& registry) {
+    std::vector<std::string> groups;
+    for (const auto& f : registry.functions())
+        if (std::find(groups.begin(), groups.end(), f.group) == groups.end())
+            groups.push_back(f.group);
+    std::string s;
+    for (const auto& g : groups) {
+        s += "### " + g + "\n\n";
+        for (const auto& f : registry.functions()) {
+            if (f.group != g) continue;
+            s += "#### " + f.name + "\n\n`" + signature(f) + "`\n\n" + f.summary + "\n\n";
+            for (const auto& p : f.params) {
+                s += "- `" + p.name + "` (" + typeSetName(p.types) + (p.variadic ? ", one or more" : "");
+                if (!p.required) s += ", default " + p.defaultText;
+                s += "): " + p.doc + "\n";
+            }
+            s += "\nExample: `" + f.example + "`\n\n";
+        }
+    }
+    return s;
+}
+
 namespace {
 [[noreturn]] void bindError(const SourceLocation& at, const std::string& message) {
     throw ParseError(at.str() + ": " + message);

@@ -80,8 +80,12 @@ std::string describeValue(const Value& v) {
     }
     case Type::Stacks: {
         const auto& g = v.asStacks();
-        return "stacks: " + gridText(g.grid()) + ", " + std::to_string(g.intervalCount()) +
-               " intervals, " + std::to_string(g.materials().size() - 1) + " materials";
+        std::string s = "stacks: " + gridText(g.grid()) + ", " +
+                        std::to_string(g.intervalCount()) + " intervals, " +
+                        std::to_string(g.materials().size() - 1) + " materials";
+        for (std::size_t k = 0; k < g.properties().size(); ++k)
+            s += (k ? ", " : ", properties ") + g.properties()[k].name;
+        return s;
     }
     case Type::Points: {
         const auto& f = v.asPoints();

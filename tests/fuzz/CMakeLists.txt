@@ -51,3 +51,15 @@ add_test(NAME bro_fuzz_10s
     -dict=${CMAKE_CURRENT_SOURCE_DIR}/bro.dict ${STRATA_BRO_FUZZ_WORK}
     ${CMAKE_CURRENT_SOURCE_DIR}/corpus-bro)
 set_tests_properties(bro_fuzz_10s PROPERTIES TIMEOUT 120)
+
+# The map-algebra language: lexer, parser and checker (nothing runs).
+add_executable(script_parser_fuzz ScriptParserFuzz.cpp)
+target_link_libraries(script_parser_fuzz PRIVATE strata::script)
+target_link_options(script_parser_fuzz PRIVATE -fsanitize=fuzzer)
+set(STRATA_SCRIPT_FUZZ_WORK ${CMAKE_CURRENT_BINARY_DIR}/corpus-script)
+file(MAKE_DIRECTORY ${STRATA_SCRIPT_FUZZ_WORK})
+add_test(NAME script_fuzz_10s
+  COMMAND script_parser_fuzz -max_total_time=10 -timeout=10 -rss_limit_mb=2048 -max_len=8192
+    -dict=${CMAKE_CURRENT_SOURCE_DIR}/script.dict ${STRATA_SCRIPT_FUZZ_WORK}
+    ${CMAKE_CURRENT_SOURCE_DIR}/corpus-script)
+set_tests_properties(script_fuzz_10s PROPERTIES TIMEOUT 120)

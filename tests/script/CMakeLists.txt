@@ -4,5 +4,6 @@ strata_add_gtest(script_tests
     ParserTest.cpp
     CheckerTest.cpp
     InterpreterTest.cpp
+    DocsTest.cpp
   LIBS strata::script)
 target_compile_definitions(script_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -133,6 +133,10 @@ std::string signature(const FunctionSpec& spec);
 /// The function list of `strata calc --help`: per group, each signature, summary and example.
 std::string functionHelp(const FunctionRegistry& registry);
 
+/// The function reference of docs/calc.md in Markdown: per group, each function's signature,
+/// summary, parameters (type, default, meaning) and example.
+std::string functionReference(const FunctionRegistry& registry);
+
 /// Which argument expression goes to which parameter of a call (shared by checker and
 /// interpreter). Throws ParseError at the call for an unknown function or named argument
 /// (suggesting the nearest), too many or missing arguments.

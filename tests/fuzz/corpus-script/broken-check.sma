@@ -1,0 +1,5 @@
+m = load("m.nc")
+w = overlay(m, m, if(c == "1", a, b))
+g = generalize(m, facter = 2)
+d = distance(m, (1, 2, 3))
+print(d.x)
