@@ -5,5 +5,8 @@ strata_add_gtest(script_tests
     CheckerTest.cpp
     InterpreterTest.cpp
     DocsTest.cpp
-  LIBS strata::script)
+    RuleTest.cpp
+    BindingsTest.cpp
+    ../algebra/AlgebraOracle.cpp
+  LIBS strata::script OpenMP::OpenMP_CXX)
 target_compile_definitions(script_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
