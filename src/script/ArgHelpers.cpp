@@ -11,8 +11,7 @@
 namespace strata::script::detail {
 
 FunctionSpec declare(std::string name, std::string group, std::vector<ParamSpec> params,
-                     TypeSet result, std::string summary, std::string example,
-                     FunctionImpl impl) {
+                     TypeSet result, std::string summary, std::string example, FunctionImpl impl) {
     FunctionSpec f;
     f.name = std::move(name);
     f.group = std::move(group);
@@ -54,9 +53,11 @@ std::string choiceArg(const CallArgs& args, std::string_view param,
                       const std::vector<std::string>& choices) {
     const std::string& v = args[param].asString();
     for (const auto& c : choices)
-        if (c == v) return v;
+        if (c == v)
+            return v;
     std::string list;
-    for (const auto& c : choices) list += (list.empty() ? "\"" : ", \"") + c + "\"";
+    for (const auto& c : choices)
+        list += (list.empty() ? "\"" : ", \"") + c + "\"";
     auto near = closestMatch(v, choices);
     args.fail(param, std::string(param) + " = \"" + v + "\" is not one of " + list +
                          (near ? " (did you mean \"" + *near + "\"?)" : ""));

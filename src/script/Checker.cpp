@@ -34,8 +34,9 @@ class Checker {
             TypeSet t = check(*s.value);
             if (!s.target.empty()) {
                 if (t == bit(Type::Nothing))
-                    fail(s.targetLoc, "'" + s.target + "' would be nothing: " +
-                                          describeCall(*s.value) + " returns no value; "
+                    fail(s.targetLoc, "'" + s.target +
+                                          "' would be nothing: " + describeCall(*s.value) +
+                                          " returns no value; "
                                           "expected a call that computes something");
                 m_vars[s.target] = t;
             }
@@ -50,13 +51,19 @@ class Checker {
 
     TypeSet check(const Expr& e) {
         switch (e.kind) {
-        case ExprKind::Number: return kNumber;
-        case ExprKind::String: return kString;
-        case ExprKind::Bool: return kBool;
-        case ExprKind::Name: return name(e);
-        case ExprKind::Tuple: return tuple(e);
+        case ExprKind::Number:
+            return kNumber;
+        case ExprKind::String:
+            return kString;
+        case ExprKind::Bool:
+            return kBool;
+        case ExprKind::Name:
+            return name(e);
+        case ExprKind::Tuple:
+            return tuple(e);
         case ExprKind::List:
-            for (const auto& item : e.items) value(*item, "a list element");
+            for (const auto& item : e.items)
+                value(*item, "a list element");
             return bit(Type::List);
         case ExprKind::Dict:
             for (std::size_t k = 0; k + 1 < e.items.size(); k += 2) {
@@ -66,23 +73,27 @@ class Checker {
                 value(*e.items[k + 1], "a dictionary value");
             }
             return bit(Type::Dict);
-        case ExprKind::Call: return call(e);
+        case ExprKind::Call:
+            return call(e);
         case ExprKind::If: {
             expect(*e.items[0], kBool, "the condition of if()");
             return check(*e.items[1]) | check(*e.items[2]);
         }
         case ExprKind::Member: {
             if (m_ruleOperands == 0)
-                fail(e.loc, "'." + e.text + "' reads a property of a per-piece material; "
-                            "expected it inside a rule, as in overlay(m, w, if(a.density > "
-                            "1800, a, b))");
+                fail(e.loc, "'." + e.text +
+                                "' reads a property of a per-piece material; "
+                                "expected it inside a rule, as in overlay(m, w, if(a.density > "
+                                "1800, a, b))");
             expect(*e.items[0], kMaterial, "the left of '." + e.text + "'");
             return kNumber;
         }
         case ExprKind::Unary:
-            if (e.unary == UnaryOp::Negate) return expect(*e.items[0], kNumber, "'-'"), kNumber;
+            if (e.unary == UnaryOp::Negate)
+                return expect(*e.items[0], kNumber, "'-'"), kNumber;
             return expect(*e.items[0], kBool, "'not'"), kBool;
-        case ExprKind::Binary: return binary(e);
+        case ExprKind::Binary:
+            return binary(e);
         }
         return 0;
     }
@@ -91,8 +102,9 @@ class Checker {
     TypeSet value(const Expr& e, const std::string& what) {
         TypeSet t = check(e);
         if (t == bit(Type::Nothing))
-            fail(e.loc, what + " is nothing (" + describeCall(e) + " returns no value); "
-                               "expected a value");
+            fail(e.loc, what + " is nothing (" + describeCall(e) +
+                            " returns no value); "
+                            "expected a value");
         return t;
     }
 
@@ -105,7 +117,8 @@ class Checker {
 
     TypeSet name(const Expr& e) {
         for (std::size_t k = 0; k < m_ruleOperands; ++k)
-            if (e.text == ruleOperandName(k)) return kMaterial;
+            if (e.text == ruleOperandName(k))
+                return kMaterial;
         auto it = m_vars.find(e.text);
         if (it != m_vars.end()) {
             if (m_ruleOperands && !(it->second & (kNumber | kString | kBool)))
@@ -116,17 +129,21 @@ class Checker {
         if (m_registry.find(e.text))
             fail(e.loc, "'" + e.text + "' is a function; expected a call, " + e.text + "(...)");
         std::vector<std::string> candidates;
-        for (std::size_t k = 0; k < m_ruleOperands; ++k) candidates.push_back(ruleOperandName(k));
+        for (std::size_t k = 0; k < m_ruleOperands; ++k)
+            candidates.push_back(ruleOperandName(k));
         for (const auto& [n, t] : m_vars)
-            if (!m_ruleOperands || (t & (kNumber | kString | kBool))) candidates.push_back(n);
+            if (!m_ruleOperands || (t & (kNumber | kString | kBool)))
+                candidates.push_back(n);
         auto near = closestMatch(e.text, candidates);
         std::string hint = near ? " (did you mean '" + *near + "'?)" : "";
         if (m_ruleOperands)
-            fail(e.loc, "unknown name '" + e.text + "'" + hint + "; expected a variable or a "
-                        "per-piece material " + operandList());
+            fail(e.loc, "unknown name '" + e.text + "'" + hint +
+                            "; expected a variable or a "
+                            "per-piece material " +
+                            operandList());
         fail(e.loc, "unknown variable '" + e.text + "'" + hint +
-                        "; expected a variable assigned above, or one given with --set " +
-                        e.text + "=VALUE");
+                        "; expected a variable assigned above, or one given with --set " + e.text +
+                        "=VALUE");
     }
 
     std::string operandList() const {
@@ -140,14 +157,16 @@ class Checker {
         if (e.items.size() < 2 || e.items.size() > 3)
             fail(e.loc, "a point has 2 or 3 coordinates, this one " +
                             std::to_string(e.items.size()) + "; expected (x, y) or (x, y, z)");
-        for (const auto& item : e.items) expect(*item, kNumber, "a point's coordinate");
+        for (const auto& item : e.items)
+            expect(*item, kNumber, "a point's coordinate");
         return bit(Type::Point);
     }
 
     TypeSet call(const Expr& e) {
         if (m_ruleOperands)
-            fail(e.loc, "a rule is evaluated per piece and cannot call " + e.text + "(); "
-                        "expected if(), comparisons, and/or/not, in, and a.property");
+            fail(e.loc, "a rule is evaluated per piece and cannot call " + e.text +
+                            "(); "
+                            "expected if(), comparisons, and/or/not, in, and a.property");
         auto binding = bindArguments(e, m_registry);
         const auto& spec = *binding.spec;
         for (std::size_t k = 0; k < spec.params.size(); ++k) {
@@ -159,9 +178,9 @@ class Checker {
                 }
                 TypeSet t = check(*arg);
                 if (!(t & p.types))
-                    fail(arg->loc, "the argument '" + p.name + "' of " + spec.name +
-                                       "() must be " + typeSetName(p.types) + ", not " +
-                                       typeSetName(t) + " (" + p.doc + ")");
+                    fail(arg->loc, "the argument '" + p.name + "' of " + spec.name + "() must be " +
+                                       typeSetName(p.types) + ", not " + typeSetName(t) + " (" +
+                                       p.doc + ")");
             }
         }
         return spec.result;
@@ -171,15 +190,16 @@ class Checker {
               const ParamSpec& p) {
         std::size_t operands = 0;
         for (std::size_t k = 0; k < spec.params.size(); ++k)
-            if (spec.params[k].name == p.ruleOperands) operands = binding.exprs[k].size();
+            if (spec.params[k].name == p.ruleOperands)
+                operands = binding.exprs[k].size();
         std::size_t saved = m_ruleOperands;
         m_ruleOperands = std::max<std::size_t>(operands, 1);
         TypeSet t = check(arg);
         m_ruleOperands = saved;
         if (!(t & p.ruleResult))
             fail(startOf(arg), "the rule of " + spec.name + "() yields " + typeSetName(t) +
-                              "; expected " + typeSetName(p.ruleResult) + " per piece (" +
-                              p.doc + ")");
+                                   "; expected " + typeSetName(p.ruleResult) + " per piece (" +
+                                   p.doc + ")");
     }
 
     // Where an expression's text begins (a binary node's own place is its operator).
@@ -197,12 +217,13 @@ class Checker {
         case BinaryOp::Add: {
             TypeSet a = value(l, "the left of '+'"), b = value(r, "the right of '+'");
             TypeSet out = 0;
-            if ((a & kNumber) && (b & kNumber)) out |= kNumber;
+            if ((a & kNumber) && (b & kNumber))
+                out |= kNumber;
             if (((a & kString) && (b & (kString | kNumber))) || ((b & kString) && (a & kNumber)))
                 out |= kString;
             if (!out)
-                fail(e.loc, "'+' adds numbers or joins strings, not " + typeSetName(a) +
-                                " and " + typeSetName(b));
+                fail(e.loc, "'+' adds numbers or joins strings, not " + typeSetName(a) + " and " +
+                                typeSetName(b));
             return out;
         }
         case BinaryOp::Sub:
@@ -222,8 +243,8 @@ class Checker {
             bool ok = (a & b & (kNumber | kBool | kString | bit(Type::Point))) ||
                       ((a & textual) && (b & textual));
             if (!ok)
-                fail(e.loc, op + " compares values of one kind, not " + typeSetName(a) +
-                                " and " + typeSetName(b));
+                fail(e.loc, op + " compares values of one kind, not " + typeSetName(a) + " and " +
+                                typeSetName(b));
             return kBool;
         }
         case BinaryOp::And:

@@ -17,17 +17,16 @@ void addFocalFunctions(FunctionRegistry& r) {
         kPointsT,
         "Unit normals of the isosurface against a material at the centres of the faces "
         "touching it, pointing into it (thesis 4.5.2).",
-        "n = normals(m, \"water\", kernel = 5)",
-        [](const CallArgs& a) {
+        "n = normals(m, \"water\", kernel = 5)", [](const CallArgs& a) {
             const auto& model = a["model"].asStacks();
             algebra::NormalsOptions o;
             o.kernelSize = std::uint32_t(integerArg(a, "kernel", 3, 101));
-            if (o.kernelSize % 2 == 0) a.fail("kernel", "kernel must be odd (3, 5, 7, ...)");
+            if (o.kernelSize % 2 == 0)
+                a.fail("kernel", "kernel must be odd (3, 5, 7, ...)");
             o.threads = a.context().threads;
-            return Value::points(
-                algebra::isosurfaceNormals(model, materialArg(a, "isomaterial", model.materials()),
-                                           o)
-                    .normals);
+            return Value::points(algebra::isosurfaceNormals(
+                                     model, materialArg(a, "isomaterial", model.materials()), o)
+                                     .normals);
         }));
     r.add(declare(
         "flood", "focal",
@@ -47,8 +46,7 @@ void addFocalFunctions(FunctionRegistry& r) {
         kStacksT,
         "Flooding / drainage simulation (thesis figure 4.4): water on the ground moves to lower "
         "neighbours until balance; the result has the water as top intervals.",
-        "f = flood(m, rain = 0.5, boundary = \"open\")",
-        [](const CallArgs& a) {
+        "f = flood(m, rain = 0.5, boundary = \"open\")", [](const CallArgs& a) {
             algebra::FloodOptions o;
             o.water = a["water"].asString();
             o.ground = stringListArg(a, "ground");
@@ -56,8 +54,10 @@ void addFocalFunctions(FunctionRegistry& r) {
             o.toleranceM = finiteArg(a, "tolerance", true);
             o.maxIterations = std::uint32_t(integerArg(a, "max_iterations", 1, 100000000));
             auto n = integerArg(a, "neighbours", 4, 8);
-            if (n != 4 && n != 8) a.fail("neighbours", "neighbours must be 4 or 8");
-            o.neighbours = n == 4 ? algebra::FloodNeighbours::Four : algebra::FloodNeighbours::Eight;
+            if (n != 4 && n != 8)
+                a.fail("neighbours", "neighbours must be 4 or 8");
+            o.neighbours =
+                n == 4 ? algebra::FloodNeighbours::Four : algebra::FloodNeighbours::Eight;
             o.boundary = choiceArg(a, "boundary", {"closed", "open"}) == "closed"
                              ? algebra::FloodBoundary::Closed
                              : algebra::FloodBoundary::Open;

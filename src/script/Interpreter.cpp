@@ -22,7 +22,8 @@ Value parseSetValue(std::string_view text) {
 
 std::map<std::string, TypeSet> typesOf(const std::map<std::string, Value>& values) {
     std::map<std::string, TypeSet> out;
-    for (const auto& [name, v] : values) out[name] = bit(v.type());
+    for (const auto& [name, v] : values)
+        out[name] = bit(v.type());
     return out;
 }
 
@@ -35,22 +36,33 @@ namespace {
 // The same error type with more context in front.
 [[noreturn]] void rethrowWith(const Error& e, const std::string& prefix) {
     std::string m = prefix + e.what();
-    if (dynamic_cast<const ParseError*>(&e)) throw ParseError(m);
-    if (dynamic_cast<const IoError*>(&e)) throw IoError(m);
-    if (dynamic_cast<const UnsupportedError*>(&e)) throw UnsupportedError(m);
-    if (dynamic_cast<const ValueError*>(&e)) throw ValueError(m);
+    if (dynamic_cast<const ParseError*>(&e))
+        throw ParseError(m);
+    if (dynamic_cast<const IoError*>(&e))
+        throw IoError(m);
+    if (dynamic_cast<const UnsupportedError*>(&e))
+        throw UnsupportedError(m);
+    if (dynamic_cast<const ValueError*>(&e))
+        throw ValueError(m);
     throw Error(m);
 }
 
 bool valuesEqual(const Value& a, const Value& b) {
-    if (a.type() != b.type()) return false;
+    if (a.type() != b.type())
+        return false;
     switch (a.type()) {
-    case Type::Number: return a.asNumber() == b.asNumber();
-    case Type::String: return a.asString() == b.asString();
-    case Type::Bool: return a.asBool() == b.asBool();
-    case Type::Point: return a.asPoint() == b.asPoint();
-    case Type::Nothing: return true;
-    default: return a.data == b.data; // same shared object
+    case Type::Number:
+        return a.asNumber() == b.asNumber();
+    case Type::String:
+        return a.asString() == b.asString();
+    case Type::Bool:
+        return a.asBool() == b.asBool();
+    case Type::Point:
+        return a.asPoint() == b.asPoint();
+    case Type::Nothing:
+        return true;
+    default:
+        return a.data == b.data; // same shared object
     }
 }
 
@@ -79,7 +91,8 @@ class Interpreter {
                                (s.value->kind == ExprKind::Call ? " " + s.value->text + "()" : ""),
                            double(k) / double(statements.size()));
             Value v = eval(*s.value);
-            if (!s.target.empty()) m_vars[s.target] = std::move(v);
+            if (!s.target.empty())
+                m_vars[s.target] = std::move(v);
         }
         return std::move(m_vars);
     }
@@ -87,22 +100,28 @@ class Interpreter {
   private:
     Value eval(const Expr& e) {
         switch (e.kind) {
-        case ExprKind::Number: return Value::number(e.number);
-        case ExprKind::String: return Value::string(e.text);
-        case ExprKind::Bool: return Value::boolean(e.boolean);
+        case ExprKind::Number:
+            return Value::number(e.number);
+        case ExprKind::String:
+            return Value::string(e.text);
+        case ExprKind::Bool:
+            return Value::boolean(e.boolean);
         case ExprKind::Name: {
             auto it = m_vars.find(e.text);
-            if (it == m_vars.end()) fail(e.loc, "unknown variable '" + e.text + "'");
+            if (it == m_vars.end())
+                fail(e.loc, "unknown variable '" + e.text + "'");
             return it->second;
         }
         case ExprKind::Tuple: {
             std::vector<double> c;
-            for (const auto& item : e.items) c.push_back(number(*item, "a point's coordinate"));
+            for (const auto& item : e.items)
+                c.push_back(number(*item, "a point's coordinate"));
             return Value::point(std::move(c));
         }
         case ExprKind::List: {
             ValueList l;
-            for (const auto& item : e.items) l.push_back(eval(*item));
+            for (const auto& item : e.items)
+                l.push_back(eval(*item));
             return Value::list(std::move(l));
         }
         case ExprKind::Dict: {
@@ -115,15 +134,18 @@ class Interpreter {
             }
             return Value::dict(std::move(d));
         }
-        case ExprKind::Call: return call(e);
+        case ExprKind::Call:
+            return call(e);
         case ExprKind::If:
             return eval(*e.items[boolean(*e.items[0], "the condition of if()") ? 1 : 2]);
         case ExprKind::Member:
             fail(e.loc, "'." + e.text + "' reads a property of a per-piece material inside a rule");
         case ExprKind::Unary:
-            if (e.unary == UnaryOp::Negate) return Value::number(-number(*e.items[0], "'-'"));
+            if (e.unary == UnaryOp::Negate)
+                return Value::number(-number(*e.items[0], "'-'"));
             return Value::boolean(!boolean(*e.items[0], "'not'"));
-        case ExprKind::Binary: return binary(e);
+        case ExprKind::Binary:
+            return binary(e);
         }
         return {};
     }
@@ -136,7 +158,8 @@ class Interpreter {
     }
     bool boolean(const Expr& e, const std::string& what) {
         Value v = eval(e);
-        if (v.type() != Type::Bool) fail(e.loc, what + " must be a bool, not " + typeName(v.type()));
+        if (v.type() != Type::Bool)
+            fail(e.loc, what + " must be a bool, not " + typeName(v.type()));
         return v.asBool();
     }
 
@@ -144,7 +167,8 @@ class Interpreter {
         std::string op = std::string("'") + operatorText(e.binary) + "'";
         if (e.binary == BinaryOp::And || e.binary == BinaryOp::Or) {
             bool l = boolean(*e.items[0], "the left of " + op);
-            if (e.binary == BinaryOp::And ? !l : l) return Value::boolean(l); // short circuit
+            if (e.binary == BinaryOp::And ? !l : l)
+                return Value::boolean(l); // short circuit
             return Value::boolean(boolean(*e.items[1], "the right of " + op));
         }
         Value l = eval(*e.items[0]);
@@ -165,24 +189,35 @@ class Interpreter {
                 return Value::string(asText(l) + asText(r));
             }
             return Value::number(num(l, "left") + num(r, "right"));
-        case BinaryOp::Sub: return Value::number(num(l, "left") - num(r, "right"));
-        case BinaryOp::Mul: return Value::number(num(l, "left") * num(r, "right"));
-        case BinaryOp::Div: return Value::number(num(l, "left") / num(r, "right"));
-        case BinaryOp::Lt: return Value::boolean(num(l, "left") < num(r, "right"));
-        case BinaryOp::Le: return Value::boolean(num(l, "left") <= num(r, "right"));
-        case BinaryOp::Gt: return Value::boolean(num(l, "left") > num(r, "right"));
-        case BinaryOp::Ge: return Value::boolean(num(l, "left") >= num(r, "right"));
-        case BinaryOp::Eq: return Value::boolean(valuesEqual(l, r));
-        case BinaryOp::Ne: return Value::boolean(!valuesEqual(l, r));
+        case BinaryOp::Sub:
+            return Value::number(num(l, "left") - num(r, "right"));
+        case BinaryOp::Mul:
+            return Value::number(num(l, "left") * num(r, "right"));
+        case BinaryOp::Div:
+            return Value::number(num(l, "left") / num(r, "right"));
+        case BinaryOp::Lt:
+            return Value::boolean(num(l, "left") < num(r, "right"));
+        case BinaryOp::Le:
+            return Value::boolean(num(l, "left") <= num(r, "right"));
+        case BinaryOp::Gt:
+            return Value::boolean(num(l, "left") > num(r, "right"));
+        case BinaryOp::Ge:
+            return Value::boolean(num(l, "left") >= num(r, "right"));
+        case BinaryOp::Eq:
+            return Value::boolean(valuesEqual(l, r));
+        case BinaryOp::Ne:
+            return Value::boolean(!valuesEqual(l, r));
         case BinaryOp::In:
         case BinaryOp::NotIn: {
             if (r.type() != Type::List)
                 fail(e.items[1]->loc, "the right of " + op + " must be a list");
             bool found = false;
-            for (const auto& item : r.asList()) found = found || valuesEqual(l, item);
+            for (const auto& item : r.asList())
+                found = found || valuesEqual(l, item);
             return Value::boolean(e.binary == BinaryOp::In ? found : !found);
         }
-        default: return {};
+        default:
+            return {};
         }
     }
 
@@ -224,7 +259,8 @@ class Interpreter {
             return spec.impl(args);
         } catch (const Error& err) {
             std::string what = err.what();
-            if (what.rfind(m_program.fileName + ":", 0) == 0) throw;
+            if (what.rfind(m_program.fileName + ":", 0) == 0)
+                throw;
             rethrowWith(err, e.loc.str() + ": " + spec.name + ": ");
         }
     }
@@ -241,7 +277,8 @@ std::map<std::string, Value> runProgram(const Program& program, const FunctionRe
                                         std::map<std::string, Value> predefined,
                                         const RunOptions& options) {
     // Operators without a threads option use OpenMP's default team: --threads bounds it too.
-    if (options.threads > 0) omp_set_num_threads(int(options.threads));
+    if (options.threads > 0)
+        omp_set_num_threads(int(options.threads));
     return Interpreter(program, registry, std::move(predefined), options).run();
 }
 

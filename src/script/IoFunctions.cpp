@@ -25,7 +25,8 @@ std::string extensionOf(const fs::path& p) { return asciiLower(p.extension().str
 
 Value loadImpl(const CallArgs& a) {
     fs::path path = a["path"].asString();
-    if (!fs::exists(path)) a.fail("path", path.string() + ": no such file");
+    if (!fs::exists(path))
+        a.fail("path", path.string() + ": no such file");
     io::ModelReadOptions o;
     if (a.given("format")) {
         try {
@@ -34,10 +35,12 @@ Value loadImpl(const CallArgs& a) {
             a.fail("format", e.what());
         }
     }
-    if (a.given("var")) o.voxel.variable = a["var"].asString();
+    if (a.given("var"))
+        o.voxel.variable = a["var"].asString();
     if (a.given("legend")) {
         fs::path legend = a["legend"].asString();
-        if (!fs::exists(legend)) a.fail("legend", legend.string() + ": no such file");
+        if (!fs::exists(legend))
+            a.fail("legend", legend.string() + ": no such file");
         o.voxel.legendCsv = legend;
         o.legendCsvs.push_back(legend);
     }
@@ -48,28 +51,29 @@ Value loadImpl(const CallArgs& a) {
     o.progress = a.context().progress;
     auto format = o.format ? *o.format : io::detectReadFormat(path);
     if (format == io::ModelFormat::Boreholes)
-        a.fail("path", path.string() + " holds borehole logs; load reads models: build one "
-                                       "first with strata convert " + path.string() +
-                                       " model.nc");
+        a.fail("path", path.string() +
+                           " holds borehole logs; load reads models: build one "
+                           "first with strata convert " +
+                           path.string() + " model.nc");
     return Value::stacks(io::readModel(path, o));
 }
 
 [[noreturn]] void badExtension(const CallArgs& a, const Value& v, const std::string& accepted) {
-    a.fail("path", "a value of type " + std::string(typeName(v.type())) +
-                       " is saved as " + accepted + "; the path '" + a["path"].asString() +
+    a.fail("path", "a value of type " + std::string(typeName(v.type())) + " is saved as " +
+                       accepted + "; the path '" + a["path"].asString() +
                        "' has none of these extensions");
 }
 
 void saveModel(const CallArgs& a, const StackGrid& grid, const fs::path& path) {
     io::ModelWriteOptions o;
     try {
-        o.format = io::detectWriteFormat(path, a.given("format")
-                                                   ? std::optional(a["format"].asString())
-                                                   : std::nullopt);
+        o.format = io::detectWriteFormat(
+            path, a.given("format") ? std::optional(a["format"].asString()) : std::nullopt);
     } catch (const Error& e) {
         a.fail(a.given("format") ? "format" : "path", e.what());
     }
-    if (a.given("dz")) o.dzM = finiteArg(a, "dz", true);
+    if (a.given("dz"))
+        o.dzM = finiteArg(a, "dz", true);
     o.progress = a.context().progress;
     io::writeModel(grid, path, o);
 }
@@ -106,26 +110,40 @@ void saveRaster(const CallArgs& a, const field::ScalarRaster& raster, const fs::
 Value saveImpl(const CallArgs& a) {
     const Value& v = a["value"];
     fs::path path = a["path"].asString();
-    if (path.empty()) a.fail("path", "the path is empty");
+    if (path.empty())
+        a.fail("path", "the path is empty");
     // An output folder named on the command line (--set out=results) need not exist yet.
     std::error_code ec;
-    if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
-    if (ec) a.fail("path", path.parent_path().string() + ": cannot create the folder: " +
-                               ec.message());
+    if (path.has_parent_path())
+        fs::create_directories(path.parent_path(), ec);
+    if (ec)
+        a.fail("path", path.parent_path().string() + ": cannot create the folder: " + ec.message());
     auto ext = extensionOf(path);
     switch (v.type()) {
-    case Type::Stacks: saveModel(a, v.asStacks(), path); break;
-    case Type::Image: saveImage(a, v.asImage(), path); break;
-    case Type::Raster: saveRaster(a, v.asRaster(), path); break;
+    case Type::Stacks:
+        saveModel(a, v.asStacks(), path);
+        break;
+    case Type::Image:
+        saveImage(a, v.asImage(), path);
+        break;
+    case Type::Raster:
+        saveRaster(a, v.asRaster(), path);
+        break;
     case Type::Points:
-        if (ext == ".csv") io::writePointFieldCsv(v.asPoints(), path);
-        else if (ext == ".nc") io::writePointFieldNetcdf(v.asPoints(), path);
-        else badExtension(a, v, ".csv or .nc");
+        if (ext == ".csv")
+            io::writePointFieldCsv(v.asPoints(), path);
+        else if (ext == ".nc")
+            io::writePointFieldNetcdf(v.asPoints(), path);
+        else
+            badExtension(a, v, ".csv or .nc");
         break;
     case Type::Zones:
-        if (ext == ".csv") io::writeZoneTableCsv(v.asZones().table, path);
-        else if (ext == ".nc") io::writeStackNetcdf(v.asZones().stacks, path);
-        else badExtension(a, v, ".csv (the table) or .nc (the zone stacks with percent)");
+        if (ext == ".csv")
+            io::writeZoneTableCsv(v.asZones().table, path);
+        else if (ext == ".nc")
+            io::writeStackNetcdf(v.asZones().stacks, path);
+        else
+            badExtension(a, v, ".csv (the table) or .nc (the zone stacks with percent)");
         break;
     default:
         a.fail("value", "save writes models, images, rasters, points and zones, not a " +
@@ -166,8 +184,7 @@ void addIoFunctions(FunctionRegistry& r) {
                 "png sections: vertical exaggeration"),
          option("legend", kBoolT, Value::boolean(true), "true",
                 "png: title, axes and legend around the image")},
-        kNothingT,
-        "Write a value to a file (folders are created; the file appears only complete).",
+        kNothingT, "Write a value to a file (folders are created; the file appears only complete).",
         "save(sand, out + \"/sand.nc\")", saveImpl));
 }
 

@@ -31,18 +31,23 @@ class Lexer {
             if (c == ' ' || c == '\t' || c == '\r') {
                 advance();
             } else if (c == '#') {
-                while (m_pos < m_text.size() && m_text[m_pos] != '\n') advance();
+                while (m_pos < m_text.size() && m_text[m_pos] != '\n')
+                    advance();
             } else if (c == '\n' || c == ';') {
-                if (c == ';' || m_depth == 0) pushEnd(out, here());
+                if (c == ';' || m_depth == 0)
+                    pushEnd(out, here());
                 advance();
-                if (c == '\n') newLine();
-            } else if (isDigit(c) || (c == '.' && m_pos + 1 < m_text.size() &&
-                                      isDigit(m_text[m_pos + 1]))) {
+                if (c == '\n')
+                    newLine();
+            } else if (isDigit(c) ||
+                       (c == '.' && m_pos + 1 < m_text.size() && isDigit(m_text[m_pos + 1]))) {
                 out.push_back(number());
             } else if (isIdentStart(c)) {
                 Token t{Tok::Name, {}, 0.0, here()};
-                while (m_pos < m_text.size() && isIdentChar(m_text[m_pos])) t.text += take();
-                if (isKeyword(t.text)) t.kind = Tok::Keyword;
+                while (m_pos < m_text.size() && isIdentChar(m_text[m_pos]))
+                    t.text += take();
+                if (isKeyword(t.text))
+                    t.kind = Tok::Keyword;
                 out.push_back(std::move(t));
             } else if (c == '"' || c == '\'') {
                 out.push_back(string());
@@ -68,23 +73,28 @@ class Lexer {
         throw ParseError(at.str() + ": " + what);
     }
     static void pushEnd(std::vector<Token>& out, SourceLocation at) {
-        if (!out.empty() && out.back().kind != Tok::End) out.push_back({Tok::End, {}, 0.0, at});
+        if (!out.empty() && out.back().kind != Tok::End)
+            out.push_back({Tok::End, {}, 0.0, at});
     }
 
     Token number() {
         Token t{Tok::Number, {}, 0.0, here()};
         std::size_t start = m_pos;
-        while (m_pos < m_text.size() && isDigit(m_text[m_pos])) advance();
+        while (m_pos < m_text.size() && isDigit(m_text[m_pos]))
+            advance();
         if (m_pos < m_text.size() && m_text[m_pos] == '.') {
             advance();
-            while (m_pos < m_text.size() && isDigit(m_text[m_pos])) advance();
+            while (m_pos < m_text.size() && isDigit(m_text[m_pos]))
+                advance();
         }
         if (m_pos < m_text.size() && (m_text[m_pos] == 'e' || m_text[m_pos] == 'E')) {
             std::size_t save = m_pos;
             advance();
-            if (m_pos < m_text.size() && (m_text[m_pos] == '+' || m_text[m_pos] == '-')) advance();
+            if (m_pos < m_text.size() && (m_text[m_pos] == '+' || m_text[m_pos] == '-'))
+                advance();
             if (m_pos < m_text.size() && isDigit(m_text[m_pos])) {
-                while (m_pos < m_text.size() && isDigit(m_text[m_pos])) advance();
+                while (m_pos < m_text.size() && isDigit(m_text[m_pos]))
+                    advance();
             } else {
                 m_column -= std::uint32_t(m_pos - save);
                 m_pos = save;
@@ -92,12 +102,14 @@ class Lexer {
         }
         t.text = std::string(m_text.substr(start, m_pos - start));
         if (m_pos < m_text.size() && isIdentChar(m_text[m_pos]))
-            fail(t.loc, "'" + t.text + m_text[m_pos] + "' is not a number; expected digits, "
-                        "a decimal point and an exponent such as 1.5e3");
+            fail(t.loc, "'" + t.text + m_text[m_pos] +
+                            "' is not a number; expected digits, "
+                            "a decimal point and an exponent such as 1.5e3");
         auto r = std::from_chars(t.text.data(), t.text.data() + t.text.size(), t.number);
         if (r.ec != std::errc())
-            fail(t.loc, "the number " + t.text + " is out of range; expected a number of at "
-                        "most about 1.8e308");
+            fail(t.loc, "the number " + t.text +
+                            " is out of range; expected a number of at "
+                            "most about 1.8e308");
         return t;
     }
 
@@ -109,7 +121,8 @@ class Lexer {
                 fail(t.loc, "the string is not closed; expected " + std::string(1, quote) +
                                 " before the end of the line");
             char c = take();
-            if (c == quote) break;
+            if (c == quote)
+                break;
             if (c != '\\') {
                 t.text += c;
                 continue;
@@ -117,11 +130,21 @@ class Lexer {
             SourceLocation at{m_file, m_line, m_column - 1};
             char e = m_pos < m_text.size() ? m_text[m_pos] : '\0';
             switch (e) {
-            case 'n': t.text += '\n'; break;
-            case 't': t.text += '\t'; break;
-            case '\\': t.text += '\\'; break;
-            case '"': t.text += '"'; break;
-            case '\'': t.text += '\''; break;
+            case 'n':
+                t.text += '\n';
+                break;
+            case 't':
+                t.text += '\t';
+                break;
+            case '\\':
+                t.text += '\\';
+                break;
+            case '"':
+                t.text += '"';
+                break;
+            case '\'':
+                t.text += '\'';
+                break;
             default:
                 fail(at, std::string("unknown escape '\\") + (e >= ' ' && e < 127 ? e : '?') +
                              "' in a string; expected \\n, \\t, \\\\, \\\" or \\'");
@@ -142,22 +165,54 @@ class Lexer {
         };
         t.text = std::string(1, c);
         switch (c) {
-        case '(': t.kind = Tok::LParen, ++m_depth; break;
-        case '[': t.kind = Tok::LBracket, ++m_depth; break;
-        case '{': t.kind = Tok::LBrace, ++m_depth; break;
-        case ')': t.kind = Tok::RParen, m_depth -= m_depth > 0; break;
-        case ']': t.kind = Tok::RBracket, m_depth -= m_depth > 0; break;
-        case '}': t.kind = Tok::RBrace, m_depth -= m_depth > 0; break;
-        case ',': t.kind = Tok::Comma; break;
-        case ':': t.kind = Tok::Colon; break;
-        case '.': t.kind = Tok::Dot; break;
-        case '+': t.kind = Tok::Plus; break;
-        case '-': t.kind = Tok::Minus; break;
-        case '*': t.kind = Tok::Star; break;
-        case '/': t.kind = Tok::Slash; break;
-        case '=': next == '=' ? two(Tok::Eq) : void(t.kind = Tok::Assign); break;
-        case '<': next == '=' ? two(Tok::Le) : void(t.kind = Tok::Lt); break;
-        case '>': next == '=' ? two(Tok::Ge) : void(t.kind = Tok::Gt); break;
+        case '(':
+            t.kind = Tok::LParen, ++m_depth;
+            break;
+        case '[':
+            t.kind = Tok::LBracket, ++m_depth;
+            break;
+        case '{':
+            t.kind = Tok::LBrace, ++m_depth;
+            break;
+        case ')':
+            t.kind = Tok::RParen, m_depth -= m_depth > 0;
+            break;
+        case ']':
+            t.kind = Tok::RBracket, m_depth -= m_depth > 0;
+            break;
+        case '}':
+            t.kind = Tok::RBrace, m_depth -= m_depth > 0;
+            break;
+        case ',':
+            t.kind = Tok::Comma;
+            break;
+        case ':':
+            t.kind = Tok::Colon;
+            break;
+        case '.':
+            t.kind = Tok::Dot;
+            break;
+        case '+':
+            t.kind = Tok::Plus;
+            break;
+        case '-':
+            t.kind = Tok::Minus;
+            break;
+        case '*':
+            t.kind = Tok::Star;
+            break;
+        case '/':
+            t.kind = Tok::Slash;
+            break;
+        case '=':
+            next == '=' ? two(Tok::Eq) : void(t.kind = Tok::Assign);
+            break;
+        case '<':
+            next == '=' ? two(Tok::Le) : void(t.kind = Tok::Lt);
+            break;
+        case '>':
+            next == '=' ? two(Tok::Ge) : void(t.kind = Tok::Gt);
+            break;
         case '!':
             if (next == '=') {
                 two(Tok::Ne);
@@ -168,9 +223,10 @@ class Lexer {
             unsigned char u = static_cast<unsigned char>(c);
             std::string shown = u >= 32 && u < 127 ? "'" + std::string(1, c) + "'"
                                                    : "byte " + std::to_string(unsigned(u));
-            fail(t.loc, "unexpected character " + shown + " (text outside quotes is names, "
-                        "numbers and operators); expected a statement such as "
-                        "m = load(\"model.nc\")");
+            fail(t.loc, "unexpected character " + shown +
+                            " (text outside quotes is names, "
+                            "numbers and operators); expected a statement such as "
+                            "m = load(\"model.nc\")");
         }
         }
         return t;
@@ -191,13 +247,20 @@ std::vector<Token> tokenize(std::string_view text, const std::string& fileName) 
 
 std::string describe(const Token& t) {
     switch (t.kind) {
-    case Tok::Number: return "the number " + t.text;
-    case Tok::String: return "a string";
-    case Tok::Name: return "the name '" + t.text + "'";
-    case Tok::Keyword: return "the word '" + t.text + "'";
-    case Tok::End: return "the end of the statement";
-    case Tok::Eof: return "the end of the script";
-    default: return "'" + t.text + "'";
+    case Tok::Number:
+        return "the number " + t.text;
+    case Tok::String:
+        return "a string";
+    case Tok::Name:
+        return "the name '" + t.text + "'";
+    case Tok::Keyword:
+        return "the word '" + t.text + "'";
+    case Tok::End:
+        return "the end of the statement";
+    case Tok::Eof:
+        return "the end of the script";
+    default:
+        return "'" + t.text + "'";
     }
 }
 

@@ -11,19 +11,40 @@ namespace strata::script::detail {
 
 /// Kinds of token.
 enum class Tok {
-    Number, String, Name, Keyword, // Keyword: and or not in true false if
-    LParen, RParen, LBracket, RBracket, LBrace, RBrace,
-    Comma, Colon, Dot, Assign, Eq, Ne, Lt, Le, Gt, Ge, Plus, Minus, Star, Slash,
-    End,   // end of a statement: a newline or ';' outside brackets
+    Number,
+    String,
+    Name,
+    Keyword, // Keyword: and or not in true false if
+    LParen,
+    RParen,
+    LBracket,
+    RBracket,
+    LBrace,
+    RBrace,
+    Comma,
+    Colon,
+    Dot,
+    Assign,
+    Eq,
+    Ne,
+    Lt,
+    Le,
+    Gt,
+    Ge,
+    Plus,
+    Minus,
+    Star,
+    Slash,
+    End, // end of a statement: a newline or ';' outside brackets
     Eof,
 };
 
 /// One token.
 struct Token {
-    Tok kind = Tok::Eof;  ///< what it is
-    std::string text;     ///< Name/Keyword: the word; String: the decoded value; else as written
-    double number = 0.0;  ///< Number: the value
-    SourceLocation loc;   ///< where it starts
+    Tok kind = Tok::Eof; ///< what it is
+    std::string text;    ///< Name/Keyword: the word; String: the decoded value; else as written
+    double number = 0.0; ///< Number: the value
+    SourceLocation loc;  ///< where it starts
 };
 
 /// Split a script into tokens; newlines inside (), [] and {} do not end a statement. Throws

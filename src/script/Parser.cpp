@@ -13,20 +13,34 @@ using detail::Token;
 
 const char* operatorText(BinaryOp op) {
     switch (op) {
-    case BinaryOp::Add: return "+";
-    case BinaryOp::Sub: return "-";
-    case BinaryOp::Mul: return "*";
-    case BinaryOp::Div: return "/";
-    case BinaryOp::Eq: return "==";
-    case BinaryOp::Ne: return "!=";
-    case BinaryOp::Lt: return "<";
-    case BinaryOp::Le: return "<=";
-    case BinaryOp::Gt: return ">";
-    case BinaryOp::Ge: return ">=";
-    case BinaryOp::And: return "and";
-    case BinaryOp::Or: return "or";
-    case BinaryOp::In: return "in";
-    case BinaryOp::NotIn: return "not in";
+    case BinaryOp::Add:
+        return "+";
+    case BinaryOp::Sub:
+        return "-";
+    case BinaryOp::Mul:
+        return "*";
+    case BinaryOp::Div:
+        return "/";
+    case BinaryOp::Eq:
+        return "==";
+    case BinaryOp::Ne:
+        return "!=";
+    case BinaryOp::Lt:
+        return "<";
+    case BinaryOp::Le:
+        return "<=";
+    case BinaryOp::Gt:
+        return ">";
+    case BinaryOp::Ge:
+        return ">=";
+    case BinaryOp::And:
+        return "and";
+    case BinaryOp::Or:
+        return "or";
+    case BinaryOp::In:
+        return "in";
+    case BinaryOp::NotIn:
+        return "not in";
     }
     return "?";
 }
@@ -40,12 +54,14 @@ class Parser {
 
     std::vector<Statement> program() {
         std::vector<Statement> out;
-        while (peek().kind == Tok::End) next();
+        while (peek().kind == Tok::End)
+            next();
         while (peek().kind != Tok::Eof) {
             out.push_back(statement());
             if (peek().kind != Tok::End)
                 fail(peek(), "an operator, or the end of the statement (a new line or ';')");
-            while (peek().kind == Tok::End) next();
+            while (peek().kind == Tok::End)
+                next();
         }
         return out;
     }
@@ -81,7 +97,8 @@ class Parser {
     }
     const Token& next() {
         const Token& t = m_tokens[m_pos];
-        if (m_pos + 1 < m_tokens.size()) ++m_pos;
+        if (m_pos + 1 < m_tokens.size())
+            ++m_pos;
         return t;
     }
     bool isKeyword(const char* word, std::size_t ahead = 0) const {
@@ -92,7 +109,8 @@ class Parser {
                          expected);
     }
     const Token& expect(Tok kind, const std::string& expected) {
-        if (peek().kind != kind) fail(peek(), expected);
+        if (peek().kind != kind)
+            fail(peek(), expected);
         return next();
     }
     static ExprPtr node(ExprKind kind, const SourceLocation& loc) {
@@ -162,12 +180,24 @@ class Parser {
         auto left = additive();
         BinaryOp op;
         switch (peek().kind) {
-        case Tok::Eq: op = BinaryOp::Eq; break;
-        case Tok::Ne: op = BinaryOp::Ne; break;
-        case Tok::Lt: op = BinaryOp::Lt; break;
-        case Tok::Le: op = BinaryOp::Le; break;
-        case Tok::Gt: op = BinaryOp::Gt; break;
-        case Tok::Ge: op = BinaryOp::Ge; break;
+        case Tok::Eq:
+            op = BinaryOp::Eq;
+            break;
+        case Tok::Ne:
+            op = BinaryOp::Ne;
+            break;
+        case Tok::Lt:
+            op = BinaryOp::Lt;
+            break;
+        case Tok::Le:
+            op = BinaryOp::Le;
+            break;
+        case Tok::Gt:
+            op = BinaryOp::Gt;
+            break;
+        case Tok::Ge:
+            op = BinaryOp::Ge;
+            break;
         default:
             if (isKeyword("in")) {
                 op = BinaryOp::In;
@@ -243,19 +273,25 @@ class Parser {
             e->text = next().text;
             return e;
         }
-        case Tok::Name: return nameOrCall();
+        case Tok::Name:
+            return nameOrCall();
         case Tok::Keyword:
             if (t.text == "true" || t.text == "false") {
                 auto e = node(ExprKind::Bool, t.loc);
                 e->boolean = next().text == "true";
                 return e;
             }
-            if (t.text == "if") return ifExpr();
+            if (t.text == "if")
+                return ifExpr();
             fail(t, "a value (a number, a string, a name, a call or a bracket)");
-        case Tok::LParen: return tuple();
-        case Tok::LBracket: return list();
-        case Tok::LBrace: return dict();
-        default: fail(t, "a value (a number, a string, a name, a call or a bracket)");
+        case Tok::LParen:
+            return tuple();
+        case Tok::LBracket:
+            return list();
+        case Tok::LBrace:
+            return dict();
+        default:
+            fail(t, "a value (a number, a string, a name, a call or a bracket)");
         }
     }
 
@@ -288,7 +324,8 @@ class Parser {
                         throw ParseError(a.nameLoc.str() + ": the argument '" + a.name +
                                          "' is given twice; expected each name once");
             e->args.push_back(std::move(a));
-            if (peek().kind != Tok::Comma) break;
+            if (peek().kind != Tok::Comma)
+                break;
             next();
         }
         expect(Tok::RParen, "',' or ')' closing the arguments of " + e->text + "(");
@@ -319,7 +356,8 @@ class Parser {
         e->items.push_back(std::move(first));
         while (peek().kind == Tok::Comma) {
             next();
-            if (peek().kind == Tok::RParen) break;
+            if (peek().kind == Tok::RParen)
+                break;
             e->items.push_back(expression());
         }
         expect(Tok::RParen, "',' or ')' closing the point (x, y) or (x, y, z)");
@@ -331,7 +369,8 @@ class Parser {
         Depth d(*this);
         while (peek().kind != Tok::RBracket) {
             e->items.push_back(expression());
-            if (peek().kind != Tok::Comma) break;
+            if (peek().kind != Tok::Comma)
+                break;
             next();
         }
         expect(Tok::RBracket, "',' or ']' closing the list");
@@ -345,7 +384,8 @@ class Parser {
             e->items.push_back(expression());
             expect(Tok::Colon, "':' between a key and its value, as in {\"klei\": \"clay\"}");
             e->items.push_back(expression());
-            if (peek().kind != Tok::Comma) break;
+            if (peek().kind != Tok::Comma)
+                break;
             next();
         }
         expect(Tok::RBrace, "',' or '}' closing the dictionary");
@@ -360,8 +400,7 @@ class Parser {
 
 } // namespace
 
-Program parseScript(std::string_view text, const std::string& fileName,
-                    const ParseLimits& limits) {
+Program parseScript(std::string_view text, const std::string& fileName, const ParseLimits& limits) {
     if (text.size() > limits.maxBytes)
         throw ParseError(fileName + ": the script has " + std::to_string(text.size()) +
                          " bytes; expected at most " + std::to_string(limits.maxBytes) +

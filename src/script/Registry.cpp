@@ -40,7 +40,8 @@ CallArgs::CallArgs(std::string function, SourceLocation callLoc, std::vector<std
 
 const CallArgs::Bound& CallArgs::find(std::string_view name) const {
     for (std::size_t k = 0; k < m_names.size(); ++k)
-        if (m_names[k] == name) return m_bound[k];
+        if (m_names[k] == name)
+            return m_bound[k];
     // A binding asked for a parameter it did not declare: a programming error.
     throw std::logic_error(m_function + "() has no parameter " + std::string(name));
 }
@@ -50,19 +51,22 @@ void CallArgs::fail(std::string_view name, const std::string& message) const {
 }
 
 void FunctionRegistry::add(FunctionSpec spec) {
-    if (find(spec.name)) throw ValueError("the script function " + spec.name + " is declared twice");
+    if (find(spec.name))
+        throw ValueError("the script function " + spec.name + " is declared twice");
     m_functions.push_back(std::move(spec));
 }
 
 const FunctionSpec* FunctionRegistry::find(std::string_view name) const {
     for (const auto& f : m_functions)
-        if (f.name == name) return &f;
+        if (f.name == name)
+            return &f;
     return nullptr;
 }
 
 std::vector<std::string> FunctionRegistry::names() const {
     std::vector<std::string> out;
-    for (const auto& f : m_functions) out.push_back(f.name);
+    for (const auto& f : m_functions)
+        out.push_back(f.name);
     std::sort(out.begin(), out.end());
     return out;
 }
@@ -71,10 +75,13 @@ std::string signature(const FunctionSpec& spec) {
     std::string s = spec.name + "(";
     for (std::size_t k = 0; k < spec.params.size(); ++k) {
         const auto& p = spec.params[k];
-        if (k) s += ", ";
+        if (k)
+            s += ", ";
         s += p.name + ": " + typeSetName(p.types);
-        if (p.variadic) s += "...";
-        if (!p.required) s += " = " + p.defaultText;
+        if (p.variadic)
+            s += "...";
+        if (!p.required)
+            s += " = " + p.defaultText;
     }
     return s + ") -> " + typeSetName(spec.result);
 }
@@ -88,9 +95,9 @@ std::string functionHelp(const FunctionRegistry& registry) {
     for (const auto& g : groups) {
         s += g + ":\n";
         for (const auto& f : registry.functions()) {
-            if (f.group != g) continue;
-            s += "  " + signature(f) + "\n      " + f.summary + "\n      e.g. " + f.example +
-                 "\n";
+            if (f.group != g)
+                continue;
+            s += "  " + signature(f) + "\n      " + f.summary + "\n      e.g. " + f.example + "\n";
         }
     }
     return s;
@@ -105,11 +112,14 @@ std::string functionReference(const FunctionRegistry& registry) {
     for (const auto& g : groups) {
         s += "### " + g + "\n\n";
         for (const auto& f : registry.functions()) {
-            if (f.group != g) continue;
+            if (f.group != g)
+                continue;
             s += "#### " + f.name + "\n\n`" + signature(f) + "`\n\n" + f.summary + "\n\n";
             for (const auto& p : f.params) {
-                s += "- `" + p.name + "` (" + typeSetName(p.types) + (p.variadic ? ", one or more" : "");
-                if (!p.required) s += ", default " + p.defaultText;
+                s += "- `" + p.name + "` (" + typeSetName(p.types) +
+                     (p.variadic ? ", one or more" : "");
+                if (!p.required)
+                    s += ", default " + p.defaultText;
                 s += "): " + p.doc + "\n";
             }
             s += "\nExample: `" + f.example + "`\n\n";
@@ -131,7 +141,8 @@ std::string suggestion(std::string_view word, const std::vector<std::string>& ca
 // How many positional arguments the variadic parameter at `v` takes.
 std::size_t variadicCount(const FunctionSpec& spec, std::size_t v, std::size_t positional) {
     std::size_t afterRequired = 0;
-    for (std::size_t k = v + 1; k < spec.params.size(); ++k) afterRequired += spec.params[k].required;
+    for (std::size_t k = v + 1; k < spec.params.size(); ++k)
+        afterRequired += spec.params[k].required;
     return positional > v + afterRequired ? positional - v - afterRequired : 0;
 }
 } // namespace
@@ -149,7 +160,8 @@ ArgumentBinding bindArguments(const Expr& call, const FunctionRegistry& registry
     const auto& spec = *b.spec;
     b.exprs.resize(spec.params.size());
     std::size_t positional = 0;
-    while (positional < call.args.size() && call.args[positional].name.empty()) ++positional;
+    while (positional < call.args.size() && call.args[positional].name.empty())
+        ++positional;
     // Positional arguments fill the parameters in order; a variadic one takes its share.
     std::size_t arg = 0;
     for (std::size_t k = 0; k < spec.params.size() && arg < positional; ++k) {
@@ -162,7 +174,8 @@ ArgumentBinding bindArguments(const Expr& call, const FunctionRegistry& registry
                   call.text + "() takes at most " + std::to_string(arg) +
                       " positional arguments, this is one more; expected " + signature(spec));
     std::vector<std::string> names;
-    for (const auto& p : spec.params) names.push_back(p.name);
+    for (const auto& p : spec.params)
+        names.push_back(p.name);
     for (std::size_t a = positional; a < call.args.size(); ++a) {
         const auto& named = call.args[a];
         auto it = std::find(names.begin(), names.end(), named.name);

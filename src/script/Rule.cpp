@@ -15,10 +15,12 @@ namespace strata::script {
 
 MergedMaterials mergeOperandMaterials(std::span<const MaterialTable* const> tables) {
     MergedMaterials m;
-    if (tables.empty()) return m;
+    if (tables.empty())
+        return m;
     m.table = *tables[0];
     m.remap.resize(tables.size());
-    for (std::size_t id = 0; id < tables[0]->size(); ++id) m.remap[0].push_back(MaterialId(id));
+    for (std::size_t id = 0; id < tables[0]->size(); ++id)
+        m.remap[0].push_back(MaterialId(id));
     for (std::size_t t = 1; t < tables.size(); ++t) {
         const auto& entries = tables[t]->entries();
         m.remap[t].assign(entries.size(), kUnknownMaterial);
@@ -37,8 +39,29 @@ MergedMaterials mergeOperandMaterials(std::span<const MaterialTable* const> tabl
 namespace {
 
 enum class Op {
-    Number, String, Bool, Operand, Property, Not, Negate, And, Or,
-    Add, Sub, Mul, Div, Lt, Le, Gt, Ge, Eq, Ne, In, NotIn, If, List
+    Number,
+    String,
+    Bool,
+    Operand,
+    Property,
+    Not,
+    Negate,
+    And,
+    Or,
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Lt,
+    Le,
+    Gt,
+    Ge,
+    Eq,
+    Ne,
+    In,
+    NotIn,
+    If,
+    List
 };
 
 struct Node {
@@ -79,9 +102,15 @@ struct CompiledRule::Impl {
         Node n;
         n.loc = e.loc;
         switch (e.kind) {
-        case ExprKind::Number: n.op = Op::Number, n.number = e.number; break;
-        case ExprKind::String: n.op = Op::String, n.str = intern(e.text); break;
-        case ExprKind::Bool: n.op = Op::Bool, n.boolean = e.boolean; break;
+        case ExprKind::Number:
+            n.op = Op::Number, n.number = e.number;
+            break;
+        case ExprKind::String:
+            n.op = Op::String, n.str = intern(e.text);
+            break;
+        case ExprKind::Bool:
+            n.op = Op::Bool, n.boolean = e.boolean;
+            break;
         case ExprKind::Name: {
             for (std::size_t k = 0; k < operands.size(); ++k)
                 if (e.text == ruleOperandName(k)) {
@@ -89,12 +118,17 @@ struct CompiledRule::Impl {
                     return push(std::move(n));
                 }
             auto it = vars.find(e.text);
-            if (it == vars.end()) fail(e.loc, "unknown name '" + e.text + "' in a rule");
+            if (it == vars.end())
+                fail(e.loc, "unknown name '" + e.text + "' in a rule");
             const Value& v = it->second;
-            if (v.type() == Type::Number) n.op = Op::Number, n.number = v.asNumber();
-            else if (v.type() == Type::String) n.op = Op::String, n.str = intern(v.asString());
-            else if (v.type() == Type::Bool) n.op = Op::Bool, n.boolean = v.asBool();
-            else fail(e.loc, "a rule can use variables holding numbers, strings or bools");
+            if (v.type() == Type::Number)
+                n.op = Op::Number, n.number = v.asNumber();
+            else if (v.type() == Type::String)
+                n.op = Op::String, n.str = intern(v.asString());
+            else if (v.type() == Type::Bool)
+                n.op = Op::Bool, n.boolean = v.asBool();
+            else
+                fail(e.loc, "a rule can use variables holding numbers, strings or bools");
             break;
         }
         case ExprKind::Member: {
@@ -104,11 +138,13 @@ struct CompiledRule::Impl {
             n.op = Op::Property, n.operand = nodes[obj].operand;
             const auto& props = operands[n.operand].properties;
             std::size_t c = 0;
-            while (c < props.size() && props[c] != e.text) ++c;
+            while (c < props.size() && props[c] != e.text)
+                ++c;
             if (c == props.size()) {
                 auto near = closestMatch(e.text, props);
                 std::string have;
-                for (const auto& p : props) have += (have.empty() ? "" : ", ") + p;
+                for (const auto& p : props)
+                    have += (have.empty() ? "" : ", ") + p;
                 fail(e.loc, "operand " + ruleOperandName(n.operand) + " has no property '" +
                                 e.text + "'" + (near ? " (did you mean '" + *near + "'?)" : "") +
                                 "; expected one of its property columns" +
@@ -124,15 +160,17 @@ struct CompiledRule::Impl {
             break;
         case ExprKind::If:
             n.op = Op::If;
-            for (const auto& item : e.items) n.kids.push_back(compile(*item, vars));
+            for (const auto& item : e.items)
+                n.kids.push_back(compile(*item, vars));
             break;
         case ExprKind::List:
             n.op = Op::List;
-            for (const auto& item : e.items) n.kids.push_back(compile(*item, vars));
+            for (const auto& item : e.items)
+                n.kids.push_back(compile(*item, vars));
             break;
         case ExprKind::Binary: {
-            static constexpr Op kOps[] = {Op::Add, Op::Sub, Op::Mul, Op::Div, Op::Eq,
-                                          Op::Ne,  Op::Lt,  Op::Le,  Op::Gt,  Op::Ge,
+            static constexpr Op kOps[] = {Op::Add, Op::Sub, Op::Mul, Op::Div,  Op::Eq,
+                                          Op::Ne,  Op::Lt,  Op::Le,  Op::Gt,   Op::Ge,
                                           Op::And, Op::Or,  Op::In,  Op::NotIn};
             n.op = kOps[static_cast<int>(e.binary)];
             n.kids.push_back(compile(*e.items[0], vars));
@@ -153,7 +191,8 @@ struct CompiledRule::Impl {
     }
     std::uint32_t intern(const std::string& s) {
         for (std::size_t k = 0; k < strings.size(); ++k)
-            if (strings[k] == s) return std::uint32_t(k);
+            if (strings[k] == s)
+                return std::uint32_t(k);
         strings.push_back(s);
         return std::uint32_t(strings.size() - 1);
     }
@@ -164,22 +203,25 @@ struct CompiledRule::Impl {
     // `b == "water"`, `a in ["klei", "veen"]`: the names must be materials of that operand,
     // else the comparison could never hold and is almost surely a typo.
     void checkMaterialNames(const Node& n) {
-        if (n.op != Op::Eq && n.op != Op::Ne && n.op != Op::In && n.op != Op::NotIn) return;
+        if (n.op != Op::Eq && n.op != Op::Ne && n.op != Op::In && n.op != Op::NotIn)
+            return;
         const Node& l = nodes[n.kids[0]];
         const Node& r = nodes[n.kids[1]];
         auto check = [&](const Node& operand, const Node& str) {
-            if (operand.op != Op::Operand || str.op != Op::String) return;
+            if (operand.op != Op::Operand || str.op != Op::String)
+                return;
             try {
                 algebra::resolveMaterial(*operands[operand.operand].materials, strings[str.str]);
             } catch (const Error& e) {
-                fail(str.loc, std::string("operand ") + ruleOperandName(operand.operand) + ": " +
-                                  e.what());
+                fail(str.loc,
+                     std::string("operand ") + ruleOperandName(operand.operand) + ": " + e.what());
             }
         };
         check(l, r);
         check(r, l);
         if ((n.op == Op::In || n.op == Op::NotIn) && r.op == Op::List)
-            for (auto k : r.kids) check(l, nodes[k]);
+            for (auto k : r.kids)
+                check(l, nodes[k]);
     }
 
     void markResults(std::uint32_t k, MaterialTable& resultTable) {
@@ -196,72 +238,123 @@ struct CompiledRule::Impl {
             std::span<const std::span<const float>> props) const {
         const Node& n = nodes[k];
         auto kid = [&](std::size_t i) { return eval(n.kids[i], ids, props); };
-        auto num = [](double v) { RV r; r.kind = RV::Num; r.num = v; return r; };
-        auto boolean = [](bool v) { RV r; r.kind = RV::Bool; r.b = v; return r; };
+        auto num = [](double v) {
+            RV r;
+            r.kind = RV::Num;
+            r.num = v;
+            return r;
+        };
+        auto boolean = [](bool v) {
+            RV r;
+            r.kind = RV::Bool;
+            r.b = v;
+            return r;
+        };
         switch (n.op) {
-        case Op::Number: return num(n.number);
-        case Op::String: { RV r; r.kind = RV::Str; r.index = n.str; return r; }
-        case Op::Bool: return boolean(n.boolean);
-        case Op::Operand: { RV r; r.kind = RV::Mat; r.index = n.operand; r.id = ids[n.operand]; return r; }
+        case Op::Number:
+            return num(n.number);
+        case Op::String: {
+            RV r;
+            r.kind = RV::Str;
+            r.index = n.str;
+            return r;
+        }
+        case Op::Bool:
+            return boolean(n.boolean);
+        case Op::Operand: {
+            RV r;
+            r.kind = RV::Mat;
+            r.index = n.operand;
+            r.id = ids[n.operand];
+            return r;
+        }
         case Op::Property: // no value where the operand has no interval: NaN compares false
             return num(n.operand < props.size() && n.column < props[n.operand].size()
                            ? double(props[n.operand][n.column])
                            : std::numeric_limits<double>::quiet_NaN());
-        case Op::Not: return boolean(!truth(kid(0), n));
-        case Op::Negate: return num(-number(kid(0), n));
-        case Op::And: return boolean(truth(kid(0), n) && truth(kid(1), n));
-        case Op::Or: return boolean(truth(kid(0), n) || truth(kid(1), n));
-        case Op::Add: return num(number(kid(0), n) + number(kid(1), n));
-        case Op::Sub: return num(number(kid(0), n) - number(kid(1), n));
-        case Op::Mul: return num(number(kid(0), n) * number(kid(1), n));
-        case Op::Div: return num(number(kid(0), n) / number(kid(1), n));
-        case Op::Lt: return boolean(number(kid(0), n) < number(kid(1), n));
-        case Op::Le: return boolean(number(kid(0), n) <= number(kid(1), n));
-        case Op::Gt: return boolean(number(kid(0), n) > number(kid(1), n));
-        case Op::Ge: return boolean(number(kid(0), n) >= number(kid(1), n));
-        case Op::Eq: return boolean(equal(kid(0), kid(1)));
-        case Op::Ne: return boolean(!equal(kid(0), kid(1)));
+        case Op::Not:
+            return boolean(!truth(kid(0), n));
+        case Op::Negate:
+            return num(-number(kid(0), n));
+        case Op::And:
+            return boolean(truth(kid(0), n) && truth(kid(1), n));
+        case Op::Or:
+            return boolean(truth(kid(0), n) || truth(kid(1), n));
+        case Op::Add:
+            return num(number(kid(0), n) + number(kid(1), n));
+        case Op::Sub:
+            return num(number(kid(0), n) - number(kid(1), n));
+        case Op::Mul:
+            return num(number(kid(0), n) * number(kid(1), n));
+        case Op::Div:
+            return num(number(kid(0), n) / number(kid(1), n));
+        case Op::Lt:
+            return boolean(number(kid(0), n) < number(kid(1), n));
+        case Op::Le:
+            return boolean(number(kid(0), n) <= number(kid(1), n));
+        case Op::Gt:
+            return boolean(number(kid(0), n) > number(kid(1), n));
+        case Op::Ge:
+            return boolean(number(kid(0), n) >= number(kid(1), n));
+        case Op::Eq:
+            return boolean(equal(kid(0), kid(1)));
+        case Op::Ne:
+            return boolean(!equal(kid(0), kid(1)));
         case Op::In:
         case Op::NotIn: {
             RV l = kid(0);
             const Node& list = nodes[n.kids[1]];
             bool found = false;
-            for (auto item : list.kids) found = found || equal(l, eval(item, ids, props));
+            for (auto item : list.kids)
+                found = found || equal(l, eval(item, ids, props));
             return boolean(n.op == Op::In ? found : !found);
         }
-        case Op::If: return truth(kid(0), n) ? kid(1) : kid(2);
-        case Op::List: fail(n.loc, "a list is only allowed on the right of 'in'");
+        case Op::If:
+            return truth(kid(0), n) ? kid(1) : kid(2);
+        case Op::List:
+            fail(n.loc, "a list is only allowed on the right of 'in'");
         }
         return {};
     }
 
     static bool truth(const RV& v, const Node& n) {
-        if (v.kind != RV::Bool) fail(n.loc, "expected a condition (true or false) here");
+        if (v.kind != RV::Bool)
+            fail(n.loc, "expected a condition (true or false) here");
         return v.b;
     }
     static double number(const RV& v, const Node& n) {
-        if (v.kind != RV::Num) fail(n.loc, "expected a number here");
+        if (v.kind != RV::Num)
+            fail(n.loc, "expected a number here");
         return v.num;
     }
     bool equal(const RV& x, const RV& y) const {
         if (x.kind == RV::Mat && y.kind == RV::Mat)
             return remap[x.index][x.id] == remap[y.index][y.id];
-        if (x.kind == RV::Mat && y.kind == RV::Str) return stringIds[y.index][x.index] == x.id;
-        if (x.kind == RV::Str && y.kind == RV::Mat) return equal(y, x);
-        if (x.kind != y.kind) return false;
+        if (x.kind == RV::Mat && y.kind == RV::Str)
+            return stringIds[y.index][x.index] == x.id;
+        if (x.kind == RV::Str && y.kind == RV::Mat)
+            return equal(y, x);
+        if (x.kind != y.kind)
+            return false;
         switch (x.kind) {
-        case RV::Num: return x.num == y.num;
-        case RV::Str: return x.index == y.index;
-        case RV::Bool: return x.b == y.b;
-        default: return false;
+        case RV::Num:
+            return x.num == y.num;
+        case RV::Str:
+            return x.index == y.index;
+        case RV::Bool:
+            return x.b == y.b;
+        default:
+            return false;
         }
     }
 
     MaterialId result(std::span<const MaterialId> ids,
                       std::span<const std::span<const float>> props) const {
         RV v = eval(std::uint32_t(nodes.size() - 1), ids, props);
-        if (v.kind == RV::Mat) return remap[v.index][v.id];
-        if (v.kind == RV::Str && stringResult[v.index]) return *stringResult[v.index];
+        if (v.kind == RV::Mat)
+            return remap[v.index][v.id];
+        if (v.kind == RV::Str && stringResult[v.index])
+            return *stringResult[v.index];
         fail(loc, "the rule yields a number or a condition for some piece; expected a "
                   "material (a, b, ...) or a material name");
     }
@@ -291,9 +384,11 @@ CompiledRule::CompiledRule(const Expr& rule, std::vector<RuleOperand> operands,
     std::size_t combos = 1;
     for (const auto& op : m.operands) {
         combos *= op.materials->size();
-        if (combos > (std::size_t(1) << 20)) break;
+        if (combos > (std::size_t(1) << 20))
+            break;
     }
-    if (m.usesProperties || combos > (std::size_t(1) << 20)) return;
+    if (m.usesProperties || combos > (std::size_t(1) << 20))
+        return;
     m.strides.resize(m.operands.size());
     std::size_t stride = 1;
     for (std::size_t k = 0; k < m.operands.size(); ++k) {
@@ -318,7 +413,8 @@ MaterialId CompiledRule::evaluate(std::span<const MaterialId> ids,
     const auto& m = *m_impl;
     if (!m.table.empty()) {
         std::size_t c = 0;
-        for (std::size_t k = 0; k < ids.size(); ++k) c += ids[k] * m.strides[k];
+        for (std::size_t k = 0; k < ids.size(); ++k)
+            c += ids[k] * m.strides[k];
         return m.table[c];
     }
     return m.result(ids, properties);

@@ -8,32 +8,49 @@ namespace strata::script {
 
 const char* typeName(Type type) {
     switch (type) {
-    case Type::Nothing: return "nothing";
-    case Type::Number: return "number";
-    case Type::String: return "string";
-    case Type::Bool: return "bool";
-    case Type::Point: return "point";
-    case Type::List: return "list";
-    case Type::Dict: return "dict";
-    case Type::Stacks: return "stacks";
-    case Type::Points: return "points";
-    case Type::Raster: return "raster";
-    case Type::Image: return "image";
-    case Type::Zones: return "zones";
-    case Type::Rule: return "rule";
-    case Type::Material: return "material";
+    case Type::Nothing:
+        return "nothing";
+    case Type::Number:
+        return "number";
+    case Type::String:
+        return "string";
+    case Type::Bool:
+        return "bool";
+    case Type::Point:
+        return "point";
+    case Type::List:
+        return "list";
+    case Type::Dict:
+        return "dict";
+    case Type::Stacks:
+        return "stacks";
+    case Type::Points:
+        return "points";
+    case Type::Raster:
+        return "raster";
+    case Type::Image:
+        return "image";
+    case Type::Zones:
+        return "zones";
+    case Type::Rule:
+        return "rule";
+    case Type::Material:
+        return "material";
     }
     return "?";
 }
 
 std::string typeSetName(TypeSet types) {
-    if ((types & kAnyValue) == kAnyValue) return "any value";
+    if ((types & kAnyValue) == kAnyValue)
+        return "any value";
     std::vector<const char*> names;
     for (TypeSet b = 1; b <= bit(Type::Material); b <<= 1)
-        if (types & b) names.push_back(typeName(static_cast<Type>(b)));
+        if (types & b)
+            names.push_back(typeName(static_cast<Type>(b)));
     std::string s;
     for (std::size_t k = 0; k < names.size(); ++k) {
-        if (k) s += k + 1 == names.size() ? " or " : ", ";
+        if (k)
+            s += k + 1 == names.size() ? " or " : ", ";
         s += names[k];
     }
     return s.empty() ? "nothing" : s;
@@ -41,9 +58,8 @@ std::string typeSetName(TypeSet types) {
 
 Type Value::type() const {
     static constexpr Type kByIndex[] = {
-        Type::Nothing, Type::Number, Type::String, Type::Bool,   Type::Point,
-        Type::List,    Type::Dict,   Type::Stacks, Type::Points, Type::Raster,
-        Type::Image,   Type::Zones,  Type::Rule};
+        Type::Nothing, Type::Number, Type::String, Type::Bool,  Type::Point, Type::List, Type::Dict,
+        Type::Stacks,  Type::Points, Type::Raster, Type::Image, Type::Zones, Type::Rule};
     return kByIndex[data.index()];
 }
 
@@ -55,10 +71,14 @@ std::string gridText(const Grid2D& g) {
 
 std::string describeValue(const Value& v) {
     switch (v.type()) {
-    case Type::Nothing: return "nothing";
-    case Type::Number: return shortestDecimal(v.asNumber());
-    case Type::String: return "\"" + v.asString() + "\"";
-    case Type::Bool: return v.asBool() ? "true" : "false";
+    case Type::Nothing:
+        return "nothing";
+    case Type::Number:
+        return shortestDecimal(v.asNumber());
+    case Type::String:
+        return "\"" + v.asString() + "\"";
+    case Type::Bool:
+        return v.asBool() ? "true" : "false";
     case Type::Point: {
         std::string s = "(";
         for (std::size_t k = 0; k < v.asPoint().size(); ++k)
@@ -74,15 +94,14 @@ std::string describeValue(const Value& v) {
     case Type::Dict: {
         std::string s = "{";
         for (std::size_t k = 0; k < v.asDict().size(); ++k)
-            s += (k ? ", \"" : "\"") + v.asDict()[k].first + "\": " +
-                 describeValue(v.asDict()[k].second);
+            s += (k ? ", \"" : "\"") + v.asDict()[k].first +
+                 "\": " + describeValue(v.asDict()[k].second);
         return s + "}";
     }
     case Type::Stacks: {
         const auto& g = v.asStacks();
-        std::string s = "stacks: " + gridText(g.grid()) + ", " +
-                        std::to_string(g.intervalCount()) + " intervals, " +
-                        std::to_string(g.materials().size() - 1) + " materials";
+        std::string s = "stacks: " + gridText(g.grid()) + ", " + std::to_string(g.intervalCount()) +
+                        " intervals, " + std::to_string(g.materials().size() - 1) + " materials";
         for (std::size_t k = 0; k < g.properties().size(); ++k)
             s += (k ? ", " : ", properties ") + g.properties()[k].name;
         return s;
@@ -108,8 +127,10 @@ std::string describeValue(const Value& v) {
         return "zones: " + std::to_string(z.table.rows.size()) + " zones, share of " +
                z.table.material;
     }
-    case Type::Rule: return "rule";
-    case Type::Material: return "material";
+    case Type::Rule:
+        return "rule";
+    case Type::Material:
+        return "material";
     }
     return "?";
 }

@@ -19,8 +19,7 @@ void addZonalFunctions(FunctionRegistry& r) {
         "Percentage (0-100) of a material in every zone, of the zone's known volume; the "
         "result holds the zone stacks with a 'percent' column and the table zone, code, "
         "percent, volume_m3, zone_volume_m3.",
-        "z = zonal_percent(m, units, \"zand fijn\")",
-        [](const CallArgs& a) {
+        "z = zonal_percent(m, units, \"zand fijn\")", [](const CallArgs& a) {
             const auto& model = a["model"].asStacks();
             MaterialId material = materialArg(a, "material", model.materials());
             algebra::ZonalOptions o;
@@ -39,15 +38,14 @@ void addZonalFunctions(FunctionRegistry& r) {
         kPointsT,
         "Euclidean distance (m) from every interval's centre to a position or to the nearest "
         "interval of a material (0 inside it): one value per interval.",
-        "d = distance(m, \"klei\")",
-        [](const CallArgs& a) {
+        "d = distance(m, \"klei\")", [](const CallArgs& a) {
             const auto& model = a["model"].asStacks();
             algebra::DistanceOptions o;
             o.threads = a.context().threads;
             const auto& to = a["to"];
             if (to.type() == Type::String)
-                return Value::points(algebra::distanceToMaterial(
-                    model, materialArg(a, "to", model.materials()), o));
+                return Value::points(
+                    algebra::distanceToMaterial(model, materialArg(a, "to", model.materials()), o));
             const auto& c = to.asPoint();
             if (c.size() != 3)
                 a.fail("to", "a position needs x, y and z: (x, y, z), z in metres above datum");
@@ -60,8 +58,7 @@ void addZonalFunctions(FunctionRegistry& r) {
         kStacksT,
         "The model with a per-interval field as a property column named after it (e.g. "
         "'distance', m), for rules such as a.distance < 100.",
-        "md = add_column(m, distance(m, \"klei\"))",
-        [](const CallArgs& a) {
+        "md = add_column(m, distance(m, \"klei\"))", [](const CallArgs& a) {
             algebra::DistanceOptions o;
             o.threads = a.context().threads;
             return Value::stacks(

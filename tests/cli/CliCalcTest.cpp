@@ -21,7 +21,8 @@ bool startsWith(const std::string& text, const std::string& prefix) {
 
 bool hasMaterial(const StackGrid& g, const std::string& name) {
     for (const auto& m : g.materials().entries())
-        if (m.name == name) return true;
+        if (m.name == name)
+            return true;
     return false;
 }
 } // namespace
@@ -51,10 +52,11 @@ TEST(CliCalcTest, subsetSampleScriptWritesImagesRastersAndTables) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.err.find("strata calc: samples/calc/subset.sma: 9 statements in"),
               std::string::npos);
-    for (auto f : {"section.png", "slice_minus5.png", "block.nc", "klei_top.tif",
-                   "sand_thickness.tif"})
+    for (auto f :
+         {"section.png", "slice_minus5.png", "block.nc", "klei_top.tif", "sand_thickness.tif"})
         EXPECT_TRUE(std::filesystem::file_size(dir / f) > 0) << f;
-    EXPECT_TRUE(startsWith(readFile(dir / "section.csv"), "distance,x,y,z,material_code,material_name\r\n"));
+    EXPECT_TRUE(startsWith(readFile(dir / "section.csv"),
+                           "distance,x,y,z,material_code,material_name\r\n"));
     EXPECT_TRUE(startsWith(readFile(dir / "klei_base.csv"), "x,y,value\r\n98"));
 }
 
@@ -96,7 +98,8 @@ TEST(CliCalcTest, outputIsTheSameForAnyThreadCount) {
 }
 
 TEST(CliCalcTest, exprRunsStatementsAndSetDefinesVariables) {
-    auto r = calc("-q --expr 'x = n * 2; print(\"x =\", x, name + \"!\")' --set n=21 --set name=ok");
+    auto r =
+        calc("-q --expr 'x = n * 2; print(\"x =\", x, name + \"!\")' --set n=21 --set name=ok");
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(r.out, "x = 42 ok!\n");
 }

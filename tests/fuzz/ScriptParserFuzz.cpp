@@ -23,7 +23,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         strata::script::checkProgram(program, strata::script::standardFunctions(),
                                      strata::script::typesOf(vars));
     } catch (const strata::ParseError& e) {
-        if (std::string_view(e.what()).substr(0, 8) != "fuzz.sma") __builtin_trap();
+        if (std::string_view(e.what()).substr(0, 8) != "fuzz.sma")
+            __builtin_trap();
     }
     return 0;
 }

@@ -5,11 +5,11 @@
 
 #include "algebra/AlgebraOracle.hpp"
 #include "strata/algebra/Generalize.hpp"
+#include "strata/algebra/MaterialRef.hpp"
 #include "strata/algebra/ObjectOps.hpp"
 #include "strata/algebra/Reclass.hpp"
 #include "strata/algebra/Subset.hpp"
 #include "strata/algebra/Zonal.hpp"
-#include "strata/algebra/MaterialRef.hpp"
 
 #include <gtest/gtest.h>
 
@@ -88,9 +88,8 @@ TEST(ScriptBindingsTest, callsGiveWhatTheLibraryGives) {
     lod.factorX = lod.factorY = 3;
     EXPECT_EQ(r.vars.at("g").asStacks(), algebra::generalize(m, lod).grid);
     EXPECT_EQ(r.vars.at("rm").asStacks(), algebra::removeMaterial(m, "3", {true}));
-    EXPECT_EQ(r.vars.at("s").asRaster(),
-              algebra::surface(m, std::vector<std::string>{"2", "4"},
-                               algebra::SurfaceKind::Thickness));
+    EXPECT_EQ(r.vars.at("s").asRaster(), algebra::surface(m, std::vector<std::string>{"2", "4"},
+                                                          algebra::SurfaceKind::Thickness));
     std::vector<field::MapPoint> path{{100050, 450050}, {101150, 450850}};
     algebra::SectionOptions so;
     so.dzM = 0.25;
@@ -108,7 +107,8 @@ TEST(ScriptBindingsTest, resultsDoNotDependOnThreads) {
                              "d = distance(m, \"2\")\n";
     auto one = runText(text, {{"m", Value::stacks(m)}}, 1);
     auto two = runText(text, {{"m", Value::stacks(m)}}, 2);
-    for (auto v : {"w", "g"}) EXPECT_EQ(one.vars.at(v).asStacks(), two.vars.at(v).asStacks()) << v;
+    for (auto v : {"w", "g"})
+        EXPECT_EQ(one.vars.at(v).asStacks(), two.vars.at(v).asStacks()) << v;
     EXPECT_EQ(one.vars.at("d").asPoints(), two.vars.at("d").asPoints());
 }
 

@@ -11,7 +11,6 @@
 using namespace strata;
 using namespace strata::test;
 
-
 TEST(ScriptCheckerTest, unknownNamesSuggestTheNearest) {
     EXPECT_EQ(checkError("x = 1\nprint(xx + y)"),
               "t.sma:2:7: unknown variable 'xx' (did you mean 'x'?); expected a variable "
@@ -43,7 +42,7 @@ TEST(ScriptCheckerTest, typeErrorsNameTheArgumentAndBothTypes) {
     EXPECT_EQ(checkError("x = (1, \"a\")"),
               "t.sma:1:9: a point's coordinate must be number, not string");
     EXPECT_EQ(checkError("x = (1, 2, 3, 4)"), "t.sma:1:5: a point has 2 or 3 coordinates, this "
-                                                "one 4; expected (x, y) or (x, y, z)");
+                                              "one 4; expected (x, y) or (x, y, z)");
     EXPECT_EQ(checkError("x = print(1)"),
               "t.sma:1:1: 'x' would be nothing: print() returns no value; expected a call "
               "that computes something");
@@ -110,9 +109,9 @@ TEST(ScriptCheckerTest, setVariablesHaveTheirTypes) {
     EXPECT_EQ(checkError("x = n + 1; y = out + \"/a.nc\"", vars), "");
     EXPECT_EQ(checkError("x = n and true", vars),
               "t.sma:1:5: the left of 'and' must be bool, not number");
-    auto types = script::checkProgram(script::parseScript("x = n * 2; y = if(x > 1, \"a\", 2)",
-                                                          "t"),
-                                      script::standardFunctions(), script::typesOf(vars));
+    auto types =
+        script::checkProgram(script::parseScript("x = n * 2; y = if(x > 1, \"a\", 2)", "t"),
+                             script::standardFunctions(), script::typesOf(vars));
     EXPECT_EQ(types.at("x"), script::bit(script::Type::Number));
     EXPECT_EQ(script::typeSetName(types.at("y")), "number or string");
 }

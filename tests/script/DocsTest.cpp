@@ -31,6 +31,7 @@ TEST(ScriptDocsTest, helpListsEveryFunctionWithSummaryAndExample) {
         EXPECT_NE(help.find("  " + script::signature(f) + "\n"), std::string::npos) << f.name;
         EXPECT_NE(help.find("e.g. " + f.example + "\n"), std::string::npos) << f.name;
         EXPECT_FALSE(f.summary.empty());
-        for (const auto& p : f.params) EXPECT_FALSE(p.doc.empty()) << f.name << " " << p.name;
+        for (const auto& p : f.params)
+            EXPECT_FALSE(p.doc.empty()) << f.name << " " << p.name;
     }
 }

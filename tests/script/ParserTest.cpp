@@ -69,7 +69,8 @@ TEST(ScriptParserTest, arithmeticHasUsualPrecedence) {
 
 TEST(ScriptParserTest, literalsAndEscapes) {
     auto p = parseScript("s = \"a\\\"b\\n\\t\\\\\" ; t = 'x\\'y'; n = 1.5e3; m = .25; b = true\n"
-                         "q = x not in [1, 2,]\n", "t");
+                         "q = x not in [1, 2,]\n",
+                         "t");
     ASSERT_EQ(p.statements.size(), 6u);
     EXPECT_EQ(rhs(p).text, "a\"b\n\t\\");
     EXPECT_EQ(rhs(p, 1).text, "x'y");
@@ -119,8 +120,9 @@ TEST(ScriptParserTest, errorsNameLineColumnAndWhatWasExpected) {
                                      "the end of the statement (a new line or ';')");
     EXPECT_EQ(parseError("if = 2"),
               "t.sma:1:1: found the word 'if'; expected a variable name ('if' is a reserved word)");
-    EXPECT_EQ(parseError("x = if(a, b)"),
-              "t.sma:1:12: found ')'; expected ',' after the then-value of if(condition, then, else)");
+    EXPECT_EQ(
+        parseError("x = if(a, b)"),
+        "t.sma:1:12: found ')'; expected ',' after the then-value of if(condition, then, else)");
     EXPECT_EQ(parseError("x = !a"), "t.sma:1:5: '!' alone is not an operator; expected '!=' or "
                                     "the word not");
 }
@@ -129,12 +131,14 @@ TEST(ScriptParserTest, boundsNestingAndSize) {
     std::string deep = "x = " + std::string(500, '(') + "1" + std::string(500, ')');
     EXPECT_NE(parseError(deep).find("expressions nest deeper than 200 levels"), std::string::npos);
     std::string chain = "x = 1";
-    for (int k = 0; k < 1000; ++k) chain += " + 1";
+    for (int k = 0; k < 1000; ++k)
+        chain += " + 1";
     EXPECT_NE(parseError(chain).find("nest deeper"), std::string::npos);
     std::string negs = "x = " + std::string(1000, '-') + "1";
     EXPECT_NE(parseError(negs).find("nest deeper"), std::string::npos);
     std::string ok = "x = 1";
-    for (int k = 0; k < 100; ++k) ok += " + 1";
+    for (int k = 0; k < 100; ++k)
+        ok += " + 1";
     EXPECT_NO_THROW(parseScript(ok, "t"));
     ParseLimits small;
     small.maxBytes = 10;

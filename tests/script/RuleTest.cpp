@@ -1,7 +1,7 @@
 // Compiled rules: results per material combination, tabulation, properties, located errors.
 
-#include "strata/script/Parser.hpp"
 #include "strata/script/Rule.hpp"
+#include "strata/script/Parser.hpp"
 #include "strata/util/Error.hpp"
 
 #include <gtest/gtest.h>
@@ -30,7 +30,8 @@ std::string compileError(const std::string& text, const std::vector<RuleOperand>
                          const std::map<std::string, Value>& vars = {}) {
     RuleText rule(text);
     std::vector<const MaterialTable*> tables;
-    for (const auto& op : operands) tables.push_back(op.materials);
+    for (const auto& op : operands)
+        tables.push_back(op.materials);
     auto merged = mergeOperandMaterials(tables);
     try {
         CompiledRule r(rule.expr(), operands, merged, vars);

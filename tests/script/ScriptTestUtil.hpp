@@ -1,11 +1,11 @@
 #pragma once
 // Running script text in tests: parse, check and run with predefined variables.
 
+#include "strata/core/VoxelConversion.hpp"
 #include "strata/script/Checker.hpp"
 #include "strata/script/Functions.hpp"
 #include "strata/script/Interpreter.hpp"
 #include "strata/script/Parser.hpp"
-#include "strata/core/VoxelConversion.hpp"
 #include "support/SyntheticModel.hpp"
 
 #include <map>

@@ -46,10 +46,12 @@ const char* kGrammar =
 
 std::string readScript(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw IoError(path + ": cannot open the script; expected a readable text file");
+    if (!in)
+        throw IoError(path + ": cannot open the script; expected a readable text file");
     std::ostringstream s;
     s << in.rdbuf();
-    if (in.bad()) throw IoError(path + ": read error");
+    if (in.bad())
+        throw IoError(path + ": read error");
     return s.str();
 }
 
@@ -57,7 +59,8 @@ bool isName(const std::string& s) {
     if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_'))
         return false;
     for (char c : s)
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
+            return false;
     return s != "and" && s != "or" && s != "not" && s != "in" && s != "true" && s != "false" &&
            s != "if";
 }
@@ -68,8 +71,9 @@ std::map<std::string, script::Value> predefined(const std::vector<std::string>& 
         auto eq = s.find('=');
         std::string name = s.substr(0, eq);
         if (eq == std::string::npos || !isName(name))
-            throw CLI::ValidationError("--set", "'" + s + "' is not NAME=VALUE with NAME a "
-                                                "variable name (letters, digits, _)");
+            throw CLI::ValidationError("--set", "'" + s +
+                                                    "' is not NAME=VALUE with NAME a "
+                                                    "variable name (letters, digits, _)");
         out[name] = script::parseSetValue(std::string_view(s).substr(eq + 1));
     }
     return out;
@@ -81,14 +85,17 @@ Runner declareCalc(CLI::App& app) {
     app.footer(kGrammar + script::functionHelp(script::standardFunctions()));
     auto* file = app.add_option("SCRIPT", a->script, "the map-algebra script to run (.sma)")
                      ->check(CLI::ExistingFile);
-    auto* expr = app.add_option("--expr", a->expr, "run these statements instead of a file "
-                                                   "(';' or new lines between statements)");
+    auto* expr = app.add_option("--expr", a->expr,
+                                "run these statements instead of a file "
+                                "(';' or new lines between statements)");
     file->excludes(expr);
-    app.add_option("--set", a->sets, "predefine a variable: a number if VALUE reads as one, "
-                                     "else a string (repeatable), e.g. --set out=results")
+    app.add_option("--set", a->sets,
+                   "predefine a variable: a number if VALUE reads as one, "
+                   "else a string (repeatable), e.g. --set out=results")
         ->type_name("NAME=VALUE");
-    app.add_flag("--dry-run", a->dryRun, "check the whole script (names, arguments, types) "
-                                         "without computing anything");
+    app.add_flag("--dry-run", a->dryRun,
+                 "check the whole script (names, arguments, types) "
+                 "without computing anything");
     app.add_option("--threads", a->threads, "threads for the operators (0 = all cores)");
     app.add_flag("-q,--quiet", a->quiet, "no progress display and no summary");
     app.parse_complete_callback([a] {
@@ -108,8 +115,8 @@ Runner declareCalc(CLI::App& app) {
             s.out << name << ": checked " << program.statements.size() << " statements";
             std::string list;
             for (const auto& [v, t] : types)
-                if (!vars.count(v)) list += (list.empty() ? "" : ", ") + v + " (" +
-                                            script::typeSetName(t) + ")";
+                if (!vars.count(v))
+                    list += (list.empty() ? "" : ", ") + v + " (" + script::typeSetName(t) + ")";
             s.out << (list.empty() ? "" : "; variables: " + list) << "\n";
             return 0;
         }

@@ -39,9 +39,9 @@ using ExprPtr = std::unique_ptr<Expr>;
 
 /// One argument of a call: positional when `name` is empty.
 struct Argument {
-    std::string name;        ///< parameter name for `name = value`, empty for positional
-    SourceLocation nameLoc;  ///< where the name is (for unknown-name messages)
-    ExprPtr value;           ///< the argument expression
+    std::string name;       ///< parameter name for `name = value`, empty for positional
+    SourceLocation nameLoc; ///< where the name is (for unknown-name messages)
+    ExprPtr value;          ///< the argument expression
 };
 
 /// An expression node; which fields are used depends on `kind`.

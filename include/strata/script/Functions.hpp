@@ -19,9 +19,9 @@ namespace strata::script {
 
 /// What a running script gives the functions it calls.
 struct RunContext {
-    std::ostream* out = nullptr;                        ///< where print() writes (may be null)
-    ProgressFn progress;                                ///< progress of long operators
-    unsigned threads = 0;                               ///< threads, 0 = all cores
+    std::ostream* out = nullptr;                             ///< where print() writes (may be null)
+    ProgressFn progress;                                     ///< progress of long operators
+    unsigned threads = 0;                                    ///< threads, 0 = all cores
     const std::map<std::string, Value>* variables = nullptr; ///< script variables (for rules)
 };
 
@@ -54,10 +54,10 @@ class CallArgs {
   public:
     /// One bound parameter.
     struct Bound {
-        Value value;                        ///< the argument or the default
-        bool given = false;                 ///< the script gave it
-        SourceLocation loc;                 ///< where the argument is (the call if not given)
-        std::vector<Value> rest;            ///< variadic: every argument
+        Value value;                         ///< the argument or the default
+        bool given = false;                  ///< the script gave it
+        SourceLocation loc;                  ///< where the argument is (the call if not given)
+        std::vector<Value> rest;             ///< variadic: every argument
         std::vector<SourceLocation> restLoc; ///< variadic: where each is
     };
     /// Arguments of a call at `callLoc` to `function`.

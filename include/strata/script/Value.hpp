@@ -20,19 +20,19 @@ struct Expr;
 
 /// The type of a script value; bits, so a parameter can accept several (a TypeSet).
 enum class Type : std::uint32_t {
-    Nothing = 1u << 0,  ///< no value (what save() and print() return)
-    Number = 1u << 1,   ///< a double
-    String = 1u << 2,   ///< text; also how materials are named
-    Bool = 1u << 3,     ///< true or false
-    Point = 1u << 4,    ///< (x, y) or (x, y, z): SRS units, z metres above datum
-    List = 1u << 5,     ///< [v, ...]
-    Dict = 1u << 6,     ///< {"key": v, ...}, keys are strings, kept in script order
-    Stacks = 1u << 7,   ///< a StackGrid (SBRT model)
-    Points = 1u << 8,   ///< a field::PointField (values at points)
-    Raster = 1u << 9,   ///< a field::ScalarRaster (2-D map of numbers)
-    Image = 1u << 10,   ///< a field::MaterialRaster (slice or section of materials)
-    Zones = 1u << 11,   ///< the stacks and table of a zonal operation
-    Rule = 1u << 12,    ///< an expression over per-piece materials a, b, ... (unevaluated)
+    Nothing = 1u << 0,   ///< no value (what save() and print() return)
+    Number = 1u << 1,    ///< a double
+    String = 1u << 2,    ///< text; also how materials are named
+    Bool = 1u << 3,      ///< true or false
+    Point = 1u << 4,     ///< (x, y) or (x, y, z): SRS units, z metres above datum
+    List = 1u << 5,      ///< [v, ...]
+    Dict = 1u << 6,      ///< {"key": v, ...}, keys are strings, kept in script order
+    Stacks = 1u << 7,    ///< a StackGrid (SBRT model)
+    Points = 1u << 8,    ///< a field::PointField (values at points)
+    Raster = 1u << 9,    ///< a field::ScalarRaster (2-D map of numbers)
+    Image = 1u << 10,    ///< a field::MaterialRaster (slice or section of materials)
+    Zones = 1u << 11,    ///< the stacks and table of a zonal operation
+    Rule = 1u << 12,     ///< an expression over per-piece materials a, b, ... (unevaluated)
     Material = 1u << 13, ///< a per-piece material inside a rule (a, b, ...)
 };
 
@@ -70,13 +70,13 @@ using ValueDict = std::vector<std::pair<std::string, Value>>;
 /// A script value. Big data is shared, so assigning a model to a second variable is cheap.
 struct Value {
     /// The alternatives, in the order of their index.
-    using Data = std::variant<std::monostate, double, std::string, bool, PointValue,
-                              std::shared_ptr<const ValueList>, std::shared_ptr<const ValueDict>,
-                              std::shared_ptr<const StackGrid>,
-                              std::shared_ptr<const field::PointField>,
-                              std::shared_ptr<const field::ScalarRaster>,
-                              std::shared_ptr<const field::MaterialRaster>,
-                              std::shared_ptr<const ZoneResult>, const Expr*>;
+    using Data =
+        std::variant<std::monostate, double, std::string, bool, PointValue,
+                     std::shared_ptr<const ValueList>, std::shared_ptr<const ValueDict>,
+                     std::shared_ptr<const StackGrid>, std::shared_ptr<const field::PointField>,
+                     std::shared_ptr<const field::ScalarRaster>,
+                     std::shared_ptr<const field::MaterialRaster>,
+                     std::shared_ptr<const ZoneResult>, const Expr*>;
     Data data; ///< the value
 
     Value() = default;
@@ -89,21 +89,37 @@ struct Value {
     /// A bool.
     static Value boolean(bool v) { return Value{Data{v}}; }
     /// A point.
-    static Value point(std::vector<double> coords) { return Value{Data{PointValue{std::move(coords)}}}; }
+    static Value point(std::vector<double> coords) {
+        return Value{Data{PointValue{std::move(coords)}}};
+    }
     /// A list.
-    static Value list(ValueList v) { return Value{Data{std::make_shared<const ValueList>(std::move(v))}}; }
+    static Value list(ValueList v) {
+        return Value{Data{std::make_shared<const ValueList>(std::move(v))}};
+    }
     /// A dictionary.
-    static Value dict(ValueDict v) { return Value{Data{std::make_shared<const ValueDict>(std::move(v))}}; }
+    static Value dict(ValueDict v) {
+        return Value{Data{std::make_shared<const ValueDict>(std::move(v))}};
+    }
     /// Stacks.
-    static Value stacks(StackGrid g) { return Value{Data{std::make_shared<const StackGrid>(std::move(g))}}; }
+    static Value stacks(StackGrid g) {
+        return Value{Data{std::make_shared<const StackGrid>(std::move(g))}};
+    }
     /// A point field.
-    static Value points(field::PointField f) { return Value{Data{std::make_shared<const field::PointField>(std::move(f))}}; }
+    static Value points(field::PointField f) {
+        return Value{Data{std::make_shared<const field::PointField>(std::move(f))}};
+    }
     /// A scalar raster.
-    static Value raster(field::ScalarRaster r) { return Value{Data{std::make_shared<const field::ScalarRaster>(std::move(r))}}; }
+    static Value raster(field::ScalarRaster r) {
+        return Value{Data{std::make_shared<const field::ScalarRaster>(std::move(r))}};
+    }
     /// A material image.
-    static Value image(field::MaterialRaster r) { return Value{Data{std::make_shared<const field::MaterialRaster>(std::move(r))}}; }
+    static Value image(field::MaterialRaster r) {
+        return Value{Data{std::make_shared<const field::MaterialRaster>(std::move(r))}};
+    }
     /// A zonal result.
-    static Value zones(ZoneResult z) { return Value{Data{std::make_shared<const ZoneResult>(std::move(z))}}; }
+    static Value zones(ZoneResult z) {
+        return Value{Data{std::make_shared<const ZoneResult>(std::move(z))}};
+    }
     /// A rule (the expression stays owned by the Program).
     static Value rule(const Expr* e) { return Value{Data{e}}; }
 
@@ -126,11 +142,17 @@ struct Value {
     /// The stacks.
     const StackGrid& asStacks() const { return *std::get<std::shared_ptr<const StackGrid>>(data); }
     /// The point field.
-    const field::PointField& asPoints() const { return *std::get<std::shared_ptr<const field::PointField>>(data); }
+    const field::PointField& asPoints() const {
+        return *std::get<std::shared_ptr<const field::PointField>>(data);
+    }
     /// The scalar raster.
-    const field::ScalarRaster& asRaster() const { return *std::get<std::shared_ptr<const field::ScalarRaster>>(data); }
+    const field::ScalarRaster& asRaster() const {
+        return *std::get<std::shared_ptr<const field::ScalarRaster>>(data);
+    }
     /// The material image.
-    const field::MaterialRaster& asImage() const { return *std::get<std::shared_ptr<const field::MaterialRaster>>(data); }
+    const field::MaterialRaster& asImage() const {
+        return *std::get<std::shared_ptr<const field::MaterialRaster>>(data);
+    }
     /// The zonal result.
     const ZoneResult& asZones() const { return *std::get<std::shared_ptr<const ZoneResult>>(data); }
     /// The rule's expression.
