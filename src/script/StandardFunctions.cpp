@@ -1,4 +1,4 @@
-// The one explicit table of script functions (no self-registration).
+// The one explicit table of script functions (no self-registration): files, then operators.
 
 #include "Builtins.hpp"
 
@@ -8,12 +8,7 @@ const FunctionRegistry& standardFunctions() {
     static const FunctionRegistry registry = [] {
         FunctionRegistry r;
         detail::addIoFunctions(r);
-        detail::addCoreFunctions(r);
-        detail::addLocalFunctions(r);
-        detail::addZonalFunctions(r);
-        detail::addTransformFunctions(r);
-        detail::addFocalFunctions(r);
-        detail::addSubsetFunctions(r);
+        for (const auto& f : operatorFunctions().functions()) r.add(f);
         return r;
     }();
     return registry;

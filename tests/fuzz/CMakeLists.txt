@@ -52,7 +52,7 @@ add_test(NAME bro_fuzz_10s
     ${CMAKE_CURRENT_SOURCE_DIR}/corpus-bro)
 set_tests_properties(bro_fuzz_10s PROPERTIES TIMEOUT 120)
 
-# The map-algebra language: lexer, parser and checker (nothing runs).
+# The map-algebra language: lexer, parser and checker (nothing runs; no file format linked).
 add_executable(script_parser_fuzz ScriptParserFuzz.cpp)
 target_link_libraries(script_parser_fuzz PRIVATE strata::script)
 target_link_options(script_parser_fuzz PRIVATE -fsanitize=fuzzer)

@@ -8,5 +8,5 @@ strata_add_gtest(script_tests
     RuleTest.cpp
     BindingsTest.cpp
     ../algebra/AlgebraOracle.cpp
-  LIBS strata::script OpenMP::OpenMP_CXX)
+  LIBS strata::script_io OpenMP::OpenMP_CXX)
 target_compile_definitions(script_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

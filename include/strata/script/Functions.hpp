@@ -124,8 +124,12 @@ class FunctionRegistry {
     std::vector<FunctionSpec> m_functions;
 };
 
-/// Every function Strata scripts can call.
+/// Every function Strata scripts can call (library strata::script_io, which adds load and save
+/// to operatorFunctions()).
 const FunctionRegistry& standardFunctions();
+
+/// Every function but load and save (library strata::script, which needs no file formats).
+const FunctionRegistry& operatorFunctions();
 
 /// `name(p: type, q: type = default) -> type`.
 std::string signature(const FunctionSpec& spec);
