@@ -10,19 +10,6 @@
 
 namespace strata::script::detail {
 
-FunctionSpec declare(std::string name, std::string group, std::vector<ParamSpec> params,
-                     TypeSet result, std::string summary, std::string example, FunctionImpl impl) {
-    FunctionSpec f;
-    f.name = std::move(name);
-    f.group = std::move(group);
-    f.params = std::move(params);
-    f.result = result;
-    f.summary = std::move(summary);
-    f.example = std::move(example);
-    f.impl = std::move(impl);
-    return f;
-}
-
 MaterialId materialArg(const CallArgs& args, std::string_view param, const MaterialTable& table) {
     try {
         return algebra::resolveMaterial(table, args[param].asString());

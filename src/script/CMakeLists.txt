@@ -1,7 +1,9 @@
-# The map-algebra command language: parser, checker, interpreter, compiled rules and the
-# operator bindings; it needs no file format, so the parser fuzz target links only this.
+# The map-algebra command language in three libraries, so each user links what it needs:
+# script_lang (lexer, parser, values, registry, checker, interpreter: core and field only; the
+# parser fuzz target links just this), script (compiled rules and the operator bindings:
+# algebra) and script_io (load and save: io's format table and the field writers).
 # One source per line.
-strata_add_layer(script
+strata_add_layer(script_lang
   SOURCES
     Lexer.cpp
     Parser.cpp
@@ -9,18 +11,20 @@ strata_add_layer(script
     Registry.cpp
     Checker.cpp
     Interpreter.cpp
+    CoreFunctions.cpp
+  PUBLIC_DEPS strata::core strata::field
+  PRIVATE_DEPS OpenMP::OpenMP_CXX)
+strata_add_layer(script
+  SOURCES
     Rule.cpp
     ArgHelpers.cpp
-    CoreFunctions.cpp
     LocalFunctions.cpp
     ZonalFunctions.cpp
     TransformFunctions.cpp
     FocalFunctions.cpp
     SubsetFunctions.cpp
     OperatorFunctions.cpp
-  PUBLIC_DEPS strata::core strata::field strata::algebra
-  PRIVATE_DEPS OpenMP::OpenMP_CXX)
-# load and save through io's format table and the field writers; standardFunctions().
+  PUBLIC_DEPS strata::script_lang strata::algebra)
 strata_add_layer(script_io
   SOURCES
     IoFunctions.cpp

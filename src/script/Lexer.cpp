@@ -11,6 +11,8 @@ namespace strata::script::detail {
 
 namespace {
 
+constexpr std::size_t kMaxNameBytes = 256;
+
 bool isIdentStart(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 bool isIdentChar(char c) { return isIdentStart(c) || isDigit(c); }
@@ -46,6 +48,11 @@ class Lexer {
                 Token t{Tok::Name, {}, 0.0, here()};
                 while (m_pos < m_text.size() && isIdentChar(m_text[m_pos]))
                     t.text += take();
+                // Suggestions compare names pairwise; a bound keeps that cheap on any input.
+                if (t.text.size() > kMaxNameBytes)
+                    fail(t.loc, "a name of " + std::to_string(t.text.size()) +
+                                    " characters; expected at most " +
+                                    std::to_string(kMaxNameBytes));
                 if (isKeyword(t.text))
                     t.kind = Tok::Keyword;
                 out.push_back(std::move(t));

@@ -54,7 +54,8 @@ set_tests_properties(bro_fuzz_10s PROPERTIES TIMEOUT 120)
 
 # The map-algebra language: lexer, parser and checker (nothing runs; no file format linked).
 add_executable(script_parser_fuzz ScriptParserFuzz.cpp)
-target_link_libraries(script_parser_fuzz PRIVATE strata::script)
+target_include_directories(script_parser_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src/script)
+target_link_libraries(script_parser_fuzz PRIVATE strata::script_lang)
 target_link_options(script_parser_fuzz PRIVATE -fsanitize=fuzzer)
 set(STRATA_SCRIPT_FUZZ_WORK ${CMAKE_CURRENT_BINARY_DIR}/corpus-script)
 file(MAKE_DIRECTORY ${STRATA_SCRIPT_FUZZ_WORK})

@@ -140,6 +140,8 @@ TEST(ScriptParserTest, boundsNestingAndSize) {
     for (int k = 0; k < 100; ++k)
         ok += " + 1";
     EXPECT_NO_THROW(parseScript(ok, "t"));
+    EXPECT_EQ(parseError("x = " + std::string(300, 'n')),
+              "t.sma:1:5: a name of 300 characters; expected at most 256");
     ParseLimits small;
     small.maxBytes = 10;
     try {
