@@ -15,7 +15,6 @@ namespace strata::algebra {
 
 namespace {
 
-
 // One boundary of one input's stack in world metres; interval -1 is the stack's base.
 struct Boundary {
     double z;
@@ -34,7 +33,92 @@ struct Scratch {
     std::vector<std::vector<float>> values; // each input's properties over the piece
     std::vector<std::span<const float>> spans;
     std::vector<std::uint64_t> stamp; // cluster an input last joined, + 1
+    std::vector<std::int64_t> next;   // next boundary of each input in the merge
+    std::vector<StackView> stacks;    // each input's stack of the cell
 };
+
+[[noreturn]] void badRuleId(MaterialId m, CellIndex cell, double lo, std::size_t tableSize) {
+    throw ValueError("overlay: the rule gave material id " + std::to_string(m) + " in cell (" +
+                     std::to_string(cell.i) + ", " + std::to_string(cell.j) + ") at " +
+                     shortestDecimal(lo) + " m, but the result table has only ids 0 to " +
+                     std::to_string(tableSize - 1) + "; add the material to the result table");
+}
+
+// Two inputs, the common case: the same split, clusters and pieces as the general sweep
+// below, by a two-pointer walk over both stacks without gathering and sorting boundaries.
+// A cluster opened by one input's boundary takes the other's next boundary when that comes
+// next in (height, input) order and lies within `sliver` of the opening one.
+void sweepPair(const StackGrid* const* in, std::uint64_t cell, double zBase, double sliver,
+               const OverlayRule& rule, std::size_t tableSize, const Grid2D& grid,
+               StackSink& sink) {
+    const StackView st[2] = {in[0]->stack(cell), in[1]->stack(cell)};
+    const double zb[2] = {in[0]->zBase(), in[1]->zBase()};
+    const std::uint64_t first[2] = {in[0]->offsets()[cell], in[1]->offsets()[cell]};
+    std::int64_t next[2] = {-1, -1}; // next boundary of each input; -1 is its base
+    bool started[2] = {false, false}; // base passed in an earlier cluster
+    std::size_t cur[2] = {0, 0};      // interval of each input over the coming piece
+    thread_local std::vector<float> values[2];
+    MaterialId material[2];
+    std::span<const float> spans[2];
+    OverlayPiece piece;
+    piece.cell = grid.cellIndex(cell);
+    piece.material = material;
+    piece.properties = spans;
+    auto has = [&](int i) { return next[i] < std::int64_t(st[i].size()); };
+    auto zOf = [&](int i) {
+        return zb[i] + (next[i] < 0 ? 0.0 : double(st[i].top[std::size_t(next[i])]));
+    };
+    double lo = 0.0;
+    bool haveLo = false;
+    while (has(0) || has(1)) {
+        const int i = !has(0) ? 1 : !has(1) ? 0 : (zOf(1) < zOf(0) ? 1 : 0);
+        const int o = 1 - i;
+        const double rep = zOf(i);
+        bool joins = false;
+        if (has(o)) {
+            const double zo = zOf(o);
+            const bool iHasNext = next[i] + 1 < std::int64_t(st[i].size());
+            const double zin =
+                iHasNext ? zb[i] + double(st[i].top[std::size_t(next[i] + 1)]) : INFINITY;
+            const bool otherIsNext = zo < zin || (zo == zin && o < i);
+            joins = otherIsNext && zo - rep <= sliver;
+        }
+        if (haveLo && rep > lo) {
+            for (int j = 0; j < 2; ++j) {
+                if (!started[j] || cur[j] >= st[j].size()) {
+                    material[j] = kUnknownMaterial;
+                    spans[j] = {};
+                    continue;
+                }
+                material[j] = st[j].material[cur[j]];
+                const auto& columns = in[j]->properties();
+                if (columns.empty()) {
+                    spans[j] = {};
+                    continue;
+                }
+                values[j].resize(columns.size());
+                for (std::size_t p = 0; p < columns.size(); ++p)
+                    values[j][p] = columns[p].values[first[j] + cur[j]];
+                spans[j] = values[j];
+            }
+            piece.bottomM = lo;
+            piece.topM = rep;
+            const MaterialId m = rule(piece);
+            if (m >= tableSize) badRuleId(m, piece.cell, lo, tableSize);
+            sink.push(m, float(rep - zBase));
+        }
+        for (int j : {i, o}) {
+            if (j == o && !joins) continue;
+            if (next[j] < 0)
+                started[j] = true;
+            else
+                ++cur[j];
+            ++next[j];
+        }
+        lo = rep;
+        haveLo = true;
+    }
+}
 
 } // namespace
 
@@ -61,9 +145,12 @@ StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable result
     spec.zBase = zBase;
     spec.materials = std::move(resultTable);
     spec.threads = options.threads;
+    for (auto* in : inputs) spec.intervalHint += in->intervalCount();
     const Grid2D& grid = spec.grid;
 
     return buildStackGrid(spec, [&](std::uint64_t cell, StackSink& sink) {
+        if (n == 2 && !options.generalSweep)
+            return sweepPair(inputs.data(), cell, zBase, sliver, rule, tableSize, grid, sink);
         thread_local Scratch s;
         s.boundaries.clear();
         s.base.assign(n, 0.0);
@@ -73,24 +160,29 @@ StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable result
         s.values.resize(n);
         s.spans.resize(n);
         s.stamp.assign(n, 0);
+        s.next.assign(n, -1);
+        s.stacks.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
             const auto& in = *inputs[i];
-            const auto st = in.stack(cell);
-            s.boundaries.push_back({in.zBase(), std::uint32_t(i), -1});
-            for (std::size_t k = 0; k < st.size(); ++k)
-                s.boundaries.push_back(
-                    {in.zBase() + double(st.top[k]), std::uint32_t(i), std::int64_t(k)});
-            s.top[i].resize(st.size());
+            s.stacks[i] = in.stack(cell);
+            s.top[i].resize(s.stacks[i].size());
             s.values[i].resize(in.properties().size());
         }
-        std::sort(s.boundaries.begin(), s.boundaries.end(),
-                  [](const Boundary& a, const Boundary& b) {
-                      if (a.z != b.z)
-                          return a.z < b.z;
-                      if (a.input != b.input)
-                          return a.input < b.input;
-                      return a.interval < b.interval;
-                  });
+        // Each input's boundaries (base, then tops) are sorted already: an n-way merge orders
+        // them by height, then input, then interval, in O(m n) instead of a sort's O(m log m).
+        for (;;) {
+            std::size_t best = n;
+            double bestZ = 0.0;
+            for (std::size_t i = 0; i < n; ++i) {
+                const auto k = s.next[i];
+                if (k >= std::int64_t(s.stacks[i].size())) continue;
+                const double z =
+                    inputs[i]->zBase() + (k < 0 ? 0.0 : double(s.stacks[i].top[std::size_t(k)]));
+                if (best == n || z < bestZ) best = i, bestZ = z;
+            }
+            if (best == n) break;
+            s.boundaries.push_back({bestZ, std::uint32_t(best), s.next[best]++});
+        }
         // Cluster boundaries within `sliver` of a cluster's lowest one, never two of one
         // input in a cluster (so no input's interval collapses); snap each to its cluster's
         // lowest. Cluster starts strictly increase, as one input has no two equal boundaries
@@ -135,12 +227,7 @@ StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable result
             piece.bottomM = lo;
             piece.topM = hi;
             const MaterialId m = rule(piece);
-            if (m >= tableSize)
-                throw ValueError(
-                    "overlay: the rule gave material id " + std::to_string(m) + " in cell (" +
-                    std::to_string(piece.cell.i) + ", " + std::to_string(piece.cell.j) + ") at " +
-                    shortestDecimal(lo) + " m, but the result table has only ids 0 to " +
-                    std::to_string(tableSize - 1) + "; add the material to the result table");
+            if (m >= tableSize) badRuleId(m, piece.cell, lo, tableSize);
             sink.push(m, float(hi - zBase));
         }
     });

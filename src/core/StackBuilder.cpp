@@ -1,11 +1,14 @@
 #include "strata/core/StackBuilder.hpp"
 
+#include "StackAssembly.hpp"
+
 #include "strata/util/Error.hpp"
 #include "strata/util/Text.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <string>
 
@@ -38,12 +41,14 @@ void StackSink::throwBadTop(float top) const {
         auto ij = m_grid->cellIndex(m_cell);
         where = "cell (" + std::to_string(ij.i) + ", " + std::to_string(ij.j) + ")";
     }
-    throw ValueError(where + ", interval " + std::to_string(currentSize()) + ": top " +
-                     shortestDecimal(top) + " m is " +
-                     (top != top ? std::string("not a number")
-                                 : "below the interval under it (" + shortestDecimal(m_lastTop) +
-                                       " m)") +
-                     "; tops must be numbers that do not decrease");
+    // No push counter names the producer's interval: it would cost a store on every push. The
+    // position in the built (canonical) stack is what the sink knows.
+    const std::string what =
+        std::isfinite(top) ? "is below the top under it (" + shortestDecimal(m_lastTop) +
+                                 " m); tops must not decrease"
+                           : "is not finite; tops must be finite numbers";
+    throw ValueError(where + ", above the " + std::to_string(currentSize()) +
+                     " interval(s) built so far: top " + shortestDecimal(top) + " m " + what);
 }
 
 /// Reads a sink's arrays for assembly (the sink keeps them private from producers).
@@ -53,6 +58,13 @@ struct StackSinkAccess {
     static const std::vector<MaterialId>& material(const StackSink& s) { return s.m_material; }
     static const std::vector<float>& top(const StackSink& s) { return s.m_top; }
     static const std::vector<std::vector<float>>& values(const StackSink& s) { return s.m_values; }
+    static void reserve(StackSink& s, std::size_t stacks, std::size_t intervals) {
+        s.m_counts.reserve(stacks);
+        s.m_flags.reserve(stacks);
+        s.m_material.reserve(intervals);
+        s.m_top.reserve(intervals);
+        for (auto& v : s.m_values) v.reserve(intervals);
+    }
 };
 
 namespace {
@@ -87,6 +99,11 @@ StackGrid buildStackGrid(const StackBuildSpec& spec, const StackProducer& produc
         auto& sink = sinks[std::size_t(p)];
         try {
             const auto end = std::min<std::uint64_t>(cells, std::uint64_t(p + 1) * per);
+            const auto n = end - std::uint64_t(p) * per;
+            // Growing the buffers by doubling cost ~8% of a relabelling; a hint sizes them once.
+            if (spec.intervalHint)
+                StackSinkAccess::reserve(
+                    sink, n, std::size_t(double(spec.intervalHint) * double(n) / double(cells) * 1.05) + 16);
             for (auto c = std::uint64_t(p) * per; c < end; ++c) {
                 sink.beginStack(c);
                 producer(c, sink);
@@ -118,13 +135,10 @@ StackGrid buildStackGrid(const StackBuildSpec& spec, const StackProducer& produc
         const auto& mats = StackSinkAccess::material(sink);
         const auto base = start[std::size_t(p)];
         const auto firstCell = std::uint64_t(p) * per;
-        std::uint64_t pos = base;
-        for (std::size_t c = 0; c < counts.size(); ++c) {
-            offsets.set(firstCell + c, pos);
-            pos += counts[c];
-        }
-        for (std::size_t k = 0; k < mats.size(); ++k)
-            if (mats[k] >= nmat) badMaterial[std::size_t(p)] = 1;
+        detail::writeOffsets<std::uint32_t>(offsets, firstCell, counts, base);
+        MaterialId highest = 0;
+        for (auto m : mats) highest = std::max(highest, m);
+        if (!mats.empty() && highest >= nmat) badMaterial[std::size_t(p)] = 1;
         std::copy(mats.begin(), mats.end(), material.begin() + std::ptrdiff_t(base));
         const auto& tops = StackSinkAccess::top(sink);
         std::copy(tops.begin(), tops.end(), top.begin() + std::ptrdiff_t(base));

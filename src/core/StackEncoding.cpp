@@ -2,6 +2,7 @@
 // contiguous cell ranges, reading the volume in place (no transposed copy).
 
 #include "EncodingDetail.hpp"
+#include "StackAssembly.hpp"
 
 #include "strata/util/Error.hpp"
 
@@ -187,6 +188,10 @@ StackGrid assembleStacks(const VoxelGeometry& geometry, VoxelType type,
                          std::optional<std::int64_t> nodata, std::vector<ChunkRuns>& chunks,
                          const LabelSet& labels, const Legend& legend,
                          const StackBuildOptions& options) {
+    // Not buildStackGrid: runs of voxels are canonical by construction (neighbours differ in
+    // label, nodata on top is gone), and converting them straight into the final arrays is
+    // 1.5 times faster on dataset B than pushing them through sinks and copying those
+    // (bench_stack_builder, bench_build). The offsets are the builder's prefix sum.
     auto mapping = makeMapping(type, nodata, labels, legend);
     const auto cells = geometry.grid.cellCount();
     std::vector<std::uint64_t> chunkStart(chunks.size() + 1, 0);
@@ -201,11 +206,7 @@ StackGrid assembleStacks(const VoxelGeometry& geometry, VoxelType type,
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threadCount(options))
     for (int p = 0; p < nchunks; ++p) {
         auto& ch = chunks[std::size_t(p)];
-        std::uint64_t pos = chunkStart[std::size_t(p)];
-        for (auto c = ch.firstCell; c < ch.endCell; ++c) {
-            offsets.set(c, pos);
-            pos += ch.count[c - ch.firstCell];
-        }
+        writeOffsets<std::uint32_t>(offsets, ch.firstCell, ch.count, chunkStart[std::size_t(p)]);
         const std::uint64_t base = chunkStart[std::size_t(p)];
         for (std::size_t r = 0; r < ch.label.size(); ++r) {
             auto id = (nodata && ch.label[r] == *nodata) ? kUnknownMaterial
