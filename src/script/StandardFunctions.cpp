@@ -8,7 +8,8 @@ const FunctionRegistry& standardFunctions() {
     static const FunctionRegistry registry = [] {
         FunctionRegistry r;
         detail::addIoFunctions(r);
-        for (const auto& f : operatorFunctions().functions()) r.add(f);
+        for (const auto& f : operatorFunctions().functions())
+            r.add(f);
         return r;
     }();
     return registry;

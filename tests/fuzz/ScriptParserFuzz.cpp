@@ -66,7 +66,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                           {"n", parseSetValue("3")}};
         checkProgram(program, fuzzFunctions(), typesOf(vars));
     } catch (const strata::ParseError& e) {
-        if (std::string_view(e.what()).substr(0, 8) != "fuzz.sma") __builtin_trap();
+        if (std::string_view(e.what()).substr(0, 8) != "fuzz.sma")
+            __builtin_trap();
     }
     return 0;
 }

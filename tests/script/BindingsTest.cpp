@@ -7,11 +7,14 @@
 #include "strata/algebra/Generalize.hpp"
 #include "strata/algebra/MaterialRef.hpp"
 #include "strata/algebra/ObjectOps.hpp"
+#include "strata/algebra/Overlay.hpp"
 #include "strata/algebra/Reclass.hpp"
 #include "strata/algebra/Subset.hpp"
 #include "strata/algebra/Zonal.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using namespace strata;
 using namespace strata::test;
@@ -127,4 +130,36 @@ TEST(ScriptBindingsTest, argumentErrorsPointAtTheArgument) {
     EXPECT_EQ(scriptError("save(slice(m, 0), \"out.tif\")", vars),
               "t.sma:1:19: save: a value of type image is saved as .png, .csv or .nc; the path "
               "'out.tif' has none of these extensions");
+}
+
+TEST(ScriptBindingsTest, overlayRuleOnThousandsOfIntervalsAndHairThinOnes) {
+    // One stack of 5000 alternating intervals, one with 1e-7 m intervals: the script's rule
+    // gives what the library's overlay gives with the same rule written in C++.
+    auto table = namedTable({"klei", "zand", "veen"});
+    std::vector<HandInterval> thick, thin;
+    for (int k = 0; k < 5000; ++k)
+        thick.emplace_back(MaterialId(1 + k % 3), 0.01f * float(k + 1));
+    float z = 10.0f;
+    for (int k = 0; k < 50; ++k) {
+        z = std::nextafter(z + 1e-7f, 100.0f);
+        thin.emplace_back(MaterialId(1 + k % 2), z);
+    }
+    Grid2D grid;
+    grid.nx = 2, grid.ny = 1;
+    auto m = handGrid(grid, 0.0, table, {thick, thin});
+    auto n = handGrid(grid, 0.0, table, {thin, thick});
+    auto r = runText("w = overlay(m, n, if(a == \"veen\" or b == \"unknown\", a, "
+                     "if(b == \"zand\", \"sand\", b)))",
+                     {{"m", Value::stacks(m)}, {"n", Value::stacks(n)}});
+    MaterialTable result = table;
+    MaterialId sand = result.add({"sand", "", std::nullopt});
+    auto expected = algebra::overlay(std::vector<const StackGrid*>{&m, &n}, result,
+                                     [&](const algebra::OverlayPiece& p) {
+                                         MaterialId a = p.material[0], b = p.material[1];
+                                         if (a == 3 || b == 0)
+                                             return a;
+                                         return b == 2 ? sand : b;
+                                     });
+    EXPECT_EQ(r.vars.at("w").asStacks(), expected);
+    EXPECT_GT(expected.intervalCount(), 2000u);
 }
