@@ -69,9 +69,11 @@ StackGrid clip(const StackGrid& grid, const ClipBox& box) {
     const std::uint32_t nx = spec.grid.nx;
     const auto& props = grid.properties();
     const auto flags = grid.cellFlags();
+    // Plain copies: clang 14 cannot capture structured bindings in a lambda.
+    const std::uint32_t firstI = i0, firstJ = j0;
     StackProducer producer = [&](std::uint64_t cell, StackSink& sink) {
         const std::uint64_t src =
-            g.cellNumber({i0 + std::uint32_t(cell % nx), j0 + std::uint32_t(cell / nx)});
+            g.cellNumber({firstI + std::uint32_t(cell % nx), firstJ + std::uint32_t(cell / nx)});
         if (!flags.empty())
             sink.setFlags(flags[src]);
         if (!(topLimit > 0.0))

@@ -45,7 +45,6 @@ class FieldNcWriter {
   private:
     NetcdfFile& m_file;
     std::vector<std::function<void()>> m_pending;
-    int m_xVar = -1, m_yVar = -1;
     Grid2D m_grid;
 };
 
