@@ -43,5 +43,9 @@ echo
 echo "== strata convert: stacks -> dense voxel NetCDF (for tools that want voxels)"
 "$strata" convert "$out/sample_stacks.nc" "$out/sample_voxels.nc"
 echo
+echo "== strata calc: map algebra on the sample (samples/calc/subset.sma: section, slice, clip,"
+echo "   horizon maps)"
+"$strata" calc samples/calc/subset.sma --set out="$out/calc"
+echo
 echo "Outputs in $out:"
-ls -l "$out"
+ls -l "$out" "$out/calc"
