@@ -12,6 +12,11 @@ endif()
 if(STRATA_SANITIZE)
   target_compile_options(strata_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(strata_options INTERFACE -fsanitize=address,undefined)
+  # GCC's flow analysis through the sanitizers' instrumentation reports uninitialised reads
+  # that are not there (copies of std::optional<std::string> at -O1); Release keeps the check.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(strata_options INTERFACE -Wno-maybe-uninitialized)
+  endif()
 endif()
 
 # strata_add_layer(NAME SOURCES ... DEPS ...): one static library per layer, aliased strata::NAME.

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Set up, build and run every test: Release, then AddressSanitizer + UBSan (build/asan), then
+# Set up, build and run every test: Release (the tool and its CLI tests), then every test under
+# AddressSanitizer + UBSan (build/asan), then
 # the libFuzzer targets for a bounded time (clang, build/fuzz): the SBRT-GML reader 60 s, the
 # AGS, borehole CSV and BRO XML readers and the map-algebra script parser 10 s each.
 # Exits non-zero on any failure.
@@ -8,10 +9,13 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash tools/setup-deps.sh
 jobs="$(nproc)"
-echo "== Release build and tests"
+# Release: the library and the tool as users build them (-O2, -Werror), checked end to end by
+# the CLI tests; every test runs under the sanitizers below, which catch more than -O2 would,
+# and compiling the unit tests twice did not fit CI's time.
+echo "== Release build of the library and the tool, CLI tests"
 cmake --preset release
-cmake --build --preset release -j"$jobs"
-ctest --preset release -j"$jobs"
+cmake --build --preset release -j"$jobs" --target strata cli_tests
+ctest --preset release -j"$jobs" -R "^Cli"
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 cmake --preset asan
 cmake --build --preset asan -j"$jobs"

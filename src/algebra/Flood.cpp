@@ -94,13 +94,8 @@ void checkDepth(double d, const char* what) {
 /// water's place above that unknown, everything above as it was.
 StackGrid buildFlooded(const StackGrid& grid, const MaterialTable& materials, MaterialId water,
                        const Surface& s, const std::vector<double>& depth, unsigned threads) {
-    StackBuildSpec spec;
-    spec.grid = grid.grid();
-    spec.zBase = grid.zBase();
+    StackBuildSpec spec = specLike(grid);
     spec.materials = materials;
-    for (const auto& p : grid.properties())
-        spec.properties.push_back({p.name, p.unit});
-    spec.cellFlags = !grid.cellFlags().empty();
     spec.threads = threads;
     const auto& props = grid.properties();
     const std::vector<float> none(props.size(), std::numeric_limits<float>::quiet_NaN());

@@ -37,14 +37,9 @@ StackGrid collapseOut(const StackGrid& grid, MaterialId removed) {
         if (used[id] && id != removed)
             compact[id] = table.add(source.at(MaterialId(id)));
 
-    StackBuildSpec spec;
-    spec.grid = grid.grid();
-    spec.zBase = grid.zBase();
+    StackBuildSpec spec = specLike(grid);
     spec.materials = table;
-    for (const auto& c : grid.properties())
-        spec.properties.push_back({c.name, c.unit});
     const auto flags = grid.cellFlags();
-    spec.cellFlags = !flags.empty();
     const auto& offsets = grid.offsets();
     const auto tops = grid.tops();
     const auto materials = grid.materialIds();

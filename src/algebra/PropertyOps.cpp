@@ -20,16 +20,10 @@ namespace {
 StackGrid transformColumn(const StackGrid& grid, std::size_t column,
                           const std::function<float(float)>& f,
                           const std::optional<std::string>& unit = std::nullopt) {
-    StackBuildSpec spec;
-    spec.grid = grid.grid();
-    spec.zBase = grid.zBase();
-    spec.materials = grid.materials();
-    for (const auto& c : grid.properties())
-        spec.properties.push_back({c.name, c.unit});
+    StackBuildSpec spec = specLike(grid);
     if (unit)
         spec.properties[column].unit = *unit;
     const auto flags = grid.cellFlags();
-    spec.cellFlags = !flags.empty();
     const auto& offsets = grid.offsets();
     const auto tops = grid.tops();
     const auto materials = grid.materialIds();

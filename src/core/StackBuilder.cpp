@@ -82,6 +82,16 @@ std::uint64_t chunkCells(const StackBuildSpec& spec, std::uint64_t cells, unsign
 
 } // namespace
 
+StackBuildSpec specLike(const StackGrid& grid) {
+    StackBuildSpec spec;
+    spec.grid = grid.grid();
+    spec.zBase = grid.zBase();
+    spec.materials = grid.materials();
+    for (const auto& c : grid.properties()) spec.properties.push_back({c.name, c.unit});
+    spec.cellFlags = !grid.cellFlags().empty();
+    return spec;
+}
+
 StackGrid buildStackGrid(const StackBuildSpec& spec, const StackProducer& producer) {
     spec.grid.validate();
     const std::uint64_t cells = spec.grid.cellCount();

@@ -36,6 +36,10 @@ struct StackBuildSpec {
     std::uint64_t intervalHint = 0;
 };
 
+/// A spec for a result shaped like `grid`: its horizontal grid, z_base, materials, property
+/// columns (names and units) and whether it has cell flags; threads and hints left default.
+StackBuildSpec specLike(const StackGrid& grid);
+
 /// The stacks of one range of cells, stored contiguously. Intervals are pushed bottom to top
 /// and canonicalised on push: a zero-thickness interval is dropped, an interval equal in
 /// material and properties to the one below extends it, and unknown intervals at the top of
