@@ -20,7 +20,7 @@ echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 cmake --preset asan
 cmake --build --preset asan -j"$jobs"
 ctest --preset asan -j"$jobs"
-echo "== libFuzzer on the SBRT-GML (60 s), AGS, CSV and BRO XML (10 s each) readers (clang, ASan + UBSan)"
+echo "== libFuzzer on the SBRT-GML reader (60 s), the AGS, CSV and BRO XML readers and the script parser (10 s each) (clang, ASan + UBSan)"
 cmake --preset fuzz
 cmake --build --preset fuzz -j"$jobs" --target gml_reader_fuzz ags_reader_fuzz csv_reader_fuzz \
   bro_reader_fuzz script_parser_fuzz
