@@ -3,6 +3,9 @@
 #include "CliTestUtil.hpp"
 
 #include "strata/io/netcdf/StackNetcdf.hpp"
+#include "strata/io/voxel/VoxelNetcdf.hpp"
+
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -44,6 +47,42 @@ TEST(CliCalcTest, localSampleScriptWritesItsModels) {
     auto bodies = io::readStackNetcdf(dir / "coarse_sand_bodies.nc");
     ASSERT_EQ(bodies.properties().size(), 1u);
     EXPECT_EQ(bodies.properties()[0].name, "body");
+}
+
+// The voxel oracle of the local script: every voxel of the sample classified on its own, as a
+// voxel GIS would, against the script's stacks sampled at that voxel's centre.
+TEST(CliCalcTest, localSampleScriptMatchesTheVoxelOracle) {
+    TempDir dir("calc-local-oracle");
+    ASSERT_EQ(calc("samples/calc/local.sma -q --set out=" + q(dir.path())).exitCode, 0);
+    io::VoxelNetcdfReadOptions options;
+    options.legendCsv = sourceDir() / "samples/geotop_lithoklasse.csv";
+    const auto v = io::readVoxelNetcdf(sourceDir() / "samples/geotop_sample.nc", options);
+    const auto sand = io::readStackNetcdf(dir / "sand.nc");
+    const auto noFine = io::readStackNetcdf(dir / "no_fine_sand.nc");
+    const std::set<std::string> sands{"zand fijn", "zand midden", "zand grof"};
+    const auto& g = v.geometry;
+    std::uint64_t checked = 0, fine = 0;
+    for (std::uint32_t k = 0; k < g.nz; ++k)
+        for (std::uint32_t j = 0; j < g.grid.ny; ++j)
+            for (std::uint32_t i = 0; i < g.grid.nx; ++i) {
+                const auto label = v.label(i, j, k);
+                std::string name = "unknown";
+                if (!(v.nodata && label == *v.nodata))
+                    name = v.legend.count(label) ? v.legend.at(label).name : std::to_string(label);
+                const Point3 p{g.grid.centreX(i), g.grid.centreY(j),
+                               g.zBase + (double(k) + 0.5) * g.dz};
+                const std::string wantSand =
+                    name == "unknown" ? "unknown" : sands.count(name) ? "sand" : "other";
+                const std::string wantNoFine = name == "zand fijn" ? "unknown" : name;
+                ASSERT_EQ(sand.materials().at(sand.sample(p)).name, wantSand)
+                    << "voxel (" << i << ", " << j << ", " << k << ")";
+                ASSERT_EQ(noFine.materials().at(noFine.sample(p)).name, wantNoFine)
+                    << "voxel (" << i << ", " << j << ", " << k << ")";
+                ++checked;
+                fine += name == "zand fijn";
+            }
+    EXPECT_EQ(checked, g.voxelCount());
+    EXPECT_GT(fine, 0u); // the removed material is there to remove
 }
 
 TEST(CliCalcTest, subsetSampleScriptWritesImagesRastersAndTables) {
