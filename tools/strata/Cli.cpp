@@ -18,6 +18,8 @@ const std::vector<Command>& commandTable() {
         {"convert", "Convert between voxel models (NetCDF, raw), SBRT stacks (NetCDF, GML) and VTK",
          declareConvert},
         {"info", "Describe a model: grid, SRS, materials, stack statistics, memory", declareInfo},
+        {"render", "Render a preview image (PNG) of a model: OpenGL off screen (OSMesa) or CPU",
+         declareRender},
         {"sample", "Look up the material at points read from a CSV file", declareSample},
         {"validate", "Validate a GML file offline against the ADE, CIS 1.1 and GML 3.2.1 "
                      "schemas, then check its consistency", declareValidate},

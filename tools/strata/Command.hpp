@@ -32,6 +32,8 @@ Runner declareCalc(CLI::App& app);
 Runner declareConvert(CLI::App& app);
 /// `strata info`.
 Runner declareInfo(CLI::App& app);
+/// `strata render`.
+Runner declareRender(CLI::App& app);
 /// `strata sample`.
 Runner declareSample(CLI::App& app);
 /// `strata validate`.

@@ -9,5 +9,6 @@ strata_add_layer(io_image
     MaterialPng.cpp
     Palette.cpp
     PngCanvas.cpp
+    PreviewPng.cpp
   PUBLIC_DEPS strata::core strata::field
   PRIVATE_DEPS PkgConfig::OpenImageIO)

@@ -32,8 +32,8 @@ const std::string& fontName() {
                            "write the image without a legend");
 }
 
-OIIO::ImageSpec rgbSpec(int width, int height) {
-    return OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8);
+OIIO::ImageSpec rgbSpec(int width, int height, int channels) {
+    return OIIO::ImageSpec(width, height, channels, OIIO::TypeDesc::UINT8);
 }
 
 } // namespace
@@ -45,8 +45,9 @@ TextExtent textExtent(const std::string& text, int sizePx) {
     return {r.width(), r.height()};
 }
 
-PngCanvas::PngCanvas(int width, int height)
-    : m_width(width), m_height(height), m_rgb(std::size_t(width) * std::size_t(height) * 3, 255) {}
+PngCanvas::PngCanvas(int width, int height, int channels)
+    : m_width(width), m_height(height), m_channels(channels == 4 ? 4 : 3),
+      m_rgb(std::size_t(width) * std::size_t(height) * std::size_t(m_channels), 255) {}
 
 void PngCanvas::fill(int x, int y, int w, int h, Rgb c) {
     const int x1 = std::min(m_width, x + w), y1 = std::min(m_height, y + h);
@@ -64,20 +65,22 @@ void PngCanvas::outline(int x, int y, int w, int h, Rgb c) {
 
 void PngCanvas::text(int x, int y, const std::string& text, int sizePx, Rgb c, TextAnchor anchor) {
     // Wraps the canvas's own pixels: render_text blends straight into them.
-    OIIO::ImageBuf buf(rgbSpec(m_width, m_height), m_rgb.data());
-    const float colour[3] = {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f};
+    OIIO::ImageBuf buf(rgbSpec(m_width, m_height, m_channels), m_rgb.data());
+    const float colour[4] = {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, 1.0f};
     const auto align = anchor == TextAnchor::Left     ? OIIO::ImageBufAlgo::TextAlignX::Left
                        : anchor == TextAnchor::Centre ? OIIO::ImageBufAlgo::TextAlignX::Center
                                                       : OIIO::ImageBufAlgo::TextAlignX::Right;
     // One thread: the glyph blending is tiny, and a fixed thread count keeps bytes stable.
-    if (!OIIO::ImageBufAlgo::render_text(buf, x, y, text, sizePx, fontName(), colour, align,
+    if (!OIIO::ImageBufAlgo::render_text(buf, x, y, text, sizePx, fontName(),
+                                         OIIO::cspan<float>(colour, m_channels), align,
                                          OIIO::ImageBufAlgo::TextAlignY::Baseline, 0, {}, 1))
         noFont();
 }
 
 void PngCanvas::writePng(const std::filesystem::path& file,
                          const std::filesystem::path& displayName) const {
-    OIIO::ImageBuf buf(rgbSpec(m_width, m_height), const_cast<std::uint8_t*>(m_rgb.data()));
+    OIIO::ImageBuf buf(rgbSpec(m_width, m_height, m_channels),
+                       const_cast<std::uint8_t*>(m_rgb.data()));
     if (!buf.write(file.string(), OIIO::TypeDesc::UINT8, "png"))
         throw IoError(displayName.string() + ": cannot write the PNG image (" + buf.geterror() +
                       ")");

@@ -20,23 +20,28 @@ struct TextExtent {
     int height = 0; ///< pixels, ascent + descent
 };
 
-/// An RGB image, row 0 at the top; white when made.
+/// An RGB or RGBA image, row 0 at the top; opaque white when made.
 class PngCanvas {
   public:
-    /// A white canvas of width x height pixels.
-    PngCanvas(int width, int height);
+    /// A white canvas of width x height pixels with 3 (RGB) or 4 (RGBA) channels.
+    PngCanvas(int width, int height, int channels = 3);
     /// Width in pixels.
     int width() const { return m_width; }
     /// Height in pixels.
     int height() const { return m_height; }
-    /// Set one pixel (ignored outside the canvas).
+    /// The pixels, channels() bytes each, row after row.
+    std::uint8_t* data() { return m_rgb.data(); }
+    /// 3 or 4.
+    int channels() const { return m_channels; }
+    /// Set one pixel, opaque (ignored outside the canvas).
     void set(int x, int y, Rgb c) {
         if (x < 0 || y < 0 || x >= m_width || y >= m_height)
             return;
-        auto* p = &m_rgb[3 * (std::size_t(y) * std::size_t(m_width) + std::size_t(x))];
+        auto* p = &m_rgb[std::size_t(m_channels) * (std::size_t(y) * std::size_t(m_width) + std::size_t(x))];
         p[0] = c.r;
         p[1] = c.g;
         p[2] = c.b;
+        if (m_channels == 4) p[3] = 255;
     }
     /// Fill the rectangle [x, x + w) x [y, y + h).
     void fill(int x, int y, int w, int h, Rgb c);
@@ -49,7 +54,7 @@ class PngCanvas {
                   const std::filesystem::path& displayName) const;
 
   private:
-    int m_width, m_height;
+    int m_width, m_height, m_channels;
     std::vector<std::uint8_t> m_rgb;
 };
 

@@ -1,0 +1,85 @@
+#pragma once
+/// @file Scene.hpp
+/// @brief RenderOptions resolved against one model: local coordinates (metres from the grid's
+/// south-west corner and from z_base, heights times the exaggeration), the camera, per-material
+/// extinction, cutting planes, and the list of features the scene uses, so that renderers
+/// create and compile only those.
+
+#include "strata/core/StackGrid.hpp"
+#include "strata/core/StackUpload.hpp"
+#include "strata/render/Camera.hpp"
+#include "strata/render/RenderOptions.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <string>
+#include <vector>
+
+namespace strata::render {
+
+/// A cutting plane in local coordinates: points with dot(p - point, normal) > 0 are removed.
+struct LocalPlane {
+    glm::dvec3 point{0.0};  ///< a point on the plane, local metres
+    glm::dvec3 normal{0.0}; ///< unit normal in local (exaggerated) space
+};
+
+/// How a material is composited.
+struct MaterialShade {
+    glm::dvec3 rgb{0.0};   ///< linear 0..1 colour (sRGB values / 255, not linearised)
+    double sigma = 0.0;    ///< extinction per metre of real path; +inf = opaque, 0 = invisible
+};
+
+/// The optional features a scene uses (each one a shader define in the GL renderer).
+struct SceneFeatures {
+    bool sections = false;    ///< at least one cutting plane
+    bool boreholes = false;   ///< borehole display (needs the cell flags)
+    bool translucent = false; ///< some visible material is not opaque
+    bool stepped = false;     ///< stepped sampling instead of exact
+    bool shading = false;     ///< deferred shading pass
+    /// The shader defines of these features, e.g. {"STRATA_SECTIONS", "STRATA_SHADING"}.
+    std::vector<std::string> defines() const;
+};
+
+/// A scene ready to render.
+struct Scene {
+    double x0 = 0.0, y0 = 0.0;     ///< map coordinates of the local origin (grid's south-west)
+    double zBase = 0.0;            ///< height of local z = 0, metres above the datum
+    double zScale = 1.0;           ///< vertical exaggeration
+    double dx = 1.0, dy = 1.0;     ///< cell size, metres
+    std::uint32_t nx = 0, ny = 0;  ///< grid size, cells
+    glm::dvec3 boxLo{0.0};         ///< model box, local metres (z exaggerated)
+    glm::dvec3 boxHi{0.0};         ///< model box, local metres
+    Camera camera;                 ///< the camera, local coordinates
+    std::vector<MaterialShade> shades; ///< per material id
+    std::vector<LocalPlane> planes;    ///< cutting planes
+    double contextOpacity = 0.0;   ///< borehole display: opacity factor of unflagged cells
+    double stepLength = 0.5;       ///< stepped mode: step along the ray, local metres
+    std::uint32_t kernel = 5;      ///< normal-estimation kernel size, odd
+    double ambient = 0.4;          ///< i_a
+    double diffuse = 0.6;          ///< i_d k_d
+    glm::dvec3 light{0.0, 0.0, 1.0}; ///< unit direction towards the light, local
+    glm::dvec3 background{1.0};    ///< background colour, 0..1
+    bool transparentBackground = false; ///< background alpha 0
+    SceneFeatures features;        ///< what the scene uses
+
+    /// Map coordinates -> local coordinates.
+    glm::dvec3 toLocal(const Point3& p) const {
+        return {p.x - x0, p.y - y0, (p.z - zBase) * zScale};
+    }
+    /// Local coordinates -> map coordinates.
+    Point3 toMap(const glm::dvec3& p) const {
+        return {p.x + x0, p.y + y0, p.z / zScale + zBase};
+    }
+};
+
+/// Opacity share at or above which a ray stops (what is left behind cannot change a pixel by
+/// more than a quarter of one 8-bit step).
+inline constexpr double kOpaqueAlpha = 0.999;
+
+/// Resolve `options` for `grid` (whose upload view is `upload`). Throws ValueError for an
+/// empty grid, a non-positive or non-finite exaggeration, image size or step rate, a kernel
+/// that is even or outside 3 .. 15, a cutting plane with a zero normal, borehole display on a
+/// model without borehole cells, or an explicit eye without a target.
+Scene makeScene(const StackGrid& grid, const StackUpload& upload, const RenderOptions& options);
+
+} // namespace strata::render

@@ -1,0 +1,218 @@
+// The CPU ray pass: exact (cell DDA + analytic interval crossings) and stepped traversals.
+// Mirrors the GLSL of GlShaders.cpp in double precision; keep the two in step.
+
+#include "strata/render/CpuRenderer.hpp"
+
+#include <glm/geometric.hpp>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace strata::render {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Front-to-back accumulation along one ray.
+struct Accum {
+    glm::dvec3 rgb{0.0};
+    double alpha = 0.0;
+    double depth = kInf;
+    bool done() const { return alpha >= kOpaqueAlpha; }
+    // A segment [ta, tb] of material shade `m` seen through `factor` (borehole context), its
+    // real length `realLen` metres.
+    void add(const MaterialShade& m, double factor, double ta, double realLen) {
+        if (m.sigma == 0.0 || factor == 0.0 || !(realLen > 0.0)) return;
+        const double a = (std::isinf(m.sigma) ? 1.0 : -std::expm1(-m.sigma * realLen)) * factor;
+        if (depth == kInf) depth = ta;
+        rgb += (1.0 - alpha) * a * m.rgb;
+        alpha += (1.0 - alpha) * a;
+    }
+};
+
+/// The part [t0, t1] of the ray inside the box and on the kept side of every plane.
+bool clipRay(const Scene& s, const glm::dvec3& o, const glm::dvec3& d, double& t0, double& t1) {
+    t0 = 0.0;
+    t1 = kInf;
+    for (int a = 0; a < 3; ++a) {
+        if (d[a] == 0.0) {
+            if (o[a] < s.boxLo[a] || o[a] > s.boxHi[a]) return false;
+            continue;
+        }
+        double ta = (s.boxLo[a] - o[a]) / d[a], tb = (s.boxHi[a] - o[a]) / d[a];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+    }
+    for (const auto& p : s.planes) {
+        const double dn = glm::dot(d, p.normal), s0 = glm::dot(o - p.point, p.normal);
+        if (dn == 0.0) {
+            if (s0 > 0.0) return false;
+            continue;
+        }
+        const double t = -s0 / dn;
+        if (dn > 0.0) t1 = std::min(t1, t);
+        else t0 = std::max(t0, t);
+    }
+    return t0 < t1;
+}
+
+class Tracer {
+  public:
+    Tracer(const StackGrid& g, const StackUpload& u, const Scene& s)
+        : m_grid(g), m_up(u), m_s(s), m_flags(g.cellFlags()) {}
+
+    Accum trace(const glm::dvec3& o, const glm::dvec3& d) const {
+        Accum acc;
+        double t0, t1;
+        if (!clipRay(m_s, o, d, t0, t1)) return acc;
+        const double realPerT = glm::length(glm::dvec3(d.x, d.y, d.z / m_s.zScale));
+        if (m_s.features.stepped) stepped(o, d, t0, t1, realPerT, acc);
+        else exact(o, d, t0, t1, realPerT, acc);
+        return acc;
+    }
+
+  private:
+    double cellFactor(std::uint64_t c) const {
+        if (!m_s.features.boreholes) return 1.0;
+        return (m_flags[c] & kCellFlagBorehole) ? 1.0 : m_s.contextOpacity;
+    }
+
+    // The intervals of cell c crossed by the ray over [t, tEnd].
+    void column(std::uint64_t c, const glm::dvec3& o, const glm::dvec3& d, double t, double tEnd,
+                double realPerT, Accum& acc) const {
+        const double zs = m_s.zScale;
+        const double za = o.z + d.z * t, zb = o.z + d.z * tEnd;
+        if (std::min(za, zb) >= double(m_up.cellTop[c]) * zs) return;
+        const double factor = cellFactor(c);
+        if (factor == 0.0) return;
+        const auto st = m_grid.stack(c);
+        const std::size_t n = st.size();
+        const auto topAt = [&](std::size_t k) { return double(st.top[k]) * zs; };
+        // First interval whose top is at or above za.
+        std::size_t k = std::size_t(
+            std::lower_bound(st.top.begin(), st.top.end(), za,
+                             [&](float top, double z) { return double(top) * zs < z; }) -
+            st.top.begin());
+        const auto add = [&](std::size_t kk, double ta, double tb) {
+            acc.add(m_s.shades[st.material[kk]], factor, ta, (tb - ta) * realPerT);
+        };
+        if (d.z < 0.0) {
+            if (k == n) { // above the stack: enter at its top
+                k = n - 1;
+                t = std::max(t, (topAt(k) - o.z) / d.z);
+            }
+            for (;;) {
+                if (t >= tEnd) return;
+                const double below = k > 0 ? topAt(k - 1) : 0.0;
+                const double tb = std::min(tEnd, (below - o.z) / d.z);
+                add(k, t, tb);
+                if (acc.done() || k == 0) return;
+                t = tb;
+                --k;
+            }
+        } else if (d.z > 0.0) {
+            for (; k < n && t < tEnd; ++k) {
+                const double tb = std::min(tEnd, (topAt(k) - o.z) / d.z);
+                add(k, t, tb);
+                if (acc.done()) return;
+                t = tb;
+            }
+        } else if (k < n && za > 0.0) {
+            add(k, t, tEnd);
+        }
+    }
+
+    void exact(const glm::dvec3& o, const glm::dvec3& d, double t0, double t1, double realPerT,
+               Accum& acc) const {
+        const double dx = m_s.dx, dy = m_s.dy;
+        const glm::dvec3 p = o + d * t0;
+        auto i = std::int64_t(std::clamp(std::floor(p.x / dx), 0.0, double(m_s.nx - 1)));
+        auto j = std::int64_t(std::clamp(std::floor(p.y / dy), 0.0, double(m_s.ny - 1)));
+        const int si = d.x > 0 ? 1 : -1, sj = d.y > 0 ? 1 : -1;
+        const double tdx = d.x != 0.0 ? dx / std::abs(d.x) : kInf;
+        const double tdy = d.y != 0.0 ? dy / std::abs(d.y) : kInf;
+        double tmx = d.x != 0.0 ? (double(i + (d.x > 0)) * dx - o.x) / d.x : kInf;
+        double tmy = d.y != 0.0 ? (double(j + (d.y > 0)) * dy - o.y) / d.y : kInf;
+        double t = t0;
+        for (;;) {
+            const double te = std::min({tmx, tmy, t1});
+            column(std::uint64_t(i) + std::uint64_t(m_s.nx) * std::uint64_t(j), o, d, t, te,
+                   realPerT, acc);
+            if (acc.done() || te >= t1) return;
+            t = te;
+            if (tmx <= tmy) {
+                i += si;
+                tmx += tdx;
+                if (i < 0 || i >= std::int64_t(m_s.nx)) return;
+            } else {
+                j += sj;
+                tmy += tdy;
+                if (j < 0 || j >= std::int64_t(m_s.ny)) return;
+            }
+        }
+    }
+
+    void stepped(const glm::dvec3& o, const glm::dvec3& d, double t0, double t1, double realPerT,
+                 Accum& acc) const {
+        const double h = m_s.stepLength, zs = m_s.zScale;
+        for (double t = t0 + 0.5 * h; t < t1; t += h) {
+            const glm::dvec3 p = o + d * t;
+            const auto i = std::uint64_t(std::clamp(std::floor(p.x / m_s.dx), 0.0, double(m_s.nx - 1)));
+            const auto j = std::uint64_t(std::clamp(std::floor(p.y / m_s.dy), 0.0, double(m_s.ny - 1)));
+            const std::uint64_t c = i + std::uint64_t(m_s.nx) * j;
+            if (p.z > double(m_up.cellTop[c]) * zs || p.z <= 0.0) continue;
+            const double factor = cellFactor(c);
+            if (factor == 0.0) continue;
+            const auto st = m_grid.stack(c);
+            const auto k = std::size_t(
+                std::lower_bound(st.top.begin(), st.top.end(), p.z,
+                                 [&](float top, double z) { return double(top) * zs < z; }) -
+                st.top.begin());
+            if (k == st.size()) continue;
+            acc.add(m_s.shades[st.material[k]], factor, t - 0.5 * h, h * realPerT);
+            if (acc.done()) return;
+        }
+    }
+
+    const StackGrid& m_grid;
+    const StackUpload& m_up;
+    const Scene& m_s;
+    std::span<const std::uint8_t> m_flags;
+};
+} // namespace
+
+RayBuffers castRaysCpu(const StackGrid& grid, const StackUpload& upload, const Scene& scene,
+                       unsigned threads) {
+    const auto& cam = scene.camera;
+    RayBuffers out;
+    out.width = cam.width;
+    out.height = cam.height;
+    const std::size_t n = std::size_t(cam.width) * cam.height;
+    out.rgba.assign(4 * n, 0.0f);
+    out.depth.assign(n, std::numeric_limits<float>::infinity());
+    const Tracer tracer(grid, upload, scene);
+    const int nthreads = threads ? int(threads) : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 4) num_threads(nthreads)
+    for (std::int64_t y = 0; y < std::int64_t(cam.height); ++y)
+        for (std::uint32_t x = 0; x < cam.width; ++x) {
+            const auto d = cam.rayDirection(x + 0.5, double(y) + 0.5);
+            const auto a = tracer.trace(cam.eye, d);
+            const std::size_t p = std::size_t(y) * cam.width + x;
+            out.rgba[4 * p + 0] = float(a.rgb.r);
+            out.rgba[4 * p + 1] = float(a.rgb.g);
+            out.rgba[4 * p + 2] = float(a.rgb.b);
+            out.rgba[4 * p + 3] = float(a.alpha);
+            out.depth[p] = float(a.depth);
+        }
+    return out;
+}
+
+RenderedImage renderCpu(const StackGrid& grid, const StackUpload& upload, const Scene& scene,
+                        unsigned threads) {
+    return shadeCpu(castRaysCpu(grid, upload, scene, threads), scene, threads);
+}
+
+} // namespace strata::render

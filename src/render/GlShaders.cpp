@@ -1,0 +1,344 @@
+// GLSL of the GL renderer. The traversal and the shading mirror CpuTraversal.cpp and
+// CpuShading.cpp (in float instead of double); keep them in step.
+
+#include "GlShaders.hpp"
+
+namespace strata::render::detail {
+
+namespace {
+std::string header(const std::vector<std::string>& defines) {
+    std::string s = "#version 450 core\n";
+    for (const auto& d : defines) s += "#define " + d + " 1\n";
+    s += "#define MAX_PLANES " + std::to_string(kMaxPlanes) + "\n";
+    return s;
+}
+
+// Uniforms both passes share: the camera.
+const char* kCamera = R"(
+uniform vec3 eye;
+uniform vec3 camForward;
+uniform vec3 camRight;
+uniform vec3 camUp;
+uniform vec2 tanHalf;   // x, y
+uniform vec2 viewport;  // width, height in pixels
+
+// Ray through image point (px, py), py measured down from the top row.
+vec3 rayDir(vec2 p) {
+    float sx = (2.0 * p.x / viewport.x - 1.0) * tanHalf.x;
+    float sy = (1.0 - 2.0 * p.y / viewport.y) * tanHalf.y;
+    return normalize(camForward + sx * camRight + sy * camUp);
+}
+// Image coordinates (row 0 at the top) of this fragment's centre.
+vec2 imagePixel() { return vec2(gl_FragCoord.x, viewport.y - gl_FragCoord.y); }
+)";
+
+const char* kRayPass = R"(
+layout(std430, binding = 0) readonly buffer CellTopBuf { float cellTop[]; };
+layout(std430, binding = 1) readonly buffer ShadeBuf { vec4 shade[]; }; // rgb, sigma (< 0: opaque)
+#ifdef STRATA_BOREHOLES
+layout(std430, binding = 2) readonly buffer FlagBuf { uint flagWords[]; }; // 4 cells per word
+uniform float contextOpacity;
+#endif
+uniform vec3 boxHi;
+uniform vec2 cellSize;
+uniform ivec2 gridSize;
+uniform float zScale;
+uniform float stepLength;
+uniform uint tileFirstRow[TILE_COUNT];
+uniform uint tileMatBase[TILE_COUNT];
+uniform uint tileTopBase[TILE_COUNT];
+#ifdef STRATA_SECTIONS
+uniform int planeCount;
+uniform vec3 planePoint[MAX_PLANES];
+uniform vec3 planeNormal[MAX_PLANES];
+#endif
+
+layout(location = 0) out vec4 outColour;
+layout(location = 1) out float outDepth;
+
+const float INF = 1.0 / 0.0;
+const float OPAQUE_ALPHA = 0.999;
+
+vec3 accRgb = vec3(0.0);
+float accAlpha = 0.0;
+float accDepth = INF;
+
+void addSegment(uint m, float factor, float ta, float realLen) {
+    vec4 s = shade[m];
+    if (s.w == 0.0 || factor == 0.0 || !(realLen > 0.0)) return;
+    float a = (s.w < 0.0 ? 1.0 : 1.0 - exp(-s.w * realLen)) * factor;
+    if (accDepth == INF) accDepth = ta;
+    accRgb += (1.0 - accAlpha) * a * s.rgb;
+    accAlpha += (1.0 - accAlpha) * a;
+}
+
+float cellFactor(uint c) {
+#ifdef STRATA_BOREHOLES
+    uint f = (flagWords[c >> 2] >> ((c & 3u) * 8u)) & 1u;
+    return f != 0u ? 1.0 : contextOpacity;
+#else
+    return 1.0;
+#endif
+}
+
+uint tileOf(uint j) {
+    uint t = uint(TILE_COUNT) - 1u;
+    while (t > 0u && tileFirstRow[t] > j) --t;
+    return t;
+}
+
+// Stack of cell (i, j): [first, end) word indices of its tops; materials at matBase + k / 2.
+struct Stack { uint tile; uint first; uint n; };
+
+Stack stackOf(uint i, uint j) {
+    Stack s;
+    s.tile = tileOf(j);
+    uint local = (j - tileFirstRow[s.tile]) * uint(gridSize.x) + i;
+    s.first = tileWord(s.tile, local);
+    s.n = tileWord(s.tile, local + 1u) - s.first;
+    return s;
+}
+float topOf(Stack s, uint k) {
+    return uintBitsToFloat(tileWord(s.tile, tileTopBase[s.tile] + s.first + k)) * zScale;
+}
+uint materialOf(Stack s, uint k) {
+    uint idx = s.first + k;
+    return (tileWord(s.tile, tileMatBase[s.tile] + (idx >> 1)) >> ((idx & 1u) * 16u)) & 0xffffu;
+}
+// First interval whose top is at or above z (n if none).
+uint lowerBound(Stack s, float z) {
+    uint lo = 0u, hi = s.n;
+    while (lo < hi) {
+        uint mid = (lo + hi) >> 1;
+        if (topOf(s, mid) < z) lo = mid + 1u; else hi = mid;
+    }
+    return lo;
+}
+
+bool clipRay(vec3 o, vec3 d, out float t0, out float t1) {
+    t0 = 0.0;
+    t1 = INF;
+    for (int a = 0; a < 3; ++a) {
+        if (d[a] == 0.0) {
+            if (o[a] < 0.0 || o[a] > boxHi[a]) return false;
+            continue;
+        }
+        float ta = (0.0 - o[a]) / d[a], tb = (boxHi[a] - o[a]) / d[a];
+        t0 = max(t0, min(ta, tb));
+        t1 = min(t1, max(ta, tb));
+    }
+#ifdef STRATA_SECTIONS
+    for (int p = 0; p < planeCount; ++p) {
+        float dn = dot(d, planeNormal[p]), s0 = dot(o - planePoint[p], planeNormal[p]);
+        if (dn == 0.0) {
+            if (s0 > 0.0) return false;
+            continue;
+        }
+        float t = -s0 / dn;
+        if (dn > 0.0) t1 = min(t1, t); else t0 = max(t0, t);
+    }
+#endif
+    return t0 < t1;
+}
+
+#ifndef STRATA_STEPPED
+void column(uint i, uint j, vec3 o, vec3 d, float t, float tEnd, float realPerT) {
+    uint c = i + uint(gridSize.x) * j;
+    float za = o.z + d.z * t, zb = o.z + d.z * tEnd;
+    if (min(za, zb) >= cellTop[c] * zScale) return;
+    float factor = cellFactor(c);
+    if (factor == 0.0) return;
+    Stack s = stackOf(i, j);
+    uint k = lowerBound(s, za);
+    if (d.z < 0.0) {
+        if (k == s.n) {
+            k = s.n - 1u;
+            t = max(t, (topOf(s, k) - o.z) / d.z);
+        }
+        for (;;) {
+            if (t >= tEnd) return;
+            float below = k > 0u ? topOf(s, k - 1u) : 0.0;
+            float tb = min(tEnd, (below - o.z) / d.z);
+            addSegment(materialOf(s, k), factor, t, (tb - t) * realPerT);
+            if (accAlpha >= OPAQUE_ALPHA || k == 0u) return;
+            t = tb;
+            --k;
+        }
+    } else if (d.z > 0.0) {
+        for (; k < s.n && t < tEnd; ++k) {
+            float tb = min(tEnd, (topOf(s, k) - o.z) / d.z);
+            addSegment(materialOf(s, k), factor, t, (tb - t) * realPerT);
+            if (accAlpha >= OPAQUE_ALPHA) return;
+            t = tb;
+        }
+    } else if (k < s.n && za > 0.0) {
+        addSegment(materialOf(s, k), factor, t, (tEnd - t) * realPerT);
+    }
+}
+
+void traverse(vec3 o, vec3 d, float t0, float t1, float realPerT) {
+    vec3 p = o + d * t0;
+    int i = int(clamp(floor(p.x / cellSize.x), 0.0, float(gridSize.x - 1)));
+    int j = int(clamp(floor(p.y / cellSize.y), 0.0, float(gridSize.y - 1)));
+    int si = d.x > 0.0 ? 1 : -1, sj = d.y > 0.0 ? 1 : -1;
+    float tdx = d.x != 0.0 ? cellSize.x / abs(d.x) : INF;
+    float tdy = d.y != 0.0 ? cellSize.y / abs(d.y) : INF;
+    float tmx = d.x != 0.0 ? (float(i + (d.x > 0.0 ? 1 : 0)) * cellSize.x - o.x) / d.x : INF;
+    float tmy = d.y != 0.0 ? (float(j + (d.y > 0.0 ? 1 : 0)) * cellSize.y - o.y) / d.y : INF;
+    float t = t0;
+    for (;;) {
+        float te = min(min(tmx, tmy), t1);
+        column(uint(i), uint(j), o, d, t, te, realPerT);
+        if (accAlpha >= OPAQUE_ALPHA || te >= t1) return;
+        t = te;
+        if (tmx <= tmy) {
+            i += si;
+            tmx += tdx;
+            if (i < 0 || i >= gridSize.x) return;
+        } else {
+            j += sj;
+            tmy += tdy;
+            if (j < 0 || j >= gridSize.y) return;
+        }
+    }
+}
+#else
+void traverse(vec3 o, vec3 d, float t0, float t1, float realPerT) {
+    float h = stepLength;
+    for (float t = t0 + 0.5 * h; t < t1; t += h) {
+        vec3 p = o + d * t;
+        uint i = uint(clamp(floor(p.x / cellSize.x), 0.0, float(gridSize.x - 1)));
+        uint j = uint(clamp(floor(p.y / cellSize.y), 0.0, float(gridSize.y - 1)));
+        uint c = i + uint(gridSize.x) * j;
+        if (p.z > cellTop[c] * zScale || p.z <= 0.0) continue;
+        float factor = cellFactor(c);
+        if (factor == 0.0) continue;
+        Stack s = stackOf(i, j);
+        uint k = lowerBound(s, p.z);
+        if (k == s.n) continue;
+        addSegment(materialOf(s, k), factor, t - 0.5 * h, h * realPerT);
+        if (accAlpha >= OPAQUE_ALPHA) return;
+    }
+}
+#endif
+
+void main() {
+    vec3 d = rayDir(imagePixel());
+    float t0, t1;
+    if (clipRay(eye, d, t0, t1)) {
+        float realPerT = length(vec3(d.xy, d.z / zScale));
+        traverse(eye, d, t0, t1, realPerT);
+    }
+    outColour = vec4(accRgb, accAlpha);
+    outDepth = accDepth;
+}
+)";
+
+const char* kComposePass = R"(
+uniform sampler2D colourTex;
+uniform sampler2D depthTex;
+uniform vec3 background;
+uniform int transparentBackground;
+#ifdef STRATA_SHADING
+uniform int kernelRadius;
+uniform float ambient;
+uniform float diffuse;
+uniform vec3 lightDir;
+#endif
+layout(location = 0) out vec4 outColour;
+
+// Texel of image pixel (x, y), row 0 at the top.
+ivec2 texel(ivec2 p) { return ivec2(p.x, int(viewport.y) - 1 - p.y); }
+
+#ifdef STRATA_SHADING
+vec3 positionAt(ivec2 p, float t) { return eye + rayDir(vec2(p) + 0.5) * t; }
+
+vec3 normalAt(ivec2 p, float tc) {
+    float limit = 12.0 * 2.0 * tanHalf.y * tc / viewport.y;
+    vec3 pc = positionAt(p, tc);
+    vec3 gx = vec3(0.0), gy = vec3(0.0);
+    ivec2 size = ivec2(viewport);
+    for (int oy = -kernelRadius; oy <= kernelRadius; ++oy) {
+        int yy = p.y + oy;
+        if (yy < 0 || yy >= size.y) continue;
+        for (int ox = -kernelRadius; ox <= kernelRadius; ++ox) {
+            int xx = p.x + ox;
+            if (xx < 0 || xx >= size.x || (ox == 0 && oy == 0)) continue;
+            float tn = texelFetch(depthTex, texel(ivec2(xx, yy)), 0).r;
+            if (isinf(tn) || abs(tn - tc) > limit * float(max(abs(ox), abs(oy)))) continue;
+            vec3 v = positionAt(ivec2(xx, yy), tn) - pc;
+            gx += float(ox) * v;
+            gy += float(oy) * v;
+        }
+    }
+    vec3 dir = rayDir(vec2(p) + 0.5);
+    vec3 n = cross(gy, gx);
+    float len = length(n);
+    if (!(len > 1e-12 * max(1.0, tc * tc))) return -dir;
+    n /= len;
+    return dot(n, dir) > 0.0 ? -n : n;
+}
+#endif
+
+void main() {
+    ivec2 p = ivec2(int(gl_FragCoord.x), int(viewport.y) - 1 - int(gl_FragCoord.y));
+    vec4 c = texelFetch(colourTex, texel(p), 0);
+    vec3 rgb = c.rgb;
+#ifdef STRATA_SHADING
+    float t = texelFetch(depthTex, texel(p), 0).r;
+    if (!isinf(t)) {
+        vec3 n = normalAt(p, t);
+        rgb *= ambient + diffuse * max(0.0, dot(n, lightDir));
+    }
+#endif
+    float alpha = 1.0;
+    if (transparentBackground != 0) {
+        alpha = c.a;
+        rgb = c.a > 0.0 ? rgb / c.a : vec3(0.0);
+    } else {
+        rgb += (1.0 - c.a) * background;
+    }
+    outColour = vec4(clamp(rgb, 0.0, 1.0), alpha);
+}
+)";
+
+// tileWord(tile, index): one switch over the tile buffers the variant declares.
+std::string tileAccess(unsigned tileCount) {
+    std::string s;
+    for (unsigned t = 0; t < tileCount; ++t)
+        s += "layout(std430, binding = " + std::to_string(3 + t) +
+             ") readonly buffer Tile" + std::to_string(t) + " { uint tile" + std::to_string(t) +
+             "[]; };\n";
+    s += "uint tileWord(uint tile, uint idx) {\n";
+    if (tileCount == 1) {
+        s += "    return tile0[idx];\n";
+    } else {
+        s += "    switch (tile) {\n";
+        for (unsigned t = 0; t + 1 < tileCount; ++t)
+            s += "    case " + std::to_string(t) + "u: return tile" + std::to_string(t) + "[idx];\n";
+        s += "    default: return tile" + std::to_string(tileCount - 1) + "[idx];\n    }\n";
+    }
+    s += "}\n";
+    return s;
+}
+} // namespace
+
+std::string fullScreenVertexShader() {
+    return R"(#version 450 core
+void main() {
+    vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID & 2) * 2 - 1));
+    gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+}
+
+std::string rayPassShader(const std::vector<std::string>& defines, unsigned tileCount) {
+    return header(defines) + "#define TILE_COUNT " + std::to_string(tileCount) + "\n" + kCamera +
+           tileAccess(tileCount) + kRayPass;
+}
+
+std::string composePassShader(const std::vector<std::string>& defines) {
+    return header(defines) + kCamera + kComposePass;
+}
+
+} // namespace strata::render::detail

@@ -1,0 +1,21 @@
+#pragma once
+// Private to render: GLSL sources of the two passes, assembled per scene variant.
+
+#include <string>
+#include <vector>
+
+namespace strata::render::detail {
+
+/// Largest number of cutting planes a shader variant takes.
+inline constexpr int kMaxPlanes = 8;
+
+/// The full-screen triangle vertex shader.
+std::string fullScreenVertexShader();
+
+/// The ray pass: exact or stepped traversal of `tileCount` tile buffers into colour + depth.
+std::string rayPassShader(const std::vector<std::string>& defines, unsigned tileCount);
+
+/// The compose pass: deferred shading (with STRATA_SHADING) over the background.
+std::string composePassShader(const std::vector<std::string>& defines);
+
+} // namespace strata::render::detail

@@ -1,0 +1,201 @@
+// strata render FILE OUT.png: a preview image of a model, by the OpenGL ray caster (OSMesa)
+// or the CPU reference renderer, with the visual operations of thesis 7.2.3-7.2.4.
+
+#include "Command.hpp"
+#include "ModelInput.hpp"
+#include "NumberChecks.hpp"
+#include "RenderArgs.hpp"
+#include "RenderReport.hpp"
+
+#include "strata/core/StackUpload.hpp"
+#include "strata/io/image/MaterialPng.hpp"
+#include "strata/io/image/PreviewPng.hpp"
+#include "strata/render/CpuRenderer.hpp"
+#include "strata/render/GlRenderer.hpp"
+#include "strata/util/Text.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <chrono>
+#include <ostream>
+
+namespace strata::cli {
+
+namespace {
+struct RenderArgs {
+    ModelInputArgs model;
+    std::string output;
+    std::optional<std::string> view, size, eye, target, depth, reportJson, background;
+    std::optional<double> azimuth, elevation, distance;
+    double fov = 30.0, zScale = 1.0, contextOpacity = 0.0, stepRate = 1.0;
+    std::vector<std::string> opacity, hide, sections, sectionLines;
+    bool boreholes = false, cpu = false, noLegend = false, noShading = false, report = false;
+    std::string mode = "exact";
+    unsigned kernel = 0, threads = 0;
+};
+
+render::RenderOptions renderOptions(const RenderArgs& a, const StackGrid& grid) {
+    render::RenderOptions o;
+    o.camera = render::viewPreset(a.view ? parseView(*a.view) : render::ViewPreset::Oblique);
+    if (a.azimuth) o.camera.azimuthDeg = *a.azimuth;
+    if (a.elevation) o.camera.elevationDeg = *a.elevation;
+    o.camera.distanceM = a.distance;
+    const auto point = [](const std::string& text, const char* option) {
+        const auto v = parseNumberList(text, 3, option);
+        return Point3{v[0], v[1], v[2]};
+    };
+    if (a.eye) o.camera.eye = point(*a.eye, "--eye");
+    if (a.target) o.camera.target = point(*a.target, "--target");
+    o.camera.fovDeg = a.fov;
+    if (a.size) std::tie(o.camera.width, o.camera.height) = parseImageSize(*a.size);
+    o.zScale = a.zScale;
+    const auto& mats = grid.materials();
+    for (const auto& text : a.opacity) {
+        const auto [name, value] = parseMaterialOpacity(text);
+        o.opacity[materialByName(mats, name, "--opacity")] = value;
+    }
+    for (const auto& name : a.hide) o.hidden.push_back(materialByName(mats, name, "--hide"));
+    for (const auto& text : a.sections) {
+        const auto v = parseNumberList(text, 6, "--section");
+        o.sections.push_back({{v[0], v[1], v[2]}, {v[3], v[4], v[5]}});
+    }
+    for (const auto& text : a.sectionLines) {
+        const auto v = parseNumberList(text, 4, "--section-line");
+        if (v[0] == v[2] && v[1] == v[3])
+            throw CLI::ValidationError("--section-line", "the two points must differ");
+        o.sections.push_back(render::verticalSection(v[0], v[1], v[2], v[3]));
+    }
+    o.boreholes = a.boreholes;
+    o.contextOpacity = a.contextOpacity;
+    o.mode = a.mode == "stepped" ? render::SamplingMode::Stepped : render::SamplingMode::Exact;
+    o.stepRate = a.stepRate;
+    o.shading.enabled = !a.noShading;
+    o.shading.kernel = a.kernel;
+    if (a.background) {
+        if (*a.background == "transparent") o.transparentBackground = true;
+        else o.background = parseColour(*a.background);
+    }
+    return o;
+}
+
+// Legend: the materials the model uses and the image can show, in id order.
+io::PreviewAnnotations annotations(const StackGrid& grid, const render::Scene& scene,
+                                   const render::RenderOptions& o) {
+    io::PreviewAnnotations a;
+    std::vector<bool> used(grid.materials().size(), false);
+    for (auto id : grid.materialIds()) used[id] = true;
+    const auto styles = render::materialStyles(grid.materials(), o);
+    constexpr std::size_t kMaxEntries = 40;
+    std::size_t more = 0;
+    for (std::size_t id = 1; id < used.size(); ++id) {
+        if (!used[id] || styles[id].opacityPerMetre <= 0.0) continue;
+        if (a.legend.size() == kMaxEntries) {
+            ++more;
+            continue;
+        }
+        const auto& m = grid.materials().at(MaterialId(id));
+        std::string label = m.name.empty() ? m.code : m.name;
+        if (!m.code.empty() && m.code != label) label += " (" + m.code + ")";
+        a.legend.push_back({label, styles[id].colour});
+    }
+    if (more) a.legend.push_back({"... " + std::to_string(more) + " more", {255, 255, 255}});
+    // The bar is true at the distance of the model's centre.
+    const double dist = glm::length(0.5 * (scene.boxLo + scene.boxHi) - scene.camera.eye);
+    const double mpp = scene.camera.pixelFootprint(dist);
+    a.scaleBarMetres = io::roundScaleLength(scene.camera.width / 5.0 * mpp);
+    a.scaleBarPixels = a.scaleBarMetres / mpp;
+    a.caption = "horizontal scale at the model's centre";
+    if (o.zScale != 1.0) a.caption += "; heights x " + shortestDecimal(o.zScale);
+    return a;
+}
+} // namespace
+
+Runner declareRender(CLI::App& app) {
+    auto a = std::make_shared<RenderArgs>();
+    app.footer(
+        "Render a preview image (PNG, RGBA 8-bit) of a model by ray casting its stacks: "
+        "OpenGL 4.5 off screen through OSMesa (Mesa llvmpipe; no GPU, no display), or the "
+        "CPU reference renderer (--cpu). Materials are named by name or source code. "
+        "Opacity is the share of light one metre of real (unexaggerated) path stops: 1 = "
+        "opaque, 0 = hidden. Cutting planes remove the side their normal points to. Colours "
+        "come from the model's material table, else a fixed 12-colour palette (ColorBrewer "
+        "Paired) by material id.");
+    declareModelInput(app, a->model);
+    app.add_option("OUTPUT", a->output, "the PNG image to write")->required();
+    app.add_option("--view", a->view, "oblique (default), top, north, south, east, west, below");
+    app.add_option("--azimuth", a->azimuth, "compass bearing of the camera from the target, "
+                                            "degrees (overrides --view's)");
+    app.add_option("--elevation", a->elevation, "camera angle above the horizon, degrees, "
+                                                "-90 .. 90");
+    app.add_option("--distance", a->distance, "camera distance from the target, metres "
+                                              "(default: frame the whole model)")
+        ->check(positiveNumber());
+    app.add_option("--eye", a->eye, "camera position X,Y,Z in map coordinates (with --target)");
+    app.add_option("--target", a->target, "look-at point X,Y,Z in map coordinates");
+    app.add_option("--fov", a->fov, "vertical field of view, degrees (default 30)")
+        ->check(CLI::Range(1.0, 170.0));
+    app.add_option("--size", a->size, "image size WIDTHxHEIGHT, pixels (default 1056x884)");
+    app.add_option("--z-scale", a->zScale, "vertical exaggeration (default 1; geology: 5-50)")
+        ->check(positiveNumber());
+    app.add_option("--opacity", a->opacity, "MATERIAL=OPACITY per metre, 0 .. 1 (repeatable)")
+        ->type_name("MATERIAL=A");
+    app.add_option("--hide", a->hide, "a material not to draw (repeatable)")->type_name("MATERIAL");
+    app.add_option("--section", a->sections,
+                   "cutting plane X,Y,Z,NX,NY,NZ: a point and a normal in map coordinates; the "
+                   "side the normal points to is cut away (repeatable)")
+        ->type_name("X,Y,Z,NX,NY,NZ");
+    app.add_option("--section-line", a->sectionLines,
+                   "vertical cut through two map points X1,Y1,X2,Y2; what lies left of the "
+                   "direction from the first to the second is cut away (repeatable)")
+        ->type_name("X1,Y1,X2,Y2");
+    app.add_flag("--boreholes", a->boreholes,
+                 "draw only borehole cells (cell flag) as columns; see --context-opacity");
+    app.add_option("--context-opacity", a->contextOpacity,
+                   "with --boreholes: opacity factor of the other cells, 0 .. 1 (default 0)")
+        ->check(CLI::Range(0.0, 1.0));
+    app.add_option("--mode", a->mode, "exact (default: interval boundaries crossed exactly) or "
+                                      "stepped (fixed-step marching)")
+        ->check(CLI::IsMember({"exact", "stepped"}));
+    app.add_option("--step-rate", a->stepRate, "stepped: samples per half cell (1 = Nyquist)")
+        ->check(positiveNumber());
+    app.add_option("--kernel", a->kernel, "normal kernel size k (odd, 3 .. 15; default "
+                                          "adaptive 5 .. 9)");
+    app.add_flag("--no-shading", a->noShading, "flat material colours (no lighting)");
+    app.add_option("--background", a->background, "RRGGBB or transparent (default ffffff)");
+    app.add_option("--depth", a->depth, "also write the depth image (16-bit grey PNG)");
+    app.add_flag("--no-legend", a->noLegend, "no legend and no scale bar");
+    app.add_flag("--cpu", a->cpu, "render with the CPU reference renderer instead of OpenGL");
+    app.add_option("--threads", a->threads, "threads (llvmpipe's LP_NUM_THREADS or the CPU "
+                                            "renderer's; 0 = all cores)");
+    app.add_flag("--report", a->report, "print error against run time of the sampling modes "
+                                        "against the CPU reference");
+    app.add_option("--report-json", a->reportJson, "write the --report table as JSON");
+    return [a](const Streams& s) {
+        FileFormat format;
+        const auto grid = loadModelInput(a->model, s, format);
+        const auto options = renderOptions(*a, grid);
+        const auto upload = makeStackUpload(grid);
+        const auto scene = render::makeScene(grid, upload, options);
+        std::unique_ptr<render::GlRenderer> gl;
+        if (!a->cpu) gl = std::make_unique<render::GlRenderer>(a->threads);
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto image = gl ? gl->render(grid, scene)
+                              : render::renderCpu(grid, upload, scene, a->threads);
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        io::writePreviewPng(image.rgba, image.width, image.height, a->output,
+                            a->noLegend ? io::PreviewAnnotations{}
+                                        : annotations(grid, scene, options));
+        if (a->depth) io::writeDepthPng(image.depth, image.width, image.height, *a->depth);
+        if (!a->model.quiet) {
+            s.err << "strata render: " << a->output << ": " << image.width << "x" << image.height
+                  << ", " << (gl ? "OpenGL " + gl->version() : std::string("CPU reference")) << ", "
+                  << (options.mode == render::SamplingMode::Exact ? "exact" : "stepped") << ", "
+                  << shortestDecimal(std::round(ms * 10.0) / 10.0) << " ms\n";
+        }
+        if (a->report || a->reportJson) renderReport(grid, options, gl.get(), a->threads, s, a->reportJson);
+        return 0;
+    };
+}
+
+} // namespace strata::cli
