@@ -102,6 +102,7 @@ struct GlRenderer::Impl {
     OSMesaContext ctx = nullptr;
     std::vector<unsigned char> osmesaBuffer; // 1x1: every pass draws into framebuffer objects
     std::uint64_t maxBlock = 0;
+    std::uint64_t tileCap = 0;
     GLuint vao = 0;
     // The model.
     const StackGrid* grid = nullptr;
@@ -167,8 +168,9 @@ struct GlRenderer::Impl {
                                    std::to_string(g.cellCount()) +
                                    " cells do not fit one storage buffer of " +
                                    std::to_string(maxBlock) + " bytes; use --cpu");
-        const std::uint64_t perTile = std::min<std::uint64_t>(
+        std::uint64_t perTile = std::min<std::uint64_t>(
             UINT32_MAX, (words - cellWords - 2) * 2 / 3);
+        if (tileCap) perTile = std::min(perTile, tileCap);
         upload = makeStackUpload(g, perTile);
         if (upload.tiles.size() > 13)
             throw UnsupportedError("render (OpenGL): the model needs " +
@@ -319,6 +321,11 @@ std::string GlRenderer::rendererName() const {
 std::uint64_t GlRenderer::maxStorageBlockBytes() const { return m_impl->maxBlock; }
 
 const GlFrameStats& GlRenderer::stats() const { return m_impl->stats; }
+
+void GlRenderer::limitTileIntervals(std::uint64_t intervals) {
+    m_impl->tileCap = intervals;
+    m_impl->grid = nullptr; // upload again at the next render
+}
 
 RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
     auto& m = *m_impl;

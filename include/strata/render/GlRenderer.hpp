@@ -56,6 +56,10 @@ class GlRenderer {
     /// message: shader log, framebuffer status, out of memory).
     RenderedImage render(const StackGrid& grid, const Scene& scene);
 
+    /// Cap the intervals per tile buffer below what the largest storage block holds (0 = no
+    /// cap); only so tests can exercise tiling on small models. Takes effect at the next upload.
+    void limitTileIntervals(std::uint64_t intervals);
+
     /// Statistics of the last render().
     const GlFrameStats& stats() const;
 

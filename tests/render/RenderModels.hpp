@@ -1,0 +1,46 @@
+#pragma once
+// Small stack models for the renderer tests, built directly (no files), with distinct
+// material colours so that unshaded pixels name their material.
+
+#include "strata/core/StackGrid.hpp"
+#include "strata/core/StackUpload.hpp"
+#include "strata/render/Image.hpp"
+#include "strata/render/Scene.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace strata::test {
+
+/// Colour of material id m (1-based) in these models.
+Rgb modelColour(MaterialId m);
+
+/// A material table of `count` materials named m1, m2, ... coloured by modelColour.
+MaterialTable colouredMaterials(std::size_t count);
+
+/// One interval of a column: material and thickness in metres.
+struct Layer {
+    MaterialId material;
+    double thickness;
+};
+
+/// A grid whose column (i, j) holds `column(i, j)` (bottom first).
+StackGrid columnsModel(std::uint32_t nx, std::uint32_t ny, double dx, double x0, double y0,
+                       double zBase, std::size_t materialCount,
+                       const std::function<std::vector<Layer>(std::uint32_t, std::uint32_t)>& column);
+
+/// A folded three-material model: thickness varies across the grid like gentle folds.
+StackGrid foldedModel(std::uint32_t nx = 24, std::uint32_t ny = 18);
+
+/// The pixel (x, y) of an image as a colour.
+Rgb pixelAt(const render::RenderedImage& img, std::uint32_t x, std::uint32_t y);
+
+/// Pixels of the image equal to colour c.
+std::size_t countColour(const render::RenderedImage& img, Rgb c);
+
+/// The map point a pixel's depth puts it at, moved `inside` metres further along the ray.
+Point3 hitPoint(const render::Scene& scene, const render::RenderedImage& img, std::uint32_t x,
+                std::uint32_t y, double inside);
+
+} // namespace strata::test
