@@ -37,3 +37,10 @@ target_link_libraries(bench_gml PRIVATE strata_bench_support strata::io_gml stra
 add_executable(bench_algebra AlgebraBench.cpp VoxelAlgebra.cpp)
 target_link_libraries(bench_algebra PRIVATE strata_bench_support strata::algebra
   benchmark::benchmark OpenMP::OpenMP_CXX)
+
+# strata render: MRays/s of the OSMesa renderer (exact, stepped) and the CPU reference at the
+# thesis viewport on A, B, C and the sample, opaque and semi-transparent.
+add_executable(bench_render RenderBench.cpp)
+target_link_libraries(bench_render PRIVATE strata_bench_support strata::render strata::io
+  benchmark::benchmark)
+target_compile_definitions(bench_render PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

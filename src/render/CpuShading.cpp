@@ -16,31 +16,31 @@ std::uint8_t toByte(double v) {
     return std::uint8_t(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
 }
 
-// The surface normal at pixel (x, y) from the k x k neighbours on the same surface: the
-// kernel-weighted gradients of position along image x and y, crossed. Neighbours farther in
-// depth than a steep surface could be (12 pixel footprints per pixel of offset) belong to
-// another surface and are left out, so silhouettes keep sharp normals.
+// The surface normal at pixel (x, y): the gradients of position along image x and y over the
+// k x k window, estimated from its central row and column (least squares along each axis:
+// 4 (k - 1) / 2 depth reads instead of k^2, and the same normals on planes), crossed.
+// Neighbours farther in depth than a steep surface could be (12 pixel footprints per pixel
+// of offset) belong to another surface and are left out, so silhouettes keep sharp normals.
 glm::dvec3 normalAt(const RayBuffers& rays, const std::vector<glm::dvec3>& pos,
                     const Scene& s, int x, int y) {
     const int w = int(rays.width), h = int(rays.height), r = int(s.kernel / 2);
     const std::size_t c = std::size_t(y) * w + x;
     const double tc = rays.depth[c];
     const double limit = 12.0 * s.camera.pixelFootprint(tc);
+    const auto tap = [&](int ox, int oy, int k, glm::dvec3& g) {
+        const int xx = x + ox * k, yy = y + oy * k;
+        if (xx < 0 || yy < 0 || xx >= w || yy >= h) return;
+        const std::size_t n = std::size_t(yy) * w + xx;
+        const double tn = rays.depth[n];
+        if (!std::isfinite(tn) || std::abs(tn - tc) > limit * std::abs(k)) return;
+        g += double(k) * (pos[n] - pos[c]);
+    };
     glm::dvec3 gx{0.0}, gy{0.0};
-    for (int oy = -r; oy <= r; ++oy) {
-        const int yy = y + oy;
-        if (yy < 0 || yy >= h) continue;
-        for (int ox = -r; ox <= r; ++ox) {
-            const int xx = x + ox;
-            if (xx < 0 || xx >= w || (ox == 0 && oy == 0)) continue;
-            const std::size_t n = std::size_t(yy) * w + xx;
-            const double tn = rays.depth[n];
-            if (!std::isfinite(tn) || std::abs(tn - tc) > limit * std::max(std::abs(ox), std::abs(oy)))
-                continue;
-            const glm::dvec3 v = pos[n] - pos[c];
-            gx += double(ox) * v;
-            gy += double(oy) * v;
-        }
+    for (int k = 1; k <= r; ++k) {
+        tap(1, 0, k, gx);
+        tap(1, 0, -k, gx);
+        tap(0, 1, k, gy);
+        tap(0, 1, -k, gy);
     }
     const glm::dvec3 dir = s.camera.rayDirection(x + 0.5, y + 0.5);
     glm::dvec3 nrm = glm::cross(gy, gx);

@@ -253,23 +253,25 @@ ivec2 texel(ivec2 p) { return ivec2(p.x, int(viewport.y) - 1 - p.y); }
 #ifdef STRATA_SHADING
 vec3 positionAt(ivec2 p, float t) { return eye + rayDir(vec2(p) + 0.5) * t; }
 
+// The neighbour at offset k along axis `axis` ((1,0) or (0,1)), weighted by its offset, if it
+// lies on the same surface as the centre.
+void gradientTap(ivec2 p, ivec2 axis, int k, float tc, vec3 pc, float limit, inout vec3 g) {
+    ivec2 q = p + axis * k;
+    if (q.x < 0 || q.y < 0 || q.x >= int(viewport.x) || q.y >= int(viewport.y)) return;
+    float tn = texelFetch(depthTex, texel(q), 0).r;
+    if (isinf(tn) || abs(tn - tc) > limit * float(abs(k))) return;
+    g += float(k) * (positionAt(q, tn) - pc);
+}
+
 vec3 normalAt(ivec2 p, float tc) {
     float limit = 12.0 * 2.0 * tanHalf.y * tc / viewport.y;
     vec3 pc = positionAt(p, tc);
     vec3 gx = vec3(0.0), gy = vec3(0.0);
-    ivec2 size = ivec2(viewport);
-    for (int oy = -kernelRadius; oy <= kernelRadius; ++oy) {
-        int yy = p.y + oy;
-        if (yy < 0 || yy >= size.y) continue;
-        for (int ox = -kernelRadius; ox <= kernelRadius; ++ox) {
-            int xx = p.x + ox;
-            if (xx < 0 || xx >= size.x || (ox == 0 && oy == 0)) continue;
-            float tn = texelFetch(depthTex, texel(ivec2(xx, yy)), 0).r;
-            if (isinf(tn) || abs(tn - tc) > limit * float(max(abs(ox), abs(oy)))) continue;
-            vec3 v = positionAt(ivec2(xx, yy), tn) - pc;
-            gx += float(ox) * v;
-            gy += float(oy) * v;
-        }
+    for (int k = 1; k <= kernelRadius; ++k) {
+        gradientTap(p, ivec2(1, 0), k, tc, pc, limit, gx);
+        gradientTap(p, ivec2(1, 0), -k, tc, pc, limit, gx);
+        gradientTap(p, ivec2(0, 1), k, tc, pc, limit, gy);
+        gradientTap(p, ivec2(0, 1), -k, tc, pc, limit, gy);
     }
     vec3 dir = rayDir(vec2(p) + 0.5);
     vec3 n = cross(gy, gx);

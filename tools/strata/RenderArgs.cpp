@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <stdexcept>
 #include <sstream>
 
 namespace strata::cli {
@@ -22,22 +23,28 @@ bool readNumber(const std::string& s, double& v) {
 }
 } // namespace
 
-std::vector<double> parseNumberList(const std::string& text, std::size_t count,
-                                    const std::string& option) {
+std::vector<double> parseNumberList(const std::string& text, std::size_t count) {
     std::vector<double> out;
     std::stringstream in(text);
     std::string item;
     while (std::getline(in, item, ',')) {
         double v = 0.0;
         if (!readNumber(item, v))
-            throw CLI::ValidationError(option, "'" + item + "' in '" + text +
+            throw std::invalid_argument("'" + item + "' in '" + text +
                                                    "' is not a finite number");
         out.push_back(v);
     }
     if (out.size() != count)
-        throw CLI::ValidationError(option, "needs " + std::to_string(count) +
+        throw std::invalid_argument("needs " + std::to_string(count) +
                                                " comma-separated numbers, got '" + text + "'");
     return out;
+}
+
+std::vector<double> parseSectionLine(const std::string& text) {
+    auto v = parseNumberList(text, 4);
+    if (v[0] == v[2] && v[1] == v[3])
+        throw std::invalid_argument("the two points of a section line must differ, got '" + text + "'");
+    return v;
 }
 
 std::pair<std::uint32_t, std::uint32_t> parseImageSize(const std::string& text) {
@@ -46,7 +53,7 @@ std::pair<std::uint32_t, std::uint32_t> parseImageSize(const std::string& text) 
     if (x == std::string::npos || !readNumber(text.substr(0, x), w) ||
         !readNumber(text.substr(x + 1), h) || w != std::floor(w) || h != std::floor(h) ||
         w < 1 || h < 1 || w > 16384 || h > 16384)
-        throw CLI::ValidationError("--size", "must be WIDTHxHEIGHT in pixels, each 1 .. 16384 "
+        throw std::invalid_argument("must be WIDTHxHEIGHT in pixels, each 1 .. 16384 "
                                              "(e.g. 1056x884), got '" + text + "'");
     return {std::uint32_t(w), std::uint32_t(h)};
 }
@@ -58,7 +65,7 @@ render::ViewPreset parseView(const std::string& text) {
         {"east", V::East},       {"west", V::West}, {"below", V::Below}};
     for (const auto& [name, v] : views)
         if (text == name) return v;
-    throw CLI::ValidationError("--view", "'" + text + "' is not a view; use oblique, top, "
+    throw std::invalid_argument("'" + text + "' is not a view; use oblique, top, "
                                          "north, south, east, west or below");
 }
 
@@ -67,7 +74,7 @@ std::pair<std::string, double> parseMaterialOpacity(const std::string& text) {
     double v = 0.0;
     if (eq == std::string::npos || eq == 0 || !readNumber(text.substr(eq + 1), v) || v < 0.0 ||
         v > 1.0)
-        throw CLI::ValidationError("--opacity", "must be MATERIAL=OPACITY with OPACITY in 0 .. 1 "
+        throw std::invalid_argument("must be MATERIAL=OPACITY with OPACITY in 0 .. 1 "
                                                 "(share of light stopped per metre), got '" +
                                                     text + "'");
     return {text.substr(0, eq), v};
@@ -76,7 +83,7 @@ std::pair<std::string, double> parseMaterialOpacity(const std::string& text) {
 Rgb parseColour(const std::string& text) {
     std::string hex = text.starts_with('#') ? text.substr(1) : text;
     if (hex.size() != 6 || hex.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
-        throw CLI::ValidationError("--background", "must be a colour RRGGBB (hexadecimal, e.g. "
+        throw std::invalid_argument("must be a colour RRGGBB (hexadecimal, e.g. "
                                                    "ffffff) or 'transparent', got '" + text + "'");
     const auto v = std::stoul(hex, nullptr, 16);
     return {std::uint8_t(v >> 16), std::uint8_t(v >> 8), std::uint8_t(v)};
@@ -95,6 +102,19 @@ MaterialId materialByName(const MaterialTable& table, const std::string& ref,
         }
         throw ValueError(option + ": " + e.what() + "; the model's materials: " + list);
     }
+}
+
+CLI::Validator parsedBy(std::function<void(const std::string&)> parse, std::string typeName) {
+    return CLI::Validator(
+        [parse = std::move(parse)](std::string& text) -> std::string {
+            try {
+                parse(text);
+            } catch (const std::invalid_argument& e) {
+                return e.what();
+            }
+            return {};
+        },
+        std::move(typeName));
 }
 
 } // namespace strata::cli

@@ -1,9 +1,15 @@
 #pragma once
 // Parsing the option texts of `strata render` (sizes, planes, points, NAME=VALUE pairs,
-// colours) into render options; mistakes are CLI11 validation errors (usage, exit 2).
+// colours) into render options. The parsers throw std::invalid_argument with a message for
+// the user; parsedBy() turns one into a CLI11 validator, so a mistake is a usage error (exit 2)
+// found before the model is read.
 
 #include "strata/core/MaterialTable.hpp"
 #include "strata/render/RenderOptions.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
 
 #include <string>
 #include <utility>
@@ -11,10 +17,11 @@
 
 namespace strata::cli {
 
-/// Comma-separated numbers of `text`, exactly `count` of them (throws CLI::ValidationError
-/// naming `option`).
-std::vector<double> parseNumberList(const std::string& text, std::size_t count,
-                                    const std::string& option);
+/// Comma-separated numbers of `text`, exactly `count` of them.
+std::vector<double> parseNumberList(const std::string& text, std::size_t count);
+
+/// "X1,Y1,X2,Y2" of two different map points.
+std::vector<double> parseSectionLine(const std::string& text);
 
 /// "WxH" -> width, height in pixels (1 .. 16384 each).
 std::pair<std::uint32_t, std::uint32_t> parseImageSize(const std::string& text);
@@ -32,5 +39,8 @@ Rgb parseColour(const std::string& text);
 /// name is a ValueError that lists the model's materials.
 MaterialId materialByName(const MaterialTable& table, const std::string& ref,
                           const std::string& option);
+
+/// A CLI11 validator that accepts what `parse` accepts and prints its message otherwise.
+CLI::Validator parsedBy(std::function<void(const std::string&)> parse, std::string typeName);
 
 } // namespace strata::cli

@@ -40,12 +40,12 @@ render::RenderOptions renderOptions(const RenderArgs& a, const StackGrid& grid) 
     if (a.azimuth) o.camera.azimuthDeg = *a.azimuth;
     if (a.elevation) o.camera.elevationDeg = *a.elevation;
     o.camera.distanceM = a.distance;
-    const auto point = [](const std::string& text, const char* option) {
-        const auto v = parseNumberList(text, 3, option);
+    const auto point = [](const std::string& text) {
+        const auto v = parseNumberList(text, 3);
         return Point3{v[0], v[1], v[2]};
     };
-    if (a.eye) o.camera.eye = point(*a.eye, "--eye");
-    if (a.target) o.camera.target = point(*a.target, "--target");
+    if (a.eye) o.camera.eye = point(*a.eye);
+    if (a.target) o.camera.target = point(*a.target);
     o.camera.fovDeg = a.fov;
     if (a.size) std::tie(o.camera.width, o.camera.height) = parseImageSize(*a.size);
     o.zScale = a.zScale;
@@ -56,13 +56,11 @@ render::RenderOptions renderOptions(const RenderArgs& a, const StackGrid& grid) 
     }
     for (const auto& name : a.hide) o.hidden.push_back(materialByName(mats, name, "--hide"));
     for (const auto& text : a.sections) {
-        const auto v = parseNumberList(text, 6, "--section");
+        const auto v = parseNumberList(text, 6);
         o.sections.push_back({{v[0], v[1], v[2]}, {v[3], v[4], v[5]}});
     }
     for (const auto& text : a.sectionLines) {
-        const auto v = parseNumberList(text, 4, "--section-line");
-        if (v[0] == v[2] && v[1] == v[3])
-            throw CLI::ValidationError("--section-line", "the two points must differ");
+        const auto v = parseSectionLine(text);
         o.sections.push_back(render::verticalSection(v[0], v[1], v[2], v[3]));
     }
     o.boreholes = a.boreholes;
@@ -122,7 +120,11 @@ Runner declareRender(CLI::App& app) {
         "Paired) by material id.");
     declareModelInput(app, a->model);
     app.add_option("OUTPUT", a->output, "the PNG image to write")->required();
-    app.add_option("--view", a->view, "oblique (default), top, north, south, east, west, below");
+    const auto numbers = [](std::size_t n, const char* type) {
+        return parsedBy([n](const std::string& t) { parseNumberList(t, n); }, type);
+    };
+    app.add_option("--view", a->view, "oblique (default), top, north, south, east, west, below")
+        ->check(parsedBy([](const std::string& t) { parseView(t); }, "VIEW"));
     app.add_option("--azimuth", a->azimuth, "compass bearing of the camera from the target, "
                                             "degrees (overrides --view's)");
     app.add_option("--elevation", a->elevation, "camera angle above the horizon, degrees, "
@@ -130,24 +132,27 @@ Runner declareRender(CLI::App& app) {
     app.add_option("--distance", a->distance, "camera distance from the target, metres "
                                               "(default: frame the whole model)")
         ->check(positiveNumber());
-    app.add_option("--eye", a->eye, "camera position X,Y,Z in map coordinates (with --target)");
-    app.add_option("--target", a->target, "look-at point X,Y,Z in map coordinates");
+    app.add_option("--eye", a->eye, "camera position X,Y,Z in map coordinates (with --target)")
+        ->check(numbers(3, "X,Y,Z"));
+    app.add_option("--target", a->target, "look-at point X,Y,Z in map coordinates")
+        ->check(numbers(3, "X,Y,Z"));
     app.add_option("--fov", a->fov, "vertical field of view, degrees (default 30)")
         ->check(CLI::Range(1.0, 170.0));
-    app.add_option("--size", a->size, "image size WIDTHxHEIGHT, pixels (default 1056x884)");
+    app.add_option("--size", a->size, "image size WIDTHxHEIGHT, pixels (default 1056x884)")
+        ->check(parsedBy([](const std::string& t) { parseImageSize(t); }, "WxH"));
     app.add_option("--z-scale", a->zScale, "vertical exaggeration (default 1; geology: 5-50)")
         ->check(positiveNumber());
     app.add_option("--opacity", a->opacity, "MATERIAL=OPACITY per metre, 0 .. 1 (repeatable)")
-        ->type_name("MATERIAL=A");
+        ->check(parsedBy([](const std::string& t) { parseMaterialOpacity(t); }, "MATERIAL=A"));
     app.add_option("--hide", a->hide, "a material not to draw (repeatable)")->type_name("MATERIAL");
     app.add_option("--section", a->sections,
                    "cutting plane X,Y,Z,NX,NY,NZ: a point and a normal in map coordinates; the "
                    "side the normal points to is cut away (repeatable)")
-        ->type_name("X,Y,Z,NX,NY,NZ");
+        ->check(numbers(6, "X,Y,Z,NX,NY,NZ"));
     app.add_option("--section-line", a->sectionLines,
                    "vertical cut through two map points X1,Y1,X2,Y2; what lies left of the "
                    "direction from the first to the second is cut away (repeatable)")
-        ->type_name("X1,Y1,X2,Y2");
+        ->check(parsedBy([](const std::string& t) { parseSectionLine(t); }, "X1,Y1,X2,Y2"));
     app.add_flag("--boreholes", a->boreholes,
                  "draw only borehole cells (cell flag) as columns; see --context-opacity");
     app.add_option("--context-opacity", a->contextOpacity,
@@ -159,9 +164,16 @@ Runner declareRender(CLI::App& app) {
     app.add_option("--step-rate", a->stepRate, "stepped: samples per half cell (1 = Nyquist)")
         ->check(positiveNumber());
     app.add_option("--kernel", a->kernel, "normal kernel size k (odd, 3 .. 15; default "
-                                          "adaptive 5 .. 9)");
+                                          "adaptive 5 .. 9)")
+        ->check(parsedBy([](const std::string& t) {
+            if (t != "3" && t != "5" && t != "7" && t != "9" && t != "11" && t != "13" && t != "15")
+                throw std::invalid_argument("must be an odd number in 3 .. 15, got '" + t + "'");
+        }, "K"));
     app.add_flag("--no-shading", a->noShading, "flat material colours (no lighting)");
-    app.add_option("--background", a->background, "RRGGBB or transparent (default ffffff)");
+    app.add_option("--background", a->background, "RRGGBB or transparent (default ffffff)")
+        ->check(parsedBy([](const std::string& t) {
+            if (t != "transparent") parseColour(t);
+        }, "COLOUR"));
     app.add_option("--depth", a->depth, "also write the depth image (16-bit grey PNG)");
     app.add_flag("--no-legend", a->noLegend, "no legend and no scale bar");
     app.add_flag("--cpu", a->cpu, "render with the CPU reference renderer instead of OpenGL");
