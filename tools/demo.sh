@@ -47,5 +47,12 @@ echo "== strata calc: map algebra on the sample (samples/calc/subset.sma: sectio
 echo "   horizon maps)"
 "$strata" calc samples/calc/subset.sma --set out="$out/calc"
 echo
+echo "== strata render: preview images of the sample (OpenGL through OSMesa, heights x 30); the"
+echo "   second cut by a vertical west-east section through the middle, the anthropogenic"
+echo "   layer hidden"
+"$strata" render "$out/sample_stacks.nc" "$out/sample_render.png" --z-scale 30
+"$strata" render "$out/sample_stacks.nc" "$out/sample_render_section.png" --z-scale 30 \
+  --section-line 106000,489000,98000,489000 --hide antropogeen
+echo
 echo "Outputs in $out:"
 ls -l "$out" "$out/calc"
