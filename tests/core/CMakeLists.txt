@@ -6,4 +6,6 @@ strata_add_gtest(core_tests
     CanonicalizeTest.cpp
     VoxelConversionTest.cpp
     ExtremeCasesTest.cpp
+    GridSamplingTest.cpp
+    StackUploadTest.cpp
   LIBS strata::core)

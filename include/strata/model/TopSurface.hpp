@@ -20,10 +20,10 @@ struct SurfaceGrid {
     std::vector<double> heightsM; ///< grid.cellCount() heights, row-major (i fastest), NaN = none
 };
 
-/// A SurfaceFunction sampling `surface` bilinearly between cell centres (exact at centres),
-/// clamped to the edge half-cells; where one of the four centres has no value the nearest
-/// valid one of them is used; NaN outside the grid or if all four lack a value. Throws
-/// ValueError if the grid is invalid or the heights have the wrong size.
+/// A SurfaceFunction sampling `surface` with core's sampleBilinear (exact at centres, clamped
+/// to the edge half-cells, centres without a value left out and the others renormalised; NaN
+/// outside the grid or in a cell without a value). Throws ValueError if the grid is invalid or
+/// the heights have the wrong size.
 SurfaceFunction surfaceFromGrid(SurfaceGrid surface);
 
 } // namespace strata::model

@@ -70,7 +70,8 @@ enum class RasterSampling {
     Bilinear, ///< bilinear between the four nearest cell centres
 };
 
-/// The raster's value at (x, y) in its SRS units: NaN outside the grid or in a nodata cell.
+/// The raster's value at (x, y) in its SRS units (core's sampleNearest / sampleBilinear): NaN
+/// outside the grid or in a nodata cell.
 /// Bilinear weights the centres around the point, clamped to the outermost centres at the
 /// edges, and renormalises over the neighbours that have data (so nodata does not spread).
 /// Exact at cell centres; O(1).
