@@ -12,5 +12,6 @@ strata_add_layer(render
     ImageCompare.cpp
     GlShaders.cpp
     GlRenderer.cpp
+    DrapeFile.cpp
   PUBLIC_DEPS strata::core glm::glm
-  PRIVATE_DEPS strata::io_image PkgConfig::OSMesa OpenMP::OpenMP_CXX)
+  PRIVATE_DEPS strata::io_image strata::io_raster PkgConfig::OSMesa OpenMP::OpenMP_CXX)

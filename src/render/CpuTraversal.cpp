@@ -3,6 +3,8 @@
 
 #include "strata/render/CpuRenderer.hpp"
 
+#include "strata/core/GridSampling.hpp"
+
 #include <glm/geometric.hpp>
 #include <omp.h>
 
@@ -68,6 +70,15 @@ class Tracer {
         Accum acc;
         double t0, t1;
         if (!clipRay(m_s, o, d, t0, t1)) return acc;
+        if (m_s.features.cutaway) {
+            // The eye is the box's centre: the ray leaves it at the nearest face.
+            const glm::dvec3 ad = glm::abs(d);
+            double te = kInf;
+            for (int a = 0; a < 3; ++a)
+                if (ad[a] > 0.0) te = std::min(te, m_s.cutawayHalf[a] / ad[a]);
+            t0 = std::max(t0, te);
+            if (!(t0 < t1)) return acc;
+        }
         const double realPerT = glm::length(glm::dvec3(d.x, d.y, d.z / m_s.zScale));
         if (m_s.features.stepped) stepped(o, d, t0, t1, realPerT, acc);
         else exact(o, d, t0, t1, realPerT, acc);
@@ -78,6 +89,29 @@ class Tracer {
     double cellFactor(std::uint64_t c) const {
         if (!m_s.features.boreholes) return 1.0;
         return (m_flags[c] & kCellFlagBorehole) ? 1.0 : m_s.contextOpacity;
+    }
+
+    // The colour of a stack's top seen at local (x, y): the draped image blended over `base`.
+    glm::dvec3 draped(const glm::dvec3& base, double x, double y) const {
+        const auto& dr = *m_s.drape;
+        const double r = sampleBilinear(dr.grid, dr.r, x, y);
+        if (std::isnan(r)) return base;
+        const glm::dvec3 img{r, sampleBilinear(dr.grid, dr.g, x, y), sampleBilinear(dr.grid, dr.b, x, y)};
+        return base + (img - base) * dr.blend;
+    }
+
+    // Composite interval kk of `st` over [ta, tb]; `topFace`: the ray entered through the top
+    // of the stack, where a draped image shows.
+    void segment(const StackView& st, std::size_t kk, const glm::dvec3& o, const glm::dvec3& d,
+                 double ta, double tb, double realPerT, double factor, bool topFace,
+                 Accum& acc) const {
+        const auto& m = m_s.shades[st.material[kk]];
+        if (topFace && m_s.drape && m.sigma != 0.0) {
+            const glm::dvec3 p = o + d * ta;
+            acc.add({draped(m.rgb, p.x, p.y), m.sigma}, factor, ta, (tb - ta) * realPerT);
+            return;
+        }
+        acc.add(m, factor, ta, (tb - ta) * realPerT);
     }
 
     // The intervals of cell c crossed by the ray over [t, tEnd].
@@ -96,10 +130,13 @@ class Tracer {
             std::lower_bound(st.top.begin(), st.top.end(), za,
                              [&](float top, double z) { return double(top) * zs < z; }) -
             st.top.begin());
-        const auto add = [&](std::size_t kk, double ta, double tb) {
-            acc.add(m_s.shades[st.material[kk]], factor, ta, (tb - ta) * realPerT);
+        const auto add = [&](std::size_t kk, double ta, double tb, bool topFace = false) {
+            segment(st, kk, o, d, ta, tb, realPerT, factor, topFace, acc);
         };
         if (d.z < 0.0) {
+            // Entering at (or, within rounding, just below) the stack's top: the top face,
+            // where a draped image shows. The tolerance is a 1e-5 share of the box height.
+            bool topFace = k == n || (k + 1 == n && za >= topAt(k) - 1e-5 * m_s.boxHi.z);
             if (k == n) { // above the stack: enter at its top
                 k = n - 1;
                 t = std::max(t, (topAt(k) - o.z) / d.z);
@@ -108,7 +145,8 @@ class Tracer {
                 if (t >= tEnd) return;
                 const double below = k > 0 ? topAt(k - 1) : 0.0;
                 const double tb = std::min(tEnd, (below - o.z) / d.z);
-                add(k, t, tb);
+                add(k, t, tb, topFace);
+                topFace = false;
                 if (acc.done() || k == 0) return;
                 t = tb;
                 --k;
@@ -172,7 +210,10 @@ class Tracer {
                                  [&](float top, double z) { return double(top) * zs < z; }) -
                 st.top.begin());
             if (k == st.size()) continue;
-            acc.add(m_s.shades[st.material[k]], factor, t - 0.5 * h, h * realPerT);
+            // The first sample below a stack's top along the ray shows the draped image.
+            const bool topFace = k + 1 == st.size() && d.z < 0.0 &&
+                                 p.z > double(st.top[k]) * zs + h * d.z;
+            segment(st, k, o, d, t - 0.5 * h, t + 0.5 * h, realPerT, factor, topFace, acc);
             if (acc.done()) return;
         }
     }

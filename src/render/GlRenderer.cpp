@@ -16,7 +16,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <map>
+#include <string_view>
 #include <thread>
 
 namespace strata::render {
@@ -85,6 +87,24 @@ GLuint link(const std::string& vs, const std::string& fs, const char* what) {
     return prog;
 }
 
+// What identifies a model's content: a hash of its arrays and grid (a few ms for ten million
+// intervals, much less than an upload), so a new model at a reused address is uploaded anew.
+std::size_t fingerprint(const StackGrid& g) {
+    const auto bytes = [](const auto& span) {
+        return std::hash<std::string_view>{}(std::string_view(
+            reinterpret_cast<const char*>(span.data()), span.size() * sizeof(span[0])));
+    };
+    std::size_t h = bytes(g.tops());
+    h = h * 1000003u ^ bytes(g.materialIds());
+    h = h * 1000003u ^ bytes(g.cellFlags());
+    const auto& o = g.offsets();
+    h = h * 1000003u ^ (o.width() == OffsetWidth::Narrow32 ? bytes(o.narrow()) : bytes(o.wide()));
+    const auto& gr = g.grid();
+    for (double v : {gr.x0, gr.y0, gr.dx, gr.dy, double(gr.nx), double(gr.ny), g.zBase()})
+        h = h * 1000003u ^ std::hash<double>{}(v);
+    return h;
+}
+
 GLint loc(GLuint prog, const char* name) { return glGetUniformLocation(prog, name); }
 
 void setCamera(GLuint prog, const Scene& s) {
@@ -105,8 +125,8 @@ struct GlRenderer::Impl {
     std::uint64_t tileCap = 0;
     GLuint vao = 0;
     // The model.
-    const StackGrid* grid = nullptr;
-    std::uint64_t gridIntervals = 0;
+    bool hasModel = false;
+    std::size_t modelFingerprint = 0;
     StackUpload upload;
     GLuint cellTopBuf = 0, shadeBuf = 0, flagBuf = 0;
     std::vector<GLuint> tileBufs;
@@ -117,12 +137,17 @@ struct GlRenderer::Impl {
     // Framebuffers of the current size.
     std::uint32_t fbWidth = 0, fbHeight = 0;
     GLuint rayFbo = 0, colourTex = 0, depthTex = 0, outFbo = 0, outTex = 0;
+    // The draped image of the last scene that had one.
+    GLuint drapeTex = 0;
+    std::shared_ptr<const SceneDrape> drapeOf; // held, so its address names it
+    std::uint64_t drapeBytes = 0;
     GlFrameStats stats;
 
     ~Impl() {
         if (!ctx) return;
         releaseModel();
         releaseFramebuffers();
+        if (drapeTex) glDeleteTextures(1, &drapeTex);
         for (auto& [src, p] : programs) glDeleteProgram(p);
         if (vao) glDeleteVertexArrays(1, &vao);
         OSMesaDestroyContext(ctx);
@@ -134,7 +159,7 @@ struct GlRenderer::Impl {
         if (!tileBufs.empty()) glDeleteBuffers(GLsizei(tileBufs.size()), tileBufs.data());
         tileBufs.clear();
         bufferBytes.clear();
-        grid = nullptr;
+        hasModel = false;
     }
 
     void releaseFramebuffers() {
@@ -194,8 +219,8 @@ struct GlRenderer::Impl {
             tileFirstRow.push_back(t.firstRow);
             tileBufs.push_back(makeBuffer("tiles", data.data(), data.size() * 4));
         }
-        grid = &g;
-        gridIntervals = g.intervalCount();
+        hasModel = true;
+        modelFingerprint = fingerprint(g);
     }
 
     void uploadFlags(const StackGrid& g) {
@@ -255,6 +280,25 @@ struct GlRenderer::Impl {
         checkGl("framebuffers");
         fbWidth = w;
         fbHeight = h;
+    }
+
+    void uploadDrape(const std::shared_ptr<const SceneDrape>& held) {
+        if (drapeOf == held && drapeTex) return;
+        const auto& d = *held;
+        if (drapeTex) glDeleteTextures(1, &drapeTex);
+        glGenTextures(1, &drapeTex);
+        glBindTexture(GL_TEXTURE_2D, drapeTex);
+        glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, GLsizei(d.grid.nx), GLsizei(d.grid.ny));
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, GLsizei(d.grid.nx), GLsizei(d.grid.ny), GL_RGBA,
+                        GL_UNSIGNED_BYTE, d.rgba.data());
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        checkGl("drape texture (largest side 16384 pixels)");
+        drapeOf = held;
+        drapeBytes = d.rgba.size();
     }
 
     GLuint program(const std::string& fs, const char* what, double& compileMs) {
@@ -324,7 +368,7 @@ const GlFrameStats& GlRenderer::stats() const { return m_impl->stats; }
 
 void GlRenderer::limitTileIntervals(std::uint64_t intervals) {
     m_impl->tileCap = intervals;
-    m_impl->grid = nullptr; // upload again at the next render
+    m_impl->hasModel = false; // upload again at the next render
 }
 
 RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
@@ -333,7 +377,7 @@ RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
         throw UnsupportedError("render: OSMesaMakeCurrent failed");
     GlFrameStats st;
     auto t = Clock::now();
-    if (m.grid != &grid || m.gridIntervals != grid.intervalCount()) m.uploadModel(grid);
+    if (!m.hasModel || m.modelFingerprint != fingerprint(grid)) m.uploadModel(grid);
     if (scene.features.boreholes && !m.flagBuf) m.uploadFlags(grid);
     m.uploadShades(scene);
     st.uploadMs = msSince(t);
@@ -374,6 +418,20 @@ RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
         glUniform1i(loc(ray, "planeCount"), GLint(scene.planes.size()));
         glUniform3fv(loc(ray, "planePoint"), GLsizei(scene.planes.size()), pts.data());
         glUniform3fv(loc(ray, "planeNormal"), GLsizei(scene.planes.size()), nrm.data());
+    }
+    if (scene.features.cutaway)
+        glUniform3f(loc(ray, "cutawayHalf"), float(scene.cutawayHalf.x), float(scene.cutawayHalf.y),
+                    float(scene.cutawayHalf.z));
+    if (scene.features.drape) {
+        const auto& d = *scene.drape;
+        m.uploadDrape(scene.drape);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, m.drapeTex);
+        glUniform1i(loc(ray, "drapeTex"), 0);
+        glUniform2f(loc(ray, "drapeOrigin"), float(d.grid.x0), float(d.grid.y0));
+        glUniform2f(loc(ray, "drapeSize"), float(d.grid.dx * d.grid.nx), float(d.grid.dy * d.grid.ny));
+        glUniform2i(loc(ray, "drapePixels"), GLint(d.grid.nx), GLint(d.grid.ny));
+        glUniform1f(loc(ray, "drapeBlend"), float(d.blend));
     }
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, m.cellTopBuf);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, m.shadeBuf);
@@ -441,6 +499,10 @@ RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
         st.bufferBytes += bytes;
     }
     st.bufferBytes += std::uint64_t(w) * h * (16 + 4 + 4); // the three framebuffer textures
+    if (scene.features.drape) {
+        st.buffers.push_back("drape_texture");
+        st.bufferBytes += m.drapeBytes;
+    }
     st.tiles = tiles;
     m.stats = std::move(st);
     return img;

@@ -44,6 +44,9 @@ uniform vec2 cellSize;
 uniform ivec2 gridSize;
 uniform float zScale;
 uniform float stepLength;
+#ifdef STRATA_CUTAWAY
+uniform vec3 cutawayHalf;
+#endif
 uniform uint tileFirstRow[TILE_COUNT];
 uniform uint tileMatBase[TILE_COUNT];
 uniform uint tileTopBase[TILE_COUNT];
@@ -63,8 +66,42 @@ vec3 accRgb = vec3(0.0);
 float accAlpha = 0.0;
 float accDepth = INF;
 
-void addSegment(uint m, float factor, float ta, float realLen) {
+#ifdef STRATA_DRAPE
+uniform sampler2D drapeTex;  // premultiplied RGBA8, row 0 south, bilinear, clamped to edge
+uniform vec2 drapeOrigin;    // local coordinates of the image's south-west corner
+uniform vec2 drapeSize;      // extent, local metres
+uniform ivec2 drapePixels;
+uniform float drapeBlend;
+
+vec3 draped(vec3 base, vec2 xy) {
+    vec2 uv = (xy - drapeOrigin) / drapeSize;
+    if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return base;
+    ivec2 px = clamp(ivec2(floor(uv * vec2(drapePixels))), ivec2(0), drapePixels - 1);
+    if (texelFetch(drapeTex, px, 0).a == 0.0) return base; // a pixel without data
+    vec4 c = texture(drapeTex, uv);
+    return mix(base, c.rgb / c.a, drapeBlend);
+}
+#endif
+
+void addColour(vec3 rgb, float sigma, float factor, float ta, float realLen) {
+    if (sigma == 0.0 || factor == 0.0 || !(realLen > 0.0)) return;
+    float a = (sigma < 0.0 ? 1.0 : 1.0 - exp(-sigma * realLen)) * factor;
+    if (accDepth == INF) accDepth = ta;
+    accRgb += (1.0 - accAlpha) * a * rgb;
+    accAlpha += (1.0 - accAlpha) * a;
+}
+
+// Interval colour m over [ta, ta + realLen / realPerT]; `topFace`: entered through the stack's
+// top, where a draped image shows.
+void addSegment(uint m, float factor, float ta, float realLen, bool topFace, vec3 o, vec3 d) {
     vec4 s = shade[m];
+#ifdef STRATA_DRAPE
+    if (topFace && s.w != 0.0) {
+        vec3 p = o + d * ta;
+        addColour(draped(s.rgb, p.xy), s.w, factor, ta, realLen);
+        return;
+    }
+#endif
     if (s.w == 0.0 || factor == 0.0 || !(realLen > 0.0)) return;
     float a = (s.w < 0.0 ? 1.0 : 1.0 - exp(-s.w * realLen)) * factor;
     if (accDepth == INF) accDepth = ta;
@@ -151,6 +188,7 @@ void column(uint i, uint j, vec3 o, vec3 d, float t, float tEnd, float realPerT)
     Stack s = stackOf(i, j);
     uint k = lowerBound(s, za);
     if (d.z < 0.0) {
+        bool topFace = k == s.n || (k + 1u == s.n && za >= topOf(s, k) - 1e-5 * boxHi.z);
         if (k == s.n) {
             k = s.n - 1u;
             t = max(t, (topOf(s, k) - o.z) / d.z);
@@ -159,7 +197,8 @@ void column(uint i, uint j, vec3 o, vec3 d, float t, float tEnd, float realPerT)
             if (t >= tEnd) return;
             float below = k > 0u ? topOf(s, k - 1u) : 0.0;
             float tb = min(tEnd, (below - o.z) / d.z);
-            addSegment(materialOf(s, k), factor, t, (tb - t) * realPerT);
+            addSegment(materialOf(s, k), factor, t, (tb - t) * realPerT, topFace, o, d);
+            topFace = false;
             if (accAlpha >= OPAQUE_ALPHA || k == 0u) return;
             t = tb;
             --k;
@@ -167,12 +206,12 @@ void column(uint i, uint j, vec3 o, vec3 d, float t, float tEnd, float realPerT)
     } else if (d.z > 0.0) {
         for (; k < s.n && t < tEnd; ++k) {
             float tb = min(tEnd, (topOf(s, k) - o.z) / d.z);
-            addSegment(materialOf(s, k), factor, t, (tb - t) * realPerT);
+            addSegment(materialOf(s, k), factor, t, (tb - t) * realPerT, false, o, d);
             if (accAlpha >= OPAQUE_ALPHA) return;
             t = tb;
         }
     } else if (k < s.n && za > 0.0) {
-        addSegment(materialOf(s, k), factor, t, (tEnd - t) * realPerT);
+        addSegment(materialOf(s, k), factor, t, (tEnd - t) * realPerT, false, o, d);
     }
 }
 
@@ -216,7 +255,8 @@ void traverse(vec3 o, vec3 d, float t0, float t1, float realPerT) {
         Stack s = stackOf(i, j);
         uint k = lowerBound(s, p.z);
         if (k == s.n) continue;
-        addSegment(materialOf(s, k), factor, t - 0.5 * h, h * realPerT);
+        bool topFace = k + 1u == s.n && d.z < 0.0 && p.z > topOf(s, k) + h * d.z;
+        addSegment(materialOf(s, k), factor, t - 0.5 * h, h * realPerT, topFace, o, d);
         if (accAlpha >= OPAQUE_ALPHA) return;
     }
 }
@@ -225,7 +265,19 @@ void traverse(vec3 o, vec3 d, float t0, float t1, float realPerT) {
 void main() {
     vec3 d = rayDir(imagePixel());
     float t0, t1;
-    if (clipRay(eye, d, t0, t1)) {
+    bool hit = clipRay(eye, d, t0, t1);
+#ifdef STRATA_CUTAWAY
+    if (hit) {
+        vec3 ad = abs(d);
+        float te = INF;
+        if (ad.x > 0.0) te = min(te, cutawayHalf.x / ad.x);
+        if (ad.y > 0.0) te = min(te, cutawayHalf.y / ad.y);
+        if (ad.z > 0.0) te = min(te, cutawayHalf.z / ad.z);
+        t0 = max(t0, te);
+        hit = t0 < t1;
+    }
+#endif
+    if (hit) {
         float realPerT = length(vec3(d.xy, d.z / zScale));
         traverse(eye, d, t0, t1, realPerT);
     }

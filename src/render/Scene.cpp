@@ -18,6 +18,8 @@ std::vector<std::string> SceneFeatures::defines() const {
     if (boreholes) d.emplace_back("STRATA_BOREHOLES");
     if (translucent) d.emplace_back("STRATA_TRANSLUCENT");
     if (stepped) d.emplace_back("STRATA_STEPPED");
+    if (drape) d.emplace_back("STRATA_DRAPE");
+    if (cutaway) d.emplace_back("STRATA_CUTAWAY");
     if (shading) d.emplace_back("STRATA_SHADING");
     return d;
 }
@@ -67,6 +69,38 @@ void requirePositive(double v, const char* what) {
     if (!(v > 0.0) || !std::isfinite(v))
         throw ValueError(std::string("render: ") + what + " must be a positive number, got " +
                          std::to_string(v));
+}
+
+std::shared_ptr<const SceneDrape> resolveDrape(const DrapeImage& image, double blend,
+                                               const Scene& s) {
+    const auto& g = image.grid;
+    if (g.cellCount() == 0 || image.rgba.size() != 4 * g.cellCount())
+        throw ValueError("render: the draped image has no pixels or the wrong number of bytes");
+    if (!(blend >= 0.0 && blend <= 1.0))
+        throw ValueError("render: the drape blend must be in 0 .. 1");
+    auto d = std::make_shared<SceneDrape>();
+    d->grid = g;
+    d->grid.x0 = g.x0 - s.x0;
+    d->grid.y0 = g.y0 - s.y0;
+    d->blend = blend;
+    const std::size_t n = g.cellCount();
+    d->r.resize(n);
+    d->g.resize(n);
+    d->b.resize(n);
+    d->rgba.resize(4 * n);
+    for (std::size_t p = 0; p < n; ++p) {
+        const auto* c = &image.rgba[4 * p];
+        const bool has = c[3] != 0;
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        d->r[p] = has ? c[0] / 255.0 : nan;
+        d->g[p] = has ? c[1] / 255.0 : nan;
+        d->b[p] = has ? c[2] / 255.0 : nan;
+        // Premultiplied with alpha 0 or 1: GL's bilinear filter then leaves no-data out and
+        // renormalises, as core's sampler does.
+        for (int k = 0; k < 3; ++k) d->rgba[4 * p + k] = has ? c[k] : 0;
+        d->rgba[4 * p + 3] = has ? 255 : 0;
+    }
+    return d;
 }
 
 Camera placeCamera(const CameraSpec& spec, const Scene& s) {
@@ -153,6 +187,15 @@ Scene makeScene(const StackGrid& grid, const StackUpload& upload, const RenderOp
         s.contextOpacity = options.contextOpacity;
         if (options.contextOpacity > 0.0 && options.contextOpacity < 1.0)
             s.features.translucent = true;
+    }
+    if (options.drape) s.drape = resolveDrape(*options.drape, options.drapeBlend, s);
+    s.features.drape = s.drape != nullptr;
+    if (options.cutawayBox) {
+        const auto& b = *options.cutawayBox;
+        if (!(b.x > 0.0 && b.y > 0.0 && b.z > 0.0) || !std::isfinite(b.x + b.y + b.z))
+            throw ValueError("render: the cut-away box needs three positive sizes");
+        s.cutawayHalf = 0.5 * glm::dvec3(b.x, b.y, b.z * options.zScale);
+        s.features.cutaway = true;
     }
     s.features.stepped = options.mode == SamplingMode::Stepped;
     requirePositive(options.stepRate, "the step rate");

@@ -5,5 +5,6 @@ strata_add_gtest(render_tests
     CpuRendererTest.cpp
     GlRendererTest.cpp
     GoldenImageTest.cpp
-  LIBS strata::render strata::io_image strata::io PkgConfig::OpenImageIO)
+    DrapeTest.cpp
+  LIBS strata::render strata::io_image strata::io strata::io_raster PkgConfig::OpenImageIO)
 target_compile_definitions(render_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -6,7 +6,7 @@ add_library(strata_cli STATIC
 target_include_directories(strata_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_cli PUBLIC strata::options strata::core strata::field
   strata::io strata::io_netcdf strata::io_voxel strata::io_vtk strata::io_gml strata::io_borehole strata::io_raster
-  strata::model strata::srs strata::script_io strata::algebra strata::render strata::io_image PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+  strata::model strata::srs strata::script_io strata::algebra strata::render strata::io_image strata::srs PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(strata main.cpp)
 target_link_libraries(strata PRIVATE strata_cli)

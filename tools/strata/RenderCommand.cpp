@@ -11,11 +11,16 @@
 #include "strata/io/image/MaterialPng.hpp"
 #include "strata/io/image/PreviewPng.hpp"
 #include "strata/render/CpuRenderer.hpp"
+#include "strata/render/DrapeFile.hpp"
+#include "strata/srs/Srs.hpp"
+#include "strata/util/Error.hpp"
 #include "strata/render/GlRenderer.hpp"
 #include "strata/util/Text.hpp"
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <ostream>
 
@@ -26,6 +31,8 @@ struct RenderArgs {
     ModelInputArgs model;
     std::string output;
     std::optional<std::string> view, size, eye, target, depth, reportJson, background;
+    std::optional<std::string> drape, drapeBands, drapeExtent, cutaway;
+    double drapeBlend = 1.0;
     std::optional<double> azimuth, elevation, distance;
     double fov = 30.0, zScale = 1.0, contextOpacity = 0.0, stepRate = 1.0;
     std::vector<std::string> opacity, hide, sections, sectionLines;
@@ -33,6 +40,21 @@ struct RenderArgs {
     std::string mode = "exact";
     unsigned kernel = 0, threads = 0;
 };
+
+// A georeferenced drape must be in the model's SRS (Strata does not warp images).
+void checkDrapeSrs(const std::string& file, const std::string& drapeSrs, const std::string& modelSrs) {
+    if (drapeSrs.empty() || modelSrs.empty() || drapeSrs == modelSrs) return;
+    bool same = false;
+    try {
+        same = srs::Srs::parse(drapeSrs) == srs::Srs::parse(modelSrs);
+    } catch (const Error&) {
+        same = false;
+    }
+    if (!same)
+        throw ValueError(file + ": the image is in " + drapeSrs + ", the model in " + modelSrs +
+                         "; warp the image first, e.g. gdalwarp -t_srs " + modelSrs + " " + file +
+                         " draped.tif");
+}
 
 render::RenderOptions renderOptions(const RenderArgs& a, const StackGrid& grid) {
     render::RenderOptions o;
@@ -69,6 +91,24 @@ render::RenderOptions renderOptions(const RenderArgs& a, const StackGrid& grid) 
     o.stepRate = a.stepRate;
     o.shading.enabled = !a.noShading;
     o.shading.kernel = a.kernel;
+    if (a.cutaway) {
+        const auto v = parseNumberList(*a.cutaway, 3);
+        o.cutawayBox = Point3{v[0], v[1], v[2]};
+    }
+    if (a.drape) {
+        render::DrapeReadOptions d;
+        if (a.drapeBands)
+            for (double b : parseNumberList(*a.drapeBands, std::count(a.drapeBands->begin(), a.drapeBands->end(), ',') + 1))
+                d.bands.push_back(int(b));
+        if (a.drapeExtent) {
+            const auto v = parseNumberList(*a.drapeExtent, 4);
+            d.extent = std::array<double, 4>{v[0], v[1], v[2], v[3]};
+        }
+        auto file = render::readDrapeFile(*a.drape, d);
+        checkDrapeSrs(*a.drape, file.srs, grid.grid().srs);
+        o.drape = std::move(file.image);
+        o.drapeBlend = a.drapeBlend;
+    }
     if (a.background) {
         if (*a.background == "transparent") o.transparentBackground = true;
         else o.background = parseColour(*a.background);
@@ -153,6 +193,28 @@ Runner declareRender(CLI::App& app) {
                    "vertical cut through two map points X1,Y1,X2,Y2; what lies left of the "
                    "direction from the first to the second is cut away (repeatable)")
         ->check(parsedBy([](const std::string& t) { parseSectionLine(t); }, "X1,Y1,X2,Y2"));
+    app.add_option("--drape", a->drape,
+                   "image to drape on the top surface: a georeferenced raster (GeoTIFF, ... "
+                   "through GDAL, in the model's SRS) or, with --drape-extent, a PNG/JPEG")
+        ->check(CLI::ExistingFile);
+    app.add_option("--drape-bands", a->drapeBands, "raster bands for red, green, blue (e.g. "
+                                                   "3,2,1 for Landsat), or one band for grey")
+        ->check(parsedBy([](const std::string& t) {
+            const auto n = std::count(t.begin(), t.end(), ',') + 1;
+            if (n != 1 && n != 3) throw std::invalid_argument("give 1 or 3 bands, got '" + t + "'");
+            for (double b : parseNumberList(t, std::size_t(n)))
+                if (b < 1 || b != std::floor(b))
+                    throw std::invalid_argument("bands are numbered from 1, got '" + t + "'");
+        }, "B[,G,B]"));
+    app.add_option("--drape-extent", a->drapeExtent, "map extent XMIN,YMIN,XMAX,YMAX of a plain "
+                                                     "(not georeferenced) drape image")
+        ->check(numbers(4, "XMIN,YMIN,XMAX,YMAX"));
+    app.add_option("--drape-blend", a->drapeBlend, "share of the drape in the top colour, 0 .. 1 "
+                                                   "(default 1; the rest is the material's)")
+        ->check(CLI::Range(0.0, 1.0));
+    app.add_option("--cutaway", a->cutaway, "cut away a box SX,SY,SZ metres centred on the "
+                                            "camera (SZ in real metres), to look inside")
+        ->check(numbers(3, "SX,SY,SZ"));
     app.add_flag("--boreholes", a->boreholes,
                  "draw only borehole cells (cell flag) as columns; see --context-opacity");
     app.add_option("--context-opacity", a->contextOpacity,

@@ -49,8 +49,9 @@ class GlRenderer {
     /// Largest shader storage block, bytes.
     std::uint64_t maxStorageBlockBytes() const;
 
-    /// Render `scene` of `grid`. The model's buffers are kept between calls for the same grid
-    /// object and reused; the cell flags are uploaded only for borehole display. Throws
+    /// Render `scene` of `grid`. The model's buffers are kept between calls and reused while
+    /// the model's content is the same (a hash of its arrays); the cell flags are uploaded
+    /// only for borehole display. Throws
     /// UnsupportedError for a model whose tiles need more storage buffers than a fragment
     /// shader may bind (render it with the CPU renderer) and for GL failures (with GL's
     /// message: shader log, framebuffer status, out of memory).

@@ -75,6 +75,13 @@ struct MaterialStyle {
                                   ///< 1 = opaque, 0 = hidden
 };
 
+/// An image draped on the model's top surface (an orthophoto, a map), north up, in the
+/// model's SRS.
+struct DrapeImage {
+    Grid2D grid;                    ///< pixel footprints: origin, pixel size, size; row 0 south
+    std::vector<std::uint8_t> rgba; ///< 4 bytes per pixel, row 0 south; alpha 0 = no data
+};
+
 /// Everything about a preview image except the model.
 struct RenderOptions {
     CameraSpec camera;                          ///< camera and image size
@@ -88,6 +95,11 @@ struct RenderOptions {
     SamplingMode mode = SamplingMode::Exact;    ///< exact or stepped
     double stepRate = 1.0;                      ///< stepped: 1 = Nyquist (two samples per cell)
     ShadingOptions shading;                     ///< deferred shading
+    std::optional<DrapeImage> drape;            ///< image on the top surface, if any
+    double drapeBlend = 1.0;                    ///< share of the image in the top colour, 0 .. 1
+    /// Size of a box centred on the eye whose content is cut away (thesis 7.2.4), metres
+    /// along x, y and z (z in real metres, before exaggeration); none if unset.
+    std::optional<Point3> cutawayBox;
     Rgb background{255, 255, 255};              ///< colour behind the model
     bool transparentBackground = false;         ///< background alpha 0 instead of the colour
 };

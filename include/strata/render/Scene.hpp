@@ -12,6 +12,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,15 @@ struct MaterialShade {
     double sigma = 0.0;    ///< extinction per metre of real path; +inf = opaque, 0 = invisible
 };
 
+/// A draped image resolved for rendering: its grid in local coordinates and its colours
+/// per channel, NaN where the image has no data (for core's bilinear sampler).
+struct SceneDrape {
+    Grid2D grid;                     ///< pixel footprints, local coordinates, row 0 south
+    std::vector<double> r, g, b;     ///< 0..1 per pixel, NaN = no data
+    std::vector<std::uint8_t> rgba;  ///< premultiplied RGBA8, row 0 south (GL texture)
+    double blend = 1.0;              ///< share of the image in the top colour
+};
+
 /// The optional features a scene uses (each one a shader define in the GL renderer).
 struct SceneFeatures {
     bool sections = false;    ///< at least one cutting plane
@@ -36,6 +46,8 @@ struct SceneFeatures {
     bool translucent = false; ///< some visible material is not opaque
     bool stepped = false;     ///< stepped sampling instead of exact
     bool shading = false;     ///< deferred shading pass
+    bool drape = false;       ///< an image draped on the top surface
+    bool cutaway = false;     ///< a camera-enclosing cut-away box
     /// The shader defines of these features, e.g. {"STRATA_SECTIONS", "STRATA_SHADING"}.
     std::vector<std::string> defines() const;
 };
@@ -53,6 +65,8 @@ struct Scene {
     std::vector<MaterialShade> shades; ///< per material id
     std::vector<LocalPlane> planes;    ///< cutting planes
     double contextOpacity = 0.0;   ///< borehole display: opacity factor of unflagged cells
+    std::shared_ptr<const SceneDrape> drape; ///< the draped image, if any
+    glm::dvec3 cutawayHalf{0.0};   ///< half size of the cut-away box around the eye, local
     double stepLength = 0.5;       ///< stepped mode: step along the ray, local metres
     std::uint32_t kernel = 5;      ///< normal-estimation kernel size, odd
     double ambient = 0.4;          ///< i_a
@@ -79,7 +93,8 @@ inline constexpr double kOpaqueAlpha = 0.999;
 /// Resolve `options` for `grid` (whose upload view is `upload`). Throws ValueError for an
 /// empty grid, a non-positive or non-finite exaggeration, image size or step rate, a kernel
 /// that is even or outside 3 .. 15, a cutting plane with a zero normal, borehole display on a
-/// model without borehole cells, or an explicit eye without a target.
+/// model without borehole cells, an explicit eye without a target, a drape without pixels
+/// or a blend outside 0 .. 1, or a cut-away box without a positive size.
 Scene makeScene(const StackGrid& grid, const StackUpload& upload, const RenderOptions& options);
 
 } // namespace strata::render

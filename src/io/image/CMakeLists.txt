@@ -10,5 +10,6 @@ strata_add_layer(io_image
     Palette.cpp
     PngCanvas.cpp
     PreviewPng.cpp
+    ImageRead.cpp
   PUBLIC_DEPS strata::core strata::field
   PRIVATE_DEPS PkgConfig::OpenImageIO)
