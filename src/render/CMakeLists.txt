@@ -13,5 +13,6 @@ strata_add_layer(render
     GlShaders.cpp
     GlRenderer.cpp
     DrapeFile.cpp
+    VectorRaster.cpp
   PUBLIC_DEPS strata::core glm::glm
   PRIVATE_DEPS strata::io_image strata::io_raster PkgConfig::OSMesa OpenMP::OpenMP_CXX)

@@ -17,20 +17,36 @@ namespace strata::render {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// Front-to-back accumulation along one ray.
+/// Front-to-back accumulation along one ray, with the opaque vector element (if any) that
+/// the ray meets at distance vecT.
 struct Accum {
     glm::dvec3 rgb{0.0};
     double alpha = 0.0;
     double depth = kInf;
+    double vecT = kInf;
+    glm::dvec3 vecRgb{0.0};
     bool done() const { return alpha >= kOpaqueAlpha; }
-    // A segment [ta, tb] of material shade `m` seen through `factor` (borehole context), its
-    // real length `realLen` metres.
-    void add(const MaterialShade& m, double factor, double ta, double realLen) {
-        if (m.sigma == 0.0 || factor == 0.0 || !(realLen > 0.0)) return;
-        const double a = (std::isinf(m.sigma) ? 1.0 : -std::expm1(-m.sigma * realLen)) * factor;
-        if (depth == kInf) depth = ta;
-        rgb += (1.0 - alpha) * a * m.rgb;
-        alpha += (1.0 - alpha) * a;
+    // The vector element: opaque, so the ray ends there.
+    void hitVector() {
+        if (vecT == kInf) return;
+        if (depth == kInf) depth = vecT;
+        rgb += (1.0 - alpha) * vecRgb;
+        alpha = 1.0;
+        vecT = kInf;
+    }
+    // A segment [ta, tb] of material shade `m` seen through `factor` (borehole context);
+    // `realPerT` real metres per unit of t. A vector element inside the segment cuts it there.
+    void add(const MaterialShade& m, double factor, double ta, double tb, double realPerT) {
+        if (ta >= vecT) return hitVector();
+        const double te = std::min(tb, vecT);
+        const double realLen = (te - ta) * realPerT;
+        if (m.sigma != 0.0 && factor != 0.0 && realLen > 0.0) {
+            const double a = (std::isinf(m.sigma) ? 1.0 : -std::expm1(-m.sigma * realLen)) * factor;
+            if (depth == kInf) depth = ta;
+            rgb += (1.0 - alpha) * a * m.rgb;
+            alpha += (1.0 - alpha) * a;
+        }
+        if (tb >= vecT) hitVector();
     }
 };
 
@@ -66,10 +82,22 @@ class Tracer {
     Tracer(const StackGrid& g, const StackUpload& u, const Scene& s)
         : m_grid(g), m_up(u), m_s(s), m_flags(g.cellFlags()) {}
 
-    Accum trace(const glm::dvec3& o, const glm::dvec3& d) const {
+    Accum trace(const glm::dvec3& o, const glm::dvec3& d, std::size_t pixel) const {
         Accum acc;
+        if (m_s.vectors) {
+            const auto* v = &m_s.vectors->rgba[4 * pixel];
+            acc.vecT = v[0];
+            acc.vecRgb = {v[1], v[2], v[3]};
+        }
+        traceVolume(o, d, acc);
+        acc.hitVector(); // a vector element behind everything, or outside the model
+        return acc;
+    }
+
+  private:
+    void traceVolume(const glm::dvec3& o, const glm::dvec3& d, Accum& acc) const {
         double t0, t1;
-        if (!clipRay(m_s, o, d, t0, t1)) return acc;
+        if (!clipRay(m_s, o, d, t0, t1)) return;
         if (m_s.features.cutaway) {
             // The eye is the box's centre: the ray leaves it at the nearest face.
             const glm::dvec3 ad = glm::abs(d);
@@ -77,15 +105,13 @@ class Tracer {
             for (int a = 0; a < 3; ++a)
                 if (ad[a] > 0.0) te = std::min(te, m_s.cutawayHalf[a] / ad[a]);
             t0 = std::max(t0, te);
-            if (!(t0 < t1)) return acc;
+            if (!(t0 < t1)) return;
         }
         const double realPerT = glm::length(glm::dvec3(d.x, d.y, d.z / m_s.zScale));
         if (m_s.features.stepped) stepped(o, d, t0, t1, realPerT, acc);
         else exact(o, d, t0, t1, realPerT, acc);
-        return acc;
     }
 
-  private:
     double cellFactor(std::uint64_t c) const {
         if (!m_s.features.boreholes) return 1.0;
         return (m_flags[c] & kCellFlagBorehole) ? 1.0 : m_s.contextOpacity;
@@ -108,10 +134,10 @@ class Tracer {
         const auto& m = m_s.shades[st.material[kk]];
         if (topFace && m_s.drape && m.sigma != 0.0) {
             const glm::dvec3 p = o + d * ta;
-            acc.add({draped(m.rgb, p.x, p.y), m.sigma}, factor, ta, (tb - ta) * realPerT);
+            acc.add({draped(m.rgb, p.x, p.y), m.sigma}, factor, ta, tb, realPerT);
             return;
         }
-        acc.add(m, factor, ta, (tb - ta) * realPerT);
+        acc.add(m, factor, ta, tb, realPerT);
     }
 
     // The intervals of cell c crossed by the ray over [t, tEnd].
@@ -240,8 +266,8 @@ RayBuffers castRaysCpu(const StackGrid& grid, const StackUpload& upload, const S
     for (std::int64_t y = 0; y < std::int64_t(cam.height); ++y)
         for (std::uint32_t x = 0; x < cam.width; ++x) {
             const auto d = cam.rayDirection(x + 0.5, double(y) + 0.5);
-            const auto a = tracer.trace(cam.eye, d);
             const std::size_t p = std::size_t(y) * cam.width + x;
+            const auto a = tracer.trace(cam.eye, d, p);
             out.rgba[4 * p + 0] = float(a.rgb.r);
             out.rgba[4 * p + 1] = float(a.rgb.g);
             out.rgba[4 * p + 2] = float(a.rgb.b);

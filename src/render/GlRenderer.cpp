@@ -141,6 +141,9 @@ struct GlRenderer::Impl {
     GLuint drapeTex = 0;
     std::shared_ptr<const SceneDrape> drapeOf; // held, so its address names it
     std::uint64_t drapeBytes = 0;
+    // The vector layers rasterised for the last scene that had them.
+    GLuint vectorTex = 0;
+    std::shared_ptr<const VectorOverlay> vectorsOf;
     GlFrameStats stats;
 
     ~Impl() {
@@ -148,6 +151,7 @@ struct GlRenderer::Impl {
         releaseModel();
         releaseFramebuffers();
         if (drapeTex) glDeleteTextures(1, &drapeTex);
+        if (vectorTex) glDeleteTextures(1, &vectorTex);
         for (auto& [src, p] : programs) glDeleteProgram(p);
         if (vao) glDeleteVertexArrays(1, &vao);
         OSMesaDestroyContext(ctx);
@@ -301,6 +305,22 @@ struct GlRenderer::Impl {
         drapeBytes = d.rgba.size();
     }
 
+    void uploadVectors(const std::shared_ptr<const VectorOverlay>& held) {
+        if (vectorsOf == held && vectorTex) return;
+        if (vectorTex) glDeleteTextures(1, &vectorTex);
+        const auto& v = *held;
+        // GL's row 0 is the bottom row of the image.
+        std::vector<float> flipped(v.rgba.size());
+        const std::size_t row = 4 * std::size_t(v.width);
+        for (std::uint32_t y = 0; y < v.height; ++y)
+            std::memcpy(&flipped[row * y], &v.rgba[row * (v.height - 1 - y)], row * sizeof(float));
+        vectorTex = texture(GL_RGBA32F, v.width, v.height);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, GLsizei(v.width), GLsizei(v.height), GL_RGBA,
+                        GL_FLOAT, flipped.data());
+        checkGl("vector layer texture");
+        vectorsOf = held;
+    }
+
     GLuint program(const std::string& fs, const char* what, double& compileMs) {
         auto it = programs.find(fs);
         if (it != programs.end()) return it->second;
@@ -433,6 +453,12 @@ RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
         glUniform2i(loc(ray, "drapePixels"), GLint(d.grid.nx), GLint(d.grid.ny));
         glUniform1f(loc(ray, "drapeBlend"), float(d.blend));
     }
+    if (scene.features.vectors) {
+        m.uploadVectors(scene.vectors);
+        glActiveTexture(GL_TEXTURE1);
+        glBindTexture(GL_TEXTURE_2D, m.vectorTex);
+        glUniform1i(loc(ray, "vectorTex"), 1);
+    }
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, m.cellTopBuf);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, m.shadeBuf);
     if (scene.features.boreholes) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, m.flagBuf);
@@ -499,6 +525,10 @@ RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
         st.bufferBytes += bytes;
     }
     st.bufferBytes += std::uint64_t(w) * h * (16 + 4 + 4); // the three framebuffer textures
+    if (scene.features.vectors) {
+        st.buffers.push_back("vector_texture");
+        st.bufferBytes += std::uint64_t(w) * h * 16;
+    }
     if (scene.features.drape) {
         st.buffers.push_back("drape_texture");
         st.bufferBytes += m.drapeBytes;

@@ -83,30 +83,48 @@ vec3 draped(vec3 base, vec2 xy) {
 }
 #endif
 
-void addColour(vec3 rgb, float sigma, float factor, float ta, float realLen) {
-    if (sigma == 0.0 || factor == 0.0 || !(realLen > 0.0)) return;
-    float a = (sigma < 0.0 ? 1.0 : 1.0 - exp(-sigma * realLen)) * factor;
-    if (accDepth == INF) accDepth = ta;
-    accRgb += (1.0 - accAlpha) * a * rgb;
-    accAlpha += (1.0 - accAlpha) * a;
+// The vector element this pixel's ray meets (opaque: the ray ends there), if any.
+float vecT = INF;
+vec3 vecRgb = vec3(0.0);
+#ifdef STRATA_VECTORS
+uniform sampler2D vectorTex; // per pixel: distance, r, g, b (row 0 at the top; see texel())
+#endif
+
+void hitVector() {
+    if (vecT == INF) return;
+    if (accDepth == INF) accDepth = vecT;
+    accRgb += (1.0 - accAlpha) * vecRgb;
+    accAlpha = 1.0;
+    vecT = INF;
 }
 
-// Interval colour m over [ta, ta + realLen / realPerT]; `topFace`: entered through the stack's
-// top, where a draped image shows.
-void addSegment(uint m, float factor, float ta, float realLen, bool topFace, vec3 o, vec3 d) {
+// Colour rgb with extinction sigma over [ta, tb]; a vector element inside cuts it there.
+void addColour(vec3 rgb, float sigma, float factor, float ta, float tb, float realPerT) {
+    if (ta >= vecT) { hitVector(); return; }
+    float te = min(tb, vecT);
+    float realLen = (te - ta) * realPerT;
+    if (sigma != 0.0 && factor != 0.0 && realLen > 0.0) {
+        float a = (sigma < 0.0 ? 1.0 : 1.0 - exp(-sigma * realLen)) * factor;
+        if (accDepth == INF) accDepth = ta;
+        accRgb += (1.0 - accAlpha) * a * rgb;
+        accAlpha += (1.0 - accAlpha) * a;
+    }
+    if (tb >= vecT) hitVector();
+}
+
+// Interval colour m over [ta, tb]; `topFace`: entered through the stack's top, where a draped
+// image shows.
+void addSegment(uint m, float factor, float ta, float tb, float realPerT, bool topFace, vec3 o,
+                vec3 d) {
     vec4 s = shade[m];
 #ifdef STRATA_DRAPE
     if (topFace && s.w != 0.0) {
         vec3 p = o + d * ta;
-        addColour(draped(s.rgb, p.xy), s.w, factor, ta, realLen);
+        addColour(draped(s.rgb, p.xy), s.w, factor, ta, tb, realPerT);
         return;
     }
 #endif
-    if (s.w == 0.0 || factor == 0.0 || !(realLen > 0.0)) return;
-    float a = (s.w < 0.0 ? 1.0 : 1.0 - exp(-s.w * realLen)) * factor;
-    if (accDepth == INF) accDepth = ta;
-    accRgb += (1.0 - accAlpha) * a * s.rgb;
-    accAlpha += (1.0 - accAlpha) * a;
+    addColour(s.rgb, s.w, factor, ta, tb, realPerT);
 }
 
 float cellFactor(uint c) {
@@ -197,7 +215,7 @@ void column(uint i, uint j, vec3 o, vec3 d, float t, float tEnd, float realPerT)
             if (t >= tEnd) return;
             float below = k > 0u ? topOf(s, k - 1u) : 0.0;
             float tb = min(tEnd, (below - o.z) / d.z);
-            addSegment(materialOf(s, k), factor, t, (tb - t) * realPerT, topFace, o, d);
+            addSegment(materialOf(s, k), factor, t, tb, realPerT, topFace, o, d);
             topFace = false;
             if (accAlpha >= OPAQUE_ALPHA || k == 0u) return;
             t = tb;
@@ -206,12 +224,12 @@ void column(uint i, uint j, vec3 o, vec3 d, float t, float tEnd, float realPerT)
     } else if (d.z > 0.0) {
         for (; k < s.n && t < tEnd; ++k) {
             float tb = min(tEnd, (topOf(s, k) - o.z) / d.z);
-            addSegment(materialOf(s, k), factor, t, (tb - t) * realPerT, false, o, d);
+            addSegment(materialOf(s, k), factor, t, tb, realPerT, false, o, d);
             if (accAlpha >= OPAQUE_ALPHA) return;
             t = tb;
         }
     } else if (k < s.n && za > 0.0) {
-        addSegment(materialOf(s, k), factor, t, (tEnd - t) * realPerT, false, o, d);
+        addSegment(materialOf(s, k), factor, t, tEnd, realPerT, false, o, d);
     }
 }
 
@@ -256,7 +274,7 @@ void traverse(vec3 o, vec3 d, float t0, float t1, float realPerT) {
         uint k = lowerBound(s, p.z);
         if (k == s.n) continue;
         bool topFace = k + 1u == s.n && d.z < 0.0 && p.z > topOf(s, k) + h * d.z;
-        addSegment(materialOf(s, k), factor, t - 0.5 * h, h * realPerT, topFace, o, d);
+        addSegment(materialOf(s, k), factor, t - 0.5 * h, t + 0.5 * h, realPerT, topFace, o, d);
         if (accAlpha >= OPAQUE_ALPHA) return;
     }
 }
@@ -264,6 +282,11 @@ void traverse(vec3 o, vec3 d, float t0, float t1, float realPerT) {
 
 void main() {
     vec3 d = rayDir(imagePixel());
+#ifdef STRATA_VECTORS
+    vec4 v = texelFetch(vectorTex, ivec2(gl_FragCoord.xy), 0);
+    vecT = v.x;
+    vecRgb = v.yzw;
+#endif
     float t0, t1;
     bool hit = clipRay(eye, d, t0, t1);
 #ifdef STRATA_CUTAWAY
@@ -281,6 +304,7 @@ void main() {
         float realPerT = length(vec3(d.xy, d.z / zScale));
         traverse(eye, d, t0, t1, realPerT);
     }
+    hitVector();
     outColour = vec4(accRgb, accAlpha);
     outDepth = accDepth;
 }

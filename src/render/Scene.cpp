@@ -20,6 +20,7 @@ std::vector<std::string> SceneFeatures::defines() const {
     if (stepped) d.emplace_back("STRATA_STEPPED");
     if (drape) d.emplace_back("STRATA_DRAPE");
     if (cutaway) d.emplace_back("STRATA_CUTAWAY");
+    if (vectors) d.emplace_back("STRATA_VECTORS");
     if (shading) d.emplace_back("STRATA_SHADING");
     return d;
 }
@@ -196,6 +197,10 @@ Scene makeScene(const StackGrid& grid, const StackUpload& upload, const RenderOp
             throw ValueError("render: the cut-away box needs three positive sizes");
         s.cutawayHalf = 0.5 * glm::dvec3(b.x, b.y, b.z * options.zScale);
         s.features.cutaway = true;
+    }
+    if (!options.vectors.empty()) {
+        s.vectors = std::make_shared<VectorOverlay>(rasteriseVectors(options.vectors, s));
+        s.features.vectors = true;
     }
     s.features.stepped = options.mode == SamplingMode::Stepped;
     requirePositive(options.stepRate, "the step rate");

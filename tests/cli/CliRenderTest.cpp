@@ -121,3 +121,30 @@ TEST(CliRenderTest, refusesBadOptionsWithUsageErrors) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("borehole"), std::string::npos) << r.err;
 }
+
+TEST(CliRenderTest, drapeVectorsAndCutaway) {
+    TempDir dir("render-drape");
+    // A 4 x 3 pixel PNG over the sample's extent, and two wells and a point as CSV.
+    ASSERT_EQ(render(kSample + " " + q(dir / "flat.png") +
+                     " --cpu --size 4x3 --no-legend --no-shading --view top -q")
+                  .exitCode,
+              0);
+    writeFile(dir / "wells.csv", "id,x,y,z\nW1,101000,489000,40\nW1,101000,489000,-40\n"
+                                 "W2,103000,490000,40\nW2,103000,490000,-40\n,104000,488000,10\n"
+                                 "W3,not,a,number\n");
+    writeFile(dir / "line.geojson",
+              R"({"type":"FeatureCollection","features":[{"type":"Feature","geometry":)"
+              R"({"type":"LineString","coordinates":[[98500,486500],[105500,491500]]}}]})");
+    auto r = render(kSample + " " + q(dir / "d.png") + " --size 160x120 --z-scale 30 --drape " +
+                    q(dir / "flat.png") + " --drape-extent 98000,486000,106000,492000 "
+                    "--drape-blend 0.5 --vector " + q(dir / "wells.csv") + " --vector " +
+                    q(dir / "line.geojson") + " --cutaway 100,100,5");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("wells.csv:7: no position (x, y, z), row skipped"), std::string::npos) << r.err;
+    EXPECT_EQ(pngHeader(dir / "d.png").width, 160u);
+    // A georeferenced drape in another SRS is refused with the gdalwarp call that fixes it.
+    auto bad = render(kSample + " " + q(dir / "e.png") + " --size 40x30 --cpu --drape " +
+                      q(sourceDir() / "../shared/data/real/olinda_dem_landsat/L7_ETMs.tif"));
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.err.find("gdalwarp -t_srs"), std::string::npos) << bad.err;
+}

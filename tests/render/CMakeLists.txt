@@ -6,5 +6,6 @@ strata_add_gtest(render_tests
     GlRendererTest.cpp
     GoldenImageTest.cpp
     DrapeTest.cpp
+    VectorLayerTest.cpp
   LIBS strata::render strata::io_image strata::io strata::io_raster PkgConfig::OpenImageIO)
 target_compile_definitions(render_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -6,6 +6,7 @@
 #include "NumberChecks.hpp"
 #include "RenderArgs.hpp"
 #include "RenderReport.hpp"
+#include "VectorInput.hpp"
 
 #include "strata/core/StackUpload.hpp"
 #include "strata/io/image/MaterialPng.hpp"
@@ -32,6 +33,7 @@ struct RenderArgs {
     std::string output;
     std::optional<std::string> view, size, eye, target, depth, reportJson, background;
     std::optional<std::string> drape, drapeBands, drapeExtent, cutaway;
+    std::vector<std::string> vectors;
     double drapeBlend = 1.0;
     std::optional<double> azimuth, elevation, distance;
     double fov = 30.0, zScale = 1.0, contextOpacity = 0.0, stepRate = 1.0;
@@ -56,7 +58,7 @@ void checkDrapeSrs(const std::string& file, const std::string& drapeSrs, const s
                          " draped.tif");
 }
 
-render::RenderOptions renderOptions(const RenderArgs& a, const StackGrid& grid) {
+render::RenderOptions renderOptions(const RenderArgs& a, const StackGrid& grid, const Streams& s) {
     render::RenderOptions o;
     o.camera = render::viewPreset(a.view ? parseView(*a.view) : render::ViewPreset::Oblique);
     if (a.azimuth) o.camera.azimuthDeg = *a.azimuth;
@@ -109,6 +111,10 @@ render::RenderOptions renderOptions(const RenderArgs& a, const StackGrid& grid) 
         o.drape = std::move(file.image);
         o.drapeBlend = a.drapeBlend;
     }
+    // One colour per layer, chosen to stand out against earth colours.
+    static const Rgb kVectorColours[] = {{0, 0, 0}, {220, 0, 120}, {0, 90, 255}, {255, 110, 0}};
+    for (std::size_t k = 0; k < a.vectors.size(); ++k)
+        o.vectors.push_back(readVectorLayer(a.vectors[k], grid, kVectorColours[k % 4], s));
     if (a.background) {
         if (*a.background == "transparent") o.transparentBackground = true;
         else o.background = parseColour(*a.background);
@@ -215,6 +221,11 @@ Runner declareRender(CLI::App& app) {
     app.add_option("--cutaway", a->cutaway, "cut away a box SX,SY,SZ metres centred on the "
                                             "camera (SZ in real metres), to look inside")
         ->check(numbers(3, "SX,SY,SZ"));
+    app.add_option("--vector", a->vectors,
+                   "points and polylines to draw with the volume: CSV x,y,z (rows with the same "
+                   "id form a polyline) or GeoJSON (2-D positions go on the model's top); "
+                   "layers drawn in black, magenta, blue, orange (repeatable)")
+        ->check(CLI::ExistingFile);
     app.add_flag("--boreholes", a->boreholes,
                  "draw only borehole cells (cell flag) as columns; see --context-opacity");
     app.add_option("--context-opacity", a->contextOpacity,
@@ -247,7 +258,7 @@ Runner declareRender(CLI::App& app) {
     return [a](const Streams& s) {
         FileFormat format;
         const auto grid = loadModelInput(a->model, s, format);
-        const auto options = renderOptions(*a, grid);
+        const auto options = renderOptions(*a, grid, s);
         const auto upload = makeStackUpload(grid);
         const auto scene = render::makeScene(grid, upload, options);
         std::unique_ptr<render::GlRenderer> gl;

@@ -82,6 +82,16 @@ struct DrapeImage {
     std::vector<std::uint8_t> rgba; ///< 4 bytes per pixel, row 0 south; alpha 0 = no data
 };
 
+/// Points and polylines drawn with the volume, hidden by what is opaque in front of them and
+/// attenuated by what is translucent (wells, sewer lines; thesis 7.2.4).
+struct VectorLayer {
+    std::vector<Point3> points;              ///< map coordinates
+    std::vector<std::vector<Point3>> lines;  ///< polylines, map coordinates
+    Rgb colour{200, 0, 0};                   ///< drawing colour
+    double pointRadiusPx = 3.0;              ///< radius of a point's disc, pixels
+    double lineWidthPx = 2.0;                ///< width of a line, pixels
+};
+
 /// Everything about a preview image except the model.
 struct RenderOptions {
     CameraSpec camera;                          ///< camera and image size
@@ -96,6 +106,7 @@ struct RenderOptions {
     double stepRate = 1.0;                      ///< stepped: 1 = Nyquist (two samples per cell)
     ShadingOptions shading;                     ///< deferred shading
     std::optional<DrapeImage> drape;            ///< image on the top surface, if any
+    std::vector<VectorLayer> vectors;           ///< points and polylines, if any
     double drapeBlend = 1.0;                    ///< share of the image in the top colour, 0 .. 1
     /// Size of a box centred on the eye whose content is cut away (thesis 7.2.4), metres
     /// along x, y and z (z in real metres, before exaggeration); none if unset.

@@ -39,6 +39,19 @@ struct SceneDrape {
     double blend = 1.0;              ///< share of the image in the top colour
 };
 
+/// The vector layers rasterised for this camera: per pixel the distance to the nearest point
+/// or line and its colour (the same buffer for both renderers, so they draw the same pixels).
+struct VectorOverlay {
+    std::uint32_t width = 0, height = 0; ///< pixels
+    std::vector<float> depth;            ///< per pixel, distance from the eye, local metres; +inf
+    std::vector<float> rgba;             ///< 4 per pixel: depth again, then r, g, b in 0..1
+};
+
+/// Rasterise `layers` (map coordinates) for `scene`'s camera: discs for points, lines of the
+/// layer's width sampled every half pixel, the nearest one kept per pixel, pulled towards the
+/// eye by two pixel footprints so that lines on a surface are not hidden by it.
+VectorOverlay rasteriseVectors(const std::vector<VectorLayer>& layers, const struct Scene& scene);
+
 /// The optional features a scene uses (each one a shader define in the GL renderer).
 struct SceneFeatures {
     bool sections = false;    ///< at least one cutting plane
@@ -48,6 +61,7 @@ struct SceneFeatures {
     bool shading = false;     ///< deferred shading pass
     bool drape = false;       ///< an image draped on the top surface
     bool cutaway = false;     ///< a camera-enclosing cut-away box
+    bool vectors = false;     ///< vector layers
     /// The shader defines of these features, e.g. {"STRATA_SECTIONS", "STRATA_SHADING"}.
     std::vector<std::string> defines() const;
 };
@@ -66,6 +80,7 @@ struct Scene {
     std::vector<LocalPlane> planes;    ///< cutting planes
     double contextOpacity = 0.0;   ///< borehole display: opacity factor of unflagged cells
     std::shared_ptr<const SceneDrape> drape; ///< the draped image, if any
+    std::shared_ptr<const VectorOverlay> vectors; ///< the rasterised vector layers, if any
     glm::dvec3 cutawayHalf{0.0};   ///< half size of the cut-away box around the eye, local
     double stepLength = 0.5;       ///< stepped mode: step along the ray, local metres
     std::uint32_t kernel = 5;      ///< normal-estimation kernel size, odd
