@@ -17,6 +17,7 @@
 #include <sys/resource.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <string>
@@ -63,6 +64,9 @@ render::RenderOptions options(bool translucent, bool stepped) {
     render::RenderOptions o;
     o.zScale = 20.0;
     o.mode = stepped ? render::SamplingMode::Stepped : render::SamplingMode::Exact;
+    // STRATA_BENCH_KERNEL=K fixes the normal kernel (default adaptive), to see its cost.
+    if (const char* k = std::getenv("STRATA_BENCH_KERNEL")) o.shading.kernel = unsigned(std::atoi(k));
+    if (std::getenv("STRATA_BENCH_NO_SHADING")) o.shading.enabled = false;
     if (translucent)
         for (std::size_t id = 1; id < 64; ++id) o.opacity[MaterialId(id)] = 1.0 - 0.98 * 0.98;
     return o;
@@ -122,9 +126,22 @@ void BM_Cpu(benchmark::State& state, char d, bool translucent) {
     report(state, scene.camera, ms / double(state.iterations()));
 }
 
+// The deferred shading pass alone on the CPU (the GL renderer runs it as a GLSL pass).
+void BM_CpuShading(benchmark::State& state, char d) {
+    const auto& g = model(d);
+    const auto o = options(false, false);
+    const auto up = makeStackUpload(g);
+    const auto scene = render::makeScene(g, up, o);
+    const auto rays = render::castRaysCpu(g, up, scene, 0);
+    for (auto _ : state) benchmark::DoNotOptimize(render::shadeCpu(rays, scene, 0));
+    state.counters["kernel"] = scene.kernel;
+}
+
 void registerAll() {
     for (char d : {'S', 'A', 'B', 'C'}) {
         const std::string n = d == 'S' ? "sample" : std::string(1, d);
+        benchmark::RegisterBenchmark(("cpu_shading/" + n).c_str(), BM_CpuShading, d)
+            ->Unit(benchmark::kMillisecond)->UseRealTime();
         for (bool tr : {false, true}) {
             const std::string o = tr ? "translucent" : "opaque";
             benchmark::RegisterBenchmark(("gl_exact/" + n + "/" + o).c_str(), BM_Gl, d, tr, false)

@@ -408,7 +408,8 @@ RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
     std::sort(defines.begin(), defines.end());
     const unsigned tiles = unsigned(m.tileBufs.size());
     const GLuint ray = m.program(detail::rayPassShader(defines, tiles), "ray-pass", st.compileMs);
-    const GLuint compose = m.program(detail::composePassShader(defines), "compose", st.compileMs);
+    const GLuint compose = m.program(detail::composePassShader(defines, scene.features.shading ? scene.kernel / 2 : 0),
+                  "compose", st.compileMs);
 
     // Ray pass.
     t = Clock::now();
@@ -485,7 +486,6 @@ RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
                 float(scene.background.b));
     glUniform1i(loc(compose, "transparentBackground"), scene.transparentBackground ? 1 : 0);
     if (scene.features.shading) {
-        glUniform1i(loc(compose, "kernelRadius"), GLint(scene.kernel / 2));
         glUniform1f(loc(compose, "ambient"), float(scene.ambient));
         glUniform1f(loc(compose, "diffuse"), float(scene.diffuse));
         glUniform3f(loc(compose, "lightDir"), float(scene.light.x), float(scene.light.y),

@@ -316,7 +316,6 @@ uniform sampler2D depthTex;
 uniform vec3 background;
 uniform int transparentBackground;
 #ifdef STRATA_SHADING
-uniform int kernelRadius;
 uniform float ambient;
 uniform float diffuse;
 uniform vec3 lightDir;
@@ -343,7 +342,7 @@ vec3 normalAt(ivec2 p, float tc) {
     float limit = 12.0 * 2.0 * tanHalf.y * tc / viewport.y;
     vec3 pc = positionAt(p, tc);
     vec3 gx = vec3(0.0), gy = vec3(0.0);
-    for (int k = 1; k <= kernelRadius; ++k) {
+    for (int k = 1; k <= KERNEL_RADIUS; ++k) { // a define: llvmpipe unrolls the taps
         gradientTap(p, ivec2(1, 0), k, tc, pc, limit, gx);
         gradientTap(p, ivec2(1, 0), -k, tc, pc, limit, gx);
         gradientTap(p, ivec2(0, 1), k, tc, pc, limit, gy);
@@ -415,8 +414,9 @@ std::string rayPassShader(const std::vector<std::string>& defines, unsigned tile
            tileAccess(tileCount) + kRayPass;
 }
 
-std::string composePassShader(const std::vector<std::string>& defines) {
-    return header(defines) + kCamera + kComposePass;
+std::string composePassShader(const std::vector<std::string>& defines, unsigned kernelRadius) {
+    return header(defines) + "#define KERNEL_RADIUS " + std::to_string(kernelRadius) + "\n" +
+           kCamera + kComposePass;
 }
 
 } // namespace strata::render::detail
