@@ -54,6 +54,15 @@ TEST(CliRenderTest, sampleRendersAtTheThesisViewportAsRgba) {
     EXPECT_EQ(h.colourType, 6); // RGBA
 }
 
+TEST(CliRenderTest, imagesTooSmallForTheLegendLeaveItOut) {
+    TempDir dir("render-tiny");
+    for (const char* size : {"1x1", "20x20", "90x40"}) {
+        auto r = render(kSample + " " + q(dir / "t.png") + " --cpu -q --size " + size);
+        EXPECT_EQ(r.exitCode, 0) << size << ": " << r.err;
+    }
+    EXPECT_EQ(pngHeader(dir / "t.png").width, 90u);
+}
+
 TEST(CliRenderTest, cpuRendererSectionHiddenMaterialAndDepthImage) {
     TempDir dir("render-cpu");
     auto r = render(kSample + " " + q(dir / "cut.png") +
@@ -103,8 +112,11 @@ TEST(CliRenderTest, unknownMaterialListsTheModelsMaterials) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("--hide"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("kley"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("the model's materials: antropogeen"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("did you mean \"klei\"?; the model's materials: antropogeen (0)"), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
+    auto far = render(kSample + " " + q(dir / "x.png") + " --hide basalt --cpu --size 40x30");
+    EXPECT_EQ(far.exitCode, 1);
+    EXPECT_NE(far.err.find("the model has \"antropogeen\""), std::string::npos) << far.err;
 }
 
 TEST(CliRenderTest, refusesBadOptionsWithUsageErrors) {

@@ -94,13 +94,18 @@ MaterialId materialByName(const MaterialTable& table, const std::string& ref,
     try {
         return algebra::resolveMaterial(table, ref);
     } catch (const ValueError& e) {
-        std::string list;
-        for (std::size_t id = 1; id < table.size(); ++id) {
-            const auto& m = table.at(MaterialId(id));
-            list += (list.empty() ? "" : ", ") + m.name +
-                    (m.code.empty() || m.code == m.name ? "" : " (" + m.code + ")");
+        std::string message = option + ": " + e.what();
+        // A near miss is answered with a suggestion only; list the materials then too.
+        if (message.find("the model has") == std::string::npos) {
+            std::string list;
+            for (std::size_t id = 1; id < table.size(); ++id) {
+                const auto& m = table.at(MaterialId(id));
+                list += (list.empty() ? "" : ", ") + m.name +
+                        (m.code.empty() || m.code == m.name ? "" : " (" + m.code + ")");
+            }
+            message += "; the model's materials: " + list;
         }
-        throw ValueError(option + ": " + e.what() + "; the model's materials: " + list);
+        throw ValueError(message);
     }
 }
 

@@ -27,10 +27,12 @@ constexpr int kLine = 18;
 constexpr int kSwatch = 12;
 constexpr int kPad = 6;
 
+// The legend box in the top-right corner; left out of an image too small to hold it.
 void drawLegend(PngCanvas& c, const std::vector<LegendEntry>& legend) {
     int textW = 0;
     for (const auto& e : legend) textW = std::max(textW, detail::textExtent(e.label, kTextPx).width);
     const int w = kPad * 3 + kSwatch + textW, h = kPad * 2 + kLine * int(legend.size());
+    if (w + 2 * kPad > c.width() || h + 2 * kPad > c.height()) return;
     const int x = c.width() - w - kPad, y = kPad;
     c.fill(x, y, w, h, kPanel);
     c.outline(x, y, w, h, kInk);
@@ -43,12 +45,16 @@ void drawLegend(PngCanvas& c, const std::vector<LegendEntry>& legend) {
     }
 }
 
+// The scale bar in the bottom-left corner; left out of an image too small to hold it.
 void drawScaleBar(PngCanvas& c, const PreviewAnnotations& a) {
     const int len = int(std::lround(a.scaleBarPixels));
     const int x = 2 * kPad, y = c.height() - 2 * kPad - (a.caption.empty() ? 0 : kLine) - 12;
     const std::string label = shortestDecimal(a.scaleBarMetres) + " m";
     const int textW = detail::textExtent(label, kTextPx).width;
     const int capW = a.caption.empty() ? 0 : detail::textExtent(a.caption, kTextPx).width;
+    if (std::max(len + textW + 3 * kPad, capW + 2 * kPad) + x > c.width() ||
+        y - kLine - 2 < 0)
+        return;
     c.fill(x - kPad, y - kLine - 2, std::max({len + textW + 3 * kPad, capW + 2 * kPad}),
            kLine + 14 + (a.caption.empty() ? 0 : kLine) + 4, kPanel);
     c.fill(x, y, len, 4, kInk);

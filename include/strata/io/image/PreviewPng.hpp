@@ -28,7 +28,8 @@ struct PreviewAnnotations {
 };
 
 /// Write `rgba` (width * height * 4 bytes, row 0 at the top) as an RGBA PNG with the
-/// annotations drawn in DejaVu Sans (fonts-dejavu-core). The file appears only complete.
+/// annotations drawn in DejaVu Sans (fonts-dejavu-core); a legend or scale bar that does not
+/// fit the image is left out. The file appears only complete.
 /// Throws ValueError for a size mismatch, UnsupportedError when annotations need a font that
 /// cannot be loaded, IoError when the file cannot be written.
 void writePreviewPng(std::span<const std::uint8_t> rgba, std::uint32_t width,
