@@ -171,3 +171,37 @@ TEST_F(GlRendererTest, TiledUploadRendersTheSameImage) {
 
 } // namespace
 } // namespace strata::render
+
+namespace strata::render {
+namespace {
+
+// 3000 alternating 1 cm intervals in every stack of a 3 x 3 grid, all translucent: the
+// binary search, the exact crossing of every boundary and the compositing of thousands of
+// segments agree on both renderers, and the column composites as Beer-Lambert says.
+TEST_F(GlRendererTest, ThousandsOfIntervalsInAStack) {
+    const auto g = test::columnsModel(3, 3, 1.0, 0.0, 0.0, 0.0, 2, [](auto, auto) {
+        std::vector<test::Layer> col;
+        for (int k = 0; k < 3000; ++k) col.push_back({MaterialId(1 + k % 2), 0.01});
+        return col;
+    });
+    EXPECT_EQ(g.maxStackSize(), 3000u);
+    RenderOptions o;
+    o.camera = viewPreset(ViewPreset::Top);
+    o.camera.width = 48;
+    o.camera.height = 48;
+    o.camera.fovDeg = 5.0;
+    o.shading.enabled = false;
+    o.opacity[1] = o.opacity[2] = 0.5; // 30 m in all: nothing of the background is left
+    const auto d = glAgainstCpu(g, o);
+    EXPECT_GE(d.psnrDb, kMinPsnrDb) << "rmse " << d.rmse;
+    const auto up = makeStackUpload(g);
+    const auto img = renderCpu(g, up, makeScene(g, up, o), 2);
+    const auto c = test::pixelAt(img, 24, 24);
+    const auto a = test::modelColour(1), b = test::modelColour(2);
+    // Alternating thin layers of equal opacity: each material contributes about half.
+    EXPECT_NEAR(c.r, 0.5 * (a.r + b.r), 6.0);
+    EXPECT_NEAR(c.g, 0.5 * (a.g + b.g), 6.0);
+}
+
+} // namespace
+} // namespace strata::render
