@@ -9,29 +9,52 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <string>
 
 namespace strata {
+
+namespace {
+// The code as an integer label, if it is one.
+std::optional<std::int64_t> integerCode(const std::string& code) {
+    std::int64_t v = 0;
+    auto [ptr, ec] = std::from_chars(code.data(), code.data() + code.size(), v);
+    if (ec != std::errc() || ptr != code.data() + code.size() || code.empty()) return std::nullopt;
+    return v;
+}
+} // namespace
 
 std::vector<std::int64_t> materialLabels(const MaterialTable& materials, VoxelType type,
                                          std::int64_t nodata) {
     auto [lo, hi] = voxelTypeRange(type);
     std::vector<std::int64_t> labels(materials.size(), nodata);
+    std::int64_t largest = std::max<std::int64_t>(0, lo - 1);
     for (std::size_t id = 1; id < materials.size(); ++id) {
         const auto& m = materials.entries()[id];
-        std::int64_t v = 0;
-        auto [ptr, ec] = std::from_chars(m.code.data(), m.code.data() + m.code.size(), v);
-        if (ec != std::errc() || ptr != m.code.data() + m.code.size())
-            throw ValueError("material " + std::to_string(id) + " ('" + m.name + "') has code '" +
-                             m.code + "', which is not an integer voxel label");
-        if (v < lo || v > hi)
+        const auto v = integerCode(m.code);
+        if (!v) continue;
+        if (*v < lo || *v > hi)
             throw ValueError("material '" + m.name + "' has code " + m.code + ", outside the " +
                              std::string(voxelTypeName(type)) + " range [" + std::to_string(lo) +
                              ", " + std::to_string(hi) + "]");
-        if (v == nodata)
+        if (*v == nodata)
             throw ValueError("material '" + m.name + "' has code " + m.code +
                              ", the same as the nodata label");
-        labels[id] = v;
+        labels[id] = *v;
+        largest = std::max(largest, *v);
+    }
+    // Materials whose code is no integer (new classes of map algebra, AGS codes) take the
+    // next free labels above the largest integer code.
+    for (std::size_t id = 1; id < materials.size(); ++id) {
+        const auto& m = materials.entries()[id];
+        if (integerCode(m.code)) continue;
+        std::int64_t next = largest + 1;
+        if (next == nodata) ++next;
+        if (next > hi)
+            throw ValueError("material " + std::to_string(id) + " ('" + m.name + "') has code '" +
+                             m.code + "', which is not an integer voxel label, and no label of " +
+                             std::string(voxelTypeName(type)) + " is left for it");
+        labels[id] = largest = next;
     }
     return labels;
 }
@@ -103,8 +126,12 @@ VoxelVolume toVoxels(const StackGrid& grid, const VoxelSpec& spec) {
     VoxelGeometry geom{grid.grid(), grid.zBase(), spec.dz, nz};
     auto v = VoxelVolume::allocate(geom, spec.type, spec.order);
     v.nodata = spec.nodata;
-    for (std::size_t id = 1; id < grid.materials().size(); ++id)
-        v.legend[labels[id]] = grid.materials().entries()[id];
+    for (std::size_t id = 1; id < grid.materials().size(); ++id) {
+        auto m = grid.materials().entries()[id];
+        // A material given a label keeps it as its code, so the file reads back the same.
+        if (!integerCode(m.code)) m.code = std::to_string(labels[id]);
+        v.legend[labels[id]] = std::move(m);
+    }
     const auto cells = std::int64_t(grid.cellCount());
     const std::size_t width = voxelTypeSize(spec.type);
     const std::uint64_t stride = spec.order == VoxelOrder::ZFastest ? 1 : grid.cellCount();

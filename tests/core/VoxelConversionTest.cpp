@@ -151,13 +151,21 @@ TEST(VoxelConversionTest, wrongDataSizeIsAnError) {
     EXPECT_THROW(enc.finish({}), ValueError);
 }
 
-TEST(VoxelConversionTest, codesThatAreNotIntegersCannotBecomeVoxels) {
-    VoxelGeometry geo{{0, 0, 1, 1, 1, 1, ""}, 0.0, 1.0, 2};
+TEST(VoxelConversionTest, codesThatAreNotIntegersTakeTheNextFreeLabels) {
+    VoxelGeometry geo{{0, 0, 1, 1, 1, 1, ""}, 0.0, 1.0, 3};
     auto v = VoxelVolume::allocate(geo, VoxelType::UInt8, VoxelOrder::XFastest);
-    v.data = {3, 3};
+    v.data = {3, 3, 7};
     auto g = buildStacks(v);
     auto t = g.materials();
-    t.set(1, {"clay", "CLAY", std::nullopt});
+    t.set(1, {"clay", "CLAY", std::nullopt}); // the code 3 becomes an AGS code
+    g.setMaterials(t);
+    // Label 7 stays; CLAY takes 8, the next above the largest integer code, and keeps it.
+    const auto out = toVoxels(g, {1.0, 0, VoxelType::UInt8, VoxelOrder::XFastest, 0});
+    EXPECT_EQ(out.data, (std::vector<std::uint8_t>{8, 8, 7}));
+    EXPECT_EQ(out.legend.at(8).name, "clay");
+    EXPECT_EQ(out.legend.at(8).code, "8");
+    // No label left in the type: an error naming the material.
+    t.set(2, {"sand", "255", std::nullopt});
     g.setMaterials(t);
     EXPECT_THROW(toVoxels(g, {1.0, 0, VoxelType::UInt8, VoxelOrder::XFastest, 0}), ValueError);
     t.set(1, {"clay", "300", std::nullopt});

@@ -59,8 +59,10 @@ struct VoxelSpec {
     std::int64_t nodata = 0;                 ///< label written for the unknown material
 };
 
-/// The label of each material when writing voxels: its code parsed as an integer (throws
-/// ValueError naming the material if a code is not an integer or does not fit the type).
+/// The label of each material when writing voxels: its code parsed as an integer; materials
+/// whose code is not an integer (new classes of map algebra, AGS codes) take the next free
+/// labels above the largest integer code (skipping nodata). Throws ValueError naming the
+/// material if a code does not fit the type, equals nodata, or no label is left.
 std::vector<std::int64_t> materialLabels(const MaterialTable& materials, VoxelType type,
                                          std::int64_t nodata);
 
