@@ -60,8 +60,9 @@ double peakRssMb() {
 
 // The datasets are 160 m (A-C) or 63 m (sample) thick over 8-80 km: heights x 20 to see them.
 // Semi-transparent: 0.02 per voxel height (0.5 m), i.e. 1 - 0.98^2 per metre.
-render::RenderOptions options(bool translucent, bool stepped) {
+render::RenderOptions options(bool translucent, bool stepped, bool flat = false) {
     render::RenderOptions o;
+    o.shading.enabled = !flat;
     o.zScale = 20.0;
     o.mode = stepped ? render::SamplingMode::Stepped : render::SamplingMode::Exact;
     // STRATA_BENCH_KERNEL=K fixes the normal kernel (default adaptive), to see its cost.
@@ -84,9 +85,9 @@ void report(benchmark::State& state, const render::Camera& cam, double ms) {
     state.counters["peak_rss_mb"] = peakRssMb();
 }
 
-void BM_Gl(benchmark::State& state, char d, bool translucent, bool stepped) {
+void BM_Gl(benchmark::State& state, char d, bool translucent, bool stepped, bool flat) {
     const auto& g = model(d);
-    auto o = options(translucent, stepped);
+    auto o = options(translucent, stepped, flat);
     setOpacities(o, g);
     const auto up = makeStackUpload(g);
     const auto scene = render::makeScene(g, up, o);
@@ -144,9 +145,13 @@ void registerAll() {
             ->Unit(benchmark::kMillisecond)->UseRealTime();
         for (bool tr : {false, true}) {
             const std::string o = tr ? "translucent" : "opaque";
-            benchmark::RegisterBenchmark(("gl_exact/" + n + "/" + o).c_str(), BM_Gl, d, tr, false)
+            benchmark::RegisterBenchmark(("gl_exact/" + n + "/" + o).c_str(), BM_Gl, d, tr, false, false)
                 ->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
-            benchmark::RegisterBenchmark(("gl_stepped/" + n + "/" + o).c_str(), BM_Gl, d, tr, true)
+            // Without the shading pass, as VTK renders by default (shading off).
+            benchmark::RegisterBenchmark(("gl_exact_unshaded/" + n + "/" + o).c_str(), BM_Gl, d, tr,
+                                         false, true)
+                ->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
+            benchmark::RegisterBenchmark(("gl_stepped/" + n + "/" + o).c_str(), BM_Gl, d, tr, true, false)
                 ->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
             benchmark::RegisterBenchmark(("cpu_exact/" + n + "/" + o).c_str(), BM_Cpu, d, tr)
                 ->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
