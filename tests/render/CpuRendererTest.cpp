@@ -24,10 +24,7 @@ RenderOptions smallFlat(std::uint32_t w = 128, std::uint32_t h = 96) {
 }
 
 RenderedImage renderOf(const StackGrid& g, const RenderOptions& o, Scene* sceneOut = nullptr) {
-    const auto up = makeStackUpload(g);
-    const auto scene = makeScene(g, up, o);
-    if (sceneOut) *sceneOut = scene;
-    return renderCpu(g, up, scene, 2);
+    return test::renderOnCpu(g, o, sceneOut);
 }
 
 // Distinct colours met going down the centre column of an image, in order.

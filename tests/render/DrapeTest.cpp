@@ -54,9 +54,8 @@ struct Rendered {
 };
 
 Rendered cpu(const StackGrid& g, const RenderOptions& o) {
-    const auto up = makeStackUpload(g);
-    Rendered r{makeScene(g, up, o), {}};
-    r.image = renderCpu(g, up, r.scene, 2);
+    Rendered r;
+    r.image = test::renderOnCpu(g, o, &r.scene);
     return r;
 }
 

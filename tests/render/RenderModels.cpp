@@ -1,6 +1,7 @@
 #include "render/RenderModels.hpp"
 
 #include "strata/core/StackGridBuilder.hpp"
+#include "strata/render/CpuRenderer.hpp"
 
 #include <cmath>
 
@@ -51,6 +52,14 @@ StackGrid foldedModel(std::uint32_t nx, std::uint32_t ny) {
         const double c = 3.0 + 0.15 * i;
         return std::vector<Layer>{{1, a}, {2, b}, {3, c}};
     });
+}
+
+render::RenderedImage renderOnCpu(const StackGrid& grid, const render::RenderOptions& options,
+                                  render::Scene* sceneOut) {
+    const auto up = makeStackUpload(grid);
+    const auto scene = render::makeScene(grid, up, options);
+    if (sceneOut) *sceneOut = scene;
+    return render::renderCpu(grid, up, scene, 2);
 }
 
 Rgb pixelAt(const render::RenderedImage& img, std::uint32_t x, std::uint32_t y) {

@@ -33,6 +33,11 @@ StackGrid columnsModel(std::uint32_t nx, std::uint32_t ny, double dx, double x0,
 /// A folded three-material model: thickness varies across the grid like gentle folds.
 StackGrid foldedModel(std::uint32_t nx = 24, std::uint32_t ny = 18);
 
+/// Render `options` of `grid` with the CPU reference (2 threads); the scene it used goes to
+/// `sceneOut` if given.
+render::RenderedImage renderOnCpu(const StackGrid& grid, const render::RenderOptions& options,
+                                  render::Scene* sceneOut = nullptr);
+
 /// The pixel (x, y) of an image as a colour.
 Rgb pixelAt(const render::RenderedImage& img, std::uint32_t x, std::uint32_t y);
 

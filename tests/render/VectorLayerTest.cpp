@@ -38,10 +38,7 @@ RenderOptions sideView() {
 }
 
 RenderedImage cpu(const StackGrid& g, const RenderOptions& o, Scene* out = nullptr) {
-    const auto up = makeStackUpload(g);
-    const auto s = makeScene(g, up, o);
-    if (out) *out = s;
-    return renderCpu(g, up, s, 2);
+    return test::renderOnCpu(g, o, out);
 }
 
 // Pixels along the image's centre column, top to bottom, that are black (the well).
