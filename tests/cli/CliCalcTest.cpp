@@ -5,6 +5,7 @@
 #include "strata/io/netcdf/StackNetcdf.hpp"
 #include "strata/io/voxel/VoxelNetcdf.hpp"
 
+#include <cmath>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -83,6 +84,95 @@ TEST(CliCalcTest, localSampleScriptMatchesTheVoxelOracle) {
             }
     EXPECT_EQ(checked, g.voxelCount());
     EXPECT_GT(fine, 0u); // the removed material is there to remove
+}
+
+namespace {
+// The sample's voxels with their material names ("unknown" for no data), the oracles' input.
+struct SampleVoxels {
+    VoxelVolume v;
+    std::string name(std::uint32_t i, std::uint32_t j, std::uint32_t k) const {
+        const auto label = v.label(i, j, k);
+        if (v.nodata && label == *v.nodata) return "unknown";
+        return v.legend.count(label) ? v.legend.at(label).name : std::to_string(label);
+    }
+    Point3 centre(std::uint32_t i, std::uint32_t j, std::uint32_t k) const {
+        const auto& g = v.geometry;
+        return {g.grid.centreX(i), g.grid.centreY(j), g.zBase + (double(k) + 0.5) * g.dz};
+    }
+};
+
+SampleVoxels sampleVoxels() {
+    io::VoxelNetcdfReadOptions options;
+    options.legendCsv = sourceDir() / "samples/geotop_lithoklasse.csv";
+    return {io::readVoxelNetcdf(sourceDir() / "samples/geotop_sample.nc", options)};
+}
+
+// The number after the `field`-th comma of the table row starting with `zone,`.
+double zoneValue(const std::string& table, const std::string& zone, int field) {
+    auto at = table.find("\n" + zone + ",");
+    EXPECT_NE(at, std::string::npos) << zone;
+    if (at == std::string::npos) return std::nan("");
+    std::size_t p = at + 1;
+    for (int f = 0; f < field; ++f) p = table.find(',', p) + 1;
+    return std::stod(table.substr(p));
+}
+} // namespace
+
+// The zonal script's table against counting the sample's voxels per unit.
+TEST(CliCalcTest, zonalSampleScriptMatchesTheVoxelOracle) {
+    TempDir dir("calc-zonal-oracle");
+    ASSERT_EQ(calc("samples/calc/zonal.sma -q --set out=" + q(dir.path())).exitCode, 0);
+    const auto sv = sampleVoxels();
+    const auto& g = sv.v.geometry;
+    const std::set<std::string> sands{"zand fijn", "zand midden", "zand grof", "grind"};
+    std::uint64_t sand = 0, fineInSand = 0, other = 0;
+    for (std::uint32_t k = 0; k < g.nz; ++k)
+        for (std::uint32_t j = 0; j < g.grid.ny; ++j)
+            for (std::uint32_t i = 0; i < g.grid.nx; ++i) {
+                const auto n = sv.name(i, j, k);
+                if (n == "unknown") continue;
+                if (sands.count(n)) {
+                    ++sand;
+                    fineInSand += n == "zand fijn";
+                } else {
+                    ++other;
+                }
+            }
+    const double voxel = g.grid.dx * g.grid.dy * g.dz;
+    const auto table = readFile(dir / "fine_sand_per_unit.csv");
+    EXPECT_NEAR(zoneValue(table, "sand", 2), 100.0 * double(fineInSand) / double(sand), 1e-9);
+    EXPECT_NEAR(zoneValue(table, "sand", 3), double(fineInSand) * voxel, 1e-3);
+    EXPECT_NEAR(zoneValue(table, "sand", 4), double(sand) * voxel, 1e-3);
+    EXPECT_NEAR(zoneValue(table, "fine-grained", 4), double(other) * voxel, 1e-3);
+}
+
+// The geometric transformations of the lod script against moving every voxel centre.
+TEST(CliCalcTest, lodSampleScriptTransformsMatchTheVoxelOracle) {
+    TempDir dir("calc-lod-oracle");
+    ASSERT_EQ(calc("samples/calc/lod.sma -q --set out=" + q(dir.path())).exitCode, 0);
+    const auto sv = sampleVoxels();
+    const auto& g = sv.v.geometry;
+    const auto shifted = io::readStackNetcdf(dir / "shifted.nc");
+    const auto rotated = io::readStackNetcdf(dir / "rotated.nc");
+    const auto mirrored = io::readStackNetcdf(dir / "mirrored.nc");
+    const double cx = g.grid.x0 + 0.5 * g.grid.nx * g.grid.dx;
+    const double cy = g.grid.y0 + 0.5 * g.grid.ny * g.grid.dy;
+    const auto nameAt = [](const StackGrid& m, const Point3& p) {
+        return m.materials().at(m.sample(p)).name;
+    };
+    for (std::uint32_t k = 0; k < g.nz; ++k)
+        for (std::uint32_t j = 0; j < g.grid.ny; ++j)
+            for (std::uint32_t i = 0; i < g.grid.nx; ++i) {
+                const auto n = sv.name(i, j, k);
+                const auto p = sv.centre(i, j, k);
+                ASSERT_EQ(nameAt(shifted, {p.x + 1000, p.y - 500, p.z + 2.5}), n)
+                    << "shifted voxel (" << i << ", " << j << ", " << k << ")";
+                // 90 degrees counter-clockwise about the grid's centre.
+                ASSERT_EQ(nameAt(rotated, {cx - (p.y - cy), cy + (p.x - cx), p.z}), n)
+                    << "rotated voxel (" << i << ", " << j << ", " << k << ")";
+                ASSERT_EQ(nameAt(mirrored, {p.x, 2 * cy - p.y, p.z}), n)
+                    << "mirrored voxel (" << i << ", " << j << ", " << k << ")";
+            }
 }
 
 TEST(CliCalcTest, subsetSampleScriptWritesImagesRastersAndTables) {
