@@ -18,7 +18,8 @@ std::uint8_t toByte(double v) {
 
 // The surface normal at pixel (x, y): the gradients of position along image x and y over the
 // k x k window, estimated from its central row and column (least squares along each axis:
-// 4 (k - 1) / 2 depth reads instead of k^2, and the same normals on planes), crossed.
+// 4 (k - 1) / 2 depth reads instead of k^2, and the same normals on planes), or with smoothing
+// from every pixel of the window, crossed.
 // Neighbours farther in depth than a steep surface could be (12 pixel footprints per pixel
 // of offset) belong to another surface and are left out, so silhouettes keep sharp normals.
 glm::dvec3 normalAt(const RayBuffers& rays, const std::vector<glm::dvec3>& pos,
@@ -36,11 +37,27 @@ glm::dvec3 normalAt(const RayBuffers& rays, const std::vector<glm::dvec3>& pos,
         g += double(k) * (pos[n] - pos[c]);
     };
     glm::dvec3 gx{0.0}, gy{0.0};
-    for (int k = 1; k <= r; ++k) {
-        tap(1, 0, k, gx);
-        tap(1, 0, -k, gx);
-        tap(0, 1, k, gy);
-        tap(0, 1, -k, gy);
+    if (s.smoothNormals) {
+        // Every pixel of the window, each weighted by its offset along both axes.
+        for (int oy = -r; oy <= r; ++oy)
+            for (int ox = -r; ox <= r; ++ox) {
+                const int xx = x + ox, yy = y + oy;
+                if ((ox == 0 && oy == 0) || xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+                const std::size_t n = std::size_t(yy) * w + xx;
+                const double tn = rays.depth[n];
+                if (!std::isfinite(tn) ||
+                    std::abs(tn - tc) > limit * std::max(std::abs(ox), std::abs(oy)))
+                    continue;
+                gx += double(ox) * (pos[n] - pos[c]);
+                gy += double(oy) * (pos[n] - pos[c]);
+            }
+    } else {
+        for (int k = 1; k <= r; ++k) {
+            tap(1, 0, k, gx);
+            tap(1, 0, -k, gx);
+            tap(0, 1, k, gy);
+            tap(0, 1, -k, gy);
+        }
     }
     const glm::dvec3 dir = s.camera.rayDirection(x + 0.5, y + 0.5);
     glm::dvec3 nrm = glm::cross(gy, gx);

@@ -342,12 +342,28 @@ vec3 normalAt(ivec2 p, float tc) {
     float limit = 12.0 * 2.0 * tanHalf.y * tc / viewport.y;
     vec3 pc = positionAt(p, tc);
     vec3 gx = vec3(0.0), gy = vec3(0.0);
+#ifdef STRATA_SMOOTH_NORMALS
+    // Every pixel of the window, each weighted by its offset along both axes.
+    for (int oy = -KERNEL_RADIUS; oy <= KERNEL_RADIUS; ++oy)
+        for (int ox = -KERNEL_RADIUS; ox <= KERNEL_RADIUS; ++ox) {
+            ivec2 q = p + ivec2(ox, oy);
+            if ((ox == 0 && oy == 0) || q.x < 0 || q.y < 0 || q.x >= int(viewport.x) ||
+                q.y >= int(viewport.y))
+                continue;
+            float tn = texelFetch(depthTex, texel(q), 0).r;
+            if (isinf(tn) || abs(tn - tc) > limit * float(max(abs(ox), abs(oy)))) continue;
+            vec3 v = positionAt(q, tn) - pc;
+            gx += float(ox) * v;
+            gy += float(oy) * v;
+        }
+#else
     for (int k = 1; k <= KERNEL_RADIUS; ++k) { // a define: llvmpipe unrolls the taps
         gradientTap(p, ivec2(1, 0), k, tc, pc, limit, gx);
         gradientTap(p, ivec2(1, 0), -k, tc, pc, limit, gx);
         gradientTap(p, ivec2(0, 1), k, tc, pc, limit, gy);
         gradientTap(p, ivec2(0, 1), -k, tc, pc, limit, gy);
     }
+#endif
     vec3 dir = rayDir(vec2(p) + 0.5);
     vec3 n = cross(gy, gx);
     float len = length(n);

@@ -22,6 +22,7 @@ std::vector<std::string> SceneFeatures::defines() const {
     if (cutaway) d.emplace_back("STRATA_CUTAWAY");
     if (vectors) d.emplace_back("STRATA_VECTORS");
     if (shading) d.emplace_back("STRATA_SHADING");
+    if (smoothNormals) d.emplace_back("STRATA_SMOOTH_NORMALS");
     return d;
 }
 
@@ -220,6 +221,8 @@ Scene makeScene(const StackGrid& grid, const StackUpload& upload, const RenderOp
         const double k = 2.0 * std::floor(std::clamp(cellPx, 5.0, 9.0) / 2.0) + 1.0;
         s.kernel = std::uint32_t(std::clamp(k, 5.0, 9.0));
     }
+    s.smoothNormals = sh.enabled && sh.smooth;
+    s.features.smoothNormals = s.smoothNormals;
     s.ambient = sh.ambient;
     s.diffuse = sh.diffuse;
     s.light = glm::normalize(-s.camera.forward + 0.6 * s.camera.up - 0.4 * s.camera.right);

@@ -205,3 +205,23 @@ TEST_F(GlRendererTest, ThousandsOfIntervalsInAStack) {
 
 } // namespace
 } // namespace strata::render
+
+namespace strata::render {
+namespace {
+
+TEST_F(GlRendererTest, SmoothNormalsAgreeAndDifferFromTheCross) {
+    auto o = small();
+    o.shading.smooth = true;
+    const auto d = glAgainstCpu(test::foldedModel(), o);
+    EXPECT_GE(d.psnrDb, kMinPsnrDb) << "rmse " << d.rmse;
+    EXPECT_EQ(gl->stats().defines,
+              (std::vector<std::string>{"STRATA_SHADING", "STRATA_SMOOTH_NORMALS"}));
+    const auto g = test::foldedModel();
+    const auto smooth = test::renderOnCpu(g, o);
+    o.shading.smooth = false;
+    const auto cross = test::renderOnCpu(g, o);
+    EXPECT_GT(compareImages(smooth, cross).shareOff2, 0.001); // they are different normals
+}
+
+} // namespace
+} // namespace strata::render

@@ -39,6 +39,7 @@ struct RenderArgs {
     double fov = 30.0, zScale = 1.0, contextOpacity = 0.0, stepRate = 1.0;
     std::vector<std::string> opacity, hide, sections, sectionLines;
     bool boreholes = false, cpu = false, noLegend = false, noShading = false, report = false;
+    bool smooth = false;
     std::string mode = "exact";
     unsigned kernel = 0, threads = 0;
 };
@@ -93,6 +94,7 @@ render::RenderOptions renderOptions(const RenderArgs& a, const StackGrid& grid, 
     o.stepRate = a.stepRate;
     o.shading.enabled = !a.noShading;
     o.shading.kernel = a.kernel;
+    o.shading.smooth = a.smooth;
     if (a.cutaway) {
         const auto v = parseNumberList(*a.cutaway, 3);
         o.cutawayBox = Point3{v[0], v[1], v[2]};
@@ -243,6 +245,8 @@ Runner declareRender(CLI::App& app) {
                 throw std::invalid_argument("must be an odd number in 3 .. 15, got '" + t + "'");
         }, "K"));
     app.add_flag("--no-shading", a->noShading, "flat material colours (no lighting)");
+    app.add_flag("--smooth", a->smooth, "smoother normals from every pixel of the k x k window "
+                                        "(k^2 depth reads instead of 2 (k - 1))");
     app.add_option("--background", a->background, "RRGGBB or transparent (default ffffff)")
         ->check(parsedBy([](const std::string& t) {
             if (t != "transparent") parseColour(t);

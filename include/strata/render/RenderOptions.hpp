@@ -64,6 +64,8 @@ struct ShadingOptions {
     bool enabled = true;      ///< false: flat material colours (for tests and colour picking)
     std::uint32_t kernel = 0; ///< odd normal-estimation kernel size k (k x k pixels); 0 = adaptive
                               ///< 5 .. 9 from the size of a cell on screen
+    bool smooth = false;      ///< normals from every pixel of the k x k window (smoother, k^2
+                              ///< reads) instead of its central row and column
     double ambient = 0.4;     ///< i_a, ambient intensity
     double diffuse = 0.6;     ///< i_d k_d, diffuse intensity
 };

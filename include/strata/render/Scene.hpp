@@ -59,6 +59,7 @@ struct SceneFeatures {
     bool translucent = false; ///< some visible material is not opaque
     bool stepped = false;     ///< stepped sampling instead of exact
     bool shading = false;     ///< deferred shading pass
+    bool smoothNormals = false; ///< its normals from the whole window
     bool drape = false;       ///< an image draped on the top surface
     bool cutaway = false;     ///< a camera-enclosing cut-away box
     bool vectors = false;     ///< vector layers
@@ -84,6 +85,7 @@ struct Scene {
     glm::dvec3 cutawayHalf{0.0};   ///< half size of the cut-away box around the eye, local
     double stepLength = 0.5;       ///< stepped mode: step along the ray, local metres
     std::uint32_t kernel = 5;      ///< normal-estimation kernel size, odd
+    bool smoothNormals = false;    ///< normals from the whole k x k window
     double ambient = 0.4;          ///< i_a
     double diffuse = 0.6;          ///< i_d k_d
     glm::dvec3 light{0.0, 0.0, 1.0}; ///< unit direction towards the light, local
