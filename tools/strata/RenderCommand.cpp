@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <ostream>
 
 namespace strata::cli {
@@ -125,8 +126,32 @@ render::RenderOptions renderOptions(const RenderArgs& a, const StackGrid& grid, 
 }
 
 // Legend: the materials the model uses and the image can show, in id order.
+// The corner (of the three the scale bar leaves free) where the legend box covers the fewest
+// pixels of the model, so it hides as little as it can.
+io::LegendCorner emptiestCorner(const std::vector<io::LegendEntry>& legend,
+                                const render::RenderedImage& image) {
+    if (legend.empty()) return io::LegendCorner::TopRight;
+    const auto [w, h] = io::legendBoxSize(legend);
+    const int iw = int(image.width), ih = int(image.height);
+    const auto covered = [&](int x0, int y0) {
+        std::size_t n = 0;
+        for (int y = std::max(0, y0); y < std::min(ih, y0 + h); ++y)
+            for (int x = std::max(0, x0); x < std::min(iw, x0 + w); ++x)
+                n += std::isfinite(image.depth[std::size_t(y) * image.width + x]);
+        return n;
+    };
+    const std::pair<io::LegendCorner, std::size_t> options[] = {
+        {io::LegendCorner::TopRight, covered(iw - w, 0)},
+        {io::LegendCorner::TopLeft, covered(0, 0)},
+        {io::LegendCorner::BottomRight, covered(iw - w, ih - h)}};
+    return std::min_element(std::begin(options), std::end(options),
+                            [](const auto& a, const auto& b) { return a.second < b.second; })
+        ->first;
+}
+
 io::PreviewAnnotations annotations(const StackGrid& grid, const render::Scene& scene,
-                                   const render::RenderOptions& o) {
+                                   const render::RenderOptions& o,
+                                   const render::RenderedImage& image) {
     io::PreviewAnnotations a;
     std::vector<bool> used(grid.materials().size(), false);
     for (auto id : grid.materialIds()) used[id] = true;
@@ -145,6 +170,7 @@ io::PreviewAnnotations annotations(const StackGrid& grid, const render::Scene& s
         a.legend.push_back({label, styles[id].colour});
     }
     if (more) a.legend.push_back({"... " + std::to_string(more) + " more", {255, 255, 255}});
+    a.legendCorner = emptiestCorner(a.legend, image);
     // The bar is true at the distance of the model's centre.
     const double dist = glm::length(0.5 * (scene.boxLo + scene.boxHi) - scene.camera.eye);
     const double mpp = scene.camera.pixelFootprint(dist);
@@ -274,7 +300,7 @@ Runner declareRender(CLI::App& app) {
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         io::writePreviewPng(image.rgba, image.width, image.height, a->output,
                             a->noLegend ? io::PreviewAnnotations{}
-                                        : annotations(grid, scene, options));
+                                        : annotations(grid, scene, options, image));
         if (a->depth) io::writeDepthPng(image.depth, image.width, image.height, *a->depth);
         if (!a->model.quiet) {
             s.err << "strata render: " << a->output << ": " << image.width << "x" << image.height

@@ -27,13 +27,12 @@ constexpr int kLine = 18;
 constexpr int kSwatch = 12;
 constexpr int kPad = 6;
 
-// The legend box in the top-right corner; left out of an image too small to hold it.
-void drawLegend(PngCanvas& c, const std::vector<LegendEntry>& legend) {
-    int textW = 0;
-    for (const auto& e : legend) textW = std::max(textW, detail::textExtent(e.label, kTextPx).width);
-    const int w = kPad * 3 + kSwatch + textW, h = kPad * 2 + kLine * int(legend.size());
+// The legend box in its corner; left out of an image too small to hold it.
+void drawLegend(PngCanvas& c, const std::vector<LegendEntry>& legend, LegendCorner corner) {
+    const auto [w, h] = legendBoxSize(legend);
     if (w + 2 * kPad > c.width() || h + 2 * kPad > c.height()) return;
-    const int x = c.width() - w - kPad, y = kPad;
+    const int x = corner == LegendCorner::TopLeft ? kPad : c.width() - w - kPad;
+    const int y = corner == LegendCorner::BottomRight ? c.height() - h - kPad : kPad;
     c.fill(x, y, w, h, kPanel);
     c.outline(x, y, w, h, kInk);
     for (std::size_t k = 0; k < legend.size(); ++k) {
@@ -65,6 +64,12 @@ void drawScaleBar(PngCanvas& c, const PreviewAnnotations& a) {
 }
 } // namespace
 
+std::pair<int, int> legendBoxSize(const std::vector<LegendEntry>& legend) {
+    int textW = 0;
+    for (const auto& e : legend) textW = std::max(textW, detail::textExtent(e.label, kTextPx).width);
+    return {kPad * 3 + kSwatch + textW, kPad * 2 + kLine * int(legend.size())};
+}
+
 double roundScaleLength(double maxMetres) {
     if (!(maxMetres > 0.0) || !std::isfinite(maxMetres)) return 0.0;
     const double p = std::pow(10.0, std::floor(std::log10(maxMetres)));
@@ -83,7 +88,8 @@ void writePreviewPng(std::span<const std::uint8_t> rgba, std::uint32_t width,
                          std::to_string(rgba.size()));
     PngCanvas canvas(int(width), int(height), 4);
     std::memcpy(canvas.data(), rgba.data(), rgba.size());
-    if (!annotations.legend.empty()) drawLegend(canvas, annotations.legend);
+    if (!annotations.legend.empty())
+        drawLegend(canvas, annotations.legend, annotations.legendCorner);
     if (annotations.scaleBarMetres > 0.0 && annotations.scaleBarPixels >= 1.0)
         drawScaleBar(canvas, annotations);
     AtomicFile out(path);

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace strata::io {
@@ -19,9 +20,16 @@ struct LegendEntry {
     Rgb colour;        ///< swatch colour
 };
 
+/// Where a preview's legend box goes (the scale bar is always bottom left).
+enum class LegendCorner { TopRight, TopLeft, BottomRight };
+
+/// Width and height of the legend box for these entries, pixels.
+std::pair<int, int> legendBoxSize(const std::vector<LegendEntry>& legend);
+
 /// What is drawn over a preview.
 struct PreviewAnnotations {
-    std::vector<LegendEntry> legend; ///< top-right box; none when empty
+    std::vector<LegendEntry> legend; ///< the legend box; none when empty
+    LegendCorner legendCorner = LegendCorner::TopRight; ///< where the legend box goes
     double scaleBarMetres = 0.0;     ///< length the bar stands for, metres; no bar when 0
     double scaleBarPixels = 0.0;     ///< its length in the image, pixels
     std::string caption;             ///< bottom-left line under the bar (e.g. "z x 10"), may be empty
