@@ -1,5 +1,5 @@
 # io/common: helpers shared by the NetCDF-based readers and writers (private to io).
-strata_add_layer(io_common SOURCES common/NetcdfFile.cpp common/InputLimits.cpp common/CfCrs.cpp
+strata_add_layer(io_common SOURCES common/NetcdfFile.cpp common/NetcdfText.cpp common/InputLimits.cpp common/CfCrs.cpp
   common/CfAxis.cpp
   PUBLIC_DEPS strata::core netCDF::netcdf
   PRIVATE_DEPS strata::srs)

@@ -59,7 +59,7 @@ std::vector<double> readCfCoordinates(const NetcdfFile& file, int var, const std
         throw ParseError(e.what());
     }
     std::vector<double> v(count);
-    file.check(nc_get_var_double(file.id(), var, v.data()), "cannot read " + what);
+    file.checkRead(nc_get_var_double(file.id(), var, v.data()), var);
     return v;
 }
 

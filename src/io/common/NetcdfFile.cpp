@@ -48,6 +48,27 @@ void NetcdfFile::close() {
     if (id >= 0) ncCheck(nc_close(id), m_name, "cannot finish writing");
 }
 
+void NetcdfFile::checksum(int varId) const {
+    if (varDims(varId).empty()) return;
+    check(nc_def_var_fletcher32(m_id, varId, NC_FLETCHER32),
+          "cannot set a checksum on variable " + varName(varId));
+}
+
+void NetcdfFile::checkRead(int status, int varId) const {
+    if (status == NC_NOERR) return;
+    const std::string name = varName(varId);
+    int fletcher32 = 0;
+    // A chunk whose bytes changed fails HDF5's checksum before it is decompressed, and HDF5
+    // reports it to libnetcdf only as a generic HDF error: name the likely cause.
+    if (status == NC_EHDFERR && nc_inq_var_fletcher32(m_id, varId, &fletcher32) == NC_NOERR &&
+        fletcher32)
+        throw IoError(m_name.string() + ": variable '" + name +
+                      "': checksum error (its data does not match the Fletcher32 checksum "
+                      "written with it, or its storage is damaged): the file was damaged after "
+                      "it was written; restore it from a copy");
+    throw IoError(m_name.string() + ": cannot read variable " + name + ": " + nc_strerror(status));
+}
+
 std::optional<int> NetcdfFile::findVar(const std::string& name) const {
     int v = -1;
     if (nc_inq_varid(m_id, name.c_str(), &v) != NC_NOERR) return std::nullopt;

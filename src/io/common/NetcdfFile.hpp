@@ -33,6 +33,14 @@ class NetcdfFile {
     const std::filesystem::path& name() const { return m_name; }
     /// Check a status with this file's name.
     void check(int status, const std::string& what) const { ncCheck(status, m_name, what); }
+    /// Turn on HDF5's Fletcher32 checksum of a variable being defined, so damage to its data
+    /// after writing is reported as an error instead of read as values. Scalars cannot carry
+    /// one (HDF5 filters need chunked storage) and are left as they are.
+    void checksum(int varId) const;
+    /// Check the status of reading variable `varId`'s data: an HDF5 error on a checksummed
+    /// variable is reported as damage (the file changed after it was written), anything else
+    /// as "cannot read variable NAME".
+    void checkRead(int status, int varId) const;
     /// Close now, checking for errors (the destructor closes silently).
     void close();
 

@@ -1,6 +1,7 @@
 #include "io/field/FieldNetcdf.hpp"
 
 #include "io/common/CfCrs.hpp"
+#include "io/common/NetcdfText.hpp"
 #include "io/netcdf/StackNetcdfLayout.hpp"
 #include "strata/util/AtomicFile.hpp"
 
@@ -20,8 +21,17 @@ int FieldNcWriter::var(const std::string& name, nc_type type, std::vector<int> d
     int v = -1;
     m_file.check(nc_def_var(m_file.id(), name.c_str(), type, int(dims.size()), dims.data(), &v),
                  "cannot define variable " + name);
-    if (!dims.empty() && type != NC_STRING)
+    if (!dims.empty()) {
         m_file.check(nc_def_var_deflate(m_file.id(), v, 1, 1, 4), "cannot set compression");
+        m_file.checksum(v); // damage after writing is an error, not data
+    }
+    return v;
+}
+
+int FieldNcWriter::strings(const std::string& name, int dim,
+                           const std::vector<std::string>& values) {
+    const int v = defineStrings(m_file, name, dim, values);
+    m_pending.push_back([this, v, values] { putStrings(m_file, v, values); });
     return v;
 }
 
@@ -102,16 +112,6 @@ void FieldNcWriter::put(int var, const std::vector<unsigned short>& values) {
     if (values.empty())
         return;
     m_file.check(nc_put_var_ushort(m_file.id(), var, values.data()),
-                 "cannot write variable " + m_file.varName(var));
-}
-
-void FieldNcWriter::put(int var, const std::vector<std::string>& values) {
-    if (values.empty())
-        return;
-    std::vector<const char*> p;
-    for (const auto& v : values)
-        p.push_back(v.c_str());
-    m_file.check(nc_put_var_string(m_file.id(), var, p.data()),
                  "cannot write variable " + m_file.varName(var));
 }
 

@@ -20,8 +20,11 @@ class FieldNcWriter {
     explicit FieldNcWriter(NetcdfFile& file) : m_file(file) {}
     /// Define a dimension.
     int dim(const char* name, std::size_t length);
-    /// Define a variable over `dims` (slowest first); deflated when it has any.
+    /// Define a variable over `dims` (slowest first); deflated and checksummed when it has any.
     int var(const std::string& name, nc_type type, std::vector<int> dims);
+    /// Define `name(dim, name_strlen)` as a fixed-length char array holding `values` (written
+    /// when define mode ends; see io/common/NetcdfText.hpp for why not NC_STRING).
+    int strings(const std::string& name, int dim, const std::vector<std::string>& values);
     /// A text attribute (var may be NC_GLOBAL).
     void text(int var, const char* name, const std::string& value);
     /// A double attribute.
@@ -35,10 +38,9 @@ class FieldNcWriter {
     std::pair<int, int> horizontalAxes(const Grid2D& grid);
     /// Leave define mode.
     void endDefine();
-    /// Write a whole variable from doubles / ushorts / strings.
+    /// Write a whole variable from doubles / ushorts.
     void put(int var, const std::vector<double>& values);
     void put(int var, const std::vector<unsigned short>& values);
-    void put(int var, const std::vector<std::string>& values);
     /// The file.
     NetcdfFile& file() { return m_file; }
 

@@ -34,9 +34,14 @@ MaterialVars defineMaterials(detail::FieldNcWriter& w, const field::MaterialRast
     const int table = w.dim(stacknc::kDimMaterial, entries.size());
     v.id = w.var(stacknc::kVarMaterialId, NC_USHORT, {table});
     w.text(v.id, "long_name", "material id, the value of material");
-    v.name = w.var(stacknc::kVarMaterialName, NC_STRING, {table});
+    std::vector<std::string> names, codes;
+    for (const auto& m : entries) {
+        names.push_back(m.name);
+        codes.push_back(m.code);
+    }
+    v.name = w.strings(stacknc::kVarMaterialName, table, names);
     w.text(v.name, "long_name", "material name");
-    v.code = w.var(stacknc::kVarMaterialCode, NC_STRING, {table});
+    v.code = w.strings(stacknc::kVarMaterialCode, table, codes);
     w.text(v.code, "long_name", "material code in the source data");
     v.material = w.var(stacknc::kVarMaterial, NC_USHORT, std::move(dims));
     w.text(v.material, "long_name",
@@ -59,15 +64,9 @@ void writeMaterials(detail::FieldNcWriter& w, const field::MaterialRaster& r,
                     const MaterialVars& v) {
     const auto& entries = r.materials.entries();
     std::vector<unsigned short> ids(entries.size());
-    std::vector<std::string> names, codes;
-    for (std::size_t k = 0; k < entries.size(); ++k) {
+    for (std::size_t k = 0; k < entries.size(); ++k)
         ids[k] = static_cast<unsigned short>(k);
-        names.push_back(entries[k].name);
-        codes.push_back(entries[k].code);
-    }
     w.put(v.id, ids);
-    w.put(v.name, names);
-    w.put(v.code, codes);
     w.put(v.material, std::vector<unsigned short>(r.values.begin(), r.values.end()));
 }
 

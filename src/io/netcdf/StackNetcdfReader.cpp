@@ -5,6 +5,7 @@
 
 #include "io/common/InputLimits.hpp"
 #include "io/common/NetcdfFile.hpp"
+#include "io/common/NetcdfText.hpp"
 #include "io/netcdf/StackNetcdfLayout.hpp"
 #include "strata/util/Error.hpp"
 
@@ -81,7 +82,7 @@ class StackReader {
     double readZBase() const;
     void checkSizes(std::uint64_t cells, std::uint64_t intervals, std::size_t properties) const;
     MaterialTable readMaterials() const;
-    std::vector<std::string> readStrings(int var, std::size_t count) const;
+    int requireText(const std::string& name) const;
     OffsetArray readOffsets(const Grid2D& grid, std::uint64_t intervals) const;
     std::vector<int> findProperties() const;
     std::optional<VoxelSource> readVoxelSource() const;
@@ -91,8 +92,7 @@ class StackReader {
     template <class T> std::vector<T> readColumn(int var, std::size_t count) const {
         std::vector<T> values(count);
         if (count)
-            m_file.check(nc_get_var(id(), var, values.data()),
-                         "cannot read variable " + m_file.varName(var));
+            m_file.checkRead(nc_get_var(id(), var, values.data()), var);
         return values;
     }
 
@@ -145,6 +145,14 @@ int StackReader::requireVar(const std::string& name, nc_type type,
     return *var;
 }
 
+int StackReader::requireText(const std::string& name) const {
+    // Files written before the switch to char arrays hold variable-length strings: both
+    // read. (Older Strata builds refuse the char arrays with a message naming the variable.)
+    auto var = m_file.findVar(name);
+    if (var && m_file.varType(*var) == NC_STRING) return requireVar(name, NC_STRING, {kDimMaterial});
+    return requireVar(name, NC_CHAR, {kDimMaterial, name + kStrlenSuffix});
+}
+
 Grid2D StackReader::readGrid() const {
     Grid2D grid;
     grid.x0 = globalDouble("x0", "the west edge of column 0");
@@ -177,7 +185,7 @@ Grid2D StackReader::readGrid() const {
 double StackReader::readZBase() const {
     int var = requireVar(kVarZBase, NC_DOUBLE, {});
     double zBase = 0.0;
-    m_file.check(nc_get_var_double(id(), var, &zBase), "cannot read variable z_base");
+    m_file.checkRead(nc_get_var_double(id(), var, &zBase), var);
     return zBase;
 }
 
@@ -197,18 +205,6 @@ void StackReader::checkSizes(std::uint64_t cells, std::uint64_t intervals,
     checkDecodedSize(m_path, bytes, compressed, what.c_str());
 }
 
-std::vector<std::string> StackReader::readStrings(int var, std::size_t count) const {
-    std::vector<char*> raw(count, nullptr);
-    if (count)
-        m_file.check(nc_get_var_string(id(), var, raw.data()),
-                     "cannot read variable " + m_file.varName(var));
-    std::vector<std::string> out;
-    out.reserve(count);
-    for (char* s : raw) out.emplace_back(s ? s : "");
-    if (count) nc_free_string(count, raw.data());
-    return out;
-}
-
 MaterialTable StackReader::readMaterials() const {
     const std::size_t n = requireDim(kDimMaterial);
     if (n == 0 || n > std::size_t(std::numeric_limits<MaterialId>::max()) + 1)
@@ -216,8 +212,8 @@ MaterialTable StackReader::readMaterials() const {
                    std::to_string(n) + "; a material table has 1 to 65536 entries");
     const std::vector<std::string> dim = {kDimMaterial};
     auto ids = readColumn<unsigned short>(requireVar(kVarMaterialId, NC_USHORT, dim), n);
-    auto names = readStrings(requireVar(kVarMaterialName, NC_STRING, dim), n);
-    auto codes = readStrings(requireVar(kVarMaterialCode, NC_STRING, dim), n);
+    auto names = readStrings(m_file, requireText(kVarMaterialName), n);
+    auto codes = readStrings(m_file, requireText(kVarMaterialCode), n);
     auto colours = readColumn<unsigned char>(
         requireVar(kVarMaterialColor, NC_UBYTE, {kDimMaterial, kDimRgb}), 3 * n);
     auto hasColour = readColumn<signed char>(requireVar(kVarMaterialHasColor, NC_BYTE, dim), n);
@@ -252,8 +248,7 @@ OffsetArray StackReader::readOffsets(const Grid2D& grid, std::uint64_t intervals
         const std::size_t count = std::min<std::uint64_t>(kReadBlock, cells - start);
         block.resize(count);
         const std::size_t first = start;
-        m_file.check(nc_get_vara_int(id(), var, &first, &count, block.data()),
-                     "cannot read variable stack_size");
+        m_file.checkRead(nc_get_vara_int(id(), var, &first, &count, block.data()), var);
         for (std::size_t k = 0; k < count; ++k) {
             auto c = grid.cellIndex(start + k);
             auto cell = "stack_size of cell (" + std::to_string(c.i) + ", " +

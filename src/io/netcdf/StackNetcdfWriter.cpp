@@ -5,6 +5,7 @@
 
 #include "io/common/CfCrs.hpp"
 #include "io/common/NetcdfFile.hpp"
+#include "io/common/NetcdfText.hpp"
 #include "io/netcdf/StackNetcdfLayout.hpp"
 #include "strata/util/AtomicFile.hpp"
 #include "strata/util/Error.hpp"
@@ -73,6 +74,7 @@ class StackWriter {
         int var = -1;
         m_file.check(nc_def_var(id(), name.c_str(), type, int(dims.size()), dims.data(), &var),
                      "cannot define variable " + name);
+        m_file.checksum(var); // every array: damage after writing is an error, not data
         return var;
     }
     void compress(int var, std::size_t length);
@@ -173,9 +175,15 @@ void StackWriter::defineMaterials() {
     int dimRgb = defineDim(kDimRgb, 3);
     m_varId = defineVar(kVarMaterialId, NC_USHORT, {m_dimMaterial});
     putText(m_varId, "long_name", "material id, the value of material(interval)");
-    m_varName = defineVar(kVarMaterialName, NC_STRING, {m_dimMaterial});
+    std::vector<std::string> names, codes;
+    for (const auto& m : m_grid.materials().entries()) {
+        names.push_back(m.name);
+        codes.push_back(m.code);
+    }
+    // Fixed-length char arrays, not NC_STRING: see NetcdfText.hpp.
+    m_varName = defineStrings(m_file, kVarMaterialName, m_dimMaterial, names);
     putText(m_varName, "long_name", "material name");
-    m_varCode = defineVar(kVarMaterialCode, NC_STRING, {m_dimMaterial});
+    m_varCode = defineStrings(m_file, kVarMaterialCode, m_dimMaterial, codes);
     putText(m_varCode, "long_name", "material code in the source data");
     m_varColor = defineVar(kVarMaterialColor, NC_UBYTE, {m_dimMaterial, dimRgb});
     putText(m_varColor, "long_name", "material display colour, sRGB 0-255");
@@ -266,13 +274,13 @@ void StackWriter::writeMaterials() {
     const auto& entries = m_grid.materials().entries();
     const std::size_t n = entries.size();
     std::vector<unsigned short> ids(n);
-    std::vector<const char*> names(n), codes(n);
+    std::vector<std::string> names(n), codes(n);
     std::vector<unsigned char> colours(3 * n, 0);
     std::vector<signed char> hasColour(n, 0);
     for (std::size_t k = 0; k < n; ++k) {
         ids[k] = static_cast<unsigned short>(k);
-        names[k] = entries[k].name.c_str();
-        codes[k] = entries[k].code.c_str();
+        names[k] = entries[k].name;
+        codes[k] = entries[k].code;
         if (const auto& c = entries[k].colour) {
             colours[3 * k] = c->r;
             colours[3 * k + 1] = c->g;
@@ -281,8 +289,8 @@ void StackWriter::writeMaterials() {
         }
     }
     m_file.check(nc_put_var_ushort(id(), m_varId, ids.data()), "cannot write material_id");
-    m_file.check(nc_put_var_string(id(), m_varName, names.data()), "cannot write material_name");
-    m_file.check(nc_put_var_string(id(), m_varCode, codes.data()), "cannot write material_code");
+    putStrings(m_file, m_varName, names);
+    putStrings(m_file, m_varCode, codes);
     m_file.check(nc_put_var_uchar(id(), m_varColor, colours.data()),
                  "cannot write material_color");
     m_file.check(nc_put_var_schar(id(), m_varHasColor, hasColour.data()),

@@ -1,6 +1,7 @@
 // Metadata of a voxel NetCDF file: SRS, nodata label and legend, and the inspection that puts
 // the layout together.
 
+#include "io/common/NetcdfText.hpp"
 #include "io/voxel/VoxelNetcdfLayout.hpp"
 
 #include "strata/util/Error.hpp"
@@ -123,6 +124,20 @@ std::optional<std::vector<std::string>> stringArray(const NetcdfFile& file, int 
     return out;
 }
 
+/// The exact names our writer keeps, one per flag value: the char-array variable
+/// material_name(material_table, material_name_strlen), or in older files the NC_STRING
+/// attribute material_names of the label variable; none if neither fits.
+std::optional<std::vector<std::string>> exactNames(const NetcdfFile& file, int var,
+                                                   std::size_t count) {
+    if (auto names = file.findVar(kVoxelNameVar)) {
+        auto dims = file.varDims(*names);
+        if (file.varType(*names) == NC_CHAR && dims.size() == 2 &&
+            file.dimName(dims[0]) == kVoxelNameTableDim && file.dimLength(dims[0]) == count)
+            return readStrings(file, *names, count);
+    }
+    return stringArray(file, var, "material_names");
+}
+
 std::optional<Rgb> parseHexColour(const std::string& s) {
     if (s.size() != 7 || s[0] != '#')
         return std::nullopt;
@@ -145,7 +160,7 @@ Legend flagLegend(const NetcdfFile& file, const LabelVariable& v) {
                          " words but flag_values has " + std::to_string(values->size()) +
                          " values");
     // Our writer keeps the exact names (flag_meanings cannot hold spaces or punctuation).
-    auto exact = stringArray(file, v.id, "material_names");
+    auto exact = exactNames(file, v.id, names.size());
     if (exact && exact->size() != names.size())
         exact.reset();
     std::vector<std::string> colours;

@@ -74,7 +74,7 @@ std::string readSrs(const NetcdfFile& file, const LabelVariable& variable,
 /// The nodata label of the variable from _FillValue or missing_value.
 std::optional<std::int64_t> readNodata(const NetcdfFile& file, const LabelVariable& variable);
 
-/// The legend of the variable (flag_values / flag_meanings / flag_colors / material_names),
+/// The legend of the variable (flag_values / flag_meanings / flag_colors / material_name),
 /// merged with a legend CSV if one is given.
 Legend readFileLegend(const NetcdfFile& file, const LabelVariable& variable,
                       const std::optional<std::filesystem::path>& legendCsv);
@@ -82,6 +82,12 @@ Legend readFileLegend(const NetcdfFile& file, const LabelVariable& variable,
 /// Open-file inspection: variable, axes, geometry, SRS, nodata, legend.
 VoxelFileLayout inspectVoxelFile(const NetcdfFile& file, const ClassicHeader& header,
                                  const VoxelNetcdfReadOptions& options);
+
+/// The exact material names our writer keeps beside flag_meanings (one per flag value), and
+/// their dimension; older files hold them as the NC_STRING attribute material_names.
+inline constexpr const char* kVoxelNameVar = "material_name";
+/// The dimension of kVoxelNameVar (one entry per flag value).
+inline constexpr const char* kVoxelNameTableDim = "material_table";
 
 /// Number of a text as an integer, if the whole (trimmed) text is one.
 std::optional<std::int64_t> parseInteger(std::string_view text);

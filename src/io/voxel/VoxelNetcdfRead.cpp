@@ -92,9 +92,14 @@ void readSlices(const NetcdfFile& file, const VoxelFileLayout& layout, std::size
                 std::size_t count, std::uint8_t* out) {
     const std::size_t start[3] = {first, 0, 0};
     const std::size_t shape[3] = {count, layout.dims[1].length, layout.dims[2].length};
-    file.check(nc_get_vara(file.id(), layout.variable.id, start, shape, out),
-               "cannot read variable '" + layout.variable.name + "' at " +
-                   layout.dims[0].coordName + " index " + std::to_string(first));
+    try {
+        file.checkRead(nc_get_vara(file.id(), layout.variable.id, start, shape, out),
+                       layout.variable.id);
+    } catch (const IoError& e) {
+        // Where in the volume: a damaged chunk is found by its slice.
+        throw IoError(std::string(e.what()) + " (at " + layout.dims[0].coordName + " index " +
+                      std::to_string(first) + ")");
+    }
 }
 
 /// Read every label into a volume whose x, y, z strides are `roleStride`.

@@ -1,6 +1,7 @@
 // Writing a dense voxel volume as a CF NetCDF-4 file (dims z, y, x; z slowest).
 
 #include "io/common/CfCrs.hpp"
+#include "io/common/NetcdfText.hpp"
 #include "io/voxel/VoxelNetcdfLayout.hpp"
 
 #include "strata/io/voxel/VoxelNetcdf.hpp"
@@ -26,6 +27,8 @@ struct Ids {
     int dims[3] = {-1, -1, -1}; // z, y, x
     int coords[3] = {-1, -1, -1};
     int labels = -1;
+    int names = -1;                 // material_name(material_table, material_name_strlen)
+    std::vector<std::string> nameValues; // its values, in flag_values order
 };
 
 void putText(const NetcdfFile& f, int var, const char* name, const std::string& value) {
@@ -65,6 +68,7 @@ void defineCoordinate(const NetcdfFile& f, Ids& ids, Axis axis, double resolutio
     int& var = ids.coords[slot];
     f.check(nc_def_var(f.id(), names[a], NC_DOUBLE, 1, &ids.dims[slot], &var),
             std::string("cannot define coordinate variable ") + names[a]);
+    f.checksum(var);
     putText(f, var, "standard_name", standard[a]);
     putText(f, var, "long_name", longNames[a]);
     putText(f, var, "units", units[a]);
@@ -76,11 +80,12 @@ void defineCoordinate(const NetcdfFile& f, Ids& ids, Axis axis, double resolutio
             "cannot write attribute resolution");
 }
 
-void defineLegend(const NetcdfFile& f, int var, const VoxelVolume& v) {
+void defineLegend(const NetcdfFile& f, Ids& ids, const VoxelVolume& v) {
+    const int var = ids.labels;
     auto [lo, hi] = voxelTypeRange(v.type);
     std::vector<long long> codes;
     std::string meanings, colours;
-    std::vector<const char*> names;
+    std::vector<std::string> names;
     bool anyColour = false;
     for (const auto& [code, material] : v.legend) {
         if (code < lo || code > hi)
@@ -88,7 +93,7 @@ void defineLegend(const NetcdfFile& f, int var, const VoxelVolume& v) {
         codes.push_back(code);
         meanings += (meanings.empty() ? "" : " ") + flagMeaning(material, code);
         colours += (colours.empty() ? "" : " ") + hexColour(material.colour);
-        names.push_back(material.name.c_str());
+        names.push_back(material.name);
         anyColour = anyColour || material.colour.has_value();
     }
     if (codes.empty())
@@ -97,9 +102,16 @@ void defineLegend(const NetcdfFile& f, int var, const VoxelVolume& v) {
     f.check(nc_put_att_longlong(f.id(), var, "flag_values", t, codes.size(), codes.data()),
             "cannot write attribute flag_values");
     putText(f, var, "flag_meanings", meanings);
-    // flag_meanings cannot hold spaces or punctuation: keep the exact names beside it.
-    f.check(nc_put_att_string(f.id(), var, "material_names", names.size(), names.data()),
-            "cannot write attribute material_names");
+    // flag_meanings cannot hold spaces or punctuation: keep the exact names beside it, as a
+    // char array (see NetcdfText.hpp for why not an NC_STRING attribute), material_name[k]
+    // naming flag_values[k].
+    int table = -1;
+    f.check(nc_def_dim(f.id(), detail::kVoxelNameTableDim, names.size(), &table),
+            "cannot define dimension material_table");
+    ids.names = defineStrings(f, detail::kVoxelNameVar, table, names);
+    putText(f, ids.names, "long_name", "exact material name of each of " + std::string(
+                                           "the label variable's flag_values"));
+    ids.nameValues = std::move(names);
     if (anyColour)
         putText(f, var, "flag_colors", colours);
 }
@@ -123,6 +135,7 @@ void defineLabels(const NetcdfFile& f, Ids& ids, const VoxelVolume& v,
     f.check(nc_def_var(f.id(), o.variable.c_str(), t, 3, ids.dims, &ids.labels),
             "cannot define variable '" + o.variable + "'");
     f.check(nc_def_var_chunking(f.id(), ids.labels, NC_CHUNKED, chunk), "cannot set chunking");
+    f.checksum(ids.labels); // damage after writing is an error, not labels
     if (o.deflateLevel > 0)
         f.check(nc_def_var_deflate(f.id(), ids.labels, 1, 1, o.deflateLevel),
                 "cannot set compression");
@@ -136,7 +149,7 @@ void defineLabels(const NetcdfFile& f, Ids& ids, const VoxelVolume& v,
     putText(f, ids.labels, "long_name", "material label");
     if (hasCrs)
         putText(f, ids.labels, "grid_mapping", "crs");
-    defineLegend(f, ids.labels, v);
+    defineLegend(f, ids, v);
 }
 
 void defineCrs(const NetcdfFile& f, const std::string& srs) {
@@ -254,6 +267,7 @@ void writeVoxelNetcdf(const VoxelVolume& volume, const std::filesystem::path& pa
         putText(f, NC_GLOBAL, "source", "Strata voxel model");
         f.check(nc_enddef(f.id()), "cannot finish the header");
         writeCoordinates(f, ids, g);
+        if (ids.names >= 0) putStrings(f, ids.names, ids.nameValues);
         writeLabels(f, ids, volume, band, options.progress);
         f.close();
     }

@@ -59,7 +59,7 @@ struct Nc {
 };
 
 std::string ncdumpHeader(const std::filesystem::path& p) {
-    auto r = test::runCommand("ncdump -h " + test::shellQuote(p.string()));
+    auto r = test::runCommand("ncdump -hs " + test::shellQuote(p.string()));
     EXPECT_EQ(r.exitCode, 0) << r.err;
     return r.out;
 }
@@ -80,11 +80,17 @@ TEST(FieldNetcdfTest, aSliceIsACfCategoricalGrid) {
     EXPECT_EQ(nc.text(nc.var("material"), "grid_mapping"), "crs");
     EXPECT_EQ(nc.text(nc.var("crs"), "grid_mapping_name"), "oblique_stereographic");
     EXPECT_EQ(nc.text(NC_GLOBAL, "Conventions"), "CF-1.8");
-    char* names[3] = {};
-    ASSERT_EQ(nc_get_var_string(nc.id, nc.var("material_name"), names), NC_NOERR);
-    EXPECT_STREQ(names[2], "zand, \"fijn\"");
-    nc_free_string(3, names);
+    // Names as fixed-length char arrays (HDF5 1.10 crashes on damaged variable-length strings).
+    EXPECT_EQ(nc.dims("material_name").size(), 2u);
+    std::string names(3 * 12, '\0');
+    ASSERT_EQ(nc_get_var_text(nc.id, nc.var("material_name"), names.data()), NC_NOERR);
+    EXPECT_EQ(names.substr(24, 12), std::string("zand, \"fijn\"", 12));
     const auto header = ncdumpHeader(dir / "slice.nc");
+    EXPECT_NE(header.find("char material_name(material_table, material_name_strlen)"),
+              std::string::npos) << header;
+    for (const char* var : {"x", "y", "material", "material_id", "material_name"})
+        EXPECT_NE(header.find(std::string(var) + ":_Fletcher32 = \"true\""), std::string::npos)
+            << var << " has no checksum\n" << header;
     EXPECT_NE(header.find("ushort material(y, x)"), std::string::npos) << header;
     EXPECT_NE(header.find("material:flag_values = 0US, 1US, 2US"), std::string::npos) << header;
 }

@@ -1,4 +1,4 @@
 strata_add_gtest(io_voxel_tests
   SOURCES VoxelTestFiles.cpp VoxelNetcdfReadTest.cpp VoxelNetcdfWriteTest.cpp
-          VoxelNetcdfErrorTest.cpp LegendCsvTest.cpp RawVoxelsTest.cpp VoxelGeoreferenceTest.cpp
+          VoxelNetcdfErrorTest.cpp VoxelNetcdfReliabilityTest.cpp LegendCsvTest.cpp RawVoxelsTest.cpp VoxelGeoreferenceTest.cpp
   LIBS strata::io_voxel netCDF::netcdf)
