@@ -87,9 +87,12 @@ class StackReader {
     std::vector<int> findProperties() const;
     std::optional<VoxelSource> readVoxelSource() const;
     std::optional<long long> integerAttribute(const char* name) const;
-    /// A whole variable of `count` values (its type and dimensions checked by requireVar, so
-    /// the bytes come back unconverted and the count matches).
+    void checkValueCount(int var, std::size_t count) const;
+    /// A whole variable of `count` values (its type and dimension names checked by
+    /// requireVar, so the bytes come back unconverted). The dimension lengths are checked
+    /// here: nc_get_var fills as many values as the variable holds, whatever the buffer.
     template <class T> std::vector<T> readColumn(int var, std::size_t count) const {
+        checkValueCount(var, count);
         std::vector<T> values(count);
         if (count)
             m_file.checkRead(nc_get_var(id(), var, values.data()), var);
@@ -143,6 +146,19 @@ int StackReader::requireVar(const std::string& name, nc_type type,
         layoutError("variable '" + name + "' is " + declaration(name, actualType, actual) + "; " +
                     expected);
     return *var;
+}
+
+void StackReader::checkValueCount(int var, std::size_t count) const {
+    std::uint64_t values = 1;
+    std::string shape;
+    for (int d : m_file.varDims(var)) {
+        const std::size_t n = m_file.dimLength(d);
+        values = n != 0 && values > UINT64_MAX / n ? UINT64_MAX : values * n;
+        shape += (shape.empty() ? "" : " x ") + m_file.dimName(d) + " = " + std::to_string(n);
+    }
+    if (values != count)
+        layoutError("variable '" + m_file.varName(var) + "' has dimensions " + shape +
+                    "; expected " + std::to_string(count) + " values");
 }
 
 int StackReader::requireText(const std::string& name) const {
@@ -214,6 +230,8 @@ MaterialTable StackReader::readMaterials() const {
     auto ids = readColumn<unsigned short>(requireVar(kVarMaterialId, NC_USHORT, dim), n);
     auto names = readStrings(m_file, requireText(kVarMaterialName), n);
     auto codes = readStrings(m_file, requireText(kVarMaterialCode), n);
+    if (const std::size_t rgb = requireDim(kDimRgb); rgb != 3)
+        layoutError("dimension 'rgb' has length " + std::to_string(rgb) + "; expected 3");
     auto colours = readColumn<unsigned char>(
         requireVar(kVarMaterialColor, NC_UBYTE, {kDimMaterial, kDimRgb}), 3 * n);
     auto hasColour = readColumn<signed char>(requireVar(kVarMaterialHasColor, NC_BYTE, dim), n);

@@ -168,5 +168,31 @@ TEST(StackNetcdfReliability, forgedStringLengthIsRefusedBeforeAllocating) {
     expectReadError<Error>(dir / "forged.nc", "variable 'material_name' declares");
 }
 
+/// The file rebuilt through CDL with `from` replaced by `to` in its text (ncdump, ncgen).
+std::filesystem::path editedCopy(const std::filesystem::path& path, const std::string& from,
+                                 const std::string& to, const std::string& name) {
+    int status = 0;
+    std::string cdl = runCommand("ncdump '" + path.string() + "'", status);
+    EXPECT_EQ(status, 0) << cdl;
+    auto at = cdl.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) cdl.replace(at, from.size(), to);
+    auto out = path.parent_path() / name;
+    test::writeFile(out.string() + ".cdl", cdl);
+    auto log = runCommand("ncgen -k nc4 -o '" + out.string() + "' '" + out.string() + ".cdl'",
+                          status);
+    EXPECT_EQ(status, 0) << log;
+    return out;
+}
+
+TEST(StackNetcdfReliability, dimensionLengthsAreCheckedBeforeReading) {
+    TempDir dir("stacknc_rel");
+    writeStackNetcdf(patternGrid(3, 2), dir / "a.nc");
+    // nc_get_var fills as many values as the variable holds: a longer rgb dimension once
+    // wrote past the colour buffer (SIGSEGV on a forged file).
+    expectReadError<ParseError>(editedCopy(dir / "a.nc", "rgb = 3 ;", "rgb = 1000 ;", "rgb.nc"),
+                                "dimension 'rgb' has length 1000; expected 3");
+}
+
 } // namespace
 } // namespace strata::io
