@@ -1,5 +1,6 @@
 #include "BoreholeModel.hpp"
 
+#include "CrashGuard.hpp"
 #include "DemSurface.hpp"
 #include "NumberChecks.hpp"
 #include "ReadNotes.hpp"
@@ -114,6 +115,8 @@ field::BoreholeSet readSet(const std::vector<std::string>& inputs, const Borehol
     for (const auto& l : a.legends) o.legendCsvs.emplace_back(l);
     const std::string& input = inputs.front();
     field::BoreholeSet set;
+    // Several inputs: the first is named (the readers' own errors name each file).
+    ReadCrashGuard guard(input);
     if (a.intervals) {
         set = io::readBoreholes(input, *a.intervals, o);
     } else if (inputs.size() == 1 && !std::filesystem::is_directory(input)) {

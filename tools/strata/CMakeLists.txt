@@ -1,6 +1,6 @@
 # The commands live in a library so tests could drive them in process; main.cpp is tiny.
 add_library(strata_cli STATIC
-  Cli.cpp ColumnsOption.cpp ModelFiles.cpp ModelInput.cpp PointsCsv.cpp TerminalProgress.cpp
+  Cli.cpp ColumnsOption.cpp CrashGuard.cpp ModelFiles.cpp ModelInput.cpp PointsCsv.cpp TerminalProgress.cpp
   ConvertCommand.cpp InfoCommand.cpp SampleCommand.cpp ValidateCommand.cpp BoreholeModel.cpp
   DemSurface.cpp ReadNotes.cpp CalcCommand.cpp)
 target_include_directories(strata_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,7 @@
 #include "Cli.hpp"
 
 #include "Command.hpp"
+#include "CrashGuard.hpp"
 #include "strata/io/ModelFormats.hpp"
 #include "strata/util/Error.hpp"
 
@@ -65,6 +66,7 @@ int runStrata(int argc, char** argv, std::ostream& out, std::ostream& err) {
     }
     for (auto& [sub, run] : runners) {
         if (!sub->parsed()) continue;
+        setCrashCommand(sub->get_name());
         try {
             return run(Streams{out, err});
         } catch (const Error& e) {

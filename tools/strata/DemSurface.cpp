@@ -1,5 +1,7 @@
 #include "DemSurface.hpp"
 
+#include "CrashGuard.hpp"
+
 #include "strata/io/raster/Raster.hpp"
 #include "strata/srs/Transform.hpp"
 #include "strata/util/Error.hpp"
@@ -21,7 +23,10 @@ bool latitudeFirst(const srs::Srs& s) {
 } // namespace
 
 DemSurface readDemSurface(const std::string& path, const std::string& setSrs, const Streams& s) {
-    auto raster = io::readRaster(path);
+    auto raster = [&] {
+        ReadCrashGuard guard(path); // GDAL decodes the file
+        return io::readRaster(path);
+    }();
     const std::string demSrs = raster.grid.srs;
     DemSurface dem;
     dem.description = path + " (" + (demSrs.empty() ? std::string("no SRS") : demSrs) + ")";

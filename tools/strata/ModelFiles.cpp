@@ -11,6 +11,7 @@ StackGrid loadStacks(const std::filesystem::path& path, FileFormat format,
     read.progress = options.progress;
     for (const auto& l : options.legends)
         read.legendCsvs.emplace_back(l);
+    ReadCrashGuard guard(path);
     return io::readModel(path, read);
 }
 

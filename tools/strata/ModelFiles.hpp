@@ -2,6 +2,7 @@
 // The CLI's view of the io format table (strata/io/ModelFormats.hpp): the names the commands
 // use, and loading an input as stacks.
 
+#include "CrashGuard.hpp"
 #include "strata/core/StackGrid.hpp"
 #include "strata/io/ModelFormats.hpp"
 #include "strata/util/Progress.hpp"
@@ -20,9 +21,11 @@ using FileFormat = io::ModelFormat;
 inline const char* formatName(FileFormat format) { return io::modelFormatName(format); }
 /// Every --format name, for the options' validators: an unknown name is a usage error.
 inline std::vector<std::string> formatNames() { return io::modelFormatNames(); }
-/// Format of an existing input file (io::detectReadFormat).
+/// Format of an existing input file (io::detectReadFormat; opening a NetCDF file already
+/// decodes its metadata, so under a ReadCrashGuard).
 inline FileFormat detectInputFormat(const std::filesystem::path& path,
                                     const std::optional<std::string>& format) {
+    ReadCrashGuard guard(path);
     return io::detectReadFormat(path, format);
 }
 /// Format of an output file (io::detectWriteFormat).

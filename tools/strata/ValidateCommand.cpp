@@ -2,6 +2,7 @@
 // XML catalogs) and the consistency checks XSD cannot make; exit 0 only when both pass.
 
 #include "Command.hpp"
+#include "CrashGuard.hpp"
 
 #include "strata/io/ModelFormats.hpp"
 #include "strata/io/gml/GmlValidation.hpp"
@@ -55,7 +56,10 @@ Runner declareValidate(CLI::App& app) {
     return [a](const Streams& s) {
         requireGmlExtension(a->input);
         auto schemas = io::findGmlSchemas({a->ogcSchemas, a->schemaDir});
-        auto v = io::validateGml(a->input, schemas);
+        auto v = [&] {
+            ReadCrashGuard guard(a->input); // libxml2 parses the file
+            return io::validateGml(a->input, schemas);
+        }();
         if (!a->quiet)
             for (const auto& m : v.messages) s.out << m << "\n";
         const char* kind = v.isSbrt ? "SBRT-GML" : "CIS 1.1 GML";

@@ -1,0 +1,34 @@
+#pragma once
+// A crash inside a third-party decoder (libhdf5, libnetcdf, libxml2, GDAL) on a damaged input
+// must not end the CLI silently with a signal: while an input file is read, SIGSEGV, SIGBUS
+// and SIGFPE print one error line naming the file and the library, then exit 1. Only the CLI
+// does this (a library must not take over a program's signals). Sanitizer builds leave the
+// signals to the sanitizer, whose report is worth more.
+
+#include <filesystem>
+#include <string>
+
+namespace strata::cli {
+
+/// Name the running subcommand in crash messages ("strata <command>: error: ...").
+void setCrashCommand(const std::string& command);
+
+/// True if this build installs the handlers (false under AddressSanitizer and friends).
+bool crashGuardsActive();
+
+/// While alive, a crash prints `strata <command>: error: FILE: reading failed inside <library>
+/// (the file is probably damaged)` with async-signal-safe calls only and exits 1. Guards nest:
+/// the innermost file is named; the handlers before the outermost are restored at its end.
+class ReadCrashGuard {
+  public:
+    /// Install the handlers (if not yet) and name `file` in their message.
+    explicit ReadCrashGuard(const std::filesystem::path& file);
+    ~ReadCrashGuard();
+    ReadCrashGuard(const ReadCrashGuard&) = delete;
+    ReadCrashGuard& operator=(const ReadCrashGuard&) = delete;
+
+  private:
+    std::string m_previousFile; // the enclosing guard's file, restored by the destructor
+};
+
+} // namespace strata::cli
