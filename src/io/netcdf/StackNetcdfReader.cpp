@@ -79,6 +79,7 @@ class StackReader {
     int requireVar(const std::string& name, nc_type type,
                    const std::vector<std::string>& dims) const;
     Grid2D readGrid() const;
+    void checkCentres(const char* name, std::size_t count, double origin, double step) const;
     double readZBase() const;
     void checkSizes(std::uint64_t cells, std::uint64_t intervals, std::size_t properties) const;
     MaterialTable readMaterials() const;
@@ -195,7 +196,25 @@ Grid2D StackReader::readGrid() const {
     } catch (const ValueError& e) {
         valueError(e.what());
     }
+    checkCentres(kVarX, grid.nx, grid.x0, grid.dx);
+    checkCentres(kVarY, grid.ny, grid.y0, grid.dy);
     return grid;
+}
+
+void StackReader::checkCentres(const char* name, std::size_t count, double origin,
+                               double step) const {
+    // The grid comes from the global attributes; the CF coordinates other tools read must
+    // agree with it (and reading them verifies their checksum).
+    if (!m_file.findVar(name)) return; // optional: Strata reads the grid from the attributes
+    const int var = requireVar(name, NC_DOUBLE, {name});
+    const auto values = readColumn<double>(var, count);
+    for (std::size_t k = 0; k < count; ++k) {
+        const double expected = origin + (double(k) + 0.5) * step;
+        if (!(std::fabs(values[k] - expected) <= 1e-6 * std::fabs(step)))
+            valueError("variable '" + std::string(name) + "'[" + std::to_string(k) + "] is " +
+                       std::to_string(values[k]) + ", not the cell centre " +
+                       std::to_string(expected) + " that the global attributes give");
+    }
 }
 
 double StackReader::readZBase() const {

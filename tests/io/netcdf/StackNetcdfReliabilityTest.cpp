@@ -154,7 +154,8 @@ TEST(StackNetcdfReliability, forgedStringLengthIsRefusedBeforeAllocating) {
     // Rebuilt from CDL with a string length of 2^31 - 1 bytes: no data is stored for it (chunked,
     // unwritten), so only the declared size says how much the reader would allocate.
     int status = 0;
-    std::string cdl = runCommand("ncdump -h '" + (dir / "a.nc").string() + "'", status);
+    // The header and the coordinates only (the reader checks x and y against the grid).
+    std::string cdl = runCommand("ncdump -v x,y '" + (dir / "a.nc").string() + "'", status);
     ASSERT_EQ(status, 0) << cdl;
     auto at = cdl.find("material_name_strlen = ");
     ASSERT_NE(at, std::string::npos) << cdl;
@@ -192,6 +193,10 @@ TEST(StackNetcdfReliability, dimensionLengthsAreCheckedBeforeReading) {
     // wrote past the colour buffer (SIGSEGV on a forged file).
     expectReadError<ParseError>(editedCopy(dir / "a.nc", "rgb = 3 ;", "rgb = 1000 ;", "rgb.nc"),
                                 "dimension 'rgb' has length 1000; expected 3");
+    // The CF coordinates must agree with the grid the global attributes give.
+    expectReadError<ValueError>(editedCopy(dir / "a.nc", " x = 155005.25,", " x = 155006.25,",
+                                           "x.nc"),
+                                "variable 'x'[0] is 155006.25");
 }
 
 } // namespace
