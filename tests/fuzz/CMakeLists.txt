@@ -64,3 +64,23 @@ add_test(NAME script_fuzz_10s
     -dict=${CMAKE_CURRENT_SOURCE_DIR}/script.dict ${STRATA_SCRIPT_FUZZ_WORK}
     ${CMAKE_CURRENT_SOURCE_DIR}/corpus-script)
 set_tests_properties(script_fuzz_10s PROPERTIES TIMEOUT 120)
+
+# The NetCDF readers (stack files, voxel models) and the raw-voxel JSON sidecar, each input a
+# file in /dev/shm opened by path (MemoryFile.hpp). 10 s each in tools/test.sh; tools/fuzz.sh runs one
+# for long and merges what it finds into the checked-in corpus.
+add_executable(stacknc_reader_fuzz StackNetcdfFuzz.cpp)
+target_link_libraries(stacknc_reader_fuzz PRIVATE strata::io_netcdf)
+add_executable(voxelnc_reader_fuzz VoxelNetcdfFuzz.cpp)
+target_link_libraries(voxelnc_reader_fuzz PRIVATE strata::io_voxel)
+add_executable(sidecar_reader_fuzz RawSidecarFuzz.cpp)
+target_include_directories(sidecar_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(sidecar_reader_fuzz PRIVATE strata::io_voxel)
+foreach(reader stacknc voxelnc sidecar)
+  target_link_options(${reader}_reader_fuzz PRIVATE -fsanitize=fuzzer)
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus-${reader})
+  file(MAKE_DIRECTORY ${work})
+  add_test(NAME ${reader}_fuzz_10s
+    COMMAND ${reader}_reader_fuzz -max_total_time=10 -timeout=10 -rss_limit_mb=2048
+      -max_len=65536 ${work} ${CMAKE_CURRENT_SOURCE_DIR}/corpus-${reader})
+  set_tests_properties(${reader}_fuzz_10s PROPERTIES TIMEOUT 120)
+endforeach()

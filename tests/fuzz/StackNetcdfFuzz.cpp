@@ -1,0 +1,18 @@
+// libFuzzer target of the stack NetCDF reader: any bytes must give a grid or a strata::Error,
+// never a crash in Strata's code, a leak or unbounded memory. Crashes and hangs inside
+// libhdf5 / libnetcdf are listed in KNOWN.md. Built with -DSTRATA_FUZZ=ON (clang).
+
+#include "MemoryFile.hpp"
+#include "strata/io/netcdf/StackNetcdf.hpp"
+#include "strata/util/Error.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    strata::fuzz::MemoryFile file(data, size, ".nc");
+    if (!file.ok()) return 0;
+    try {
+        (void)strata::io::readStackNetcdf(file.path());
+    } catch (const strata::Error&) {
+        // Refusing bad input is the expected outcome.
+    }
+    return 0;
+}
