@@ -51,7 +51,9 @@ class HeaderCursor {
     void skipAttributes() {
         const auto tag = u32();
         const auto n = count();
-        if (tag != kAttributeTag && !(tag == 0 && n == 0))
+        // An empty list may carry any tag: libnetcdf reads the tag only when the count is
+        // not 0, so a walk that stopped here would leave the rest to libnetcdf unchecked.
+        if (tag != kAttributeTag && n != 0)
             throw BadHeader{false, "an attribute list has tag " + std::to_string(tag)};
         needItems(n, 2 * countBytes() + 4);
         for (std::uint64_t a = 0; a < n; ++a) {
@@ -113,7 +115,7 @@ std::uint64_t times(std::uint64_t a, std::uint64_t b) {
 std::vector<std::uint64_t> readDims(HeaderCursor& h) {
     const auto tag = h.u32();
     const auto n = h.count();
-    if (tag != kDimensionTag && !(tag == 0 && n == 0))
+    if (tag != kDimensionTag && n != 0) // any tag on an empty list, as libnetcdf reads it
         throw BadHeader{false, "the dimension list has tag " + std::to_string(tag)};
     h.needItems(n, 2 * h.countBytes());
     std::vector<std::uint64_t> dims;
@@ -132,7 +134,7 @@ std::uint64_t dataEnd(HeaderCursor& h) {
     h.skipAttributes();
     const auto tag = h.u32();
     const auto n = h.count();
-    if (tag != kVariableTag && !(tag == 0 && n == 0))
+    if (tag != kVariableTag && n != 0) // any tag on an empty list, as libnetcdf reads it
         throw BadHeader{false, "the variable list has tag " + std::to_string(tag)};
     h.needItems(n, 4 * h.countBytes() + 8);
     struct Var {

@@ -144,6 +144,35 @@ TEST(VoxelNetcdfErrors, ForgedLengthsInClassicHeader) {
     readError<ParseError>(dir / "head.nc");
 }
 
+TEST(VoxelNetcdfErrors, EmptyListsWithAnyTagAreWalkedOver) {
+    // libnetcdf reads the tag of a list only when its count is not 0; the header walk once
+    // stopped at such a tag and left the rest unchecked, and a forged count behind it made
+    // libnetcdf allocate 9 GB for a 140-byte file (found by voxelnc_reader_fuzz).
+    test::TempDir dir("voxel_err_tag");
+    test::LayeredSpec s;
+    s.nx = 3, s.ny = 2, s.nz = 4;
+    s.type = VoxelType::Int8;
+    test::NcLayout l;
+    l.mode = 0;
+    test::writeTestNetcdf(dir / "ok.nc", test::makeLayeredVolume(s), l);
+    auto bytes = test::readFile(dir / "ok.nc");
+    // CDF-1: magic, numrecs, NC_DIMENSION, 3, then z, y, x (name length, 1 padded letter,
+    // length): 16 + 3 * 12 = 52 is the global attribute list, 60 the variable list.
+    ASSERT_EQ(bytes.substr(0, 16), std::string("CDF\x01\0\0\0\0\0\0\0\x0a\0\0\0\x03", 16));
+    ASSERT_EQ(bytes.substr(52, 8), std::string(8, '\0')) << "global attributes are ABSENT";
+    ASSERT_EQ(bytes.substr(60, 4), std::string("\0\0\0\x0b", 4));
+    auto tagged = bytes;
+    tagged.replace(52, 4, std::string("\0\x72\0\0", 4)); // any tag, count 0
+    test::writeFile(dir / "tagged.nc", tagged);
+    EXPECT_NO_THROW((void)readVoxelNetcdf(dir / "tagged.nc")); // libnetcdf reads it too
+    auto forged = tagged;
+    forged.replace(64, 4, std::string("\x3f\xff\xff\xff", 4)); // 2^30 variables
+    test::writeFile(dir / "forged.nc", forged);
+    auto m = readError<ParseError>(dir / "forged.nc");
+    EXPECT_NE(m.find("classic NetCDF header is damaged"), std::string::npos) << m;
+    EXPECT_NE(m.find("runs past the end"), std::string::npos) << m;
+}
+
 TEST(VoxelNetcdfErrors, TwoDimensionalVariable) {
     test::TempDir dir("voxel_err_2d");
     writeGrid(dir / "2d.nc", [](auto& f, const auto& d) {
