@@ -38,6 +38,13 @@ case "$target" in
 esac
 status=0
 "$exe" "${args[@]}" "$work" "$seeds" || status=$?
+# A job that crashed left its input file (MemoryFile.hpp: /dev/shm/strata-fuzz-PID.*) behind:
+# remove those whose process is gone.
+for f in /dev/shm/strata-fuzz-* /tmp/strata-fuzz-*; do
+  [[ -e "$f" ]] || continue
+  pid="${f##*strata-fuzz-}" pid="${pid%%.*}"
+  [[ "$pid" =~ ^[0-9]+$ ]] && ! kill -0 "$pid" 2>/dev/null && rm -f "$f"
+done
 # Keep a minimal set that covers everything seen: merge the new inputs into the seeds.
 "$exe" -merge=1 -max_len=65536 -timeout=10 -rss_limit_mb=2048 "$seeds" "$work"
 echo "tools/fuzz.sh: $target: corpus $(ls "$seeds" | wc -l) files in $seeds; crashes in $crashes"
