@@ -43,7 +43,7 @@ status=0
 for f in /dev/shm/strata-fuzz-* /tmp/strata-fuzz-*; do
   [[ -e "$f" ]] || continue
   pid="${f##*strata-fuzz-}" pid="${pid%%.*}"
-  [[ "$pid" =~ ^[0-9]+$ ]] && ! kill -0 "$pid" 2>/dev/null && rm -f "$f"
+  if [[ "$pid" =~ ^[0-9]+$ ]] && ! kill -0 "$pid" 2>/dev/null; then rm -f "$f"; fi
 done
 # Keep a minimal set that covers everything seen: merge the new inputs into the seeds.
 "$exe" -merge=1 -max_len=65536 -timeout=10 -rss_limit_mb=2048 "$seeds" "$work"
