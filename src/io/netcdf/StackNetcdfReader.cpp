@@ -5,6 +5,7 @@
 
 #include "io/common/InputLimits.hpp"
 #include "io/common/NetcdfFile.hpp"
+#include "io/common/NetcdfText.hpp"
 #include "io/netcdf/StackNetcdfLayout.hpp"
 #include "strata/util/Error.hpp"
 
@@ -78,21 +79,24 @@ class StackReader {
     int requireVar(const std::string& name, nc_type type,
                    const std::vector<std::string>& dims) const;
     Grid2D readGrid() const;
+    void checkCentres(const char* name, std::size_t count, double origin, double step) const;
     double readZBase() const;
     void checkSizes(std::uint64_t cells, std::uint64_t intervals, std::size_t properties) const;
     MaterialTable readMaterials() const;
-    std::vector<std::string> readStrings(int var, std::size_t count) const;
+    int requireText(const std::string& name) const;
     OffsetArray readOffsets(const Grid2D& grid, std::uint64_t intervals) const;
     std::vector<int> findProperties() const;
     std::optional<VoxelSource> readVoxelSource() const;
     std::optional<long long> integerAttribute(const char* name) const;
-    /// A whole variable of `count` values (its type and dimensions checked by requireVar, so
-    /// the bytes come back unconverted and the count matches).
+    void checkValueCount(int var, std::size_t count) const;
+    /// A whole variable of `count` values (its type and dimension names checked by
+    /// requireVar, so the bytes come back unconverted). The dimension lengths are checked
+    /// here: nc_get_var fills as many values as the variable holds, whatever the buffer.
     template <class T> std::vector<T> readColumn(int var, std::size_t count) const {
+        checkValueCount(var, count);
         std::vector<T> values(count);
         if (count)
-            m_file.check(nc_get_var(id(), var, values.data()),
-                         "cannot read variable " + m_file.varName(var));
+            m_file.checkRead(nc_get_var(id(), var, values.data()), var);
         return values;
     }
 
@@ -145,6 +149,27 @@ int StackReader::requireVar(const std::string& name, nc_type type,
     return *var;
 }
 
+void StackReader::checkValueCount(int var, std::size_t count) const {
+    std::uint64_t values = 1;
+    std::string shape;
+    for (int d : m_file.varDims(var)) {
+        const std::size_t n = m_file.dimLength(d);
+        values = n != 0 && values > UINT64_MAX / n ? UINT64_MAX : values * n;
+        shape += (shape.empty() ? "" : " x ") + m_file.dimName(d) + " = " + std::to_string(n);
+    }
+    if (values != count)
+        layoutError("variable '" + m_file.varName(var) + "' has dimensions " + shape +
+                    "; expected " + std::to_string(count) + " values");
+}
+
+int StackReader::requireText(const std::string& name) const {
+    // Files written before the switch to char arrays hold variable-length strings: both
+    // read. (Older Strata builds refuse the char arrays with a message naming the variable.)
+    auto var = m_file.findVar(name);
+    if (var && m_file.varType(*var) == NC_STRING) return requireVar(name, NC_STRING, {kDimMaterial});
+    return requireVar(name, NC_CHAR, {kDimMaterial, name + kStrlenSuffix});
+}
+
 Grid2D StackReader::readGrid() const {
     Grid2D grid;
     grid.x0 = globalDouble("x0", "the west edge of column 0");
@@ -171,13 +196,31 @@ Grid2D StackReader::readGrid() const {
     } catch (const ValueError& e) {
         valueError(e.what());
     }
+    checkCentres(kVarX, grid.nx, grid.x0, grid.dx);
+    checkCentres(kVarY, grid.ny, grid.y0, grid.dy);
     return grid;
+}
+
+void StackReader::checkCentres(const char* name, std::size_t count, double origin,
+                               double step) const {
+    // The grid comes from the global attributes; the CF coordinates other tools read must
+    // agree with it (and reading them verifies their checksum).
+    if (!m_file.findVar(name)) return; // optional: Strata reads the grid from the attributes
+    const int var = requireVar(name, NC_DOUBLE, {name});
+    const auto values = readColumn<double>(var, count);
+    for (std::size_t k = 0; k < count; ++k) {
+        const double expected = origin + (double(k) + 0.5) * step;
+        if (!(std::fabs(values[k] - expected) <= 1e-6 * std::fabs(step)))
+            valueError("variable '" + std::string(name) + "'[" + std::to_string(k) + "] is " +
+                       std::to_string(values[k]) + ", not the cell centre " +
+                       std::to_string(expected) + " that the global attributes give");
+    }
 }
 
 double StackReader::readZBase() const {
     int var = requireVar(kVarZBase, NC_DOUBLE, {});
     double zBase = 0.0;
-    m_file.check(nc_get_var_double(id(), var, &zBase), "cannot read variable z_base");
+    m_file.checkRead(nc_get_var_double(id(), var, &zBase), var);
     return zBase;
 }
 
@@ -197,18 +240,6 @@ void StackReader::checkSizes(std::uint64_t cells, std::uint64_t intervals,
     checkDecodedSize(m_path, bytes, compressed, what.c_str());
 }
 
-std::vector<std::string> StackReader::readStrings(int var, std::size_t count) const {
-    std::vector<char*> raw(count, nullptr);
-    if (count)
-        m_file.check(nc_get_var_string(id(), var, raw.data()),
-                     "cannot read variable " + m_file.varName(var));
-    std::vector<std::string> out;
-    out.reserve(count);
-    for (char* s : raw) out.emplace_back(s ? s : "");
-    if (count) nc_free_string(count, raw.data());
-    return out;
-}
-
 MaterialTable StackReader::readMaterials() const {
     const std::size_t n = requireDim(kDimMaterial);
     if (n == 0 || n > std::size_t(std::numeric_limits<MaterialId>::max()) + 1)
@@ -216,8 +247,10 @@ MaterialTable StackReader::readMaterials() const {
                    std::to_string(n) + "; a material table has 1 to 65536 entries");
     const std::vector<std::string> dim = {kDimMaterial};
     auto ids = readColumn<unsigned short>(requireVar(kVarMaterialId, NC_USHORT, dim), n);
-    auto names = readStrings(requireVar(kVarMaterialName, NC_STRING, dim), n);
-    auto codes = readStrings(requireVar(kVarMaterialCode, NC_STRING, dim), n);
+    auto names = readStrings(m_file, requireText(kVarMaterialName), n);
+    auto codes = readStrings(m_file, requireText(kVarMaterialCode), n);
+    if (const std::size_t rgb = requireDim(kDimRgb); rgb != 3)
+        layoutError("dimension 'rgb' has length " + std::to_string(rgb) + "; expected 3");
     auto colours = readColumn<unsigned char>(
         requireVar(kVarMaterialColor, NC_UBYTE, {kDimMaterial, kDimRgb}), 3 * n);
     auto hasColour = readColumn<signed char>(requireVar(kVarMaterialHasColor, NC_BYTE, dim), n);
@@ -252,8 +285,7 @@ OffsetArray StackReader::readOffsets(const Grid2D& grid, std::uint64_t intervals
         const std::size_t count = std::min<std::uint64_t>(kReadBlock, cells - start);
         block.resize(count);
         const std::size_t first = start;
-        m_file.check(nc_get_vara_int(id(), var, &first, &count, block.data()),
-                     "cannot read variable stack_size");
+        m_file.checkRead(nc_get_vara_int(id(), var, &first, &count, block.data()), var);
         for (std::size_t k = 0; k < count; ++k) {
             auto c = grid.cellIndex(start + k);
             auto cell = "stack_size of cell (" + std::to_string(c.i) + ", " +
