@@ -26,4 +26,4 @@ echo "== libFuzzer on the SBRT-GML reader (60 s), the AGS, CSV and BRO XML reade
 cmake --preset fuzz
 cmake --build --preset fuzz -j"$jobs" --target gml_reader_fuzz ags_reader_fuzz csv_reader_fuzz \
   bro_reader_fuzz script_parser_fuzz sidecar_reader_fuzz
-ctest --preset fuzz -R "^(gml|ags|csv|bro|script|sidecar)_fuzz_[0-9]+s$"
+ctest --preset fuzz -j"$jobs" -R "^(gml|ags|csv|bro|script|sidecar)_fuzz_[0-9]+s$"

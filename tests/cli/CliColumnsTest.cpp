@@ -5,6 +5,8 @@
 
 #include "ColumnsOption.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include "support/GeotopFile.hpp"
 #include "support/SyntheticModel.hpp"
 

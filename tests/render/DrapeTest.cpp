@@ -156,9 +156,12 @@ TEST(Drape, RealLandsatSceneOnItsDem) {
     EXPECT_GE(glPsnr(g, r), 40.0);
     // The scene's own colours, not the two materials', cover the top.
     EXPECT_LT(test::countColour(r.image, test::modelColour(2)), 50u);
-    if (const char* dir = std::getenv("STRATA_TEST_TMP"))
+    // Kept for a look: build/<preset>/tests/render/tmp/olinda_drape.png.
+    if (const char* dir = std::getenv("STRATA_TEST_TMP")) {
+        std::filesystem::create_directories(dir);
         io::writePreviewPng(r.image.rgba, r.image.width, r.image.height,
                             std::filesystem::path(dir) / "olinda_drape.png");
+    }
 }
 
 TEST(Cutaway, BoxAroundTheEyeOpensTheModel) {

@@ -1,5 +1,7 @@
 #include "BoreholeModel.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include "CrashGuard.hpp"
 #include "DemSurface.hpp"
 #include "NumberChecks.hpp"

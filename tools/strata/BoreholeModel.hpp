@@ -3,7 +3,7 @@
 // builder, warnings and the cross-validation report.
 
 #include "ColumnsOption.hpp"
-#include "Command.hpp"
+#include "Streams.hpp"
 
 #include "strata/core/StackGrid.hpp"
 
@@ -11,6 +11,10 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+namespace CLI {
+class App;
+} // namespace CLI
 
 namespace strata::cli {
 

@@ -10,3 +10,9 @@ target_link_libraries(strata_cli PUBLIC strata::options strata::core strata::fie
 
 add_executable(strata main.cpp)
 target_link_libraries(strata PRIVATE strata_cli)
+# Under the sanitizers the tool's own code (argument handling and printing; the work is in the
+# libraries, which keep -O1) is built at -O0: CLI11 is header-only, and its instantiations cost
+# 22 s per file at -O1 with ASan + UBSan, 10 s at -O0. Appended, so it wins over the build type's.
+if(STRATA_SANITIZE)
+  target_compile_options(strata_cli PRIVATE -O0)
+endif()

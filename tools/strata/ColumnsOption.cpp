@@ -1,5 +1,7 @@
 #include "ColumnsOption.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include "strata/util/Text.hpp"
 
 namespace strata::cli {

@@ -2,11 +2,15 @@
 // `--columns KEY=NAME[,KEY=NAME...]`: which input column plays which role, for any command
 // whose input is a table (keys given by the caller, e.g. x, y, z for `strata sample`).
 
-#include <CLI/CLI.hpp>
 
 #include <map>
 #include <string>
 #include <vector>
+
+namespace CLI {
+class App;
+class Option;
+} // namespace CLI
 
 namespace strata::cli {
 

@@ -1,6 +1,8 @@
 #pragma once
 // One subcommand: name, one-line summary, how it declares its options and how it runs.
 
+#include "Streams.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -10,11 +12,6 @@
 
 namespace strata::cli {
 
-/// Streams a command writes to.
-struct Streams {
-    std::ostream& out; ///< results
-    std::ostream& err; ///< progress, warnings
-};
 
 /// A subcommand's runner, made when its options are declared.
 using Runner = std::function<int(const Streams&)>;

@@ -2,7 +2,7 @@
 // strata convert --dem: the DEM as the top surface of a borehole model, in the boreholes' SRS,
 // with its coverage of the model's cells checked.
 
-#include "Command.hpp"
+#include "Streams.hpp"
 
 #include "strata/core/Grid2D.hpp"
 #include "strata/model/TopSurface.hpp"

@@ -1,5 +1,7 @@
 #include "ModelInput.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include "TerminalProgress.hpp"
 
 namespace strata::cli {

@@ -1,11 +1,15 @@
 #pragma once
 // The input options that info and sample share: the model file and how to read it.
 
-#include "Command.hpp"
+#include "Streams.hpp"
 #include "ModelFiles.hpp"
 
 #include <optional>
 #include <string>
+
+namespace CLI {
+class App;
+} // namespace CLI
 
 namespace strata::cli {
 

@@ -2,7 +2,7 @@
 // The repairs and assumptions of the borehole readers, as users see them: one warning per
 // repair (capped per kind), every assumption once, and a one-line summary per kind.
 
-#include "Command.hpp"
+#include "Streams.hpp"
 
 #include "strata/field/BoreholeLog.hpp"
 

@@ -3,8 +3,6 @@
 #include "strata/algebra/MaterialRef.hpp"
 #include "strata/util/Error.hpp"
 
-#include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <stdexcept>
 #include <sstream>
@@ -107,19 +105,6 @@ MaterialId materialByName(const MaterialTable& table, const std::string& ref,
         }
         throw ValueError(message);
     }
-}
-
-CLI::Validator parsedBy(std::function<void(const std::string&)> parse, std::string typeName) {
-    return CLI::Validator(
-        [parse = std::move(parse)](std::string& text) -> std::string {
-            try {
-                parse(text);
-            } catch (const std::invalid_argument& e) {
-                return e.what();
-            }
-            return {};
-        },
-        std::move(typeName));
 }
 
 } // namespace strata::cli

@@ -1,15 +1,12 @@
 #pragma once
 // Parsing the option texts of `strata render` (sizes, planes, points, NAME=VALUE pairs,
 // colours) into render options. The parsers throw std::invalid_argument with a message for
-// the user; parsedBy() turns one into a CLI11 validator, so a mistake is a usage error (exit 2)
-// found before the model is read.
+// the user; RenderCommand.cpp turns each into a CLI11 validator, so a mistake is a usage error
+// (exit 2) found before the model is read.
 
 #include "strata/core/MaterialTable.hpp"
 #include "strata/render/RenderOptions.hpp"
 
-#include <CLI/CLI.hpp>
-
-#include <functional>
 
 #include <string>
 #include <utility>
@@ -39,8 +36,5 @@ Rgb parseColour(const std::string& text);
 /// name is a ValueError that lists the model's materials.
 MaterialId materialByName(const MaterialTable& table, const std::string& ref,
                           const std::string& option);
-
-/// A CLI11 validator that accepts what `parse` accepts and prints its message otherwise.
-CLI::Validator parsedBy(std::function<void(const std::string&)> parse, std::string typeName);
 
 } // namespace strata::cli

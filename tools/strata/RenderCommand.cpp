@@ -2,6 +2,7 @@
 // or the CPU reference renderer, with the visual operations of thesis 7.2.3-7.2.4.
 
 #include "Command.hpp"
+#include "CrashGuard.hpp"
 #include "ModelInput.hpp"
 #include "NumberChecks.hpp"
 #include "RenderArgs.hpp"
@@ -23,12 +24,28 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <functional>
+#include <stdexcept>
 #include <cmath>
 #include <ostream>
 
 namespace strata::cli {
 
 namespace {
+// A CLI11 validator that accepts what `parse` accepts and prints its message otherwise.
+CLI::Validator parsedBy(std::function<void(const std::string&)> parse, std::string typeName) {
+    return CLI::Validator(
+        [parse = std::move(parse)](std::string& text) -> std::string {
+            try {
+                parse(text);
+            } catch (const std::invalid_argument& e) {
+                return e.what();
+            }
+            return {};
+        },
+        std::move(typeName));
+}
+
 struct RenderArgs {
     ModelInputArgs model;
     std::string output;
@@ -109,7 +126,10 @@ render::RenderOptions renderOptions(const RenderArgs& a, const StackGrid& grid, 
             const auto v = parseNumberList(*a.drapeExtent, 4);
             d.extent = std::array<double, 4>{v[0], v[1], v[2], v[3]};
         }
-        auto file = render::readDrapeFile(*a.drape, d);
+        auto file = [&] {
+            ReadCrashGuard guard(*a.drape); // GDAL or OpenImageIO decodes the image
+            return render::readDrapeFile(*a.drape, d);
+        }();
         checkDrapeSrs(*a.drape, file.srs, grid.grid().srs);
         o.drape = std::move(file.image);
         o.drapeBlend = a.drapeBlend;
@@ -227,7 +247,7 @@ Runner declareRender(CLI::App& app) {
                    "vertical cut through two map points X1,Y1,X2,Y2; what lies left of the "
                    "direction from the first to the second is cut away (repeatable)")
         ->check(parsedBy([](const std::string& t) { parseSectionLine(t); }, "X1,Y1,X2,Y2"));
-    app.add_option("--drape", a->drape,
+    auto* drapeOption = app.add_option("--drape", a->drape,
                    "image to drape on the top surface: a georeferenced raster (GeoTIFF, ... "
                    "through GDAL, in the model's SRS) or, with --drape-extent, a PNG/JPEG")
         ->check(CLI::ExistingFile);
@@ -239,13 +259,16 @@ Runner declareRender(CLI::App& app) {
             for (double b : parseNumberList(t, std::size_t(n)))
                 if (b < 1 || b != std::floor(b))
                     throw std::invalid_argument("bands are numbered from 1, got '" + t + "'");
-        }, "B[,G,B]"));
+        }, "B[,G,B]"))
+        ->needs(drapeOption);
     app.add_option("--drape-extent", a->drapeExtent, "map extent XMIN,YMIN,XMAX,YMAX of a plain "
                                                      "(not georeferenced) drape image")
-        ->check(numbers(4, "XMIN,YMIN,XMAX,YMAX"));
+        ->check(numbers(4, "XMIN,YMIN,XMAX,YMAX"))
+        ->needs(drapeOption);
     app.add_option("--drape-blend", a->drapeBlend, "share of the drape in the top colour, 0 .. 1 "
                                                    "(default 1; the rest is the material's)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(CLI::Range(0.0, 1.0))
+        ->needs(drapeOption);
     app.add_option("--cutaway", a->cutaway, "cut away a box SX,SY,SZ metres centred on the "
                                             "camera (SZ in real metres), to look inside")
         ->check(numbers(3, "SX,SY,SZ"));
@@ -254,15 +277,17 @@ Runner declareRender(CLI::App& app) {
                    "id form a polyline) or GeoJSON (2-D positions go on the model's top); "
                    "layers drawn in black, magenta, blue, orange (repeatable)")
         ->check(CLI::ExistingFile);
-    app.add_flag("--boreholes", a->boreholes,
+    auto* boreholesFlag = app.add_flag("--boreholes", a->boreholes,
                  "draw only borehole cells (cell flag) as columns; see --context-opacity");
     app.add_option("--context-opacity", a->contextOpacity,
                    "with --boreholes: opacity factor of the other cells, 0 .. 1 (default 0)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(CLI::Range(0.0, 1.0))
+        ->needs(boreholesFlag);
     app.add_option("--mode", a->mode, "exact (default: interval boundaries crossed exactly) or "
                                       "stepped (fixed-step marching)")
         ->check(CLI::IsMember({"exact", "stepped"}));
-    app.add_option("--step-rate", a->stepRate, "stepped: samples per half cell (1 = Nyquist)")
+    app.add_option("--step-rate", a->stepRate, "stepped: 2 x RATE samples per cell width (1 = "
+                                               "Nyquist, the default)")
         ->check(positiveNumber());
     app.add_option("--kernel", a->kernel, "normal kernel size k (odd, 3 .. 15; default "
                                           "adaptive 5 .. 9)")

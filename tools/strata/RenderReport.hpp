@@ -2,7 +2,7 @@
 // `strata render --report`: error against run time of the sampling modes, against the CPU
 // reference renderer's exact image.
 
-#include "Command.hpp"
+#include "Streams.hpp"
 
 #include "strata/core/StackGrid.hpp"
 #include "strata/render/RenderOptions.hpp"

@@ -3,7 +3,7 @@
 // optional id grouping rows into polylines) or GeoJSON (Point, MultiPoint, LineString,
 // MultiLineString; 2-D coordinates are put on the model's top surface).
 
-#include "Command.hpp"
+#include "Streams.hpp"
 
 #include "strata/core/StackGrid.hpp"
 #include "strata/render/RenderOptions.hpp"
