@@ -1,0 +1,6 @@
+# One source per line: parts land from several branches.
+strata_add_gtest(quadstack_tests
+  SOURCES
+    HeightfieldCodecTest.cpp
+    GstackMatchingTest.cpp
+  LIBS strata::quadstack)
