@@ -4,5 +4,8 @@ strata_add_layer(quadstack
   SOURCES
     HeightfieldCodec.cpp
     GstackMatching.cpp
+    QuadStack.cpp
+    Build.cpp
+    Sampling.cpp
   PUBLIC_DEPS strata::core
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

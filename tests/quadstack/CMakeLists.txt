@@ -3,4 +3,5 @@ strata_add_gtest(quadstack_tests
   SOURCES
     HeightfieldCodecTest.cpp
     GstackMatchingTest.cpp
-  LIBS strata::quadstack)
+    QuadStackTest.cpp
+  LIBS strata::quadstack OpenMP::OpenMP_CXX)
