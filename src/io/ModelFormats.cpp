@@ -4,6 +4,7 @@
 
 #include "strata/io/borehole/LayerModel.hpp"
 #include "strata/io/gml/StackGml.hpp"
+#include "strata/io/netcdf/QuadStackNetcdf.hpp"
 #include "strata/io/netcdf/StackNetcdf.hpp"
 #include "strata/util/Error.hpp"
 
@@ -20,6 +21,14 @@ std::string lowerExtension(const std::filesystem::path& p) {
 }
 
 bool isNetcdfExtension(const std::string& e) { return e == ".nc" || e == ".nc4"; }
+
+// The QuadStack naming convention: NAME.qs.nc (or .qs.nc4).
+bool isQuadStackName(const std::filesystem::path& p) {
+    auto stem = p.stem().extension().string();
+    std::transform(stem.begin(), stem.end(), stem.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
+    return stem == ".qs";
+}
 
 // The first format of the table that lists the extension (table order settles .xml: GML).
 ModelFormat fromExtension(const std::filesystem::path& path) {
@@ -84,6 +93,13 @@ const std::vector<ModelFormatInfo>& modelFormats() {
          true,
          false,
          false},
+        {ModelFormat::QuadStack,
+         "quadstack",
+         {".nc", ".nc4"},
+         "QuadStack: quadtree-compressed stacks in NetCDF-4 groups (.qs.nc by convention)",
+         true,
+         true,
+         false},
     };
     return table;
 }
@@ -142,6 +158,7 @@ ModelFormat detectReadFormat(const std::filesystem::path& path,
     const auto e = lowerExtension(path);
     auto f = format                 ? parseModelFormat(*format)
              : isNetcdfExtension(e) ? (isStackNetcdf(path)        ? ModelFormat::StackNetcdf
+                                       : isQuadStackNetcdf(path)  ? ModelFormat::QuadStack
                                        : isLayerModelNetcdf(path) ? ModelFormat::LayerModel
                                                                   : ModelFormat::VoxelNetcdf)
                                     : fromExtension(path);
@@ -159,8 +176,9 @@ ModelFormat detectWriteFormat(const std::filesystem::path& path,
                               std::optional<ModelFormat> input) {
     auto f = format ? parseModelFormat(*format)
              : isNetcdfExtension(lowerExtension(path))
-                 ? (input == ModelFormat::StackNetcdf ? ModelFormat::VoxelNetcdf
-                                                      : ModelFormat::StackNetcdf)
+                 ? (isQuadStackName(path)              ? ModelFormat::QuadStack
+                    : input == ModelFormat::StackNetcdf ? ModelFormat::VoxelNetcdf
+                                                        : ModelFormat::StackNetcdf)
                  : fromExtension(path);
     if (!modelFormatInfo(f).canWrite)
         throw UnsupportedError(path.string() + ": " + modelFormatName(f) +

@@ -5,6 +5,7 @@
 #include "strata/core/VoxelConversion.hpp"
 #include "strata/io/borehole/LayerModel.hpp"
 #include "strata/io/gml/StackGml.hpp"
+#include "strata/io/netcdf/QuadStackNetcdf.hpp"
 #include "strata/io/netcdf/StackNetcdf.hpp"
 #include "strata/io/voxel/RawVoxels.hpp"
 #include "strata/util/Error.hpp"
@@ -19,6 +20,8 @@ StackGrid readModel(const std::filesystem::path& path, const ModelReadOptions& o
     switch (format) {
     case ModelFormat::StackNetcdf:
         return readStackNetcdf(path);
+    case ModelFormat::QuadStack:
+        return readQuadStackNetcdf(path).toStackGrid();
     case ModelFormat::VoxelNetcdf: {
         auto voxel = options.voxel;
         voxel.progress = options.progress;

@@ -4,6 +4,7 @@
 
 #include "strata/core/VoxelConversion.hpp"
 #include "strata/io/gml/StackGml.hpp"
+#include "strata/io/netcdf/QuadStackNetcdf.hpp"
 #include "strata/io/netcdf/StackNetcdf.hpp"
 #include "strata/io/voxel/RawVoxels.hpp"
 #include "strata/io/voxel/VoxelNetcdf.hpp"
@@ -22,6 +23,14 @@ void writeModel(const StackGrid& grid, const std::filesystem::path& path,
     case ModelFormat::Vtu:
         writeVtu(grid, path);
         return;
+    case ModelFormat::QuadStack: {
+        quadstack::BuildOptions build;
+        build.blockSize = options.quadstackBlock;
+        build.quantumM = options.quadstackQuantumM;
+        writeQuadStackNetcdf(quadstack::buildQuadStack(grid, build), path,
+                             {options.deflateLevel, options.progress});
+        return;
+    }
     case ModelFormat::Gml: {
         GmlWriteOptions gml;
         gml.encoding = options.gmlEncoding;

@@ -2,6 +2,9 @@
 
 #include "Command.hpp"
 #include "ModelInput.hpp"
+#include "QuadStackSummary.hpp"
+
+#include "strata/io/netcdf/QuadStackNetcdf.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -52,7 +55,7 @@ nlohmann::ordered_json describe(const StackGrid& g, const std::string& file, Fil
         mats.push_back(e);
     }
     j["materials"] = mats;
-    auto mem = g.memoryUsage();
+    const auto mem = g.memoryUsage();
     j["memory"] = {{"offset_bytes", mem.offsetBytes}, {"material_bytes", mem.materialBytes},
                    {"top_bytes", mem.topBytes}, {"property_bytes", mem.propertyBytes},
                    {"flag_bytes", mem.flagBytes},
@@ -62,7 +65,7 @@ nlohmann::ordered_json describe(const StackGrid& g, const std::string& file, Fil
         std::uint64_t voxels = g.cellCount() * src->nz;
         j["voxels"] = {{"dz", src->dz}, {"nz", src->nz}, {"type", std::string(voxelTypeName(src->type))},
                        {"count", voxels}, {"dense_bytes", voxels * voxelTypeSize(src->type)}};
-        j["bits_per_voxel"] = mem.bitsPerVoxel(voxels);
+        j["bits_per_voxel"] = bitsPerVoxel(mem.totalBytes(), g.cellCount(), src);
     } else {
         j["voxels"] = nullptr;
         j["bits_per_voxel"] = nullptr;
@@ -88,9 +91,14 @@ void printText(const nlohmann::ordered_json& j, std::ostream& out) {
     out << "stacks:      " << j["stacks"] << " (" << j["non_empty_stacks"] << " not empty)\n";
     out << "intervals:   " << j["intervals"] << " (max " << j["max_stack_size"] << ", mean "
         << j["mean_stack_size"].get<double>() << " per stack)\n";
-    out << "memory:      " << j["total_bytes"] << " bytes (offsets " << j["memory"]["offset_bytes"]
-        << " as " << j["memory"]["offset_width"] << "-bit, materials "
-        << j["memory"]["material_bytes"] << ", tops " << j["memory"]["top_bytes"] << ")\n";
+    if (j.contains("quadstack"))
+        out << "memory:      " << j["total_bytes"] << " bytes as a QuadStack, "
+            << j["sbr_total_bytes"] << " as stacks\n";
+    else
+        out << "memory:      " << j["total_bytes"] << " bytes (offsets "
+            << j["memory"]["offset_bytes"] << " as " << j["memory"]["offset_width"]
+            << "-bit, materials " << j["memory"]["material_bytes"] << ", tops "
+            << j["memory"]["top_bytes"] << ")\n";
     if (!j["voxels"].is_null()) {
         const auto& v = j["voxels"];
         out << "voxels:      " << v["count"] << " of " << v["dz"] << " m (" << v["nz"]
@@ -121,6 +129,33 @@ Runner declareInfo(CLI::App& app) {
     app.add_flag("--json", a->json, "machine-readable output (keys stacks, intervals, "
                                     "materials, total_bytes, bits_per_voxel, ...)");
     return [a](const Streams& s) {
+        if (detectInputFormat(a->model.input, a->model.inputFormat) == FileFormat::QuadStack) {
+            // The stack statistics from the stacks it holds, the memory from the QuadStack.
+            std::optional<quadstack::QuadStack> qs;
+            {
+                ReadCrashGuard guard(a->model.input);
+                qs = io::readQuadStackNetcdf(a->model.input);
+            }
+            auto j = describe(qs->toStackGrid(), a->model.input, FileFormat::QuadStack);
+            j["sbr_total_bytes"] = j["total_bytes"];
+            j["sbr_memory"] = j["memory"];
+            j["quadstack"] = quadStackSummary(*qs);
+            j["total_bytes"] = j["quadstack"]["total_bytes"];
+            const auto& q = j["quadstack"];
+            j["memory"] = {{"tree_and_attribute_bytes", q["tree_and_attributes"]["bytes"]},
+                           {"heightfield_bytes", q["heightfields_bytes"]["bytes"]},
+                           {"mipmap_bytes", q["mipmaps"]["bytes"]},
+                           {"flag_bytes", q["flag_bytes"]}};
+            j["bits_per_voxel"] = bitsPerVoxel(j["total_bytes"].get<std::uint64_t>(),
+                                               qs->cellCount(), qs->voxelSource());
+            if (a->json) {
+                s.out << j.dump(2) << "\n";
+            } else {
+                printText(j, s.out);
+                printQuadStackSummary(j["quadstack"], s.out);
+            }
+            return 0;
+        }
         FileFormat format;
         auto grid = loadModelInput(a->model, s, format);
         auto j = describe(grid, a->model.input, format);

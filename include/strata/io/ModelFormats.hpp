@@ -31,6 +31,7 @@ enum class ModelFormat : std::uint8_t {
     Gml,         ///< SBRT-GML, an OGC CIS 1.1 coverage with the Strata ADE ("gml")
     Boreholes,   ///< borehole logs, CSV, AGS 4.0 / 3.1 or BRO XML, input only ("boreholes")
     LayerModel,  ///< per-unit top/bottom grids in NetCDF (REGIS, nlmod), input only ("layers")
+    QuadStack,   ///< QuadStack: quadtree-compressed stacks in NetCDF-4 groups ("quadstack")
 };
 
 /// One row of the format table.
@@ -58,14 +59,15 @@ ModelFormat parseModelFormat(const std::string& name);
 std::string modelFormatsHelp();
 
 /// Format of an existing input file: `format` (a --format name) if given, else the
-/// extension and, for .nc/.nc4, the content (the strata_format = "sbrt-stacks" attribute,
-/// then the layer-model variables, else voxels); a .xml file that is not SBRT-GML is a BRO
+/// extension and, for .nc/.nc4, the content (the strata_format attribute: "sbrt-stacks" or
+/// "quadstack", then the layer-model variables, else voxels); a .xml file that is not SBRT-GML is a BRO
 /// borehole delivery. Throws ValueError (unknown name) or UnsupportedError (unknown
 /// extension, or an output-only format).
 ModelFormat detectReadFormat(const std::filesystem::path& path,
                              const std::optional<std::string>& format = {});
-/// Format of an output file: `format` if given, else the extension; a .nc output is a stack
-/// file unless `input` is a stack file (then voxels: stacks to stacks would be a copy).
+/// Format of an output file: `format` if given, else the extension; a name ending in .qs.nc is
+/// a QuadStack, another .nc output a stack file unless `input` is a stack file (then voxels:
+/// stacks to stacks would be a copy).
 /// Throws ValueError (unknown name) or UnsupportedError (unknown extension, input-only format).
 ModelFormat detectWriteFormat(const std::filesystem::path& path,
                               const std::optional<std::string>& format = {},
@@ -95,10 +97,12 @@ struct ModelWriteOptions {
     GmlEncoding gmlEncoding = GmlEncoding::Compact; ///< GML: standard or compact
     std::uint32_t gmlTileSize = 64;                 ///< compact GML: cells per tile side, 1-4096
     bool gmlKeepAllMaterials = false;               ///< GML: every material, not only those used
+    std::uint32_t quadstackBlock = 8;               ///< QuadStack: heightfield block side, values
+    double quadstackQuantumM = 0.0;                 ///< QuadStack: height quantum, metres (0: lossless)
     ProgressFn progress;                            ///< progress callback
 };
 
-/// Write a grid as stack NetCDF, voxel NetCDF, raw voxels, SBRT-GML or VTU, atomically (a
+/// Write a grid as stack NetCDF, voxel NetCDF, raw voxels, SBRT-GML, VTU or QuadStack, atomically (a
 /// failure leaves any existing file untouched). Throws UnsupportedError for input-only
 /// formats, ValueError (voxels without a known height, bad options) or IoError.
 void writeModel(const StackGrid& grid, const std::filesystem::path& path,
