@@ -1,0 +1,354 @@
+#include "strata/quadstack/GstackMatching.hpp"
+
+#include "quadstack/GstackMatchingDetail.hpp"
+
+#include "strata/util/Error.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <optional>
+#include <string>
+#include <unordered_map>
+
+namespace strata::quadstack {
+namespace {
+
+using Position = std::uint32_t;
+using Tuple = std::array<Position, kMaxSiblings>;
+
+std::uint64_t mulSat(std::uint64_t a, std::uint64_t b) {
+    if (a != 0 && b > std::numeric_limits<std::uint64_t>::max() / a)
+        return std::numeric_limits<std::uint64_t>::max();
+    return a * b;
+}
+
+std::uint64_t addSat(std::uint64_t a, std::uint64_t b) {
+    return b > std::numeric_limits<std::uint64_t>::max() - a
+               ? std::numeric_limits<std::uint64_t>::max()
+               : a + b;
+}
+
+/// The sequences restricted to the symbols that occur in all of them (the only ones that can
+/// match), renumbered densely, with the original position of every kept entry.
+struct Reduced {
+    std::size_t k = 0;
+    std::uint32_t symbolCount = 0;
+    std::array<std::vector<std::uint32_t>, kMaxSiblings> seq;  ///< dense symbol ids
+    std::array<std::vector<Position>, kMaxSiblings> origin;    ///< original index of each entry
+    std::array<std::vector<std::uint32_t>, kMaxSiblings> count; ///< count[c][id]: occurrences
+
+    bool anyEmpty() const {
+        for (std::size_t c = 0; c < k; ++c)
+            if (seq[c].empty()) return true;
+        return false;
+    }
+    /// Number of tuples of positions with one equal symbol in every sequence.
+    std::uint64_t tupleCount() const {
+        std::uint64_t total = 0;
+        for (std::uint32_t s = 0; s < symbolCount; ++s) {
+            std::uint64_t p = 1;
+            for (std::size_t c = 0; c < k; ++c) p = mulSat(p, count[c][s]);
+            total = addSat(total, p);
+        }
+        return total;
+    }
+    /// Cells of the full dynamic-programming table.
+    std::uint64_t tableCells() const {
+        std::uint64_t p = 1;
+        for (std::size_t c = 0; c < k; ++c) p = mulSat(p, seq[c].size() + 1);
+        return p;
+    }
+    /// A match at reduced positions `p`, in original positions.
+    std::array<std::uint32_t, kMaxSiblings> original(const Tuple& p) const {
+        std::array<std::uint32_t, kMaxSiblings> out{};
+        for (std::size_t c = 0; c < k; ++c) out[c] = origin[c][p[c]];
+        return out;
+    }
+};
+
+Reduced reduce(std::span<const std::span<const Symbol>> sequences) {
+    Reduced r;
+    r.k = sequences.size();
+    // Candidates are the symbols of the first sequence; a bit per sequence that has them.
+    std::unordered_map<Symbol, std::uint32_t> candidate;
+    std::vector<std::uint8_t> seen;
+    for (Symbol s : sequences[0])
+        if (s != kWildcard && candidate.emplace(s, std::uint32_t(seen.size())).second)
+            seen.push_back(1);
+    for (std::size_t c = 1; c < r.k; ++c)
+        for (Symbol s : sequences[c])
+            if (auto it = candidate.find(s); it != candidate.end())
+                seen[it->second] |= std::uint8_t(1u << c);
+    const std::uint8_t all = std::uint8_t((1u << r.k) - 1);
+    std::vector<std::uint32_t> dense(seen.size(), UINT32_MAX);
+    for (std::size_t i = 0; i < seen.size(); ++i)
+        if (seen[i] == all) dense[i] = r.symbolCount++;
+    for (std::size_t c = 0; c < r.k; ++c) {
+        r.count[c].assign(r.symbolCount, 0);
+        for (std::size_t i = 0; i < sequences[c].size(); ++i) {
+            auto it = candidate.find(sequences[c][i]);
+            if (it == candidate.end() || dense[it->second] == UINT32_MAX) continue;
+            const std::uint32_t id = dense[it->second];
+            r.seq[c].push_back(id);
+            r.origin[c].push_back(Position(i));
+            ++r.count[c][id];
+        }
+    }
+    return r;
+}
+
+/// Longest chain of match tuples in the strict dominance order. Tuples are visited by their
+/// first position; each goes one above the highest layer (chains of equal length) that holds
+/// a tuple it dominates, found scanning the layers from the top: usually a short scan, T per
+/// tuple at worst.
+CommonMapping sparse(const Reduced& r) {
+    const std::size_t k = r.k;
+    std::array<std::vector<std::vector<Position>>, kMaxSiblings> occurrences;
+    for (std::size_t c = 1; c < k; ++c) {
+        occurrences[c].resize(r.symbolCount);
+        for (std::size_t i = 0; i < r.seq[c].size(); ++i)
+            occurrences[c][r.seq[c][i]].push_back(Position(i));
+    }
+    std::vector<Tuple> tuples;
+    std::vector<std::uint32_t> groupEnd; // tuples sharing a first position: one group each
+    for (std::size_t i0 = 0; i0 < r.seq[0].size(); ++i0) {
+        const std::uint32_t s = r.seq[0][i0];
+        std::array<std::size_t, kMaxSiblings> at{};
+        for (;;) {
+            Tuple t{};
+            t[0] = Position(i0);
+            for (std::size_t c = 1; c < k; ++c) t[c] = occurrences[c][s][at[c]];
+            tuples.push_back(t);
+            std::size_t c = k - 1;
+            while (c >= 1 && ++at[c] == occurrences[c][s].size()) at[c--] = 0;
+            if (c == 0) break;
+        }
+        groupEnd.push_back(std::uint32_t(tuples.size()));
+    }
+    constexpr std::uint32_t kNone = UINT32_MAX;
+    std::vector<std::uint32_t> layerOf(tuples.size(), 0), pred(tuples.size(), kNone);
+    std::vector<std::vector<std::uint32_t>> layers;
+    std::uint32_t begin = 0;
+    for (std::uint32_t end : groupEnd) {
+        // A group shares its first position, so no member dominates another: all are placed
+        // before any joins a layer.
+        for (std::uint32_t t = begin; t < end; ++t) {
+            const Tuple& pt = tuples[t];
+            for (std::size_t l = layers.size(); l-- > 0 && pred[t] == kNone;) {
+                for (std::uint32_t u : layers[l]) {
+                    const Tuple& pu = tuples[u];
+                    bool below = true;
+                    for (std::size_t c = 1; c < k && below; ++c) below = pu[c] < pt[c];
+                    if (below) {
+                        pred[t] = u;
+                        layerOf[t] = std::uint32_t(l + 1);
+                        break;
+                    }
+                }
+            }
+        }
+        for (std::uint32_t t = begin; t < end; ++t) {
+            if (layerOf[t] == layers.size()) layers.emplace_back();
+            layers[layerOf[t]].push_back(t);
+        }
+        begin = end;
+    }
+    CommonMapping out;
+    out.method = MatchMethod::Sparse;
+    if (layers.empty()) return out;
+    for (std::uint32_t t = layers.back().front(); t != kNone; t = pred[t])
+        out.positions.push_back(r.original(tuples[t]));
+    std::reverse(out.positions.begin(), out.positions.end());
+    return out;
+}
+
+/// The k-dimensional LCS table, last dimension contiguous; Cell holds the shortest length.
+template <typename Cell> CommonMapping denseTable(const Reduced& r) {
+    const std::size_t k = r.k;
+    std::array<std::size_t, kMaxSiblings> len{}, stride{};
+    std::size_t cells = 1;
+    for (std::size_t c = k; c-- > 0;) {
+        len[c] = r.seq[c].size();
+        stride[c] = cells;
+        cells *= len[c] + 1;
+    }
+    std::vector<Cell> table(cells, 0); // the zero faces are the empty prefixes
+    const auto& last = r.seq[k - 1];
+    std::size_t diagonal = 0;
+    for (std::size_t c = 0; c < k; ++c) diagonal += stride[c];
+    // Odometer over the outer indices (each from 1), the last dimension in the inner loop.
+    std::array<std::size_t, kMaxSiblings> i{};
+    for (std::size_t c = 0; c + 1 < k; ++c) i[c] = 1;
+    for (;;) {
+        std::size_t base = 0;
+        for (std::size_t c = 0; c + 1 < k; ++c) base += i[c] * stride[c];
+        // The symbol the outer sequences agree on at this cell, if any.
+        std::optional<std::uint32_t> common = r.seq[0][i[0] - 1];
+        for (std::size_t c = 1; c + 1 < k && common; ++c)
+            if (r.seq[c][i[c] - 1] != *common) common.reset();
+        const std::uint32_t want = common ? *common : UINT32_MAX; // never a dense id
+        for (std::size_t j = 1; j <= len[k - 1]; ++j) {
+            const std::size_t at = base + j;
+            Cell v;
+            if (last[j - 1] == want) {
+                v = Cell(table[at - diagonal] + 1);
+            } else {
+                v = table[at - 1];
+                for (std::size_t c = 0; c + 1 < k; ++c) v = std::max(v, table[at - stride[c]]);
+            }
+            table[at] = v;
+        }
+        std::size_t c = k - 1;
+        while (c-- > 0) {
+            if (++i[c] <= len[c]) break;
+            i[c] = 1;
+        }
+        if (c == std::size_t(-1)) break;
+    }
+    CommonMapping out;
+    out.method = MatchMethod::Dense;
+    Tuple p{};
+    for (std::size_t c = 0; c < k; ++c) p[c] = Position(len[c]);
+    auto index = [&] {
+        std::size_t at = 0;
+        for (std::size_t c = 0; c < k; ++c) at += p[c] * stride[c];
+        return at;
+    };
+    for (;;) {
+        bool atFace = false;
+        for (std::size_t c = 0; c < k; ++c) atFace = atFace || p[c] == 0;
+        if (atFace) break;
+        bool equal = true;
+        for (std::size_t c = 1; c < k && equal; ++c)
+            equal = r.seq[c][p[c] - 1] == r.seq[0][p[0] - 1];
+        if (equal) {
+            // Taking a common last symbol is always optimal, as in the two-sequence LCS.
+            for (std::size_t c = 0; c < k; ++c) --p[c];
+            out.positions.push_back(r.original(p));
+            continue;
+        }
+        const std::size_t at = index();
+        std::size_t c = 0;
+        while (table[at - stride[c]] != table[at]) ++c; // some neighbour carries the value
+        --p[c];
+    }
+    std::reverse(out.positions.begin(), out.positions.end());
+    return out;
+}
+
+CommonMapping dense(const Reduced& r) {
+    std::size_t shortest = r.seq[0].size();
+    for (std::size_t c = 1; c < r.k; ++c) shortest = std::min(shortest, r.seq[c].size());
+    if (shortest <= std::numeric_limits<std::uint8_t>::max()) return denseTable<std::uint8_t>(r);
+    if (shortest <= std::numeric_limits<std::uint16_t>::max())
+        return denseTable<std::uint16_t>(r);
+    return denseTable<std::uint32_t>(r);
+}
+
+/// One matched entry of the progressive fold: its symbol and its positions so far.
+struct Entry {
+    std::uint32_t symbol;
+    Tuple p;
+};
+
+/// Two-sequence LCS of the entries so far with sequence c; the kept entries gain position c.
+template <typename Cell>
+std::vector<Entry> foldPair(const std::vector<Entry>& a, const std::vector<std::uint32_t>& b,
+                            std::size_t c) {
+    const std::size_t n = a.size(), m = b.size(), w = m + 1;
+    std::vector<Cell> table((n + 1) * w, 0);
+    for (std::size_t i = 1; i <= n; ++i)
+        for (std::size_t j = 1; j <= m; ++j)
+            table[i * w + j] = a[i - 1].symbol == b[j - 1]
+                                   ? Cell(table[(i - 1) * w + j - 1] + 1)
+                                   : std::max(table[(i - 1) * w + j], table[i * w + j - 1]);
+    std::vector<Entry> out;
+    for (std::size_t i = n, j = m; i > 0 && j > 0;) {
+        if (a[i - 1].symbol == b[j - 1]) {
+            Entry e = a[--i];
+            e.p[c] = Position(--j);
+            out.push_back(e);
+        } else if (table[(i - 1) * w + j] >= table[i * w + j - 1]) {
+            --i;
+        } else {
+            --j;
+        }
+    }
+    std::reverse(out.begin(), out.end());
+    return out;
+}
+
+CommonMapping progressive(const Reduced& r) {
+    std::vector<Entry> chain;
+    chain.reserve(r.seq[0].size());
+    for (std::size_t i = 0; i < r.seq[0].size(); ++i) chain.push_back({r.seq[0][i], {Position(i)}});
+    for (std::size_t c = 1; c < r.k && !chain.empty(); ++c)
+        chain = std::min(chain.size(), r.seq[c].size()) <= std::numeric_limits<std::uint16_t>::max()
+                    ? foldPair<std::uint16_t>(chain, r.seq[c], c)
+                    : foldPair<std::uint32_t>(chain, r.seq[c], c);
+    CommonMapping out;
+    out.method = MatchMethod::Progressive;
+    for (const Entry& e : chain) out.positions.push_back(r.original(e.p));
+    return out;
+}
+
+void checkCount(std::span<const std::span<const Symbol>> sequences) {
+    if (sequences.empty() || sequences.size() > kMaxSiblings)
+        throw ValueError("gstack matching takes 1 to " + std::to_string(kMaxSiblings) +
+                         " sequences, not " + std::to_string(sequences.size()));
+    for (const auto& s : sequences)
+        if (s.size() > std::numeric_limits<Position>::max())
+            throw ValueError("a gstack attribute sequence of " + std::to_string(s.size()) +
+                             " intervals is longer than the 2^32 - 1 a match position holds");
+}
+
+/// The answer when there is nothing to search (one sequence, or a sequence without a symbol
+/// shared by all), or nothing if there is a search to do.
+std::optional<CommonMapping> trivial(std::span<const std::span<const Symbol>> sequences,
+                                     const Reduced& r) {
+    CommonMapping out;
+    out.method = MatchMethod::Trivial;
+    if (sequences.size() == 1) {
+        for (std::size_t i = 0; i < sequences[0].size(); ++i)
+            if (sequences[0][i] != kWildcard) out.positions.push_back({std::uint32_t(i)});
+        return out;
+    }
+    if (r.anyEmpty()) return out;
+    return std::nullopt;
+}
+
+} // namespace
+
+CommonMapping matchGstacks(std::span<const std::span<const Symbol>> sequences,
+                           std::uint64_t cellBudget) {
+    checkCount(sequences);
+    const Reduced r = reduce(sequences);
+    if (auto t = trivial(sequences, r)) return *t;
+    // Sparse compares up to T^2 / 2 pairs, dense visits every cell once: the cheaper of the
+    // two that fits the budget (for distinct materials T is about the stack length).
+    const std::uint64_t pairs = mulSat(r.tupleCount(), r.tupleCount());
+    const std::uint64_t cells = r.tableCells();
+    const bool sparseFits = pairs <= cellBudget, denseFits = cells <= cellBudget;
+    if (sparseFits && (!denseFits || pairs / 2 <= cells)) return sparse(r);
+    if (denseFits) return dense(r);
+    return progressive(r);
+}
+
+namespace detail {
+
+CommonMapping matchGstacksWith(std::span<const std::span<const Symbol>> sequences,
+                               MatchMethod method) {
+    checkCount(sequences);
+    const Reduced r = reduce(sequences);
+    if (auto t = trivial(sequences, r)) return *t;
+    switch (method) {
+    case MatchMethod::Sparse: return sparse(r);
+    case MatchMethod::Dense: return dense(r);
+    case MatchMethod::Progressive: return progressive(r);
+    case MatchMethod::Trivial: break;
+    }
+    throw ValueError("a gstack matching method to force must be Sparse, Dense or Progressive");
+}
+
+} // namespace detail
+} // namespace strata::quadstack
