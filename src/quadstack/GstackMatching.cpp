@@ -236,6 +236,7 @@ template <typename Cell> CommonMapping denseTable(const Reduced& r) {
     return out;
 }
 
+/// The table with the narrowest cell that holds the longest possible match.
 CommonMapping dense(const Reduced& r) {
     std::size_t shortest = r.seq[0].size();
     for (std::size_t c = 1; c < r.k; ++c) shortest = std::min(shortest, r.seq[c].size());
@@ -278,6 +279,8 @@ std::vector<Entry> foldPair(const std::vector<Entry>& a, const std::vector<std::
     return out;
 }
 
+/// Sequence 0 folded with 1, the result with 2, and so on: each step exact, the whole only a
+/// lower bound, since an optimal pair may keep the wrong symbols for the next sequence.
 CommonMapping progressive(const Reduced& r) {
     std::vector<Entry> chain;
     chain.reserve(r.seq[0].size());
@@ -292,6 +295,7 @@ CommonMapping progressive(const Reduced& r) {
     return out;
 }
 
+/// Refuses what no mapping can be computed for, in the words of matchGstacks's contract.
 void checkCount(std::span<const std::span<const Symbol>> sequences) {
     if (sequences.empty() || sequences.size() > kMaxSiblings)
         throw ValueError("gstack matching takes 1 to " + std::to_string(kMaxSiblings) +
@@ -325,11 +329,13 @@ CommonMapping matchGstacks(std::span<const std::span<const Symbol>> sequences,
     const Reduced r = reduce(sequences);
     if (auto t = trivial(sequences, r)) return *t;
     // Sparse compares up to T^2 / 2 pairs, dense visits every cell once: the cheaper of the
-    // two that fits the budget (for distinct materials T is about the stack length).
+    // two that fits the budget (for distinct materials T is about the stack length). The
+    // layer scan mostly stops early (4 random sequences of 40 and 50 over 10 symbols: 3 and
+    // 11 ms, the table 10 and 30 ms), so sparse is taken up to T^2 / 8 = cells.
     const std::uint64_t pairs = mulSat(r.tupleCount(), r.tupleCount());
     const std::uint64_t cells = r.tableCells();
     const bool sparseFits = pairs <= cellBudget, denseFits = cells <= cellBudget;
-    if (sparseFits && (!denseFits || pairs / 2 <= cells)) return sparse(r);
+    if (sparseFits && (!denseFits || pairs / 8 <= cells)) return sparse(r);
     if (denseFits) return dense(r);
     return progressive(r);
 }

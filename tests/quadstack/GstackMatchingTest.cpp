@@ -65,9 +65,9 @@ std::size_t terminals(const std::vector<Symbol>& s) {
     return std::size_t(std::count_if(s.begin(), s.end(), [](Symbol x) { return x != kWildcard; }));
 }
 
-Sequences randomSequences(std::mt19937& rng, std::size_t k, std::size_t maxLength,
-                          Symbol alphabet, double wildcardShare) {
-    std::uniform_int_distribution<std::size_t> length(0, maxLength);
+Sequences randomSequences(std::mt19937& rng, std::size_t k, std::size_t minLength,
+                          std::size_t maxLength, Symbol alphabet, double wildcardShare) {
+    std::uniform_int_distribution<std::size_t> length(minLength, maxLength);
     std::uniform_int_distribution<Symbol> symbol(1, alphabet);
     std::bernoulli_distribution wildcard(wildcardShare);
     Sequences s(k);
@@ -110,8 +110,12 @@ TEST(GstackMatchTest, randomSmallCasesMatchTheBruteForce) {
     std::mt19937 rng(20261217);
     std::uniform_int_distribution<std::size_t> count(1, 4);
     std::uniform_int_distribution<Symbol> alphabet(2, 5);
-    for (int trial = 0; trial < 3000; ++trial) {
-        const Sequences s = randomSequences(rng, count(rng), 7, alphabet(rng), 0.15);
+    for (int trial = 0; trial < 4000; ++trial) {
+        // Every other case long over few symbols, so that four sequences share a few matches.
+        const bool rich = trial % 2 == 1;
+        const Sequences s = randomSequences(rng, count(rng), rich ? 4 : 0, 7,
+                                            rich ? 2 + Symbol(trial % 4 == 1) : alphabet(rng),
+                                            rich ? 0.05 : 0.15);
         const auto v = spans(s);
         const std::size_t exact = test::bruteForceMatchCount(v);
         SCOPED_TRACE("trial " + std::to_string(trial) + ", k " + std::to_string(s.size()));
@@ -163,7 +167,7 @@ TEST(GstackMatchTest, forcedMethodsAgreeOnMediumInputs) {
     std::mt19937 rng(99);
     for (int trial = 0; trial < 40; ++trial) {
         const std::size_t k = 2 + std::size_t(trial % 3);
-        const Sequences s = randomSequences(rng, k, 14, 3 + Symbol(trial % 4), 0.1);
+        const Sequences s = randomSequences(rng, k, 0, 14, 3 + Symbol(trial % 4), 0.1);
         SCOPED_TRACE("trial " + std::to_string(trial));
         const CommonMapping sp = forced(s, MatchMethod::Sparse);
         const CommonMapping de = forced(s, MatchMethod::Dense);
