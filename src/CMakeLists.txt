@@ -1,5 +1,6 @@
 add_subdirectory(util)
 add_subdirectory(core)
+add_subdirectory(quadstack)
 add_subdirectory(field)
 add_subdirectory(srs)
 add_subdirectory(model)

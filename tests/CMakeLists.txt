@@ -20,6 +20,7 @@ endfunction()
 
 add_subdirectory(util)
 add_subdirectory(core)
+add_subdirectory(quadstack)
 add_subdirectory(field)
 add_subdirectory(io/netcdf)
 add_subdirectory(io/voxel)
