@@ -19,6 +19,15 @@ constexpr std::uint32_t kOffsetBits = 26;
 constexpr std::uint32_t kOffsetMask = (1u << kOffsetBits) - 1u;
 constexpr std::uint64_t kMaxDataWords = std::uint64_t(1) << kOffsetBits;
 
+/// The bits of v (< 2^32) moved to the even bit positions.
+inline std::uint64_t spreadBits(std::uint64_t v) {
+    v = (v | v << 16) & 0x0000FFFF0000FFFFull;
+    v = (v | v << 8) & 0x00FF00FF00FF00FFull;
+    v = (v | v << 4) & 0x0F0F0F0F0F0F0F0Full;
+    v = (v | v << 2) & 0x3333333333333333ull;
+    return (v | v << 1) & 0x5555555555555555ull;
+}
+
 /// Rank of (x, y) in the Morton (Z) order of the valid cells of an nx x ny grid (x, y inside
 /// it): from the top level down, add the cells of the quadrants that precede (x, y)'s. The
 /// quadrants are clipped to the grid, so the ranks are 0 .. nx * ny - 1 with no gaps.
@@ -29,6 +38,10 @@ inline std::uint64_t mortonRank(std::uint64_t nx, std::uint64_t ny, std::uint64_
     std::uint64_t rank = 0, ox = 0, oy = 0;
     while (level-- > 0) {
         const std::uint64_t s = std::uint64_t(1) << level;
+        // A square wholly inside the grid has no clipped quadrants below it: the plain
+        // interleave of the remaining bits is the rank inside it (most queries stop here).
+        if (nx - ox >= 2 * s && ny - oy >= 2 * s)
+            return rank + (spreadBits(x & (2 * s - 1)) | spreadBits(y & (2 * s - 1)) << 1);
         // (ox, oy) is inside the grid (it is the corner of a quadrant holding (x, y)), so the
         // left column and the bottom row are never empty; the others may be.
         const std::uint64_t wl = std::min(s, nx - ox), hb = std::min(s, ny - oy);
@@ -71,7 +84,8 @@ inline std::uint32_t readDelta(const std::uint32_t* data, std::uint64_t rank, st
     const std::uint64_t word = bit >> 5;
     const std::uint32_t shift = std::uint32_t(bit & 31u);
     std::uint64_t v = data[word];
-    if (shift + width > 32) v |= std::uint64_t(data[word + 1]) << 32;
+    if (shift + width > 32)
+        v |= std::uint64_t(data[word + 1]) << 32;
     return std::uint32_t((v >> shift) & ((std::uint64_t(1) << width) - 1u));
 }
 
@@ -115,11 +129,13 @@ struct Layout {
 /// and heights whose nearest multiple rounds to another float are off it) or the range
 /// exceeds 32 bits.
 bool gridIntegers(std::span<const float> heights, double step, std::vector<std::int64_t>& n) {
-    if (!(step > 0.0)) return false;
+    if (!(step > 0.0))
+        return false;
     std::int64_t lo = INT64_MAX, hi = INT64_MIN;
     for (std::size_t i = 0; i < heights.size(); ++i) {
         const double q = double(heights[i]) / step;
-        if (!(std::fabs(q) < 0x1p62)) return false; // llround would overflow
+        if (!(std::fabs(q) < 0x1p62))
+            return false; // llround would overflow
         const std::int64_t k = std::llround(q);
         if (std::bit_cast<std::uint32_t>(float(double(k) * step)) !=
             std::bit_cast<std::uint32_t>(heights[i]))
@@ -156,18 +172,20 @@ std::uint32_t HeightfieldPool::add(std::uint32_t width, std::uint32_t height,
         if (!std::isfinite(heights[i]))
             throw ValueError(hfName(id) + "height at (" + std::to_string(i % width) + ", " +
                              std::to_string(i / width) + ") is not finite");
-    if (id >= UINT32_MAX) throw ValueError("heightfield pool: too many heightfields");
+    if (id >= UINT32_MAX)
+        throw ValueError("heightfield pool: too many heightfields");
 
     std::vector<std::int64_t> n(heights.size());
     HeightMode mode = HeightMode::Grid;
     if (!gridIntegers(heights, m_step, n)) {
         mode = HeightMode::FloatBits;
-        for (std::size_t i = 0; i < heights.size(); ++i) n[i] = floatToOrdered(heights[i]);
+        for (std::size_t i = 0; i < heights.size(); ++i)
+            n[i] = floatToOrdered(heights[i]);
     }
     const std::int64_t hfMin = *std::min_element(n.begin(), n.end());
 
     const Layout lay(width, height, m_block);
-    std::vector<std::uint64_t> blockAt(lay.blocks()); // block by/nbx, bx in Morton order
+    std::vector<std::uint64_t> blockAt(lay.blocks()); // row-major block numbers by rank
     for (std::uint32_t by = 0; by < lay.nby; ++by)
         for (std::uint32_t bx = 0; bx < lay.nbx; ++bx)
             blockAt[mortonRank(lay.nbx, lay.nby, bx, by)] = std::uint64_t(by) * lay.nbx + bx;
@@ -179,10 +197,10 @@ std::uint32_t HeightfieldPool::add(std::uint32_t width, std::uint32_t height,
     out[2] = static_cast<std::uint32_t>(mode);
     out[3] = std::uint32_t(std::uint64_t(hfMin));
     out[4] = std::uint32_t(std::uint64_t(hfMin) >> 32);
-    std::vector<std::uint32_t> deltas;
     std::uint64_t dataWords = 0;
     for (std::uint64_t r = 0; r < blockAt.size(); ++r) {
-        const auto bx = std::uint32_t(blockAt[r] % lay.nbx), by = std::uint32_t(blockAt[r] / lay.nbx);
+        const auto bx = std::uint32_t(blockAt[r] % lay.nbx),
+                   by = std::uint32_t(blockAt[r] / lay.nbx);
         const auto& order = lay.orderOf(bx, by);
         const std::uint64_t x0 = std::uint64_t(bx) * m_block, y0 = std::uint64_t(by) * m_block;
         const auto valueAt = [&](std::uint16_t local) {
@@ -198,7 +216,8 @@ std::uint32_t HeightfieldPool::add(std::uint32_t width, std::uint32_t height,
         desc[0] = std::uint32_t(lo - hfMin);
         // A block without data words points at 0: only blocks with data need the 26 bits.
         desc[1] = (bits << kOffsetBits) | (bits ? std::uint32_t(dataWords) : 0u);
-        if (bits == 0) continue;
+        if (bits == 0)
+            continue;
         std::uint64_t acc = 0;
         std::uint32_t have = 0;
         for (auto local : order) {
@@ -210,10 +229,12 @@ std::uint32_t HeightfieldPool::add(std::uint32_t width, std::uint32_t height,
                 have -= 32;
             }
         }
-        if (have > 0) out.push_back(std::uint32_t(acc));
+        if (have > 0)
+            out.push_back(std::uint32_t(acc));
         dataWords += dataWordsOf(order.size(), bits);
         if (dataWords > kMaxDataWords)
-            throw ValueError(hfName(id) + "packed data exceed 2^26 words; use smaller heightfields");
+            throw ValueError(hfName(id) +
+                             "packed data exceed 2^26 words; use smaller heightfields");
     }
     m_index.push_back(m_words.size());
     m_words.insert(m_words.end(), out.begin(), out.end());
@@ -225,12 +246,12 @@ float HeightfieldPool::at(std::uint32_t id, std::uint32_t x, std::uint32_t y) co
     const std::uint32_t w = hf[0], h = hf[1], b = m_block;
     const std::uint32_t bx = x / b, by = y / b, lx = x - bx * b, ly = y - by * b;
     const std::uint32_t nbx = ceilDiv(w, b), nby = ceilDiv(h, b);
-    const std::uint32_t* desc =
-        hf + kHeaderWords + kDescriptorWords * mortonRank(nbx, nby, bx, by);
+    const std::uint32_t* desc = hf + kHeaderWords + kDescriptorWords * mortonRank(nbx, nby, bx, by);
     const std::uint32_t bits = desc[1] >> kOffsetBits;
     std::uint64_t n = (std::uint64_t(hf[4]) << 32 | hf[3]) + desc[0];
     if (bits) {
-        const std::uint32_t* data = hf + kHeaderWords + kDescriptorWords * std::uint64_t(nbx) * nby +
+        const std::uint32_t* data = hf + kHeaderWords +
+                                    kDescriptorWords * std::uint64_t(nbx) * nby +
                                     (desc[1] & kOffsetMask);
         const std::uint32_t bw = std::min(b, w - bx * b), bh = std::min(b, h - by * b);
         n += readDelta(data, mortonRank(bw, bh, lx, ly), bits);
@@ -254,11 +275,13 @@ void HeightfieldPool::decode(std::uint32_t id, std::span<float> out) const {
                 hf + kHeaderWords + kDescriptorWords * mortonRank(lay.nbx, lay.nby, bx, by);
             const std::uint32_t bits = desc[1] >> kOffsetBits;
             const std::uint64_t base = hfMin + desc[0];
-            float* dst = out.data() + (std::uint64_t(by) * m_block) * w + std::uint64_t(bx) * m_block;
+            float* dst =
+                out.data() + (std::uint64_t(by) * m_block) * w + std::uint64_t(bx) * m_block;
             const auto& order = lay.orderOf(bx, by);
             if (bits == 0) {
                 const float v = heightOf(base, mode, m_step);
-                for (auto local : order) dst[(local / kMaxBlock) * std::uint64_t(w) + local % kMaxBlock] = v;
+                for (auto local : order)
+                    dst[(local / kMaxBlock) * std::uint64_t(w) + local % kMaxBlock] = v;
                 continue;
             }
             // Sequential unpacking: each data word is read once.
@@ -306,7 +329,8 @@ HeightfieldPool HeightfieldPool::fromStorage(double stepM, std::uint32_t blockSi
                                              std::vector<std::uint64_t> index,
                                              std::vector<std::uint32_t> words) {
     HeightfieldPool pool(stepM, blockSize);
-    if (index.size() > UINT32_MAX) throw ValueError("heightfield pool: too many heightfields");
+    if (index.size() > UINT32_MAX)
+        throw ValueError("heightfield pool: too many heightfields");
     const std::uint64_t b = blockSize;
     for (std::size_t i = 0; i < index.size(); ++i) {
         const std::uint64_t start = index[i];
@@ -330,8 +354,8 @@ HeightfieldPool HeightfieldPool::fromStorage(double stepM, std::uint32_t blockSi
         const std::uint64_t nbx = ceilDiv(w, blockSize), nby = ceilDiv(h, blockSize);
         const std::uint64_t blocks = nbx * nby; // <= 2^64 / 4: w, h < 2^32
         if (blocks > (span - kHeaderWords) / kDescriptorWords)
-            throw ValueError(hfName(i) + std::to_string(blocks) + " block descriptors do not fit in " +
-                             std::to_string(span) + " words");
+            throw ValueError(hfName(i) + std::to_string(blocks) +
+                             " block descriptors do not fit in " + std::to_string(span) + " words");
         const std::uint64_t dataSpan = span - kHeaderWords - kDescriptorWords * blocks;
         for (std::uint64_t by = 0; by < nby; ++by)
             for (std::uint64_t bx = 0; bx < nbx; ++bx) {
@@ -344,9 +368,9 @@ HeightfieldPool HeightfieldPool::fromStorage(double stepM, std::uint32_t blockSi
                 const std::uint64_t count = std::min(b, w - bx * b) * std::min(b, h - by * b);
                 const std::uint64_t need = bits ? (d & kOffsetMask) + dataWordsOf(count, bits) : 0;
                 if (need > dataSpan)
-                    throw ValueError(hfName(i) + "block " + std::to_string(r) + " data end at word " +
-                                     std::to_string(need) + ", past its " + std::to_string(dataSpan) +
-                                     " data words");
+                    throw ValueError(hfName(i) + "block " + std::to_string(r) +
+                                     " data end at word " + std::to_string(need) + ", past its " +
+                                     std::to_string(dataSpan) + " data words");
             }
     }
     pool.m_index = std::move(index);

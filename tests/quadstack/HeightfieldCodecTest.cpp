@@ -27,9 +27,10 @@ std::vector<float> smooth(std::uint32_t w, std::uint32_t h, std::uint64_t seed, 
     std::vector<float> v(std::size_t(w) * h);
     for (std::uint32_t y = 0; y < h; ++y)
         for (std::uint32_t x = 0; x < w; ++x) {
-            double z = mean + amp * std::sin(a * x / 37.0 + 0.3) * std::cos(b * y / 29.0) +
-                       0.01 * u(rng);
-            if (snap > 0.0) z = std::round(z / snap) * snap;
+            double z =
+                mean + amp * std::sin(a * x / 37.0 + 0.3) * std::cos(b * y / 29.0) + 0.01 * u(rng);
+            if (snap > 0.0)
+                z = std::round(z / snap) * snap;
             v[std::size_t(y) * w + x] = float(z);
         }
     return v;
@@ -56,7 +57,8 @@ void expectExact(const HeightfieldPool& pool, std::uint32_t id, const std::vecto
 /// The descriptor words of heightfield `id` (2 per block, in stored order).
 std::span<const std::uint32_t> descriptors(const HeightfieldPool& pool, std::uint32_t id) {
     const std::uint32_t b = pool.blockSize();
-    const std::uint64_t n = std::uint64_t((pool.width(id) + b - 1) / b) * ((pool.height(id) + b - 1) / b);
+    const std::uint64_t n =
+        std::uint64_t((pool.width(id) + b - 1) / b) * ((pool.height(id) + b - 1) / b);
     return pool.words().subspan(pool.index()[id] + 5, 2 * n);
 }
 
@@ -65,11 +67,13 @@ std::vector<std::uint32_t> referenceOrder(std::uint32_t nx, std::uint32_t ny) {
     const auto code = [](std::uint32_t x, std::uint32_t y) {
         std::uint64_t c = 0;
         for (int k = 0; k < 16; ++k)
-            c |= std::uint64_t((x >> k) & 1u) << (2 * k) | std::uint64_t((y >> k) & 1u) << (2 * k + 1);
+            c |= std::uint64_t((x >> k) & 1u) << (2 * k) | std::uint64_t((y >> k) & 1u)
+                                                               << (2 * k + 1);
         return c;
     };
     std::vector<std::uint32_t> cells(std::size_t(nx) * ny);
-    for (std::uint32_t i = 0; i < cells.size(); ++i) cells[i] = i;
+    for (std::uint32_t i = 0; i < cells.size(); ++i)
+        cells[i] = i;
     std::sort(cells.begin(), cells.end(), [&](std::uint32_t p, std::uint32_t q) {
         return code(p % nx, p / nx) < code(q % nx, q / nx);
     });
@@ -82,7 +86,8 @@ TEST(HeightfieldCodec, BlockEdgesRoundTrip) {
     for (std::uint32_t b : {1u, 2u, 5u, 8u, 13u, 64u}) {
         HeightfieldPool grid(0.25, b), bits(0.0, b);
         std::vector<std::uint32_t> sides{1, b + 1, b, 2 * b + 3};
-        if (b > 1) sides.push_back(b - 1);
+        if (b > 1)
+            sides.push_back(b - 1);
         for (auto w : sides)
             for (auto h : sides) {
                 const auto seed = std::uint64_t(w) * 1000 + h;
@@ -94,7 +99,8 @@ TEST(HeightfieldCodec, BlockEdgesRoundTrip) {
                 expectExact(bits, jf, f);
             }
     }
-    for (auto [w, h] : std::vector<std::pair<std::uint32_t, std::uint32_t>>{{1, 300}, {300, 1}, {37, 5}, {5, 37}})
+    for (auto [w, h] :
+         std::vector<std::pair<std::uint32_t, std::uint32_t>>{{1, 300}, {300, 1}, {37, 5}, {5, 37}})
         for (std::uint32_t b : {3u, 8u}) {
             HeightfieldPool pool(0.5, b);
             auto v = smooth(w, h, w + h, -50.0, 0.5);
@@ -124,7 +130,8 @@ TEST(HeightfieldCodec, ThirtyTwoBitDeltasAndWideRange) {
     std::vector<float> v(64);
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> e(-3.0, 4.0);
-    for (auto& x : v) x = float(std::pow(10.0, e(rng)));
+    for (auto& x : v)
+        x = float(std::pow(10.0, e(rng)));
     v[0] = 1e-3f, v[1] = 1e4f, v[2] = -1e4f, v[3] = std::numeric_limits<float>::denorm_min();
     const auto id = pool.add(8, 8, v);
     EXPECT_EQ(pool.mode(id), HeightMode::FloatBits);
@@ -134,7 +141,8 @@ TEST(HeightfieldCodec, ThirtyTwoBitDeltasAndWideRange) {
 
     // 1e-3 .. 1e4 m over a larger heightfield with partial blocks.
     std::vector<float> wide(53 * 31);
-    for (auto& x : wide) x = float(std::pow(10.0, e(rng)));
+    for (auto& x : wide)
+        x = float(std::pow(10.0, e(rng)));
     expectExact(pool, pool.add(53, 31, wide), wide);
 }
 
@@ -145,7 +153,8 @@ TEST(HeightfieldCodec, GridModeForVoxelHeights) {
         std::vector<float> v(w * h);
         for (std::uint32_t y = 0; y < h; ++y)
             for (std::uint32_t x = 0; x < w; ++x) {
-                const long k = std::lround(40.0 * std::sin(x / 20.0) + 30.0 * std::cos(y / 15.0)) + 2000;
+                const long k =
+                    std::lround(40.0 * std::sin(x / 20.0) + 30.0 * std::cos(y / 15.0)) + 2000;
                 v[y * w + x] = float(double(k) * step);
             }
         const auto id = pool.add(w, h, v);
@@ -169,7 +178,8 @@ TEST(HeightfieldCodec, OffGridValueMakesTheHeightfieldFloatBits) {
     // Step 0: no grid at all, even for integers.
     HeightfieldPool none(0.0, 4);
     std::vector<float> ints(30);
-    for (std::size_t i = 0; i < ints.size(); ++i) ints[i] = float(i);
+    for (std::size_t i = 0; i < ints.size(); ++i)
+        ints[i] = float(i);
     const auto id = none.add(6, 5, ints);
     EXPECT_EQ(none.mode(id), HeightMode::FloatBits);
     expectExact(none, id, ints);
@@ -211,7 +221,8 @@ TEST(HeightfieldCodec, BlocksAreInCompactMortonOrder) {
         HeightfieldPool pool(1.0, b);
         std::vector<float> v(std::size_t(w) * h);
         for (std::uint32_t y = 0; y < h; ++y)
-            for (std::uint32_t x = 0; x < w; ++x) v[y * w + x] = float(x / b + 13 * (y / b));
+            for (std::uint32_t x = 0; x < w; ++x)
+                v[y * w + x] = float(x / b + 13 * (y / b));
         const auto id = pool.add(w, h, v);
         ASSERT_EQ(pool.mode(id), HeightMode::Grid);
         const auto desc = descriptors(pool, id);
@@ -242,7 +253,8 @@ TEST(HeightfieldCodec, BlocksAreInCompactMortonOrder) {
 
 TEST(HeightfieldCodec, SeveralHeightfieldsInOnePool) {
     HeightfieldPool pool(0.5, 6);
-    const auto a = smooth(20, 9, 1, 10.0, 0.5), b = smooth(7, 31, 2, 900.0), c = smooth(1, 1, 3, -4.0);
+    const auto a = smooth(20, 9, 1, 10.0, 0.5), b = smooth(7, 31, 2, 900.0),
+               c = smooth(1, 1, 3, -4.0);
     EXPECT_EQ(pool.add(20, 9, a), 0u);
     EXPECT_EQ(pool.add(7, 31, b), 1u);
     EXPECT_EQ(pool.add(1, 1, c), 2u);
@@ -272,8 +284,9 @@ TEST(HeightfieldCodec, RejectsBadInput) {
     EXPECT_THROW(pool.add(3, 5, v), ValueError);
     EXPECT_THROW(pool.add(0, 12, v), ValueError);
     EXPECT_THROW(pool.add(12, 0, std::span<const float>{}), ValueError);
-    for (float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
-                      -std::numeric_limits<float>::infinity()}) {
+    for (float bad :
+         {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+          -std::numeric_limits<float>::infinity()}) {
         v[5] = bad;
         EXPECT_THROW(pool.add(4, 3, v), ValueError);
     }
@@ -284,9 +297,9 @@ TEST(HeightfieldCodec, RejectsBadInput) {
 namespace {
 HeightfieldPool samplePool() {
     HeightfieldPool pool(0.5, 5);
-    pool.add(23, 12, smooth(23, 12, 11, 40.0, 0.5));
-    pool.add(9, 17, smooth(9, 17, 12, 40.0));
     pool.add(4, 4, std::vector<float>(16, 3.0f));
+    pool.add(23, 12, smooth(23, 12, 11, 40.0, 0.5));
+    pool.add(9, 17, smooth(9, 17, 12, 40.0)); // last with data: truncations cut packed deltas
     return pool;
 }
 
@@ -303,9 +316,9 @@ std::string rejection(const HeightfieldPool& p, std::vector<std::uint64_t> index
 
 TEST(HeightfieldCodec, FromStorageRoundTrip) {
     const auto pool = samplePool();
-    const auto back = HeightfieldPool::fromStorage(
-        pool.step(), pool.blockSize(), {pool.index().begin(), pool.index().end()},
-        {pool.words().begin(), pool.words().end()});
+    const auto back = HeightfieldPool::fromStorage(pool.step(), pool.blockSize(),
+                                                   {pool.index().begin(), pool.index().end()},
+                                                   {pool.words().begin(), pool.words().end()});
     EXPECT_EQ(back, pool);
     for (std::uint32_t id = 0; id < pool.size(); ++id) {
         std::vector<float> v(std::size_t(pool.width(id)) * pool.height(id));
@@ -331,13 +344,13 @@ TEST(HeightfieldCodec, FromStorageRejectsCorruption) {
         w[word] = value;
         return rejection(pool, index, w);
     };
-    EXPECT_NE(edit(first + 6, (40u << 26) | (words[first + 6] & 0x3FFFFFFu)).find("heightfield 0: "),
+    EXPECT_NE(edit(second + 6, 40u << 26).find("heightfield 1: block 0 has bit width 40"),
               std::string::npos);
     EXPECT_NE(edit(second + 6, (8u << 26) | 0x3FFFFFFu).find("heightfield 1: "), std::string::npos);
-    EXPECT_NE(edit(first + 0, 0), "");                  // width 0
-    EXPECT_NE(edit(second + 1, 1000), "");              // more blocks than the span holds
-    EXPECT_NE(edit(first + 2, 7), "");                  // unknown mode
-    EXPECT_NE(edit(first + 2, 0x100), "");              // junk above the mode byte
+    EXPECT_NE(edit(first + 0, 0), "");     // width 0
+    EXPECT_NE(edit(second + 1, 1000), ""); // more blocks than the span holds
+    EXPECT_NE(edit(first + 2, 7), "");     // unknown mode
+    EXPECT_NE(edit(first + 2, 0x100), ""); // junk above the mode byte
     EXPECT_NE(rejection(HeightfieldPool(0.0, 5), index, words), ""); // Grid mode without a step
 
     EXPECT_NE(rejection(pool, {words.size()}, words), "");
@@ -357,8 +370,9 @@ TEST(HeightfieldCodec, FromStorageRejectsCorruption) {
                 p.decode(id, out);
                 for (std::uint32_t y = 0; y < p.height(id); ++y)
                     for (std::uint32_t x = 0; x < p.width(id); ++x)
-                        ASSERT_EQ(std::bit_cast<std::uint32_t>(p.at(id, x, y)),
-                                  std::bit_cast<std::uint32_t>(out[std::size_t(y) * p.width(id) + x]));
+                        ASSERT_EQ(
+                            std::bit_cast<std::uint32_t>(p.at(id, x, y)),
+                            std::bit_cast<std::uint32_t>(out[std::size_t(y) * p.width(id) + x]));
             }
         } catch (const ValueError&) {
         }
