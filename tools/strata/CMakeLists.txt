@@ -2,7 +2,8 @@
 add_library(strata_cli STATIC
   Cli.cpp ColumnsOption.cpp CrashGuard.cpp ModelFiles.cpp ModelInput.cpp PointsCsv.cpp TerminalProgress.cpp
   ConvertCommand.cpp InfoCommand.cpp SampleCommand.cpp ValidateCommand.cpp BoreholeModel.cpp
-  DemSurface.cpp ReadNotes.cpp CalcCommand.cpp RenderArgs.cpp RenderCommand.cpp RenderReport.cpp VectorInput.cpp)
+  DemSurface.cpp ReadNotes.cpp CalcCommand.cpp RenderArgs.cpp RenderCommand.cpp RenderReport.cpp VectorInput.cpp
+  QuadStackCommand.cpp QuadStackSummary.cpp)
 target_include_directories(strata_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_cli PUBLIC strata::options strata::core strata::field
   strata::io strata::io_netcdf strata::io_voxel strata::io_vtk strata::io_gml strata::io_borehole strata::io_raster

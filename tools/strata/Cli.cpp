@@ -19,6 +19,8 @@ const std::vector<Command>& commandTable() {
         {"convert", "Convert between voxel models (NetCDF, raw), SBRT stacks (NetCDF, GML) and VTK",
          declareConvert},
         {"info", "Describe a model: grid, SRS, materials, stack statistics, memory", declareInfo},
+        {"quadstack", "Build a QuadStack (quadtree-compressed stacks) from a model",
+         declareQuadStack},
         {"render", "Render a preview image (PNG) of a model: OpenGL off screen (OSMesa) or CPU",
          declareRender},
         {"sample", "Look up the material at points read from a CSV file", declareSample},
@@ -26,6 +28,18 @@ const std::vector<Command>& commandTable() {
                      "schemas, then check its consistency", declareValidate},
     };
     return table;
+}
+
+// The parsed subcommand of a command with subcommands of its own (quadstack build), if any.
+CLI::App* nextParsed(CLI::App* app) {
+    for (CLI::App* sub : app->get_subcommands())
+        if (sub->parsed()) return sub;
+    return nullptr;
+}
+
+CLI::App* deepestParsed(CLI::App* app) {
+    while (CLI::App* next = nextParsed(app)) app = next;
+    return app;
 }
 } // namespace
 
@@ -50,7 +64,7 @@ int runStrata(int argc, char** argv, std::ostream& out, std::ostream& err) {
     } catch (const CLI::CallForHelp&) {
         for (auto& [sub, run] : runners)
             if (sub->parsed()) {
-                out << sub->help();
+                out << deepestParsed(sub)->help();
                 return kExitOk;
             }
         out << app.help();
@@ -61,7 +75,8 @@ int runStrata(int argc, char** argv, std::ostream& out, std::ostream& err) {
     } catch (const CLI::ParseError& e) {
         std::string prefix = "strata";
         for (auto& [sub, run] : runners)
-            if (sub->parsed()) prefix += " " + sub->get_name();
+            if (sub->parsed())
+                for (CLI::App* a = sub; a; a = nextParsed(a)) prefix += " " + a->get_name();
         err << prefix << ": error: " << e.what() << "\n"
             << "Run '" << prefix << " --help' for usage.\n";
         return kExitUsage;

@@ -29,6 +29,8 @@ Runner declareCalc(CLI::App& app);
 Runner declareConvert(CLI::App& app);
 /// `strata info`.
 Runner declareInfo(CLI::App& app);
+/// `strata quadstack`.
+Runner declareQuadStack(CLI::App& app);
 /// `strata render`.
 Runner declareRender(CLI::App& app);
 /// `strata sample`.

@@ -8,10 +8,10 @@ namespace strata::cli {
 
 void declareModelInput(CLI::App& app, ModelInputArgs& a) {
     app.add_option("FILE", a.input, "model file (stack or voxel NetCDF, SBRT-GML, raw voxels, "
-                                    "layer-model NetCDF)")
+                                    "layer-model NetCDF, QuadStack)")
         ->required()->check(CLI::ExistingFile);
     app.add_option("--input-format", a.inputFormat, "input format: stacks, voxels, raw, gml, "
-                                                    "layers")
+                                                    "layers, quadstack")
         ->check(CLI::IsMember(formatNames())); // an unknown name is a usage error (exit 2)
     app.add_option("--var", a.variable, "categorical variable of a voxel NetCDF input");
     app.add_option("--legend", a.legend, "legend CSV for a voxel input")->check(CLI::ExistingFile);
