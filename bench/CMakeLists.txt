@@ -44,3 +44,10 @@ add_executable(bench_render RenderBench.cpp)
 target_link_libraries(bench_render PRIVATE strata_bench_support strata::render strata::io
   benchmark::benchmark)
 target_compile_definitions(bench_render PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# QuadStack against the SBR and the dense volume: bytes (memory, file, xz of the naive SBR),
+# construction, sampling, gstack matching and the heightfield codec's block/quantum sweep.
+add_executable(bench_quadstack QuadStackBench.cpp)
+target_link_libraries(bench_quadstack PRIVATE strata_bench_support strata::quadstack strata::io
+  strata::io_netcdf benchmark::benchmark)
+target_compile_definitions(bench_quadstack PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -22,7 +22,9 @@ namespace {
 // A node during construction. Its sequence is complete (nothing removed yet); entries that an
 // ancestor takes over are only marked, so indices from the parent stay valid.
 struct Work {
-    Node node;
+    CellRect rect;
+    std::uint32_t firstChild = 0;
+    std::uint32_t childCount = 0;
     std::vector<Symbol> seq;
     // For an internal node, per entry and child: index in the child's sequence of the
     // interval whose top this entry's top is (-1: the base, height 0).
@@ -97,7 +99,7 @@ class Builder {
         }
         hashCells();
         m_work.push_back({});
-        m_work[0].node = {0, 0, grid.nx, grid.ny, 0, 0, 0, 0};
+        m_work[0].rect = {0, 0, grid.nx, grid.ny};
         subdivide(0);
         for (std::size_t n = m_work.size(); n-- > 0;) merge(std::uint32_t(n), stats);
         return assemble(stats);
@@ -116,7 +118,7 @@ class Builder {
         return i + std::uint64_t(m_grid.grid().nx) * j;
     }
 
-    bool uniform(const Node& r) const {
+    bool uniform(const CellRect& r) const {
         const auto first = cell(r.x0, r.y0);
         const auto h0 = m_hash[first];
         for (std::uint32_t j = r.y0; j < r.y0 + r.height; ++j)
@@ -133,49 +135,38 @@ class Builder {
     }
 
     void subdivide(std::uint32_t n) {
-        Node r = m_work[n].node;
-        if ((r.width == 1 && r.height == 1) || uniform(r)) {
+        const CellRect r = m_work[n].rect;
+        if (r.childCount() == 0 || uniform(r)) {
             auto s = m_grid.stack(cell(r.x0, r.y0)).material;
             m_work[n].seq.assign(s.begin(), s.end());
             return;
         }
-        const std::uint32_t wl = (r.width + 1) / 2, hl = (r.height + 1) / 2;
-        std::vector<Node> kids;
-        if (r.width > 1 && r.height > 1) {
-            kids = {{r.x0, r.y0, wl, hl},
-                    {r.x0 + wl, r.y0, r.width - wl, hl},
-                    {r.x0, r.y0 + hl, wl, r.height - hl},
-                    {r.x0 + wl, r.y0 + hl, r.width - wl, r.height - hl}};
-        } else if (r.width > 1) {
-            kids = {{r.x0, r.y0, wl, r.height}, {r.x0 + wl, r.y0, r.width - wl, r.height}};
-        } else {
-            kids = {{r.x0, r.y0, r.width, hl}, {r.x0, r.y0 + hl, r.width, r.height - hl}};
-        }
         const auto first = std::uint32_t(m_work.size());
-        m_work[n].node.firstChild = first;
-        m_work[n].node.childCount = std::uint32_t(kids.size());
-        for (const auto& k : kids) {
+        const std::uint32_t count = r.childCount();
+        m_work[n].firstChild = first;
+        m_work[n].childCount = count;
+        for (std::uint32_t c = 0; c < count; ++c) {
             m_work.push_back({});
-            m_work.back().node = k;
+            m_work.back().rect = r.child(c);
         }
-        for (std::uint32_t c = 0; c < kids.size(); ++c) subdivide(first + c);
+        for (std::uint32_t c = 0; c < count; ++c) subdivide(first + c);
     }
 
     void merge(std::uint32_t n, BuildStats& stats) {
         Work& w = m_work[n];
         w.propagated.assign(w.seq.size(), 0);
-        if (w.node.childCount == 0) {
+        if (w.childCount == 0) {
             ++stats.leaves;
             return;
         }
-        const std::uint32_t kc = w.node.childCount;
+        const std::uint32_t kc = w.childCount;
         std::array<std::span<const Symbol>, kMaxSiblings> seqs;
-        for (std::uint32_t c = 0; c < kc; ++c) seqs[c] = m_work[w.node.firstChild + c].seq;
+        for (std::uint32_t c = 0; c < kc; ++c) seqs[c] = m_work[w.firstChild + c].seq;
         CommonMapping m = matchGstacks(std::span(seqs.data(), kc));
         ++stats.matches;
         if (m.method == MatchMethod::Progressive) ++stats.heuristicMatches;
         auto childSize = [&](std::uint32_t c) {
-            return std::int32_t(m_work[w.node.firstChild + c].seq.size());
+            return std::int32_t(m_work[w.firstChild + c].seq.size());
         };
         if (m.size() == 0) {
             w.routing = true;
@@ -208,7 +199,7 @@ class Builder {
             w.seq.push_back(seqs[0][p[0]]);
             w.top.push_back(at);
             for (std::uint32_t c = 0; c < kc; ++c)
-                m_work[w.node.firstChild + c].propagated[p[c]] = 1;
+                m_work[w.firstChild + c].propagated[p[c]] = 1;
             below = at;
             stats.propagated += kc;
         }
@@ -224,21 +215,21 @@ class Builder {
     void fill(std::uint32_t n, std::int32_t k, float* out, std::uint32_t stride, std::uint32_t ox,
               std::uint32_t oy) const {
         const Work& w = m_work[n];
-        const Node& r = w.node;
+        const CellRect& r = w.rect;
         if (k < 0) {
             for (std::uint32_t j = 0; j < r.height; ++j)
                 std::fill_n(out + std::size_t(r.y0 + j - oy) * stride + (r.x0 - ox), r.width, 0.0f);
             return;
         }
-        if (r.childCount == 0) {
+        if (w.childCount == 0) {
             for (std::uint32_t j = r.y0; j < r.y0 + r.height; ++j)
                 for (std::uint32_t i = r.x0; i < r.x0 + r.width; ++i)
                     out[std::size_t(j - oy) * stride + (i - ox)] =
                         m_grid.stack(cell(i, j)).top[std::size_t(k)];
             return;
         }
-        for (std::uint32_t c = 0; c < r.childCount; ++c)
-            fill(r.firstChild + c, w.top[std::size_t(k)][c], out, stride, ox, oy);
+        for (std::uint32_t c = 0; c < w.childCount; ++c)
+            fill(w.firstChild + c, w.top[std::size_t(k)][c], out, stride, ox, oy);
     }
 
     QuadStack assemble(BuildStats& stats) {
@@ -251,16 +242,18 @@ class Builder {
         for (auto& w : m_work) w.sharedHeightfield.assign(w.seq.size(), UINT32_MAX);
         for (std::uint32_t n = 0; n < m_work.size(); ++n) {
             Work& w = m_work[n];
-            Node node = w.node;
+            const CellRect& r = w.rect;
+            Node node;
+            node.firstChild = w.firstChild;
             node.entryBegin = std::uint32_t(entryMaterial.size());
             if (!w.routing) {
                 for (std::size_t e = 0; e < w.seq.size(); ++e) {
                     if (w.propagated[e]) continue;
                     std::uint32_t hf = w.sharedHeightfield[e];
                     if (hf == UINT32_MAX) {
-                        buffer.resize(std::size_t(node.width) * node.height);
-                        fill(n, std::int32_t(e), buffer.data(), node.width, node.x0, node.y0);
-                        hf = pool.add(node.width, node.height, buffer);
+                        buffer.resize(std::size_t(r.width) * r.height);
+                        fill(n, std::int32_t(e), buffer.data(), r.width, r.x0, r.y0);
+                        hf = pool.add(r.width, r.height, buffer);
                         owner.push_back(n);
                     }
                     entryMaterial.push_back(w.seq[e] == kWildcard ? kStar : MaterialId(w.seq[e]));
@@ -284,11 +277,11 @@ class Builder {
     // A child's top interval of the group a *-interval stands for has the same heights on
     // the child's rectangle: it reads the parent's heightfield instead of storing its own.
     void shareWithChildren(const Work& w, std::size_t e, std::uint32_t hf) {
-        for (std::uint32_t c = 0; c < w.node.childCount; ++c) {
+        for (std::uint32_t c = 0; c < w.childCount; ++c) {
             const std::int32_t t = w.top[e][c];
             const std::int32_t under = e == 0 ? -1 : w.top[e - 1][c];
             if (t > under) {
-                Work& child = m_work[w.node.firstChild + c];
+                Work& child = m_work[w.firstChild + c];
                 if (!child.routing) child.sharedHeightfield[std::size_t(t)] = hf;
             }
         }

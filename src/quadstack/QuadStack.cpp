@@ -16,7 +16,34 @@ QuadStack::QuadStack(Grid2D grid, double zBaseM, MaterialTable materials, std::v
     : m_grid(std::move(grid)), m_zBase(zBaseM), m_materials(std::move(materials)),
       m_nodes(std::move(nodes)), m_entryMaterial(std::move(entryMaterial)),
       m_entryHeightfield(std::move(entryHeightfield)),
-      m_heightfieldOwner(std::move(heightfieldOwner)), m_heightfields(std::move(heightfields)) {}
+      m_heightfieldOwner(std::move(heightfieldOwner)), m_heightfields(std::move(heightfields)) {
+    deriveOrigins();
+}
+
+std::vector<CellRect> QuadStack::nodeRects() const {
+    // Children come after their parent (validate() checks it), so one pass in index order
+    // reaches every node; references that do not follow the rule are left for validate().
+    std::vector<CellRect> rects(m_nodes.size());
+    if (m_nodes.empty()) return rects;
+    rects[0] = rootRect();
+    for (std::size_t n = 0; n < m_nodes.size(); ++n) {
+        const Node& node = m_nodes[n];
+        const std::uint32_t count = rects[n].childCount();
+        if (node.isLeaf() || node.firstChild <= n || count == 0 ||
+            std::uint64_t(node.firstChild) + count > m_nodes.size())
+            continue;
+        for (std::uint32_t c = 0; c < count; ++c) rects[node.firstChild + c] = rects[n].child(c);
+    }
+    return rects;
+}
+
+void QuadStack::deriveOrigins() {
+    const auto rects = nodeRects();
+    m_heightfieldOrigin.assign(m_heightfieldOwner.size(), {0, 0});
+    for (std::size_t h = 0; h < m_heightfieldOwner.size(); ++h)
+        if (m_heightfieldOwner[h] < rects.size())
+            m_heightfieldOrigin[h] = {rects[m_heightfieldOwner[h]].x0, rects[m_heightfieldOwner[h]].y0};
+}
 
 void QuadStack::setCellFlags(std::vector<std::uint8_t> flags) {
     if (!flags.empty() && flags.size() != cellCount())
@@ -27,11 +54,13 @@ void QuadStack::setCellFlags(std::vector<std::uint8_t> flags) {
 
 std::uint64_t QuadStack::intervalCount() const {
     std::uint64_t n = 0;
-    for (const auto& node : m_nodes) {
+    const auto rects = nodeRects();
+    for (std::size_t k = 0; k < m_nodes.size(); ++k) {
+        const Node& node = m_nodes[k];
         std::uint64_t terminals = 0;
         for (std::uint32_t e = node.entryBegin; e < node.entryBegin + node.entryCount; ++e)
             terminals += m_entryMaterial[e] != kStar;
-        n += terminals * node.width * node.height;
+        n += terminals * rects[k].width * rects[k].height;
     }
     return n;
 }
@@ -58,7 +87,8 @@ QuadStackMemory QuadStack::memoryUsage() const {
     m.treeBytes = m_nodes.size() * sizeof(Node);
     m.attributeBytes = m_entryMaterial.size() * sizeof(MaterialId) +
                        m_entryHeightfield.size() * sizeof(std::uint32_t) +
-                       m_heightfieldOwner.size() * sizeof(std::uint32_t);
+                       m_heightfieldOwner.size() * sizeof(std::uint32_t) +
+                       m_heightfieldOrigin.size() * sizeof(m_heightfieldOrigin[0]);
     m.heightfields = m_heightfields.bytes();
     m.flagBytes = m_cellFlags.size();
     return m;
@@ -71,51 +101,34 @@ void QuadStack::validate() const {
                                           std::to_string(m_grid.cellCount()) + " cells");
         return;
     }
-    const Node& root = m_nodes[0];
-    if (root.x0 != 0 || root.y0 != 0 || root.width != m_grid.nx || root.height != m_grid.ny)
-        fail("the root node does not cover the grid");
     if (m_entryMaterial.size() != m_entryHeightfield.size())
         fail("entry materials and heightfields differ in number");
     if (m_heightfieldOwner.size() != m_heightfields.size())
         fail(std::to_string(m_heightfieldOwner.size()) + " heightfield owners for " +
              std::to_string(m_heightfields.size()) + " heightfields");
+    const auto rects = nodeRects();
     std::vector<std::uint32_t> parent(m_nodes.size(), UINT32_MAX);
     for (std::uint32_t n = 0; n < m_nodes.size(); ++n) {
         const Node& r = m_nodes[n];
         const std::string at = "node " + std::to_string(n) + ": ";
-        if (r.width == 0 || r.height == 0) fail(at + "empty rectangle");
         if (n > 0 && parent[n] == UINT32_MAX) fail(at + "not the child of any node");
         if (std::uint64_t(r.entryBegin) + r.entryCount > m_entryMaterial.size())
             fail(at + "entries beyond the entry table");
-        if (r.childCount == 0) {
-            if (r.firstChild != 0) fail(at + "a leaf with a first child");
-        } else {
-            const std::uint32_t expected = r.width > 1 && r.height > 1 ? 4 : 2;
-            if (r.childCount != expected || (r.width == 1 && r.height == 1))
-                fail(at + std::to_string(r.childCount) + " children for a " +
-                     std::to_string(r.width) + " x " + std::to_string(r.height) + " rectangle");
+        if (!r.isLeaf()) {
+            const std::uint32_t count = rects[n].childCount();
+            if (count == 0) fail(at + "a single cell with children");
             // Children come after their parent: the tree has no cycles and every descent ends.
-            if (r.firstChild <= n || std::uint64_t(r.firstChild) + r.childCount > m_nodes.size())
+            if (r.firstChild <= n || std::uint64_t(r.firstChild) + count > m_nodes.size())
                 fail(at + "children out of order or beyond the node table");
-            const std::uint32_t wl = (r.width + 1) / 2, hl = (r.height + 1) / 2;
-            for (std::uint32_t c = 0; c < r.childCount; ++c) {
-                const Node& k = m_nodes[r.firstChild + c];
+            for (std::uint32_t c = 0; c < count; ++c) {
                 if (parent[r.firstChild + c] != UINT32_MAX) fail(at + "shares a child");
                 parent[r.firstChild + c] = n;
-                std::uint32_t x0 = r.x0, y0 = r.y0, w = r.width, h = r.height;
-                const bool east = r.childCount == 4 ? (c & 1) : (r.width > 1 && c == 1);
-                const bool north = r.childCount == 4 ? (c & 2) : (r.width == 1 && c == 1);
-                if (r.width > 1) w = east ? r.width - wl : wl, x0 = east ? r.x0 + wl : r.x0;
-                if (r.height > 1 && (r.childCount == 4 || r.width == 1))
-                    h = north ? r.height - hl : hl, y0 = north ? r.y0 + hl : r.y0;
-                if (k.x0 != x0 || k.y0 != y0 || k.width != w || k.height != h)
-                    fail(at + "child " + std::to_string(c) + " does not cover its quadrant");
             }
         }
         for (std::uint32_t e = r.entryBegin; e < r.entryBegin + r.entryCount; ++e) {
             const std::string ea = at + "entry " + std::to_string(e - r.entryBegin) + ": ";
             const MaterialId m = m_entryMaterial[e];
-            if (m == kStar ? r.childCount == 0 : !m_materials.contains(m))
+            if (m == kStar ? r.isLeaf() : !m_materials.contains(m))
                 fail(ea + (m == kStar ? std::string("*-interval in a leaf")
                                       : "material id " + std::to_string(m) + " not in the table"));
             const std::uint32_t hf = m_entryHeightfield[e];
@@ -129,8 +142,7 @@ void QuadStack::validate() const {
     for (std::uint32_t h = 0; h < m_heightfields.size(); ++h) {
         const std::uint32_t o = m_heightfieldOwner[h];
         if (o >= m_nodes.size()) fail("heightfield " + std::to_string(h) + ": owner beyond the tree");
-        if (m_heightfields.width(h) != m_nodes[o].width ||
-            m_heightfields.height(h) != m_nodes[o].height)
+        if (m_heightfields.width(h) != rects[o].width || m_heightfields.height(h) != rects[o].height)
             fail("heightfield " + std::to_string(h) + ": size differs from its node's rectangle");
     }
     if (!m_cellFlags.empty() && m_cellFlags.size() != cellCount())

@@ -11,23 +11,17 @@
 
 namespace strata::quadstack {
 
-std::uint32_t QuadStack::childOf(const Node& n, std::uint32_t i, std::uint32_t j) const {
-    const bool east = i >= n.x0 + (n.width + 1) / 2;
-    const bool north = j >= n.y0 + (n.height + 1) / 2;
-    if (n.childCount == 4) return n.firstChild + std::uint32_t(east) + 2 * std::uint32_t(north);
-    return n.firstChild + std::uint32_t(n.width > 1 ? east : north);
-}
-
 float QuadStack::entryHeight(std::uint32_t e, std::uint32_t i, std::uint32_t j) const {
     const std::uint32_t hf = m_entryHeightfield[e];
-    const Node& o = m_nodes[m_heightfieldOwner[hf]];
-    return m_heightfields.at(hf, i - o.x0, j - o.y0);
+    const auto& o = m_heightfieldOrigin[hf];
+    return m_heightfields.at(hf, i - o[0], j - o[1]);
 }
 
 MaterialId QuadStack::sampleCell(std::uint32_t i, std::uint32_t j, double h) const {
     // Interval k spans (top[k-1], top[k]]: at or below the base there is nothing.
     if (!(h > 0.0) || m_nodes.empty()) return kUnknownMaterial;
     std::uint32_t n = 0;
+    CellRect rect = rootRect();
     for (;;) {
         const Node& node = m_nodes[n];
         bool descend = node.entryCount == 0;
@@ -38,8 +32,10 @@ MaterialId QuadStack::sampleCell(std::uint32_t i, std::uint32_t j, double h) con
                 break;
             }
         }
-        if (!descend || node.childCount == 0) return kUnknownMaterial;
-        n = childOf(node, i, j);
+        if (!descend || node.isLeaf()) return kUnknownMaterial;
+        const std::uint32_t c = rect.childAt(i, j);
+        rect = rect.child(c);
+        n = node.firstChild + c;
     }
 }
 
@@ -54,24 +50,27 @@ void QuadStack::sample(std::span<const Point3> points, std::span<MaterialId> out
     for (std::int64_t k = 0; k < n; ++k) out[std::size_t(k)] = sample(points[std::size_t(k)]);
 }
 
-void QuadStack::pathTo(std::uint32_t i, std::uint32_t j, std::vector<std::uint32_t>& path) const {
+void QuadStack::pathTo(std::uint32_t i, std::uint32_t j, std::vector<PathStep>& path) const {
     path.clear();
     if (m_nodes.empty()) return;
-    for (std::uint32_t n = 0;;) {
-        path.push_back(n);
-        if (m_nodes[n].childCount == 0) return;
-        n = childOf(m_nodes[n], i, j);
+    PathStep step{0, rootRect()};
+    for (;;) {
+        path.push_back(step);
+        const Node& node = m_nodes[step.node];
+        if (node.isLeaf()) return;
+        const std::uint32_t c = step.rect.childAt(i, j);
+        step = {node.firstChild + c, step.rect.child(c)};
     }
 }
 
-void QuadStack::collectStack(std::span<const std::uint32_t> path, std::uint32_t i,
+void QuadStack::collectStack(std::span<const PathStep> path, std::uint32_t i,
                              std::uint32_t j, std::vector<MaterialId>& material,
                              std::vector<float>& top) const {
     // Every interval of the cell is a terminal entry of exactly one node on its path.
     thread_local std::vector<std::pair<float, MaterialId>> found;
     found.clear();
-    for (std::uint32_t n : path) {
-        const Node& node = m_nodes[n];
+    for (const PathStep& step : path) {
+        const Node& node = m_nodes[step.node];
         for (std::uint32_t e = node.entryBegin; e < node.entryBegin + node.entryCount; ++e)
             if (m_entryMaterial[e] != kStar)
                 found.emplace_back(entryHeight(e, i, j), m_entryMaterial[e]);
@@ -88,7 +87,7 @@ void QuadStack::collectStack(std::span<const std::uint32_t> path, std::uint32_t 
 
 void QuadStack::stackAt(std::uint32_t i, std::uint32_t j, std::vector<MaterialId>& material,
                         std::vector<float>& top) const {
-    thread_local std::vector<std::uint32_t> path;
+    thread_local std::vector<PathStep> path;
     pathTo(i, j, path);
     collectStack(path, i, j, material, top);
 }
@@ -124,15 +123,8 @@ StackGrid QuadStack::extract(std::uint32_t i0, std::uint32_t j0, std::uint32_t n
 StackGrid QuadStack::toStackGrid() const { return extract(0, 0, m_grid.nx, m_grid.ny); }
 
 void Accessor::load(std::uint32_t i, std::uint32_t j) {
-    const auto& nodes = m_qs->m_nodes;
     // Reuse the cached path while the cell stays in its leaf; else descend from the root.
-    bool inLeaf = false;
-    if (!m_path.empty()) {
-        const Node& leaf = nodes[m_path.back()];
-        inLeaf = i >= leaf.x0 && i < leaf.x0 + leaf.width && j >= leaf.y0 &&
-                 j < leaf.y0 + leaf.height;
-    }
-    if (!inLeaf) m_qs->pathTo(i, j, m_path);
+    if (m_path.empty() || !m_path.back().rect.contains(i, j)) m_qs->pathTo(i, j, m_path);
     m_qs->collectStack(m_path, i, j, m_material, m_top);
     m_cell = i + std::uint64_t(m_qs->m_grid.nx) * j;
 }

@@ -258,10 +258,12 @@ TEST(QuadStackBuild, BadInputAndCorruptParts) {
                          qs.heightfields());
     };
     EXPECT_NO_THROW(rebuild([](auto&, auto&, auto&, auto&) {}).validate());
-    ASSERT_GT(qs.nodes()[0].childCount, 0u);
+    ASSERT_FALSE(qs.nodes()[0].isLeaf());
     EXPECT_THROW(rebuild([](auto& n, auto&, auto&, auto&) { n[0].firstChild = 0; }).validate(),
                  ValueError);
-    EXPECT_THROW(rebuild([](auto& n, auto&, auto&, auto&) { n[1].width += 1; }).validate(),
+    EXPECT_THROW(rebuild([](auto& n, auto&, auto&, auto&) { n[1].firstChild = 1; }).validate(),
+                 ValueError);
+    EXPECT_THROW(rebuild([](auto&, auto&, auto&, auto& own) { own.back() = 1u << 30; }).validate(),
                  ValueError);
     EXPECT_THROW(rebuild([](auto&, auto& m, auto&, auto&) { m[0] = 999; }).validate(), ValueError);
     EXPECT_THROW(rebuild([](auto&, auto&, auto& h, auto&) { h[0] = 1u << 30; }).validate(),

@@ -8,6 +8,7 @@
 #include "strata/core/StackGrid.hpp"
 #include "strata/quadstack/HeightfieldCodec.hpp"
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -18,19 +19,50 @@ namespace strata::quadstack {
 /// The material of a *-interval in a gstack (never a material of the model's table).
 inline constexpr MaterialId kStar = 0xFFFF;
 
-/// A quadtree node: a rectangle of cells, its gstack and its children. A rectangle of w x h
-/// cells splits at (w + 1) / 2 and (h + 1) / 2: into four children when both w and h exceed
-/// 1 (order: south-west, south-east, north-west, north-east), into two along the longer-than-1
-/// axis otherwise; a 1 x 1 node is always a leaf.
+/// A rectangle of cells of the grid: a quadtree node's region. A w x h rectangle splits at
+/// (w + 1) / 2 and (h + 1) / 2: into four children when both w and h exceed 1 (order:
+/// south-west, south-east, north-west, north-east), into two along the axis longer than 1
+/// otherwise; a 1 x 1 rectangle is never split.
+struct CellRect {
+    std::uint32_t x0 = 0;     ///< first column
+    std::uint32_t y0 = 0;     ///< first row
+    std::uint32_t width = 0;  ///< columns, cells
+    std::uint32_t height = 0; ///< rows, cells
+    /// Number of children when split: 4, 2, or 0 for a single cell.
+    std::uint32_t childCount() const {
+        return width > 1 && height > 1 ? 4 : width > 1 || height > 1 ? 2 : 0;
+    }
+    /// The rectangle of child c (c < childCount()).
+    CellRect child(std::uint32_t c) const {
+        const std::uint32_t wl = (width + 1) / 2, hl = (height + 1) / 2;
+        const bool east = width > 1 && (height > 1 ? (c & 1) : c == 1);
+        const bool north = height > 1 && (width > 1 ? (c & 2) : c == 1);
+        return {east ? x0 + wl : x0, north ? y0 + hl : y0,
+                width > 1 ? (east ? width - wl : wl) : width,
+                height > 1 ? (north ? height - hl : hl) : height};
+    }
+    /// The child holding cell (i, j), which must be inside.
+    std::uint32_t childAt(std::uint32_t i, std::uint32_t j) const {
+        const bool east = i >= x0 + (width + 1) / 2, north = j >= y0 + (height + 1) / 2;
+        if (width > 1 && height > 1) return std::uint32_t(east) + 2 * std::uint32_t(north);
+        return std::uint32_t(width > 1 ? east : north);
+    }
+    /// True if cell (i, j) is inside.
+    bool contains(std::uint32_t i, std::uint32_t j) const {
+        return i >= x0 && i - x0 < width && j >= y0 && j - y0 < height;
+    }
+    friend bool operator==(const CellRect&, const CellRect&) = default;
+};
+
+/// A quadtree node: its gstack and its children. Its rectangle is not stored: it follows
+/// from the root's (the grid) and the split rule of CellRect, so a node costs 12 bytes.
 struct Node {
-    std::uint32_t x0 = 0;         ///< first column of the rectangle
-    std::uint32_t y0 = 0;         ///< first row of the rectangle
-    std::uint32_t width = 0;      ///< columns, cells
-    std::uint32_t height = 0;     ///< rows, cells
-    std::uint32_t firstChild = 0; ///< index of the first child (children are consecutive); 0 for a leaf
+    std::uint32_t firstChild = 0; ///< index of the first child (children are consecutive, after
+                                  ///< their parent); 0 for a leaf
     std::uint32_t entryBegin = 0; ///< first entry of the node's gstack
     std::uint32_t entryCount = 0; ///< entries of the node's gstack (0: the node only routes)
-    std::uint32_t childCount = 0; ///< 0 (leaf), 2 or 4
+    /// True if the node has no children.
+    bool isLeaf() const { return firstChild == 0; }
     friend bool operator==(const Node&, const Node&) = default;
 };
 
@@ -89,6 +121,8 @@ class QuadStack {
     const MaterialTable& materials() const { return m_materials; }
     /// The quadtree, root first (empty for a grid without cells).
     std::span<const Node> nodes() const { return m_nodes; }
+    /// The rectangle of every node, computed from the tree (for reports and tests).
+    std::vector<CellRect> nodeRects() const;
     /// Material of every gstack entry (kStar for a *-interval).
     std::span<const MaterialId> entryMaterials() const { return m_entryMaterial; }
     /// Heightfield of every gstack entry (the top of the interval in each cell of its node).
@@ -143,11 +177,17 @@ class QuadStack {
 
   private:
     friend class Accessor;
-    std::uint32_t childOf(const Node& n, std::uint32_t i, std::uint32_t j) const;
+    /// A node on the way down to a cell, with its rectangle.
+    struct PathStep {
+        std::uint32_t node;
+        CellRect rect;
+    };
+    CellRect rootRect() const { return {0, 0, m_grid.nx, m_grid.ny}; }
     float entryHeight(std::uint32_t entry, std::uint32_t i, std::uint32_t j) const;
-    void pathTo(std::uint32_t i, std::uint32_t j, std::vector<std::uint32_t>& path) const;
-    void collectStack(std::span<const std::uint32_t> path, std::uint32_t i, std::uint32_t j,
+    void pathTo(std::uint32_t i, std::uint32_t j, std::vector<PathStep>& path) const;
+    void collectStack(std::span<const PathStep> path, std::uint32_t i, std::uint32_t j,
                       std::vector<MaterialId>& material, std::vector<float>& top) const;
+    void deriveOrigins();
 
     Grid2D m_grid;
     double m_zBase = 0.0;
@@ -156,6 +196,7 @@ class QuadStack {
     std::vector<MaterialId> m_entryMaterial;
     std::vector<std::uint32_t> m_entryHeightfield;
     std::vector<std::uint32_t> m_heightfieldOwner;
+    std::vector<std::array<std::uint32_t, 2>> m_heightfieldOrigin; // of each owner's rectangle
     HeightfieldPool m_heightfields{0.0, 8};
     std::vector<std::uint8_t> m_cellFlags;
     std::optional<VoxelSource> m_voxelSource;
@@ -177,7 +218,7 @@ class Accessor {
     void load(std::uint32_t i, std::uint32_t j);
     const QuadStack* m_qs;
     std::uint64_t m_cell = UINT64_MAX;
-    std::vector<std::uint32_t> m_path; // nodes from the root to the last leaf
+    std::vector<QuadStack::PathStep> m_path; // from the root to the last leaf
     std::vector<MaterialId> m_material;
     std::vector<float> m_top;
 };
