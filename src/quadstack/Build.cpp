@@ -13,6 +13,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,22 @@ std::uint64_t sequenceHash(std::span<const MaterialId> m) {
     return h;
 }
 
+// Runs `body(k)` for k in [0, n) on all threads; the first exception is rethrown after all
+// threads finished (exceptions must not leave an OpenMP region).
+template <class Body> void parallelFor(std::size_t n, Body body) {
+    std::exception_ptr error;
+#pragma omp parallel for schedule(dynamic, 8)
+    for (std::int64_t k = 0; k < std::int64_t(n); ++k) {
+        try {
+            body(std::size_t(k));
+        } catch (...) {
+#pragma omp critical(quadstack_build_error)
+            if (!error) error = std::current_exception();
+        }
+    }
+    if (error) std::rethrow_exception(error);
+}
+
 class Builder {
   public:
     Builder(const StackGrid& g, const BuildOptions& o) : m_grid(g), m_options(o) {}
@@ -98,14 +115,28 @@ class Builder {
                              HeightfieldPool(0.0, m_options.blockSize));
         }
         hashCells();
-        m_work.push_back({});
-        m_work[0].rect = {0, 0, grid.nx, grid.ny};
-        subdivide(0);
-        for (std::size_t n = m_work.size(); n-- > 0;) merge(std::uint32_t(n), stats);
-        return assemble(stats);
+        subdivide();
+        // Bottom-up, one level at a time: the nodes of a level are independent.
+        for (std::size_t l = m_levels.size(); l-- > 0;) {
+            const auto& level = m_levels[l];
+            std::uint64_t leaves = 0, propagated = 0, matches = 0, heuristic = 0;
+            std::vector<MergeCounts> counts(level.size());
+            parallelFor(level.size(), [&](std::size_t k) { counts[k] = merge(level[k]); });
+            for (const auto& c : counts) {
+                leaves += c.leaf, propagated += c.propagated, matches += c.matched;
+                heuristic += c.heuristic;
+            }
+            stats.leaves += leaves, stats.propagated += propagated, stats.matches += matches;
+            stats.heuristicMatches += heuristic;
+        }
+        return assemble();
     }
 
   private:
+    struct MergeCounts {
+        std::uint64_t leaf = 0, propagated = 0, matched = 0, heuristic = 0;
+    };
+
     void hashCells() {
         const auto n = std::int64_t(m_grid.cellCount());
         m_hash.resize(std::size_t(n));
@@ -134,37 +165,54 @@ class Builder {
         return true;
     }
 
-    void subdivide(std::uint32_t n) {
-        const CellRect r = m_work[n].rect;
-        if (r.childCount() == 0 || uniform(r)) {
-            auto s = m_grid.stack(cell(r.x0, r.y0)).material;
-            m_work[n].seq.assign(s.begin(), s.end());
-            return;
+    // Top-down, breadth first: a node is a leaf when its stacks share one attribute
+    // sequence; children are allocated together, after their parent.
+    void subdivide() {
+        m_work.assign(1, {});
+        m_work[0].rect = {0, 0, m_grid.grid().nx, m_grid.grid().ny};
+        std::vector<std::uint32_t> level = {0};
+        while (!level.empty()) {
+            std::vector<char> leaf(level.size());
+            parallelFor(level.size(), [&](std::size_t k) {
+                Work& w = m_work[level[k]];
+                leaf[k] = w.rect.childCount() == 0 || uniform(w.rect);
+                if (leaf[k]) {
+                    auto s = m_grid.stack(cell(w.rect.x0, w.rect.y0)).material;
+                    w.seq.assign(s.begin(), s.end());
+                }
+            });
+            std::vector<std::uint32_t> next;
+            for (std::size_t k = 0; k < level.size(); ++k) {
+                if (leaf[k]) continue;
+                const std::uint32_t n = level[k], count = m_work[n].rect.childCount();
+                const auto first = std::uint32_t(m_work.size());
+                m_work[n].firstChild = first;
+                m_work[n].childCount = count;
+                for (std::uint32_t c = 0; c < count; ++c) {
+                    m_work.push_back({});
+                    m_work.back().rect = m_work[n].rect.child(c);
+                    next.push_back(first + c);
+                }
+            }
+            m_levels.push_back(std::move(level));
+            level = std::move(next);
         }
-        const auto first = std::uint32_t(m_work.size());
-        const std::uint32_t count = r.childCount();
-        m_work[n].firstChild = first;
-        m_work[n].childCount = count;
-        for (std::uint32_t c = 0; c < count; ++c) {
-            m_work.push_back({});
-            m_work.back().rect = r.child(c);
-        }
-        for (std::uint32_t c = 0; c < count; ++c) subdivide(first + c);
     }
 
-    void merge(std::uint32_t n, BuildStats& stats) {
+    MergeCounts merge(std::uint32_t n) {
+        MergeCounts counts;
         Work& w = m_work[n];
         w.propagated.assign(w.seq.size(), 0);
         if (w.childCount == 0) {
-            ++stats.leaves;
-            return;
+            counts.leaf = 1;
+            return counts;
         }
         const std::uint32_t kc = w.childCount;
         std::array<std::span<const Symbol>, kMaxSiblings> seqs;
         for (std::uint32_t c = 0; c < kc; ++c) seqs[c] = m_work[w.firstChild + c].seq;
         CommonMapping m = matchGstacks(std::span(seqs.data(), kc));
-        ++stats.matches;
-        if (m.method == MatchMethod::Progressive) ++stats.heuristicMatches;
+        counts.matched = 1;
+        counts.heuristic = m.method == MatchMethod::Progressive;
         auto childSize = [&](std::uint32_t c) {
             return std::int32_t(m_work[w.firstChild + c].seq.size());
         };
@@ -175,7 +223,7 @@ class Builder {
             for (std::uint32_t c = 0; c < kc; ++c) t[c] = childSize(c) - 1;
             w.top = {t};
             w.propagated.assign(1, 0);
-            return;
+            return counts;
         }
         // Groups between matches become *-intervals; a group empty in every child is left out.
         std::array<std::int32_t, kMaxSiblings> below{};
@@ -198,16 +246,16 @@ class Builder {
             addGroup(at);
             w.seq.push_back(seqs[0][p[0]]);
             w.top.push_back(at);
-            for (std::uint32_t c = 0; c < kc; ++c)
-                m_work[w.firstChild + c].propagated[p[c]] = 1;
+            for (std::uint32_t c = 0; c < kc; ++c) m_work[w.firstChild + c].propagated[p[c]] = 1;
             below = at;
-            stats.propagated += kc;
         }
         std::array<std::int32_t, kMaxSiblings> end{};
         for (std::uint32_t c = 0; c < kc; ++c) end[c] = childSize(c);
         addGroup(end);
-        stats.propagated -= m.size(); // one of the kc copies stays, in the parent
+        // kc copies of each matched interval became one, in this node.
+        counts.propagated = m.size() * (kc - 1);
         w.propagated.assign(w.seq.size(), 0);
+        return counts;
     }
 
     // Heights of entry k of node n (k = -1: the base) into `out`, a row-major rectangle
@@ -232,17 +280,21 @@ class Builder {
             fill(w.firstChild + c, w.top[std::size_t(k)][c], out, stride, ox, oy);
     }
 
-    QuadStack assemble(BuildStats& stats) {
-        HeightfieldPool pool(chooseStep(m_grid, m_options), m_options.blockSize);
+    QuadStack assemble() {
+        // First the references (parents before children, so a child can share its parent's
+        // heightfield), then the heightfields each entry owns, encoded in parallel.
+        struct Owned {
+            std::uint32_t node;
+            std::int32_t entry;
+        };
+        std::vector<Owned> owned;
         std::vector<Node> nodes;
         std::vector<MaterialId> entryMaterial;
         std::vector<std::uint32_t> entryHeightfield, owner;
         nodes.reserve(m_work.size());
-        std::vector<float> buffer;
         for (auto& w : m_work) w.sharedHeightfield.assign(w.seq.size(), UINT32_MAX);
         for (std::uint32_t n = 0; n < m_work.size(); ++n) {
             Work& w = m_work[n];
-            const CellRect& r = w.rect;
             Node node;
             node.firstChild = w.firstChild;
             node.entryBegin = std::uint32_t(entryMaterial.size());
@@ -251,9 +303,8 @@ class Builder {
                     if (w.propagated[e]) continue;
                     std::uint32_t hf = w.sharedHeightfield[e];
                     if (hf == UINT32_MAX) {
-                        buffer.resize(std::size_t(r.width) * r.height);
-                        fill(n, std::int32_t(e), buffer.data(), r.width, r.x0, r.y0);
-                        hf = pool.add(r.width, r.height, buffer);
+                        hf = std::uint32_t(owned.size());
+                        owned.push_back({n, std::int32_t(e)});
                         owner.push_back(n);
                     }
                     entryMaterial.push_back(w.seq[e] == kWildcard ? kStar : MaterialId(w.seq[e]));
@@ -264,7 +315,19 @@ class Builder {
             node.entryCount = std::uint32_t(entryMaterial.size()) - node.entryBegin;
             nodes.push_back(node);
         }
-        (void)stats;
+        HeightfieldPool pool(chooseStep(m_grid, m_options), m_options.blockSize);
+        std::vector<std::vector<std::uint32_t>> encoded(owned.size());
+        parallelFor(owned.size(), [&](std::size_t h) {
+            thread_local std::vector<float> buffer;
+            const CellRect& r = m_work[owned[h].node].rect;
+            buffer.resize(std::size_t(r.width) * r.height);
+            fill(owned[h].node, owned[h].entry, buffer.data(), r.width, r.x0, r.y0);
+            encoded[h] = pool.encode(r.width, r.height, buffer);
+        });
+        for (auto& words : encoded) {
+            pool.append(words);
+            std::vector<std::uint32_t>().swap(words);
+        }
         QuadStack qs(m_grid.grid(), m_grid.zBase(), m_grid.materials(), std::move(nodes),
                      std::move(entryMaterial), std::move(entryHeightfield), std::move(owner),
                      std::move(pool));
@@ -291,6 +354,7 @@ class Builder {
     BuildOptions m_options;
     std::vector<std::uint64_t> m_hash;
     std::vector<Work> m_work;
+    std::vector<std::vector<std::uint32_t>> m_levels;
 };
 
 } // namespace

@@ -323,9 +323,66 @@ std::optional<CommonMapping> trivial(std::span<const std::span<const Symbol>> se
 
 } // namespace
 
+/// The common case of geological stacks: short sequences in which no material repeats. Each
+/// symbol of the first sequence found once in every other is one tuple; the longest chain
+/// of tuples, in the first sequence's order, is an O(m^2) search on the stack, without the
+/// allocations of the general path. Nothing if a sequence is long or repeats a symbol.
+std::optional<CommonMapping> distinctSymbols(std::span<const std::span<const Symbol>> sequences) {
+    constexpr std::size_t kMax = 64;
+    const std::size_t k = sequences.size();
+    if (k < 2) return std::nullopt;
+    for (const auto& s : sequences)
+        if (s.size() > kMax) return std::nullopt;
+    std::array<Tuple, kMax> tuples;
+    std::size_t count = 0;
+    for (std::size_t c = 0; c < k; ++c)
+        for (std::size_t i = 0; i < sequences[c].size(); ++i)
+            for (std::size_t j = i + 1; j < sequences[c].size(); ++j)
+                if (sequences[c][i] == sequences[c][j] && sequences[c][i] != kWildcard)
+                    return std::nullopt;
+    for (std::size_t i = 0; i < sequences[0].size(); ++i) {
+        const Symbol s = sequences[0][i];
+        if (s == kWildcard) continue;
+        Tuple t{};
+        t[0] = Position(i);
+        bool everywhere = true;
+        for (std::size_t c = 1; c < k && everywhere; ++c) {
+            const auto& q = sequences[c];
+            const auto it = std::find(q.begin(), q.end(), s);
+            everywhere = it != q.end();
+            if (everywhere) t[c] = Position(it - q.begin());
+        }
+        if (everywhere) tuples[count++] = t;
+    }
+    if (count == 0) return std::nullopt; // the general path reports it as Trivial
+    std::array<std::uint8_t, kMax> length{};
+    std::array<std::int8_t, kMax> pred{};
+    std::size_t best = kMax;
+    for (std::size_t t = 0; t < count; ++t) {
+        length[t] = 1;
+        pred[t] = -1;
+        for (std::size_t u = 0; u < t; ++u) {
+            bool below = true;
+            for (std::size_t c = 1; c < k && below; ++c) below = tuples[u][c] < tuples[t][c];
+            if (below && length[u] + 1 > length[t]) length[t] = std::uint8_t(length[u] + 1),
+                                                    pred[t] = std::int8_t(u);
+        }
+        if (best == kMax || length[t] > length[best]) best = t;
+    }
+    CommonMapping m;
+    m.method = MatchMethod::Sparse;
+    for (auto t = best == kMax ? -1 : std::int64_t(best); t >= 0; t = pred[std::size_t(t)])
+        m.positions.push_back(tuples[std::size_t(t)]);
+    std::reverse(m.positions.begin(), m.positions.end());
+    return m;
+}
+
 CommonMapping matchGstacks(std::span<const std::span<const Symbol>> sequences,
                            std::uint64_t cellBudget) {
     checkCount(sequences);
+    // Its chain search compares at most 64^2 pairs, within any budget that large.
+    if (cellBudget >= 64 * 64)
+        if (auto m = distinctSymbols(sequences)) return *m;
     const Reduced r = reduce(sequences);
     if (auto t = trivial(sequences, r)) return *t;
     // Sparse compares up to T^2 / 2 pairs, dense visits every cell once: the cheaper of the

@@ -163,7 +163,19 @@ HeightfieldPool::HeightfieldPool(double stepM, std::uint32_t blockSize)
 
 std::uint32_t HeightfieldPool::add(std::uint32_t width, std::uint32_t height,
                                    std::span<const float> heights) {
-    const std::size_t id = m_index.size();
+    return append(encode(width, height, heights));
+}
+
+std::uint32_t HeightfieldPool::append(std::span<const std::uint32_t> encoded) {
+    if (m_index.size() >= UINT32_MAX) throw ValueError("heightfield pool: too many heightfields");
+    m_index.push_back(m_words.size());
+    m_words.insert(m_words.end(), encoded.begin(), encoded.end());
+    return std::uint32_t(m_index.size() - 1);
+}
+
+std::vector<std::uint32_t> HeightfieldPool::encode(std::uint32_t width, std::uint32_t height,
+                                                   std::span<const float> heights) const {
+    const std::size_t id = m_index.size(); // the id add() would give, for messages
     if (width == 0 || height == 0 || std::uint64_t(width) * height != heights.size())
         throw ValueError(hfName(id) + "size " + std::to_string(width) + " x " +
                          std::to_string(height) + " does not match " +
@@ -172,8 +184,6 @@ std::uint32_t HeightfieldPool::add(std::uint32_t width, std::uint32_t height,
         if (!std::isfinite(heights[i]))
             throw ValueError(hfName(id) + "height at (" + std::to_string(i % width) + ", " +
                              std::to_string(i / width) + ") is not finite");
-    if (id >= UINT32_MAX)
-        throw ValueError("heightfield pool: too many heightfields");
 
     std::vector<std::int64_t> n(heights.size());
     HeightMode mode = HeightMode::Grid;
@@ -236,9 +246,7 @@ std::uint32_t HeightfieldPool::add(std::uint32_t width, std::uint32_t height,
             throw ValueError(hfName(id) +
                              "packed data exceed 2^26 words; use smaller heightfields");
     }
-    m_index.push_back(m_words.size());
-    m_words.insert(m_words.end(), out.begin(), out.end());
-    return std::uint32_t(id);
+    return out;
 }
 
 float HeightfieldPool::at(std::uint32_t id, std::uint32_t x, std::uint32_t y) const {

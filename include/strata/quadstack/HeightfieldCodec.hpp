@@ -42,6 +42,13 @@ class HeightfieldPool {
     /// 0, 1, 2, ... in the order of add). Throws ValueError for a non-finite height or a size
     /// of 0 or one that does not match `heights`.
     std::uint32_t add(std::uint32_t width, std::uint32_t height, std::span<const float> heights);
+    /// The words add() would append for this heightfield, without adding it: const, so many
+    /// threads can encode for one pool. Throws as add().
+    std::vector<std::uint32_t> encode(std::uint32_t width, std::uint32_t height,
+                                      std::span<const float> heights) const;
+    /// Append words made by encode() of this pool (or one with the same step and block
+    /// size); returns the new heightfield's id.
+    std::uint32_t append(std::span<const std::uint32_t> encoded);
     /// Height at (x, y) of heightfield `id`, metres above z_base (x < width, y < height).
     float at(std::uint32_t id, std::uint32_t x, std::uint32_t y) const;
     /// Decode a whole heightfield row-major into `out` (width * height values).
