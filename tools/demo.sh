@@ -43,6 +43,11 @@ echo
 echo "== strata convert: stacks -> dense voxel NetCDF (for tools that want voxels)"
 "$strata" convert "$out/sample_stacks.nc" "$out/sample_voxels.nc"
 echo
+echo "== strata quadstack build: the sample as a QuadStack (thesis chapter 5: gstacks in a quadtree,"
+echo "   shared intervals stored once, compressed heightfields), lossless; then info on the file"
+"$strata" quadstack build "$out/sample_stacks.nc" "$out/sample.qs.nc"
+"$strata" info "$out/sample.qs.nc" | tail -n 6
+echo
 echo "== strata calc: map algebra on the sample (samples/calc/subset.sma: section, slice, clip,"
 echo "   horizon maps)"
 "$strata" calc samples/calc/subset.sma --set out="$out/calc"
