@@ -34,18 +34,18 @@ NetcdfFile NetcdfFile::createNetcdf4(const std::filesystem::path& path,
 }
 
 NetcdfFile::NetcdfFile(NetcdfFile&& other) noexcept
-    : m_id(other.m_id), m_name(std::move(other.m_name)) {
+    : m_id(other.m_id), m_name(std::move(other.m_name)), m_owned(other.m_owned) {
     other.m_id = -1;
 }
 
 NetcdfFile::~NetcdfFile() {
-    if (m_id >= 0) nc_close(m_id);
+    if (m_id >= 0 && m_owned) nc_close(m_id);
 }
 
 void NetcdfFile::close() {
     int id = m_id;
     m_id = -1;
-    if (id >= 0) ncCheck(nc_close(id), m_name, "cannot finish writing");
+    if (id >= 0 && m_owned) ncCheck(nc_close(id), m_name, "cannot finish writing");
 }
 
 void NetcdfFile::checksum(int varId) const {

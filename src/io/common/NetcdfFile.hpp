@@ -22,6 +22,10 @@ class NetcdfFile {
     /// Create a NetCDF-4 file, clobbering (use an AtomicFile temp path).
     static NetcdfFile createNetcdf4(const std::filesystem::path& path,
                                     const std::filesystem::path& displayName);
+    /// A handle on group `groupId` of this file (netCDF-4 groups are ncids of their own): every
+    /// query below then works on that group; errors name this file. It does not close
+    /// anything and is valid while this file is open.
+    NetcdfFile group(int groupId) const { return NetcdfFile(groupId, m_name, false); }
     NetcdfFile(NetcdfFile&& other) noexcept;
     NetcdfFile& operator=(NetcdfFile&&) = delete;
     NetcdfFile(const NetcdfFile&) = delete;
@@ -66,9 +70,12 @@ class NetcdfFile {
     int format() const;
 
   private:
-    NetcdfFile(int id, std::filesystem::path name) : m_id(id), m_name(std::move(name)) {}
+    NetcdfFile(int id, std::filesystem::path name, bool owned = true)
+        : m_id(id), m_name(std::move(name)), m_owned(owned) {}
     int m_id = -1;
     std::filesystem::path m_name;
+    bool m_owned = true; // false for a group handle: the file closes, not its groups
+
 };
 
 } // namespace strata::io
