@@ -3,6 +3,7 @@
 #include "io/common/CfCrs.hpp"
 #include "io/common/NetcdfText.hpp"
 #include "io/netcdf/StackNetcdfLayout.hpp"
+#include "strata/util/AtomicFile.hpp"
 #include "strata/util/Error.hpp"
 
 #include <cmath>
@@ -335,6 +336,25 @@ Header readHeader(const NcGroupReader& root, const FileFormat& format,
     header.materials = reader.readMaterials();
     header.voxelSource = reader.readVoxelSource();
     return header;
+}
+
+void checkDeflateLevel(int level, const std::string& where) {
+    if (level < 0 || level > 9)
+        throw ValueError(where + "deflate level " + std::to_string(level) + " is not in 0-9");
+}
+
+void writeNetcdf4Atomically(const std::filesystem::path& path,
+                            const std::function<void(NetcdfFile&)>& body) {
+    AtomicFile out(path);
+    {
+        auto file = NetcdfFile::createNetcdf4(out.tempPath(), path);
+        // Every value is written, so prefilling would only double the I/O.
+        int oldFill = 0;
+        file.check(nc_set_fill(file.id(), NC_NOFILL, &oldFill), "cannot disable fill values");
+        body(file);
+        file.close();
+    }
+    out.commit();
 }
 
 std::optional<int> findCellFlags(const NcGroupReader& root) {

@@ -73,6 +73,15 @@ class HeaderWriter {
     int m_varId = -1, m_varName = -1, m_varCode = -1, m_varColor = -1, m_varHasColor = -1;
 };
 
+/// ValueError "<where>deflate level N is not in 0-9" unless 0 <= level <= 9.
+void checkDeflateLevel(int level, const std::string& where);
+
+/// Create the NetCDF-4 file `path` through a temporary renamed at the end (so a failure never
+/// leaves a half-written file under that name), without fill values, and let `body` define
+/// and write it.
+void writeNetcdf4Atomically(const std::filesystem::path& path,
+                            const std::function<void(NetcdfFile&)>& body);
+
 /// Read and check the header of the root group `root`: ParseError unless strata_format is
 /// `format.name` (UnsupportedError for another version), ParseError or ValueError naming the
 /// file for a bad grid, z_base, material table or voxel source. `checkSizes` runs once the

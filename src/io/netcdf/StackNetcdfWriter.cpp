@@ -6,7 +6,6 @@
 #include "io/common/NetcdfFile.hpp"
 #include "io/netcdf/StackNetcdfHeader.hpp"
 #include "io/netcdf/StackNetcdfLayout.hpp"
-#include "strata/util/AtomicFile.hpp"
 #include "strata/util/Error.hpp"
 
 #include <algorithm>
@@ -143,9 +142,7 @@ void StackWriter::write() {
 void checkWritable(const StackGrid& grid, const std::filesystem::path& path,
                    const StackNetcdfWriteOptions& options) {
     const std::string where = path.string() + ": cannot write stack NetCDF: ";
-    if (options.deflateLevel < 0 || options.deflateLevel > 9)
-        throw ValueError(where + "deflate level " + std::to_string(options.deflateLevel) +
-                         " is not in 0-9");
+    checkDeflateLevel(options.deflateLevel, where);
     try {
         grid.validate();
     } catch (const ValueError& e) {
@@ -160,18 +157,11 @@ void checkWritable(const StackGrid& grid, const std::filesystem::path& path,
 void writeStackNetcdf(const StackGrid& grid, const std::filesystem::path& path,
                       const StackNetcdfWriteOptions& options) {
     checkWritable(grid, path, options);
-    AtomicFile out(path);
-    {
-        auto file = NetcdfFile::createNetcdf4(out.tempPath(), path);
-        // Every value is written, so prefilling would only double the I/O.
-        int oldFill = 0;
-        file.check(nc_set_fill(file.id(), NC_NOFILL, &oldFill), "cannot disable fill values");
+    writeNetcdf4Atomically(path, [&](NetcdfFile& file) {
         StackWriter writer(grid, file, options);
         writer.define();
         writer.write();
-        file.close();
-    }
-    out.commit();
+    });
 }
 
 } // namespace strata::io

@@ -1,0 +1,368 @@
+// QuadStack files: bit-exact round trips, what ncdump shows, and damaged or forged files,
+// which must fail with a strata::Error naming the file (never a crash or a wrong model).
+
+#include "strata/io/netcdf/QuadStackNetcdf.hpp"
+
+#include "StackNetcdfTestUtil.hpp"
+#include "algebra/RandomStacks.hpp"
+#include "strata/core/StackBuilder.hpp"
+#include "strata/core/VoxelConversion.hpp"
+#include "support/SyntheticModel.hpp"
+#include "support/TempDir.hpp"
+
+#include <cmath>
+#include <iostream>
+
+namespace strata::io {
+namespace {
+using namespace testutil;
+using quadstack::BuildOptions;
+using quadstack::QuadStack;
+using test::TempDir;
+
+StackGrid layered(std::uint32_t nx, std::uint32_t ny) {
+    test::LayeredSpec spec;
+    spec.nx = nx, spec.ny = ny, spec.nz = 60, spec.layers = 8, spec.lenses = 5, spec.seed = 3;
+    return buildStacks(test::makeLayeredVolume(spec));
+}
+
+/// Write, read back and compare; returns the file size in bytes.
+std::uintmax_t expectRoundTrip(const QuadStack& qs, const std::filesystem::path& path,
+                               const QuadStackNetcdfWriteOptions& options = {}) {
+    writeQuadStackNetcdf(qs, path, options);
+    EXPECT_TRUE(isQuadStackNetcdf(path));
+    EXPECT_FALSE(isStackNetcdf(path));
+    const QuadStack back = readQuadStackNetcdf(path);
+    EXPECT_EQ(back, qs);
+    return std::filesystem::file_size(path);
+}
+
+/// Expect readQuadStackNetcdf(path) to throw an E whose message starts with the file name and
+/// contains `fragment`.
+template <class E>
+void expectQsError(const std::filesystem::path& path, const std::string& fragment) {
+    try {
+        (void)readQuadStackNetcdf(path);
+        ADD_FAILURE() << "reading " << path << " did not throw";
+    } catch (const E& e) {
+        const std::string message = e.what();
+        EXPECT_TRUE(message.starts_with(path.string() + ": ")) << message;
+        EXPECT_NE(message.find(fragment), std::string::npos)
+            << "expected '" << fragment << "' in: " << message;
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << "wrong exception type for " << path << ": " << e.what();
+    }
+}
+
+/// Open a file for edits and find a group of it with the C API.
+struct GroupEdit {
+    int file = -1, group = -1;
+    GroupEdit(const std::filesystem::path& path, const char* name) {
+        ncOk(nc_open(path.c_str(), NC_WRITE, &file), "open " + path.string());
+        ncOk(nc_inq_grp_ncid(file, name, &group), std::string("group ") + name);
+    }
+    ~GroupEdit() { nc_close(file); }
+    GroupEdit(const GroupEdit&) = delete;
+    GroupEdit& operator=(const GroupEdit&) = delete;
+    template <class T> void put(const char* var, std::size_t index, T value) const {
+        int v = -1;
+        ncOk(nc_inq_varid(group, var, &v), std::string("find ") + var);
+        ncOk(nc_put_var1(group, v, &index, &value), std::string("write ") + var);
+    }
+};
+
+/// A small valid QuadStack file (random stacks with flags) for the damage tests.
+struct ValidFile {
+    TempDir dir{"qsnc_bad"};
+    QuadStack qs;
+    std::filesystem::path path = dir / "valid.qs.nc";
+    ValidFile() {
+        test::RandomStacksSpec r;
+        r.nx = 9, r.ny = 7, r.flags = true, r.seed = 11;
+        qs = quadstack::buildQuadStack(test::randomStacks(r));
+        writeQuadStackNetcdf(qs, path);
+    }
+    /// A copy to damage.
+    std::filesystem::path copy(const std::string& name) const {
+        auto out = dir / name;
+        std::filesystem::copy_file(path, out, std::filesystem::copy_options::overwrite_existing);
+        return out;
+    }
+};
+
+TEST(QuadStackNetcdf, LayeredModelRoundTrip) {
+    TempDir dir("qsnc");
+    const StackGrid g = layered(37, 23);
+    const QuadStack qs = quadstack::buildQuadStack(g);
+    ASSERT_TRUE(qs.voxelSource());
+    const auto qsBytes = expectRoundTrip(qs, dir / "layered.qs.nc");
+    writeStackNetcdf(g, dir / "layered.nc");
+    std::cout << "layered 37 x 23, " << g.intervalCount() << " intervals: QuadStack file "
+              << qsBytes << " bytes (" << qs.memoryUsage().totalBytes()
+              << " in memory), stack file " << std::filesystem::file_size(dir / "layered.nc")
+              << " bytes\n";
+    EXPECT_EQ(readQuadStackNetcdf(dir / "layered.qs.nc").toStackGrid(), g);
+    EXPECT_FALSE(isQuadStackNetcdf(dir / "layered.nc"));
+}
+
+TEST(QuadStackNetcdf, RandomStacksWithFlagsRoundTrip) {
+    TempDir dir("qsnc");
+    for (std::uint64_t seed = 1; seed <= 4; ++seed)
+        for (std::uint32_t block : {1u, 3u, 8u}) {
+            test::RandomStacksSpec r;
+            r.nx = 5 + std::uint32_t(seed), r.ny = 3 + std::uint32_t(seed % 3);
+            r.materials = std::uint32_t(1 + seed % 3);
+            r.maxIntervals = 7, r.seed = seed, r.flags = true;
+            BuildOptions o;
+            o.blockSize = block;
+            const QuadStack qs = quadstack::buildQuadStack(test::randomStacks(r), o);
+            ASSERT_FALSE(qs.cellFlags().empty());
+            expectRoundTrip(qs, dir / "random.qs.nc");
+        }
+}
+
+TEST(QuadStackNetcdf, SingleCellAndNoSrsRoundTrip) {
+    TempDir dir("qsnc");
+    test::RandomStacksSpec r;
+    r.nx = 1, r.ny = 1, r.maxIntervals = 9, r.seed = 5;
+    expectRoundTrip(quadstack::buildQuadStack(test::randomStacks(r)), dir / "one.qs.nc");
+    r.grid = Grid2D{0.0, 0.0, 1.0, 1.0, 1, 1, ""};
+    expectRoundTrip(quadstack::buildQuadStack(test::randomStacks(r)), dir / "one_nosrs.qs.nc");
+    // A cell without intervals: a tree with a single, empty node.
+    StackBuildSpec spec;
+    spec.grid = {0, 0, 1, 1, 1, 1, ""};
+    const StackGrid empty = buildStackGrid(spec, [](std::uint64_t, StackSink&) {});
+    expectRoundTrip(quadstack::buildQuadStack(empty), dir / "empty_stack.qs.nc");
+}
+
+TEST(QuadStackNetcdf, GridWithoutCellsIsRefused) {
+    TempDir dir("qsnc");
+    const auto path = dir / "none.qs.nc";
+    try {
+        writeQuadStackNetcdf(QuadStack{}, path);
+        ADD_FAILURE() << "a QuadStack without cells was written";
+    } catch (const ValueError& e) {
+        const std::string message = e.what();
+        EXPECT_TRUE(message.starts_with(path.string() + ": cannot write QuadStack")) << message;
+        EXPECT_NE(message.find("no cells"), std::string::npos) << message;
+    }
+    EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+TEST(QuadStackNetcdf, QuantisedBuildRoundTrip) {
+    TempDir dir("qsnc");
+    StackBuildSpec spec;
+    spec.grid = {0, 0, 10, 10, 21, 17, "EPSG:28992"};
+    spec.materials.add({"a", "", Rgb{1, 2, 3}});
+    spec.materials.add({"b", "", std::nullopt});
+    const StackGrid g = buildStackGrid(spec, [](std::uint64_t c, StackSink& s) {
+        const double x = double(c % 21), y = double(c / 21);
+        s.push(1, float(3.0 + std::sin(x * 0.3) + 0.01 * y));
+        s.push(2, float(7.0 + 0.5 * std::cos(y * 0.2) * std::sqrt(x + 1.0)));
+    });
+    for (double q : {0.01, 0.5}) {
+        BuildOptions o;
+        o.quantumM = q;
+        expectRoundTrip(quadstack::buildQuadStack(g, o), dir / "quantised.qs.nc");
+    }
+}
+
+TEST(QuadStackNetcdf, DeterministicBytesAndDeflateLevels) {
+    ValidFile f;
+    writeQuadStackNetcdf(f.qs, f.dir / "again.qs.nc");
+    EXPECT_EQ(test::readFile(f.path), test::readFile(f.dir / "again.qs.nc"));
+    QuadStackNetcdfWriteOptions o;
+    o.deflateLevel = 0;
+    const auto raw = expectRoundTrip(f.qs, f.dir / "raw.qs.nc", o);
+    EXPECT_GT(raw, std::filesystem::file_size(f.path));
+    o.deflateLevel = 10;
+    EXPECT_THROW(writeQuadStackNetcdf(f.qs, f.dir / "bad.qs.nc", o), ValueError);
+}
+
+TEST(QuadStackNetcdf, NcdumpShowsTheLayout) {
+    if (!haveProgram("ncdump")) GTEST_SKIP() << "ncdump not on PATH (install netcdf-bin)";
+    ValidFile f;
+    int status = 0;
+    const std::string cdl = runCommand("ncdump -h '" + f.path.string() + "'", status);
+    ASSERT_EQ(status, 0) << cdl;
+    for (const char* expected :
+         {":strata_format = \"quadstack\"", "group: tree", "uint first_child(node)",
+          "group: gstacks", "ushort material(entry)", "group: heightfields",
+          "uint64 index(heightfield)", "uint words(word)", ":block_size = 8U",
+          "ubyte cell_flags(cell)", "material_name(material_table, material_name_strlen)"})
+        EXPECT_NE(cdl.find(expected), std::string::npos) << expected << " not in:\n" << cdl;
+}
+
+TEST(QuadStackNetcdf, StackFileIsNotAQuadStack) {
+    TempDir dir("qsnc");
+    writeStackNetcdf(patternGrid(4, 3), dir / "stack.nc");
+    expectQsError<ParseError>(dir / "stack.nc", "not a Strata QuadStack file");
+}
+
+TEST(QuadStackNetcdfBadInput, TruncatedFile) {
+    ValidFile f;
+    const std::string bytes = test::readFile(f.path);
+    for (std::size_t keep : {bytes.size() / 2, bytes.size() - 100, std::size_t(600)}) {
+        const auto cut = f.dir / "cut.qs.nc";
+        test::writeFile(cut, bytes.substr(0, keep));
+        try {
+            (void)readQuadStackNetcdf(cut);
+            ADD_FAILURE() << "a file cut to " << keep << " bytes was read";
+        } catch (const Error& e) {
+            EXPECT_TRUE(std::string(e.what()).starts_with(cut.string() + ": ")) << e.what();
+        }
+        EXPECT_FALSE(isQuadStackNetcdf(cut));
+    }
+}
+
+TEST(QuadStackNetcdfBadInput, OverwrittenBytes) {
+    ValidFile f;
+    const std::string bytes = test::readFile(f.path);
+    int failures = 0;
+    for (std::size_t k = 1; k < 32; ++k) {
+        std::string damaged = bytes;
+        const std::size_t at = bytes.size() * k / 32;
+        for (std::size_t b = at; b < std::min(at + 48, damaged.size()); ++b)
+            damaged[b] = char(damaged[b] ^ 0x5A);
+        const auto path = f.dir / "damaged.qs.nc";
+        test::writeFile(path, damaged);
+        try {
+            // Bytes HDF5 does not use may change unnoticed: the model must still be the same.
+            EXPECT_EQ(readQuadStackNetcdf(path), f.qs) << "damage at " << at;
+        } catch (const Error& e) {
+            ++failures;
+            EXPECT_TRUE(std::string(e.what()).starts_with(path.string() + ": ")) << e.what();
+        }
+    }
+    EXPECT_GT(failures, 0);
+}
+
+TEST(QuadStackNetcdfBadInput, ForgedValues) {
+    ValidFile f;
+    ASSERT_GT(f.qs.nodes().size(), 1u);
+    {
+        auto path = f.copy("backwards.qs.nc");
+        GroupEdit(path, "tree").put<std::uint32_t>("first_child", 0, 0);
+        expectQsError<ValueError>(path, "node 0: children out of order");
+    }
+    {
+        auto path = f.copy("far_child.qs.nc");
+        GroupEdit(path, "tree").put<std::uint32_t>("first_child", 0, 0xFFFFFFF0u);
+        expectQsError<ValueError>(path, "beyond the node table");
+    }
+    {
+        auto path = f.copy("hf.qs.nc");
+        GroupEdit(path, "gstacks").put<std::uint32_t>("heightfield", 0, 1000000);
+        expectQsError<ValueError>(path, "heightfield beyond the pool");
+    }
+    {
+        auto path = f.copy("material.qs.nc");
+        GroupEdit(path, "gstacks").put<std::uint16_t>("material", 0, 999);
+        expectQsError<ValueError>(path, "not in the table");
+    }
+    {
+        auto path = f.copy("owner.qs.nc");
+        GroupEdit(path, "heightfields").put<std::uint32_t>("owner", 0, 77777);
+        expectQsError<ValueError>(path, "QuadStack");
+    }
+    {
+        auto path = f.copy("index.qs.nc");
+        GroupEdit(path, "heightfields").put<std::uint64_t>("index", 0, 1ull << 40);
+        expectQsError<ValueError>(path, "group 'heightfields'");
+    }
+    {
+        auto path = f.copy("words.qs.nc");
+        GroupEdit(path, "heightfields").put<std::uint32_t>("words", 0, 0xFFFFFFFFu);
+        try {
+            // The first word is a header; whatever a forged one says, the read must not crash.
+            EXPECT_EQ(readQuadStackNetcdf(path), f.qs);
+        } catch (const ValueError& e) {
+            EXPECT_TRUE(std::string(e.what()).starts_with(path.string())) << e.what();
+        }
+    }
+}
+
+TEST(QuadStackNetcdfBadInput, ForgedAttributesAndTypes) {
+    ValidFile f;
+    {
+        auto path = f.copy("version.qs.nc");
+        EditFile e(path);
+        const int two = 2;
+        ncOk(nc_put_att_int(e.id(), NC_GLOBAL, "strata_format_version", NC_INT, 1, &two), "v");
+    }
+    expectQsError<UnsupportedError>(f.dir / "version.qs.nc", "QuadStack format version 2");
+    {
+        auto path = f.copy("block.qs.nc");
+        GroupEdit e(path, "heightfields");
+        const unsigned block = 65;
+        ncOk(nc_put_att_uint(e.group, NC_GLOBAL, "block_size", NC_UINT, 1, &block), "block");
+    }
+    expectQsError<ValueError>(f.dir / "block.qs.nc", "block_size = 65");
+    {
+        // Replace tree/x0 by an int variable: the message gives both declarations.
+        auto path = f.copy("type.qs.nc");
+        GroupEdit e(path, "tree");
+        int var = -1, dim = -1;
+        ncOk(nc_inq_varid(e.group, "x0", &var), "x0");
+        ncOk(nc_rename_var(e.group, var, "x0_old"), "rename");
+        ncOk(nc_inq_dimid(e.group, "node", &dim), "node");
+        ncOk(nc_def_var(e.group, "x0", NC_INT, 1, &dim, &var), "define");
+    }
+    expectQsError<ParseError>(f.dir / "type.qs.nc",
+                              "group 'tree': variable 'x0' is int x0(node); expected uint x0(node)");
+}
+
+/// A file with a valid root header (written by the C API here) and groups of the given sizes,
+/// their variables defined but never written.
+void forgeFile(const std::filesystem::path& path, std::size_t nodes, bool withGstacks) {
+    int id = -1, dx = -1, dy = -1, dc = -1, var = -1;
+    ncOk(nc_create(path.c_str(), NC_NETCDF4 | NC_CLOBBER, &id), "create");
+    ncOk(nc_put_att_text(id, NC_GLOBAL, "strata_format", 9, "quadstack"), "format");
+    const int one = 1;
+    ncOk(nc_put_att_int(id, NC_GLOBAL, "strata_format_version", NC_INT, 1, &one), "version");
+    for (const char* name : {"x0", "y0", "dx", "dy"}) {
+        const double v = 1.0;
+        ncOk(nc_put_att_double(id, NC_GLOBAL, name, NC_DOUBLE, 1, &v), name);
+    }
+    ncOk(nc_def_dim(id, "x", 2, &dx), "x");
+    ncOk(nc_def_dim(id, "y", 2, &dy), "y");
+    ncOk(nc_def_dim(id, "cell", 4, &dc), "cell");
+    ncOk(nc_def_var(id, "z_base", NC_DOUBLE, 0, nullptr, &var), "z_base");
+    int tree = -1, dn = -1;
+    ncOk(nc_def_grp(id, "tree", &tree), "tree");
+    ncOk(nc_def_dim(tree, "node", nodes, &dn), "node");
+    for (const char* name : {"x0", "y0", "width", "height", "first_child", "entry_begin",
+                             "entry_count", "child_count"})
+        ncOk(nc_def_var(tree, name, NC_UINT, 1, &dn, &var), name);
+    if (withGstacks) {
+        int g = -1, de = -1;
+        ncOk(nc_def_grp(id, "gstacks", &g), "gstacks");
+        ncOk(nc_def_dim(g, "entry", 4, &de), "entry");
+        ncOk(nc_def_var(g, "material", NC_USHORT, 1, &de, &var), "material");
+        ncOk(nc_def_var(g, "heightfield", NC_UINT, 1, &de, &var), "heightfield");
+    }
+    ncOk(nc_close(id), "close");
+}
+
+TEST(QuadStackNetcdfBadInput, ForgedHeaders) {
+    TempDir dir("qsnc_bad");
+    forgeFile(dir / "nogroup.qs.nc", 1, false);
+    expectQsError<ParseError>(dir / "nogroup.qs.nc", "group 'gstacks' is missing");
+    // Sizes the file cannot hold are refused before anything is allocated.
+    forgeFile(dir / "huge.qs.nc", std::size_t(2) << 30, true);
+    {
+        int id = -1, g = -1, dh = -1, dw = -1, var = -1;
+        ncOk(nc_open((dir / "huge.qs.nc").c_str(), NC_WRITE, &id), "open");
+        ncOk(nc_def_grp(id, "heightfields", &g), "heightfields");
+        ncOk(nc_def_dim(g, "heightfield", 1, &dh), "heightfield");
+        ncOk(nc_def_dim(g, "word", std::size_t(1) << 40, &dw), "word");
+        ncOk(nc_def_var(g, "index", NC_UINT64, 1, &dh, &var), "index");
+        ncOk(nc_def_var(g, "owner", NC_UINT, 1, &dh, &var), "owner");
+        ncOk(nc_def_var(g, "words", NC_UINT, 1, &dw, &var), "words");
+        ncOk(nc_close(id), "close");
+    }
+    expectQsError<ValueError>(dir / "huge.qs.nc", "QuadStack arrays");
+}
+
+} // namespace
+} // namespace strata::io
