@@ -99,7 +99,7 @@ void QuadStackWriter::defineGstacks() {
     m_gstacks->putText(m_varMaterial, "long_name",
                        "material of the gstack entry, an id of the root group's material "
                        "table, or 65535 for a *-interval");
-    m_header.putMaterialFlags(m_varMaterial, quadstack::kStar);
+    m_header.putMaterialFlags(*m_gstacks, m_varMaterial, quadstack::kStar);
     m_varHeightfield = m_gstacks->defineArray(kVarEntryHeightfield, NC_UINT, dim, n);
     m_gstacks->putText(m_varHeightfield, "long_name",
                        "heightfield holding the top of the entry, an index of group "

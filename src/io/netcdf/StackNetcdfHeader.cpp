@@ -95,7 +95,8 @@ void HeaderWriter::pointToCrs(int var) const {
     if (m_hasCrs) m_root.putText(var, "grid_mapping", kVarCrs);
 }
 
-void HeaderWriter::putMaterialFlags(int var, std::optional<MaterialId> star) const {
+void HeaderWriter::putMaterialFlags(const NcGroupWriter& group, int var,
+                                    std::optional<MaterialId> star) const {
     const auto& entries = m_header.materials.entries();
     std::vector<unsigned short> ids(entries.size());
     std::string meanings;
@@ -108,10 +109,10 @@ void HeaderWriter::putMaterialFlags(int var, std::optional<MaterialId> star) con
         ids.push_back(*star);
         meanings += " star_interval";
     }
-    m_root.file().check(nc_put_att_ushort(m_root.id(), var, "flag_values", NC_USHORT, ids.size(),
-                                          ids.data()),
-                        "cannot write attribute flag_values");
-    m_root.putText(var, "flag_meanings", meanings);
+    group.file().check(
+        nc_put_att_ushort(group.id(), var, "flag_values", NC_USHORT, ids.size(), ids.data()),
+        "cannot write attribute flag_values");
+    group.putText(var, "flag_meanings", meanings);
 }
 
 int HeaderWriter::defineCellFlags() const {

@@ -56,9 +56,10 @@ class HeaderWriter {
     int cellDim() const { return m_dimCell; }
     /// Point a data variable at the grid mapping (when there is one).
     void pointToCrs(int var) const;
-    /// CF flag_values / flag_meanings of a variable holding material ids; `star` adds the
-    /// value of the QuadStack *-interval (meaning "star_interval").
-    void putMaterialFlags(int var, std::optional<MaterialId> star = std::nullopt) const;
+    /// CF flag_values / flag_meanings of variable `var` of `group` holding material ids;
+    /// `star` adds the value of the QuadStack *-interval (meaning "star_interval").
+    void putMaterialFlags(const NcGroupWriter& group, int var,
+                          std::optional<MaterialId> star = std::nullopt) const;
     /// Define cell_flags(cell), one CellFlag byte per cell (the caller writes it).
     int defineCellFlags() const;
     /// Write the header's variables (in data mode).

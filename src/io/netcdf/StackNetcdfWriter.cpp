@@ -82,7 +82,7 @@ void StackWriter::defineStacks() {
     m_header.pointToCrs(m_varStackSize);
     m_varMaterial = m_root.defineArray(kVarMaterial, NC_USHORT, m_dimInterval, intervals);
     m_root.putText(m_varMaterial, "long_name", "material of interval");
-    m_header.putMaterialFlags(m_varMaterial);
+    m_header.putMaterialFlags(m_root, m_varMaterial);
     m_header.pointToCrs(m_varMaterial);
     m_varTop = m_root.defineArray(kVarTop, NC_FLOAT, m_dimInterval, intervals);
     m_root.putText(m_varTop, "long_name", "top of interval, metres above z_base");

@@ -11,7 +11,11 @@
 #include "support/TempDir.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace strata::io {
 namespace {
@@ -187,10 +191,15 @@ TEST(QuadStackNetcdf, NcdumpShowsTheLayout) {
     ASSERT_EQ(status, 0) << cdl;
     for (const char* expected :
          {":strata_format = \"quadstack\"", "group: tree", "uint first_child(node)",
-          "group: gstacks", "ushort material(entry)", "group: heightfields",
+          "group: gstacks", "ushort material(entry)",
+          "material:flag_values = 0US, 1US, 2US, 3US, 65535US",
+          "material:flag_meanings = \"unknown m1 m2 m3 star_interval\"", "group: heightfields",
           "uint64 index(heightfield)", "uint words(word)", ":block_size = 8U",
           "ubyte cell_flags(cell)", "material_name(material_table, material_name_strlen)"})
         EXPECT_NE(cdl.find(expected), std::string::npos) << expected << " not in:\n" << cdl;
+    // The header's attributes stay on its own variables.
+    EXPECT_EQ(cdl.find("x:flag_values"), std::string::npos) << cdl;
+    EXPECT_GT(cdl.find("uint64 index(heightfield)"), cdl.find("group: heightfields")) << cdl;
 }
 
 TEST(QuadStackNetcdf, StackFileIsNotAQuadStack) {
@@ -215,6 +224,47 @@ TEST(QuadStackNetcdfBadInput, TruncatedFile) {
     }
 }
 
+TEST(QuadStackNetcdfBadInput, DamagedDataIsAChecksumError) {
+    ValidFile f;
+    QuadStackNetcdfWriteOptions o;
+    o.deflateLevel = 0; // the arrays stand in the file as they are in memory
+    const auto path = f.dir / "raw.qs.nc";
+    writeQuadStackNetcdf(f.qs, path, o);
+    const std::string bytes = test::readFile(path);
+    const auto words = f.qs.heightfields().words();
+    ASSERT_GE(words.size(), 8u);
+    const std::string pattern(reinterpret_cast<const char*>(words.data()), 8 * sizeof(std::uint32_t));
+    const auto at = bytes.find(pattern);
+    ASSERT_NE(at, std::string::npos);
+    std::string damaged = bytes;
+    damaged[at + 9] = char(damaged[at + 9] ^ 0x04);
+    test::writeFile(path, damaged);
+    expectQsError<IoError>(path, "variable 'words': checksum error");
+}
+
+/// Read `path` in a child process: 0 if it reads as `expected`, 1 if it throws a strata::Error
+/// whose message starts with the file name, 2 otherwise; a crash shows as a signal. The child
+/// keeps HDF5's state after damaged metadata (free lists it cannot release at exit, reported
+/// as leaks by ASan) out of the test process, and leaves by _exit so that exit handlers of the
+/// library do not run on that state.
+int readInChild(const std::filesystem::path& path, const QuadStack& expected) {
+    std::fflush(nullptr);
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        int code = 2;
+        try {
+            code = readQuadStackNetcdf(path) == expected ? 0 : 2;
+        } catch (const Error& e) {
+            code = std::string(e.what()).starts_with(path.string() + ": ") ? 1 : 2;
+        } catch (...) {
+        }
+        ::_exit(code);
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
 TEST(QuadStackNetcdfBadInput, OverwrittenBytes) {
     ValidFile f;
     const std::string bytes = test::readFile(f.path);
@@ -224,15 +274,12 @@ TEST(QuadStackNetcdfBadInput, OverwrittenBytes) {
         const std::size_t at = bytes.size() * k / 32;
         for (std::size_t b = at; b < std::min(at + 48, damaged.size()); ++b)
             damaged[b] = char(damaged[b] ^ 0x5A);
-        const auto path = f.dir / "damaged.qs.nc";
+        const auto path = f.dir / ("damaged" + std::to_string(k) + ".qs.nc");
         test::writeFile(path, damaged);
-        try {
-            // Bytes HDF5 does not use may change unnoticed: the model must still be the same.
-            EXPECT_EQ(readQuadStackNetcdf(path), f.qs) << "damage at " << at;
-        } catch (const Error& e) {
-            ++failures;
-            EXPECT_TRUE(std::string(e.what()).starts_with(path.string() + ": ")) << e.what();
-        }
+        // Bytes HDF5 does not use may change unnoticed (0): the model must still be the same.
+        const int result = readInChild(path, f.qs);
+        EXPECT_TRUE(result == 0 || result == 1) << "damage at byte " << at << ": " << result;
+        failures += result == 1;
     }
     EXPECT_GT(failures, 0);
 }
