@@ -13,6 +13,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,9 @@ namespace {
 // A node during construction. Its sequence is complete (nothing removed yet); entries that an
 // ancestor takes over are only marked, so indices from the parent stay valid.
 struct Work {
-    Node node;
+    CellRect rect;
+    std::uint32_t firstChild = 0;
+    std::uint32_t childCount = 0;
     std::vector<Symbol> seq;
     // For an internal node, per entry and child: index in the child's sequence of the
     // interval whose top this entry's top is (-1: the base, height 0).
@@ -85,6 +88,22 @@ std::uint64_t sequenceHash(std::span<const MaterialId> m) {
     return h;
 }
 
+// Runs `body(k)` for k in [0, n) on all threads; the first exception is rethrown after all
+// threads finished (exceptions must not leave an OpenMP region).
+template <class Body> void parallelFor(std::size_t n, Body body) {
+    std::exception_ptr error;
+#pragma omp parallel for schedule(dynamic, 8)
+    for (std::int64_t k = 0; k < std::int64_t(n); ++k) {
+        try {
+            body(std::size_t(k));
+        } catch (...) {
+#pragma omp critical(quadstack_build_error)
+            if (!error) error = std::current_exception();
+        }
+    }
+    if (error) std::rethrow_exception(error);
+}
+
 class Builder {
   public:
     Builder(const StackGrid& g, const BuildOptions& o) : m_grid(g), m_options(o) {}
@@ -96,14 +115,28 @@ class Builder {
                              HeightfieldPool(0.0, m_options.blockSize));
         }
         hashCells();
-        m_work.push_back({});
-        m_work[0].node = {0, 0, grid.nx, grid.ny, 0, 0, 0, 0};
-        subdivide(0);
-        for (std::size_t n = m_work.size(); n-- > 0;) merge(std::uint32_t(n), stats);
-        return assemble(stats);
+        subdivide();
+        // Bottom-up, one level at a time: the nodes of a level are independent.
+        for (std::size_t l = m_levels.size(); l-- > 0;) {
+            const auto& level = m_levels[l];
+            std::uint64_t leaves = 0, propagated = 0, matches = 0, heuristic = 0;
+            std::vector<MergeCounts> counts(level.size());
+            parallelFor(level.size(), [&](std::size_t k) { counts[k] = merge(level[k]); });
+            for (const auto& c : counts) {
+                leaves += c.leaf, propagated += c.propagated, matches += c.matched;
+                heuristic += c.heuristic;
+            }
+            stats.leaves += leaves, stats.propagated += propagated, stats.matches += matches;
+            stats.heuristicMatches += heuristic;
+        }
+        return assemble();
     }
 
   private:
+    struct MergeCounts {
+        std::uint64_t leaf = 0, propagated = 0, matched = 0, heuristic = 0;
+    };
+
     void hashCells() {
         const auto n = std::int64_t(m_grid.cellCount());
         m_hash.resize(std::size_t(n));
@@ -116,7 +149,7 @@ class Builder {
         return i + std::uint64_t(m_grid.grid().nx) * j;
     }
 
-    bool uniform(const Node& r) const {
+    bool uniform(const CellRect& r) const {
         const auto first = cell(r.x0, r.y0);
         const auto h0 = m_hash[first];
         for (std::uint32_t j = r.y0; j < r.y0 + r.height; ++j)
@@ -132,50 +165,56 @@ class Builder {
         return true;
     }
 
-    void subdivide(std::uint32_t n) {
-        Node r = m_work[n].node;
-        if ((r.width == 1 && r.height == 1) || uniform(r)) {
-            auto s = m_grid.stack(cell(r.x0, r.y0)).material;
-            m_work[n].seq.assign(s.begin(), s.end());
-            return;
+    // Top-down, breadth first: a node is a leaf when its stacks share one attribute
+    // sequence; children are allocated together, after their parent.
+    void subdivide() {
+        m_work.assign(1, {});
+        m_work[0].rect = {0, 0, m_grid.grid().nx, m_grid.grid().ny};
+        std::vector<std::uint32_t> level = {0};
+        while (!level.empty()) {
+            std::vector<char> leaf(level.size());
+            parallelFor(level.size(), [&](std::size_t k) {
+                Work& w = m_work[level[k]];
+                leaf[k] = w.rect.childCount() == 0 || uniform(w.rect);
+                if (leaf[k]) {
+                    auto s = m_grid.stack(cell(w.rect.x0, w.rect.y0)).material;
+                    w.seq.assign(s.begin(), s.end());
+                }
+            });
+            std::vector<std::uint32_t> next;
+            for (std::size_t k = 0; k < level.size(); ++k) {
+                if (leaf[k]) continue;
+                const std::uint32_t n = level[k], count = m_work[n].rect.childCount();
+                const auto first = std::uint32_t(m_work.size());
+                m_work[n].firstChild = first;
+                m_work[n].childCount = count;
+                for (std::uint32_t c = 0; c < count; ++c) {
+                    m_work.push_back({});
+                    m_work.back().rect = m_work[n].rect.child(c);
+                    next.push_back(first + c);
+                }
+            }
+            m_levels.push_back(std::move(level));
+            level = std::move(next);
         }
-        const std::uint32_t wl = (r.width + 1) / 2, hl = (r.height + 1) / 2;
-        std::vector<Node> kids;
-        if (r.width > 1 && r.height > 1) {
-            kids = {{r.x0, r.y0, wl, hl},
-                    {r.x0 + wl, r.y0, r.width - wl, hl},
-                    {r.x0, r.y0 + hl, wl, r.height - hl},
-                    {r.x0 + wl, r.y0 + hl, r.width - wl, r.height - hl}};
-        } else if (r.width > 1) {
-            kids = {{r.x0, r.y0, wl, r.height}, {r.x0 + wl, r.y0, r.width - wl, r.height}};
-        } else {
-            kids = {{r.x0, r.y0, r.width, hl}, {r.x0, r.y0 + hl, r.width, r.height - hl}};
-        }
-        const auto first = std::uint32_t(m_work.size());
-        m_work[n].node.firstChild = first;
-        m_work[n].node.childCount = std::uint32_t(kids.size());
-        for (const auto& k : kids) {
-            m_work.push_back({});
-            m_work.back().node = k;
-        }
-        for (std::uint32_t c = 0; c < kids.size(); ++c) subdivide(first + c);
     }
 
-    void merge(std::uint32_t n, BuildStats& stats) {
+    MergeCounts merge(std::uint32_t n) {
+        MergeCounts counts;
         Work& w = m_work[n];
         w.propagated.assign(w.seq.size(), 0);
-        if (w.node.childCount == 0) {
-            ++stats.leaves;
-            return;
+        if (w.childCount == 0) {
+            counts.leaf = 1;
+            return counts;
         }
-        const std::uint32_t kc = w.node.childCount;
+        const std::uint32_t kc = w.childCount;
         std::array<std::span<const Symbol>, kMaxSiblings> seqs;
-        for (std::uint32_t c = 0; c < kc; ++c) seqs[c] = m_work[w.node.firstChild + c].seq;
+        for (std::uint32_t c = 0; c < kc; ++c) seqs[c] = m_work[w.firstChild + c].seq;
         CommonMapping m = matchGstacks(std::span(seqs.data(), kc));
-        ++stats.matches;
-        if (m.method == MatchMethod::Progressive) ++stats.heuristicMatches;
+        counts.matched = 1;
+        counts.heuristic = m.method == MatchMethod::Progressive;
         auto childSize = [&](std::uint32_t c) {
-            return std::int32_t(m_work[w.node.firstChild + c].seq.size());
+            return std::int32_t(m_work[w.firstChild + c].seq.size());
         };
         if (m.size() == 0) {
             w.routing = true;
@@ -184,7 +223,7 @@ class Builder {
             for (std::uint32_t c = 0; c < kc; ++c) t[c] = childSize(c) - 1;
             w.top = {t};
             w.propagated.assign(1, 0);
-            return;
+            return counts;
         }
         // Groups between matches become *-intervals; a group empty in every child is left out.
         std::array<std::int32_t, kMaxSiblings> below{};
@@ -207,16 +246,16 @@ class Builder {
             addGroup(at);
             w.seq.push_back(seqs[0][p[0]]);
             w.top.push_back(at);
-            for (std::uint32_t c = 0; c < kc; ++c)
-                m_work[w.node.firstChild + c].propagated[p[c]] = 1;
+            for (std::uint32_t c = 0; c < kc; ++c) m_work[w.firstChild + c].propagated[p[c]] = 1;
             below = at;
-            stats.propagated += kc;
         }
         std::array<std::int32_t, kMaxSiblings> end{};
         for (std::uint32_t c = 0; c < kc; ++c) end[c] = childSize(c);
         addGroup(end);
-        stats.propagated -= m.size(); // one of the kc copies stays, in the parent
+        // kc copies of each matched interval became one, in this node.
+        counts.propagated = m.size() * (kc - 1);
         w.propagated.assign(w.seq.size(), 0);
+        return counts;
     }
 
     // Heights of entry k of node n (k = -1: the base) into `out`, a row-major rectangle
@@ -224,43 +263,48 @@ class Builder {
     void fill(std::uint32_t n, std::int32_t k, float* out, std::uint32_t stride, std::uint32_t ox,
               std::uint32_t oy) const {
         const Work& w = m_work[n];
-        const Node& r = w.node;
+        const CellRect& r = w.rect;
         if (k < 0) {
             for (std::uint32_t j = 0; j < r.height; ++j)
                 std::fill_n(out + std::size_t(r.y0 + j - oy) * stride + (r.x0 - ox), r.width, 0.0f);
             return;
         }
-        if (r.childCount == 0) {
+        if (w.childCount == 0) {
             for (std::uint32_t j = r.y0; j < r.y0 + r.height; ++j)
                 for (std::uint32_t i = r.x0; i < r.x0 + r.width; ++i)
                     out[std::size_t(j - oy) * stride + (i - ox)] =
                         m_grid.stack(cell(i, j)).top[std::size_t(k)];
             return;
         }
-        for (std::uint32_t c = 0; c < r.childCount; ++c)
-            fill(r.firstChild + c, w.top[std::size_t(k)][c], out, stride, ox, oy);
+        for (std::uint32_t c = 0; c < w.childCount; ++c)
+            fill(w.firstChild + c, w.top[std::size_t(k)][c], out, stride, ox, oy);
     }
 
-    QuadStack assemble(BuildStats& stats) {
-        HeightfieldPool pool(chooseStep(m_grid, m_options), m_options.blockSize);
+    QuadStack assemble() {
+        // First the references (parents before children, so a child can share its parent's
+        // heightfield), then the heightfields each entry owns, encoded in parallel.
+        struct Owned {
+            std::uint32_t node;
+            std::int32_t entry;
+        };
+        std::vector<Owned> owned;
         std::vector<Node> nodes;
         std::vector<MaterialId> entryMaterial;
         std::vector<std::uint32_t> entryHeightfield, owner;
         nodes.reserve(m_work.size());
-        std::vector<float> buffer;
         for (auto& w : m_work) w.sharedHeightfield.assign(w.seq.size(), UINT32_MAX);
         for (std::uint32_t n = 0; n < m_work.size(); ++n) {
             Work& w = m_work[n];
-            Node node = w.node;
+            Node node;
+            node.firstChild = w.firstChild;
             node.entryBegin = std::uint32_t(entryMaterial.size());
             if (!w.routing) {
                 for (std::size_t e = 0; e < w.seq.size(); ++e) {
                     if (w.propagated[e]) continue;
                     std::uint32_t hf = w.sharedHeightfield[e];
                     if (hf == UINT32_MAX) {
-                        buffer.resize(std::size_t(node.width) * node.height);
-                        fill(n, std::int32_t(e), buffer.data(), node.width, node.x0, node.y0);
-                        hf = pool.add(node.width, node.height, buffer);
+                        hf = std::uint32_t(owned.size());
+                        owned.push_back({n, std::int32_t(e)});
                         owner.push_back(n);
                     }
                     entryMaterial.push_back(w.seq[e] == kWildcard ? kStar : MaterialId(w.seq[e]));
@@ -271,7 +315,19 @@ class Builder {
             node.entryCount = std::uint32_t(entryMaterial.size()) - node.entryBegin;
             nodes.push_back(node);
         }
-        (void)stats;
+        HeightfieldPool pool(chooseStep(m_grid, m_options), m_options.blockSize);
+        std::vector<std::vector<std::uint32_t>> encoded(owned.size());
+        parallelFor(owned.size(), [&](std::size_t h) {
+            thread_local std::vector<float> buffer;
+            const CellRect& r = m_work[owned[h].node].rect;
+            buffer.resize(std::size_t(r.width) * r.height);
+            fill(owned[h].node, owned[h].entry, buffer.data(), r.width, r.x0, r.y0);
+            encoded[h] = pool.encode(r.width, r.height, buffer);
+        });
+        for (auto& words : encoded) {
+            pool.append(words);
+            std::vector<std::uint32_t>().swap(words);
+        }
         QuadStack qs(m_grid.grid(), m_grid.zBase(), m_grid.materials(), std::move(nodes),
                      std::move(entryMaterial), std::move(entryHeightfield), std::move(owner),
                      std::move(pool));
@@ -284,11 +340,11 @@ class Builder {
     // A child's top interval of the group a *-interval stands for has the same heights on
     // the child's rectangle: it reads the parent's heightfield instead of storing its own.
     void shareWithChildren(const Work& w, std::size_t e, std::uint32_t hf) {
-        for (std::uint32_t c = 0; c < w.node.childCount; ++c) {
+        for (std::uint32_t c = 0; c < w.childCount; ++c) {
             const std::int32_t t = w.top[e][c];
             const std::int32_t under = e == 0 ? -1 : w.top[e - 1][c];
             if (t > under) {
-                Work& child = m_work[w.node.firstChild + c];
+                Work& child = m_work[w.firstChild + c];
                 if (!child.routing) child.sharedHeightfield[std::size_t(t)] = hf;
             }
         }
@@ -298,6 +354,7 @@ class Builder {
     BuildOptions m_options;
     std::vector<std::uint64_t> m_hash;
     std::vector<Work> m_work;
+    std::vector<std::vector<std::uint32_t>> m_levels;
 };
 
 } // namespace
