@@ -23,18 +23,15 @@ struct NodeField {
     const char* longName;            ///< CF long_name
 };
 
-/// The Node fields in the order they are stored.
+/// The Node fields in the order they are stored (a node's rectangle is not stored: it follows
+/// from the grid and the split rule of quadstack::CellRect).
 inline constexpr NodeField kNodeFields[] = {
-    {"x0", &quadstack::Node::x0, "first column of the node's rectangle"},
-    {"y0", &quadstack::Node::y0, "first row of the node's rectangle"},
-    {"width", &quadstack::Node::width, "columns of the node's rectangle, cells"},
-    {"height", &quadstack::Node::height, "rows of the node's rectangle, cells"},
     {"first_child", &quadstack::Node::firstChild,
-     "index of the first child (the children are consecutive), 0 for a leaf"},
+     "index of the first child (the children are consecutive, after their parent), 0 for a "
+     "leaf"},
     {"entry_begin", &quadstack::Node::entryBegin, "first entry of the node's gstack"},
     {"entry_count", &quadstack::Node::entryCount,
      "entries of the node's gstack (0: the node only routes)"},
-    {"child_count", &quadstack::Node::childCount, "children: 0 (leaf), 2 or 4"},
 };
 
 // Group "gstacks": one value per gstack entry (interval of a node), bottom to top per node.

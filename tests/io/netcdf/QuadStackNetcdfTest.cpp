@@ -242,8 +242,12 @@ TEST(QuadStackNetcdfBadInput, DamagedDataIsAChecksumError) {
     expectQsError<IoError>(path, "variable 'words': checksum error");
 }
 
-/// Read `path` in a child process: 0 if it reads as `expected`, 1 if it throws a strata::Error
-/// whose message starts with the file name, 2 otherwise; a crash shows as a signal. The child
+/// Outcomes of readInChild (not 0 or 1, which a sanitizer's abort also exits with).
+enum ChildRead { kReadSame = 10, kReadError = 11, kReadWrong = 12 };
+
+/// Read `path` in a child process: kReadSame if it reads as `expected`, kReadError if it throws
+/// a strata::Error whose message starts with the file name, kReadWrong otherwise; a crash
+/// shows as 128 + signal (or a sanitizer's exit code). The child
 /// keeps HDF5's state after damaged metadata (free lists it cannot release at exit, reported
 /// as leaks by ASan) out of the test process, and leaves by _exit so that exit handlers of the
 /// library do not run on that state.
@@ -251,11 +255,12 @@ int readInChild(const std::filesystem::path& path, const QuadStack& expected) {
     std::fflush(nullptr);
     const pid_t pid = ::fork();
     if (pid == 0) {
-        int code = 2;
+        int code = kReadWrong;
         try {
-            code = readQuadStackNetcdf(path) == expected ? 0 : 2;
+            code = readQuadStackNetcdf(path) == expected ? kReadSame : kReadWrong;
         } catch (const Error& e) {
-            code = std::string(e.what()).starts_with(path.string() + ": ") ? 1 : 2;
+            code = std::string(e.what()).starts_with(path.string() + ": ") ? kReadError
+                                                                           : kReadWrong;
         } catch (...) {
         }
         ::_exit(code);
@@ -263,6 +268,24 @@ int readInChild(const std::filesystem::path& path, const QuadStack& expected) {
     int status = 0;
     ::waitpid(pid, &status, 0);
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+/// True if HDF5 itself crashes opening the file (nc_open and nc_close alone, in a child forked
+/// from the same state as readInChild's): HDF5 1.10 frees uninitialised memory after failing to
+/// decode some damaged group link tables (H5G__link_release_table; ncdump -h crashes the same
+/// way under ASan), before any Strata code sees the file. The CLI's crash guard reports those;
+/// the reader cannot.
+bool openCrashesHdf5(const std::filesystem::path& path) {
+    std::fflush(nullptr);
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        int id = -1;
+        if (nc_open(path.c_str(), NC_NOWRITE, &id) == NC_NOERR) nc_close(id);
+        ::_exit(kReadSame);
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return !WIFEXITED(status) || WEXITSTATUS(status) != kReadSame;
 }
 
 TEST(QuadStackNetcdfBadInput, OverwrittenBytes) {
@@ -276,10 +299,16 @@ TEST(QuadStackNetcdfBadInput, OverwrittenBytes) {
             damaged[b] = char(damaged[b] ^ 0x5A);
         const auto path = f.dir / ("damaged" + std::to_string(k) + ".qs.nc");
         test::writeFile(path, damaged);
-        // Bytes HDF5 does not use may change unnoticed (0): the model must still be the same.
+        // Bytes HDF5 does not use may change unnoticed: the model must still be the same.
         const int result = readInChild(path, f.qs);
-        EXPECT_TRUE(result == 0 || result == 1) << "damage at byte " << at << ": " << result;
-        failures += result == 1;
+        if (result != kReadSame && result != kReadError && result != kReadWrong &&
+            openCrashesHdf5(path)) {
+            std::cout << "damage at byte " << at << " crashes HDF5's nc_open itself\n";
+            continue;
+        }
+        EXPECT_TRUE(result == kReadSame || result == kReadError)
+            << "damage at byte " << at << ": " << result;
+        failures += result == kReadError;
     }
     EXPECT_GT(failures, 0);
 }
@@ -287,10 +316,21 @@ TEST(QuadStackNetcdfBadInput, OverwrittenBytes) {
 TEST(QuadStackNetcdfBadInput, ForgedValues) {
     ValidFile f;
     ASSERT_GT(f.qs.nodes().size(), 1u);
+    // An internal node below the root, whose first child is made to point back at itself.
+    std::uint32_t inner = 1;
+    while (inner < f.qs.nodes().size() && f.qs.nodes()[inner].isLeaf()) ++inner;
+    ASSERT_LT(inner, f.qs.nodes().size());
     {
         auto path = f.copy("backwards.qs.nc");
+        GroupEdit(path, "tree").put<std::uint32_t>("first_child", inner, inner);
+        expectQsError<ValueError>(path,
+                                  "node " + std::to_string(inner) + ": children out of order");
+    }
+    {
+        // The root made a leaf: its children belong to no node.
+        auto path = f.copy("orphans.qs.nc");
         GroupEdit(path, "tree").put<std::uint32_t>("first_child", 0, 0);
-        expectQsError<ValueError>(path, "node 0: children out of order");
+        expectQsError<ValueError>(path, "node 1: not the child of any node");
     }
     {
         auto path = f.copy("far_child.qs.nc");
@@ -346,17 +386,18 @@ TEST(QuadStackNetcdfBadInput, ForgedAttributesAndTypes) {
     }
     expectQsError<ValueError>(f.dir / "block.qs.nc", "block_size = 65");
     {
-        // Replace tree/x0 by an int variable: the message gives both declarations.
+        // Replace tree/entry_count by an int variable: the message gives both declarations.
         auto path = f.copy("type.qs.nc");
         GroupEdit e(path, "tree");
         int var = -1, dim = -1;
-        ncOk(nc_inq_varid(e.group, "x0", &var), "x0");
-        ncOk(nc_rename_var(e.group, var, "x0_old"), "rename");
+        ncOk(nc_inq_varid(e.group, "entry_count", &var), "entry_count");
+        ncOk(nc_rename_var(e.group, var, "entry_count_old"), "rename");
         ncOk(nc_inq_dimid(e.group, "node", &dim), "node");
-        ncOk(nc_def_var(e.group, "x0", NC_INT, 1, &dim, &var), "define");
+        ncOk(nc_def_var(e.group, "entry_count", NC_INT, 1, &dim, &var), "define");
     }
-    expectQsError<ParseError>(f.dir / "type.qs.nc",
-                              "group 'tree': variable 'x0' is int x0(node); expected uint x0(node)");
+    expectQsError<ParseError>(f.dir / "type.qs.nc", "group 'tree': variable 'entry_count' is int "
+                                                    "entry_count(node); expected uint "
+                                                    "entry_count(node)");
 }
 
 /// A file with a valid root header (written by the C API here) and groups of the given sizes,
@@ -378,8 +419,7 @@ void forgeFile(const std::filesystem::path& path, std::size_t nodes, bool withGs
     int tree = -1, dn = -1;
     ncOk(nc_def_grp(id, "tree", &tree), "tree");
     ncOk(nc_def_dim(tree, "node", nodes, &dn), "node");
-    for (const char* name : {"x0", "y0", "width", "height", "first_child", "entry_begin",
-                             "entry_count", "child_count"})
+    for (const char* name : {"first_child", "entry_begin", "entry_count"})
         ncOk(nc_def_var(tree, name, NC_UINT, 1, &dn, &var), name);
     if (withGstacks) {
         int g = -1, de = -1;
