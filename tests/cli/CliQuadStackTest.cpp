@@ -94,10 +94,14 @@ TEST(CliQuadStackTest, sampleAndCalcLoadQuadStackFiles) {
     ASSERT_EQ(fromQs.exitCode, 0) << fromQs.err;
     EXPECT_EQ(fromQs.out, fromStacks.out);
     EXPECT_FALSE(fromQs.out.empty());
-    std::ofstream(dir / "s.sma") << "m = load(\"" << (dir / "m.qs.nc").string() << "\")\nprint(m)\n";
-    auto r = strataCli("calc -q " + q(dir / "s.sma"));
+    // calc's load reads it as the model it came from.
+    for (const auto& [name, file] : {std::pair{"qs", dir / "m.qs.nc"}, std::pair{"src", sample()}})
+        std::ofstream(dir / (std::string(name) + ".sma"))
+            << "m = load(\"" << file.string() << "\")\nprint(m)\n";
+    auto r = strataCli("calc -q " + q(dir / "qs.sma"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(r.out, "stacks: 80 x 60 cells, 35517 intervals, 9 materials\n");
+    EXPECT_EQ(r.out, strataCli("calc -q " + q(dir / "src.sma")).out);
+    EXPECT_NE(r.out.find("35517 intervals"), std::string::npos) << r.out;
 }
 
 TEST(CliQuadStackTest, quantumBoundsTheErrorOnRealFloatHeights) {
@@ -113,7 +117,7 @@ TEST(CliQuadStackTest, quantumBoundsTheErrorOnRealFloatHeights) {
     EXPECT_EQ(jl["max_height_error_m"].get<double>(), 0.0);
     EXPECT_LE(jq["max_height_error_m"].get<double>(), 0.005);
     EXPECT_GT(jq["max_height_error_m"].get<double>(), 0.0);
-    EXPECT_LT(jq["file_bytes"].get<double>(), jl["file_bytes"].get<double>());
+    EXPECT_LT(jq["total_bytes"].get<double>(), jl["total_bytes"].get<double>());
 }
 
 TEST(CliQuadStackTest, errorsAndHelp) {

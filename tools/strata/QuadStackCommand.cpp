@@ -1,5 +1,6 @@
 // strata quadstack build IN OUT: the QuadStack of any model Strata reads, with a report.
 
+#include "Cli.hpp"
 #include "Command.hpp"
 #include "ModelInput.hpp"
 #include "NumberChecks.hpp"
@@ -118,7 +119,7 @@ Runner declareQuadStack(CLI::App& app) {
                   "float bits.");
     return [a, build](const Streams& s) {
         if (build->parsed()) return runBuild(*a, s);
-        return kExitUsage;
+        return int(kExitUsage);
     };
 }
 

@@ -11,12 +11,15 @@ nlohmann::ordered_json quadStackSummary(const quadstack::QuadStack& qs) {
     std::uint64_t leaves = 0, routing = 0;
     std::uint32_t depth = 0;
     std::vector<std::uint32_t> level(qs.nodes().size(), 0);
+    const auto rects = qs.nodeRects();
     for (std::size_t n = 0; n < qs.nodes().size(); ++n) {
         const auto& node = qs.nodes()[n];
         depth = std::max(depth, level[n] + 1);
-        leaves += node.childCount == 0;
-        routing += node.childCount != 0 && node.entryCount == 0;
-        for (std::uint32_t c = 0; c < node.childCount; ++c) level[node.firstChild + c] = level[n] + 1;
+        leaves += node.isLeaf();
+        routing += !node.isLeaf() && node.entryCount == 0;
+        if (node.isLeaf()) continue;
+        for (std::uint32_t c = 0; c < rects[n].childCount(); ++c)
+            level[node.firstChild + c] = level[n] + 1;
     }
     const auto mem = qs.memoryUsage();
     const std::uint64_t total = mem.totalBytes();
