@@ -7,5 +7,6 @@ strata_add_layer(quadstack
     QuadStack.cpp
     Build.cpp
     Sampling.cpp
+    RayBounds.cpp
   PUBLIC_DEPS strata::core
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

@@ -14,5 +14,5 @@ strata_add_layer(render
     GlRenderer.cpp
     DrapeFile.cpp
     VectorRaster.cpp
-  PUBLIC_DEPS strata::core glm::glm
+  PUBLIC_DEPS strata::core strata::quadstack glm::glm
   PRIVATE_DEPS strata::io_image strata::io_raster PkgConfig::OSMesa OpenMP::OpenMP_CXX)

@@ -4,11 +4,13 @@
 #include "strata/render/CpuRenderer.hpp"
 
 #include "strata/core/GridSampling.hpp"
+#include "strata/util/Error.hpp"
 
 #include <glm/geometric.hpp>
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -79,8 +81,12 @@ bool clipRay(const Scene& s, const glm::dvec3& o, const glm::dvec3& d, double& t
 
 class Tracer {
   public:
+    /// A tracer of a grid's stacks (the upload view gives each cell's top).
     Tracer(const StackGrid& g, const StackUpload& u, const Scene& s)
-        : m_grid(g), m_up(u), m_s(s), m_flags(g.cellFlags()) {}
+        : m_grid(&g), m_up(&u), m_s(s), m_flags(g.cellFlags()) {}
+    /// A tracer whose subclass supplies the columns (the QuadStack's).
+    Tracer(const Scene& s, std::span<const std::uint8_t> flags) : m_s(s), m_flags(flags) {}
+    virtual ~Tracer() = default;
 
     Accum trace(const glm::dvec3& o, const glm::dvec3& d, std::size_t pixel) const {
         Accum acc;
@@ -94,7 +100,7 @@ class Tracer {
         return acc;
     }
 
-  private:
+  protected:
     void traceVolume(const glm::dvec3& o, const glm::dvec3& d, Accum& acc) const {
         double t0, t1;
         if (!clipRay(m_s, o, d, t0, t1)) return;
@@ -110,6 +116,13 @@ class Tracer {
         const double realPerT = glm::length(glm::dvec3(d.x, d.y, d.z / m_s.zScale));
         if (m_s.features.stepped) stepped(o, d, t0, t1, realPerT, acc);
         else exact(o, d, t0, t1, realPerT, acc);
+    }
+
+    /// The exact traversal of [t0, t1], inside the box and the kept side of the planes.
+    virtual void exact(const glm::dvec3& o, const glm::dvec3& d, double t0, double t1,
+                       double realPerT, Accum& acc) const {
+        cells(o, d, t0, t1, realPerT, {0, 0, m_s.nx, m_s.ny}, acc,
+              [&](std::uint64_t c) { return Column{m_grid->stack(c), double(m_up->cellTop[c])}; });
     }
 
     double cellFactor(std::uint64_t c) const {
@@ -140,15 +153,21 @@ class Tracer {
         acc.add(m, factor, ta, tb, realPerT);
     }
 
+    /// One cell's stack and its top, metres above z_base.
+    struct Column {
+        StackView stack;
+        double top;
+    };
+
     // The intervals of cell c crossed by the ray over [t, tEnd].
-    void column(std::uint64_t c, const glm::dvec3& o, const glm::dvec3& d, double t, double tEnd,
-                double realPerT, Accum& acc) const {
+    void column(std::uint64_t c, const Column& col, const glm::dvec3& o, const glm::dvec3& d,
+                double t, double tEnd, double realPerT, Accum& acc) const {
         const double zs = m_s.zScale;
         const double za = o.z + d.z * t, zb = o.z + d.z * tEnd;
-        if (std::min(za, zb) >= double(m_up.cellTop[c]) * zs) return;
+        if (std::min(za, zb) >= col.top * zs) return;
         const double factor = cellFactor(c);
         if (factor == 0.0) return;
-        const auto st = m_grid.stack(c);
+        const auto& st = col.stack;
         const std::size_t n = st.size();
         const auto topAt = [&](std::size_t k) { return double(st.top[k]) * zs; };
         // First interval whose top is at or above za.
@@ -189,12 +208,15 @@ class Tracer {
         }
     }
 
-    void exact(const glm::dvec3& o, const glm::dvec3& d, double t0, double t1, double realPerT,
-               Accum& acc) const {
+    // The 2-D DDA over the cells of `r` crossed over [t0, t1] (which must lie over r), each
+    // cell's column from `columnOf`.
+    template <class ColumnOf>
+    void cells(const glm::dvec3& o, const glm::dvec3& d, double t0, double t1, double realPerT,
+               const quadstack::CellRect& r, Accum& acc, const ColumnOf& columnOf) const {
         const double dx = m_s.dx, dy = m_s.dy;
         const glm::dvec3 p = o + d * t0;
-        auto i = std::int64_t(std::clamp(std::floor(p.x / dx), 0.0, double(m_s.nx - 1)));
-        auto j = std::int64_t(std::clamp(std::floor(p.y / dy), 0.0, double(m_s.ny - 1)));
+        auto i = std::int64_t(std::clamp(std::floor(p.x / dx), double(r.x0), double(r.x0 + r.width - 1)));
+        auto j = std::int64_t(std::clamp(std::floor(p.y / dy), double(r.y0), double(r.y0 + r.height - 1)));
         const int si = d.x > 0 ? 1 : -1, sj = d.y > 0 ? 1 : -1;
         const double tdx = d.x != 0.0 ? dx / std::abs(d.x) : kInf;
         const double tdy = d.y != 0.0 ? dy / std::abs(d.y) : kInf;
@@ -203,18 +225,18 @@ class Tracer {
         double t = t0;
         for (;;) {
             const double te = std::min({tmx, tmy, t1});
-            column(std::uint64_t(i) + std::uint64_t(m_s.nx) * std::uint64_t(j), o, d, t, te,
-                   realPerT, acc);
+            const std::uint64_t c = std::uint64_t(i) + std::uint64_t(m_s.nx) * std::uint64_t(j);
+            column(c, columnOf(c), o, d, t, te, realPerT, acc);
             if (acc.done() || te >= t1) return;
             t = te;
             if (tmx <= tmy) {
                 i += si;
                 tmx += tdx;
-                if (i < 0 || i >= std::int64_t(m_s.nx)) return;
+                if (i < std::int64_t(r.x0) || i >= std::int64_t(r.x0 + r.width)) return;
             } else {
                 j += sj;
                 tmy += tdy;
-                if (j < 0 || j >= std::int64_t(m_s.ny)) return;
+                if (j < std::int64_t(r.y0) || j >= std::int64_t(r.y0 + r.height)) return;
             }
         }
     }
@@ -227,10 +249,10 @@ class Tracer {
             const auto i = std::uint64_t(std::clamp(std::floor(p.x / m_s.dx), 0.0, double(m_s.nx - 1)));
             const auto j = std::uint64_t(std::clamp(std::floor(p.y / m_s.dy), 0.0, double(m_s.ny - 1)));
             const std::uint64_t c = i + std::uint64_t(m_s.nx) * j;
-            if (p.z > double(m_up.cellTop[c]) * zs || p.z <= 0.0) continue;
+            if (p.z > double(m_up->cellTop[c]) * zs || p.z <= 0.0) continue;
             const double factor = cellFactor(c);
             if (factor == 0.0) continue;
-            const auto st = m_grid.stack(c);
+            const auto st = m_grid->stack(c);
             const auto k = std::size_t(
                 std::lower_bound(st.top.begin(), st.top.end(), p.z,
                                  [&](float top, double z) { return double(top) * zs < z; }) -
@@ -244,15 +266,114 @@ class Tracer {
         }
     }
 
-    const StackGrid& m_grid;
-    const StackUpload& m_up;
+    const StackGrid* m_grid = nullptr;
+    const StackUpload* m_up = nullptr;
     const Scene& m_s;
     std::span<const std::uint8_t> m_flags;
 };
-} // namespace
 
-RayBuffers castRaysCpu(const StackGrid& grid, const StackUpload& upload, const Scene& scene,
-                       unsigned threads) {
+/// The QuadStack ray caster (thesis 7.3): the quadtree first (a node whose highest top is
+/// below the ray is skipped whole; children in the order the ray meets them), then the
+/// interval level (a segment that stays between the bounds of one interval of the node's
+/// effective gstack is composited at once, without visiting cells), then the heightfields,
+/// cell by cell, in the leaves. Exact mode; the segments are the stack renderer's.
+class QuadStackTracer : public Tracer {
+  public:
+    QuadStackTracer(const quadstack::QuadStack& qs, const quadstack::RayBounds& bounds,
+                    const Scene& s)
+        : Tracer(s, qs.cellFlags()), m_qs(qs), m_b(bounds), m_rects(qs.nodeRects()),
+          m_whole(!s.drape && !s.features.boreholes) {}
+
+  protected:
+    void exact(const glm::dvec3& o, const glm::dvec3& d, double t0, double t1, double realPerT,
+               Accum& acc) const override {
+        if (!m_rects.empty()) visit(0, {}, o, d, t0, t1, realPerT, acc);
+    }
+
+  private:
+    // [a, b] narrowed to the part of the ray over the rectangle's footprint.
+    bool overRect(const quadstack::CellRect& r, const glm::dvec3& o, const glm::dvec3& d,
+                  double& a, double& b) const {
+        const double lo[2] = {r.x0 * m_s.dx, r.y0 * m_s.dy};
+        const double hi[2] = {(r.x0 + r.width) * m_s.dx, (r.y0 + r.height) * m_s.dy};
+        for (int k = 0; k < 2; ++k) {
+            if (d[k] == 0.0) {
+                if (o[k] < lo[k] || o[k] > hi[k]) return false;
+                continue;
+            }
+            double ta = (lo[k] - o[k]) / d[k], tb = (hi[k] - o[k]) / d[k];
+            if (ta > tb) std::swap(ta, tb);
+            a = std::max(a, ta);
+            b = std::min(b, tb);
+        }
+        return a < b;
+    }
+
+    void visit(std::uint32_t n, std::span<const std::uint32_t> parentEff, const glm::dvec3& o,
+               const glm::dvec3& d, double a, double b, double realPerT, Accum& acc) const {
+        const quadstack::CellRect& r = m_rects[n];
+        if (!overRect(r, o, d, a, b)) return;
+        const double zs = m_s.zScale;
+        const double zlo = std::min(o.z + d.z * a, o.z + d.z * b);
+        const double zhi = std::max(o.z + d.z * a, o.z + d.z * b);
+        if (zlo >= double(m_b.nodeTop[n]) * zs) return; // empty space above the whole node
+        const quadstack::Node& node = m_qs.nodes()[n];
+        // A leaf's effective gstack is merged here, where a ray meets it (see RayBounds).
+        thread_local std::vector<std::uint32_t> leafEff;
+        if (node.isLeaf() && n != 0) quadstack::effectiveGstack(m_qs, parentEff, n, r, leafEff);
+        const std::span<const std::uint32_t> eff =
+            node.isLeaf() && n != 0 ? std::span<const std::uint32_t>(leafEff) : m_b.effectiveOf(n);
+        const auto mats = m_qs.entryMaterials();
+        if (m_whole) {
+            double below = 0.0; // highest bottom of the entry, over its node
+            for (std::uint32_t e : eff) {
+                if (zlo > below * zs && zhi <= double(m_b.entryMin[e]) * zs) {
+                    if (mats[e] == quadstack::kStar) break; // the children tell
+                    acc.add(m_s.shades[mats[e]], 1.0, a, b, realPerT);
+                    return;
+                }
+                below = std::max(below, double(m_b.entryMax[e]));
+                if (below * zs >= zhi) break;
+            }
+        }
+        if (node.isLeaf()) {
+            const auto columnOf = [&](std::uint64_t c) {
+                thread_local std::vector<MaterialId> material;
+                thread_local std::vector<float> top;
+                material.clear();
+                top.clear();
+                const auto i = std::uint32_t(c % m_s.nx), j = std::uint32_t(c / m_s.nx);
+                for (std::uint32_t e : eff)
+                    if (mats[e] != quadstack::kStar) {
+                        material.push_back(mats[e]);
+                        top.push_back(m_qs.entryHeight(e, i, j));
+                    }
+                return Column{StackView{material, top}, top.empty() ? 0.0 : double(top.back())};
+            };
+            cells(o, d, a, b, realPerT, r, acc, columnOf);
+            return;
+        }
+        // Children in the order the ray meets them.
+        std::array<std::pair<double, std::uint32_t>, 4> order;
+        const std::uint32_t count = r.childCount();
+        for (std::uint32_t c = 0; c < count; ++c) {
+            double ca = a, cb = b;
+            const bool hit = overRect(m_rects[node.firstChild + c], o, d, ca, cb);
+            order[c] = {hit ? ca : kInf, node.firstChild + c};
+        }
+        std::sort(order.begin(), order.begin() + count);
+        for (std::uint32_t c = 0; c < count && order[c].first < kInf && !acc.done(); ++c)
+            visit(order[c].second, eff, o, d, a, b, realPerT, acc);
+    }
+
+    const quadstack::QuadStack& m_qs;
+    const quadstack::RayBounds& m_b;
+    const std::vector<quadstack::CellRect> m_rects;
+    const bool m_whole; // whole segments may be composited at once (no per-cell colour)
+};
+
+// One ray per pixel centre through `tracer`.
+RayBuffers castRays(const Tracer& tracer, const Scene& scene, unsigned threads) {
     const auto& cam = scene.camera;
     RayBuffers out;
     out.width = cam.width;
@@ -260,7 +381,6 @@ RayBuffers castRaysCpu(const StackGrid& grid, const StackUpload& upload, const S
     const std::size_t n = std::size_t(cam.width) * cam.height;
     out.rgba.assign(4 * n, 0.0f);
     out.depth.assign(n, std::numeric_limits<float>::infinity());
-    const Tracer tracer(grid, upload, scene);
     const int nthreads = threads ? int(threads) : omp_get_max_threads();
 #pragma omp parallel for schedule(dynamic, 4) num_threads(nthreads)
     for (std::int64_t y = 0; y < std::int64_t(cam.height); ++y)
@@ -275,6 +395,20 @@ RayBuffers castRaysCpu(const StackGrid& grid, const StackUpload& upload, const S
             out.depth[p] = float(a.depth);
         }
     return out;
+}
+} // namespace
+
+RayBuffers castRaysCpu(const StackGrid& grid, const StackUpload& upload, const Scene& scene,
+                       unsigned threads) {
+    return castRays(Tracer(grid, upload, scene), scene, threads);
+}
+
+RayBuffers castRaysCpu(const quadstack::QuadStack& qs, const quadstack::RayBounds& bounds,
+                       const Scene& scene, unsigned threads) {
+    if (scene.features.stepped)
+        throw UnsupportedError("render: a QuadStack is ray cast in exact mode only; render its "
+                               "stacks for the stepped mode");
+    return castRays(QuadStackTracer(qs, bounds, scene), scene, threads);
 }
 
 RenderedImage renderCpu(const StackGrid& grid, const StackUpload& upload, const Scene& scene,

@@ -135,7 +135,18 @@ Camera placeCamera(const CameraSpec& spec, const Scene& s) {
 } // namespace
 
 Scene makeScene(const StackGrid& grid, const StackUpload& upload, const RenderOptions& options) {
-    const auto& g = grid.grid();
+    return makeScene(SceneModel{grid.grid(), grid.zBase(), grid.materials(), grid.cellFlags(),
+                                upload.maxTop},
+                     options);
+}
+
+Scene makeScene(const quadstack::QuadStack& qs, const RenderOptions& options) {
+    return makeScene(SceneModel{qs.grid(), qs.zBase(), qs.materials(), qs.cellFlags(), qs.maxTop()},
+                     options);
+}
+
+Scene makeScene(const SceneModel& model, const RenderOptions& options) {
+    const auto& g = model.grid;
     if (g.cellCount() == 0) throw ValueError("render: the model has no cells");
     requirePositive(options.zScale, "the vertical exaggeration (--z-scale)");
     if (options.camera.width == 0 || options.camera.height == 0 || options.camera.width > 16384 ||
@@ -148,18 +159,18 @@ Scene makeScene(const StackGrid& grid, const StackUpload& upload, const RenderOp
     Scene s;
     s.x0 = g.x0;
     s.y0 = g.y0;
-    s.zBase = grid.zBase();
+    s.zBase = model.zBase;
     s.zScale = options.zScale;
     s.dx = g.dx;
     s.dy = g.dy;
     s.nx = g.nx;
     s.ny = g.ny;
-    s.boxHi = {g.dx * g.nx, g.dy * g.ny, double(upload.maxTop) * options.zScale};
+    s.boxHi = {g.dx * g.nx, g.dy * g.ny, double(model.maxTop) * options.zScale};
     // A model of nothing but unknown still gets a box a ray can enter.
     if (!(s.boxHi.z > 0.0)) s.boxHi.z = std::min(g.dx, g.dy) * 1e-3;
     s.camera = placeCamera(options.camera, s);
 
-    const auto styles = materialStyles(grid.materials(), options);
+    const auto styles = materialStyles(model.materials, options);
     s.shades.resize(styles.size());
     for (std::size_t id = 0; id < styles.size(); ++id) {
         const auto& st = styles[id];
@@ -178,7 +189,7 @@ Scene makeScene(const StackGrid& grid, const StackUpload& upload, const RenderOp
     }
     s.features.sections = !s.planes.empty();
     if (options.boreholes) {
-        const auto flags = grid.cellFlags();
+        const auto flags = model.cellFlags;
         if (std::none_of(flags.begin(), flags.end(),
                          [](std::uint8_t f) { return (f & kCellFlagBorehole) != 0; }))
             throw ValueError("render: borehole display needs borehole cells, and this model has "

@@ -3,11 +3,13 @@
 
 #include "CliTestUtil.hpp"
 
+#include "strata/io/image/ImageRead.hpp"
 #include "strata/io/netcdf/QuadStackNetcdf.hpp"
 #include "strata/io/netcdf/StackNetcdf.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -62,7 +64,9 @@ TEST(CliQuadStackTest, infoPrintsTheBreakdownWithTheStackKeys) {
     const double parts = qsj["tree_and_attributes"]["bytes"].get<double>() +
                          qsj["heightfields_bytes"]["bytes"].get<double>() +
                          qsj["mipmaps"]["bytes"].get<double>() + qsj["flag_bytes"].get<double>();
-    EXPECT_EQ(parts, j["total_bytes"].get<double>());
+    EXPECT_EQ(parts, qsj["total_with_mipmaps_bytes"].get<double>());
+    EXPECT_EQ(parts - qsj["mipmaps"]["bytes"].get<double>(), j["total_bytes"].get<double>());
+    EXPECT_GT(qsj["mipmaps"]["bytes"].get<double>(), 0.0);
     EXPECT_LT(j["bits_per_voxel"].get<double>(), stacks["bits_per_voxel"].get<double>());
     r = strataCli("info " + q(dir / "m.qs.nc"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -102,6 +106,26 @@ TEST(CliQuadStackTest, sampleAndCalcLoadQuadStackFiles) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(r.out, strataCli("calc -q " + q(dir / "src.sma")).out);
     EXPECT_NE(r.out.find("35517 intervals"), std::string::npos) << r.out;
+}
+
+TEST(CliQuadStackTest, renderRayCastsTheQuadStackOnTheCpu) {
+    TempDir dir("qs-render");
+    ASSERT_EQ(strataCli("quadstack build -q " + q(sample()) + " " + q(dir / "m.qs.nc")).exitCode, 0);
+    const std::string common = " --cpu --z-scale 30 --size 320x240 --no-legend";
+    auto r = strataCli("render " + q(dir / "m.qs.nc") + " " + q(dir / "qs.png") + common);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("QuadStack ray cast directly"), std::string::npos) << r.err;
+    r = strataCli("render " + q(sample()) + " " + q(dir / "stacks.png") + common);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto a = io::readImageRgba(dir / "qs.png"), b = io::readImageRgba(dir / "stacks.png");
+    ASSERT_EQ(a.rgba.size(), b.rgba.size());
+    std::size_t off = 0;
+    for (std::size_t k = 0; k < a.rgba.size(); ++k) off += std::abs(int(a.rgba[k]) - int(b.rgba[k])) > 2;
+    EXPECT_LT(off, a.rgba.size() / 500) << off << " channel values differ by more than 2";
+    // Stepped mode renders the stacks.
+    r = strataCli("render " + q(dir / "m.qs.nc") + " " + q(dir / "st.png") + common + " --mode stepped");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err.find("ray cast directly"), std::string::npos) << r.err;
 }
 
 TEST(CliQuadStackTest, quantumBoundsTheErrorOnRealFloatHeights) {

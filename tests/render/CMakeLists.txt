@@ -7,5 +7,6 @@ strata_add_gtest(render_tests
     GoldenImageTest.cpp
     DrapeTest.cpp
     VectorLayerTest.cpp
-  LIBS strata::render strata::io_image strata::io strata::io_raster PkgConfig::OpenImageIO)
+    QuadStackRenderTest.cpp
+  LIBS strata::render strata::quadstack strata::io_image strata::io strata::io_raster PkgConfig::OpenImageIO)
 target_compile_definitions(render_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -148,6 +148,9 @@ Runner declareInfo(CLI::App& app) {
                            {"flag_bytes", q["flag_bytes"]}};
             j["bits_per_voxel"] = bitsPerVoxel(j["total_bytes"].get<std::uint64_t>(),
                                                qs->cellCount(), qs->voxelSource());
+            j["bits_per_voxel_with_mipmaps"] =
+                bitsPerVoxel(j["quadstack"]["total_with_mipmaps_bytes"].get<std::uint64_t>(),
+                             qs->cellCount(), qs->voxelSource());
             if (a->json) {
                 s.out << j.dump(2) << "\n";
             } else {

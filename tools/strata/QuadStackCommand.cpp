@@ -41,7 +41,7 @@ int runBuild(const BuildArgs& a, const Streams& s) {
     io::writeQuadStackNetcdf(qs, a.output, {a.deflate, {}});
     const double writeSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    auto summary = quadStackSummary(qs);
+    const auto summary = quadStackSummary(qs);
     nlohmann::ordered_json j;
     j["input"] = a.model.input;
     j["output"] = a.output;
@@ -49,8 +49,8 @@ int runBuild(const BuildArgs& a, const Streams& s) {
     j["intervals"] = grid.intervalCount();
     j["sbr_total_bytes"] = grid.memoryUsage().totalBytes();
     j["total_bytes"] = summary["total_bytes"];
-    j["bits_per_voxel"] = bitsPerVoxel(qs.memoryUsage().totalBytes(), qs.cellCount(),
-                                       qs.voxelSource());
+    j["bits_per_voxel"] = bitsPerVoxel(summary["total_bytes"].get<std::uint64_t>(),
+                                       qs.cellCount(), qs.voxelSource());
     j["file_bytes"] = std::filesystem::file_size(a.output);
     j["build_seconds"] = stats.seconds;
     j["write_seconds"] = writeSeconds;

@@ -1,5 +1,7 @@
 #include "QuadStackSummary.hpp"
 
+#include "strata/quadstack/RayBounds.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <ostream>
@@ -21,7 +23,10 @@ nlohmann::ordered_json quadStackSummary(const quadstack::QuadStack& qs) {
         for (std::uint32_t c = 0; c < rects[n].childCount(); ++c)
             level[node.firstChild + c] = level[n] + 1;
     }
-    const auto mem = qs.memoryUsage();
+    auto mem = qs.memoryUsage();
+    // The bounds direct rendering builds (thesis 7.3: min-max mipmaps) are counted as in
+    // table 7.7, though a QuadStack that is only sampled never carries them.
+    mem.mipmapBytes = quadstack::computeRayBounds(qs).bytes();
     const std::uint64_t total = mem.totalBytes();
     auto part = [total](std::uint64_t bytes) {
         return ordered_json{{"bytes", bytes},
@@ -45,7 +50,9 @@ nlohmann::ordered_json quadStackSummary(const quadstack::QuadStack& qs) {
                               {"data_bytes", mem.heightfields.dataBytes}};
     j["mipmaps"] = part(mem.mipmapBytes);
     j["flag_bytes"] = mem.flagBytes;
-    j["total_bytes"] = total;
+    // What sampling and storage need; table 7.7's total adds the rendering bounds.
+    j["total_bytes"] = total - mem.mipmapBytes;
+    j["total_with_mipmaps_bytes"] = total;
     return j;
 }
 
@@ -86,9 +93,8 @@ void printQuadStackSummary(const nlohmann::ordered_json& q, std::ostream& out) {
     row("tree + attributes", q["tree_and_attributes"]);
     row("heightfields", q["heightfields_bytes"]);
     row("min-max mipmaps", q["mipmaps"]);
-    if (q["mipmaps"]["bytes"].get<std::uint64_t>() == 0)
-        out << "  (mipmaps are built only for direct rendering, which reads QuadStacks as "
-               "stacks for now)\n";
+    out << "  (the mipmaps: per-entry height bounds and effective gstacks, built only when "
+           "rendering the QuadStack directly)\n";
 }
 
 } // namespace strata::cli

@@ -11,7 +11,8 @@
 namespace strata::cli {
 
 /// The QuadStack's structure and memory: nodes, leaves, depth, entries, heightfields, bytes
-/// of tree + attributes, heightfields and min-max mipmaps (and their share of the total).
+/// of tree + attributes, heightfields and min-max mipmaps (the RayBounds direct rendering
+/// builds), and their share of the total.
 nlohmann::ordered_json quadStackSummary(const quadstack::QuadStack& qs);
 
 /// Bits per voxel of `bytes` against the model's dense voxel count (the source voxels when it

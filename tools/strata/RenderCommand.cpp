@@ -12,6 +12,8 @@
 #include "strata/core/StackUpload.hpp"
 #include "strata/io/image/MaterialPng.hpp"
 #include "strata/io/image/PreviewPng.hpp"
+#include "strata/io/netcdf/QuadStackNetcdf.hpp"
+#include "strata/quadstack/RayBounds.hpp"
 #include "strata/render/CpuRenderer.hpp"
 #include "strata/render/DrapeFile.hpp"
 #include "strata/srs/Srs.hpp"
@@ -77,7 +79,9 @@ void checkDrapeSrs(const std::string& file, const std::string& drapeSrs, const s
                          " draped.tif");
 }
 
-render::RenderOptions renderOptions(const RenderArgs& a, const StackGrid& grid, const Streams& s) {
+render::RenderOptions renderOptions(const RenderArgs& a, const MaterialTable& mats,
+                                    const std::string& srs, const TopSurfaceFn& top,
+                                    const Streams& s) {
     render::RenderOptions o;
     o.camera = render::viewPreset(a.view ? parseView(*a.view) : render::ViewPreset::Oblique);
     if (a.azimuth) o.camera.azimuthDeg = *a.azimuth;
@@ -92,7 +96,6 @@ render::RenderOptions renderOptions(const RenderArgs& a, const StackGrid& grid, 
     o.camera.fovDeg = a.fov;
     if (a.size) std::tie(o.camera.width, o.camera.height) = parseImageSize(*a.size);
     o.zScale = a.zScale;
-    const auto& mats = grid.materials();
     for (const auto& text : a.opacity) {
         const auto [name, value] = parseMaterialOpacity(text);
         o.opacity[materialByName(mats, name, "--opacity")] = value;
@@ -130,14 +133,14 @@ render::RenderOptions renderOptions(const RenderArgs& a, const StackGrid& grid, 
             ReadCrashGuard guard(*a.drape); // GDAL or OpenImageIO decodes the image
             return render::readDrapeFile(*a.drape, d);
         }();
-        checkDrapeSrs(*a.drape, file.srs, grid.grid().srs);
+        checkDrapeSrs(*a.drape, file.srs, srs);
         o.drape = std::move(file.image);
         o.drapeBlend = a.drapeBlend;
     }
     // One colour per layer, chosen to stand out against earth colours.
     static const Rgb kVectorColours[] = {{0, 0, 0}, {220, 0, 120}, {0, 90, 255}, {255, 110, 0}};
     for (std::size_t k = 0; k < a.vectors.size(); ++k)
-        o.vectors.push_back(readVectorLayer(a.vectors[k], grid, kVectorColours[k % 4], s));
+        o.vectors.push_back(readVectorLayer(a.vectors[k], top, kVectorColours[k % 4], s));
     if (a.background) {
         if (*a.background == "transparent") o.transparentBackground = true;
         else o.background = parseColour(*a.background);
@@ -169,13 +172,19 @@ io::LegendCorner emptiestCorner(const std::vector<io::LegendEntry>& legend,
         ->first;
 }
 
-io::PreviewAnnotations annotations(const StackGrid& grid, const render::Scene& scene,
-                                   const render::RenderOptions& o,
+// Which materials of the table the model's intervals use.
+std::vector<bool> usedMaterials(std::size_t count, std::span<const MaterialId> ids) {
+    std::vector<bool> used(count, false);
+    for (auto id : ids)
+        if (id < count) used[id] = true; // a QuadStack's *-intervals are not materials
+    return used;
+}
+
+io::PreviewAnnotations annotations(const MaterialTable& materials, const std::vector<bool>& used,
+                                   const render::Scene& scene, const render::RenderOptions& o,
                                    const render::RenderedImage& image) {
     io::PreviewAnnotations a;
-    std::vector<bool> used(grid.materials().size(), false);
-    for (auto id : grid.materialIds()) used[id] = true;
-    const auto styles = render::materialStyles(grid.materials(), o);
+    const auto styles = render::materialStyles(materials, o);
     constexpr std::size_t kMaxEntries = 40;
     std::size_t more = 0;
     for (std::size_t id = 1; id < used.size(); ++id) {
@@ -184,7 +193,7 @@ io::PreviewAnnotations annotations(const StackGrid& grid, const render::Scene& s
             ++more;
             continue;
         }
-        const auto& m = grid.materials().at(MaterialId(id));
+        const auto& m = materials.at(MaterialId(id));
         std::string label = m.name.empty() ? m.code : m.name;
         if (!m.code.empty() && m.code != label) label += " (" + m.code + ")";
         a.legend.push_back({label, styles[id].colour});
@@ -311,28 +320,63 @@ Runner declareRender(CLI::App& app) {
                                         "against the CPU reference");
     app.add_option("--report-json", a->reportJson, "write the --report table as JSON");
     return [a](const Streams& s) {
-        FileFormat format;
-        const auto grid = loadModelInput(a->model, s, format);
-        const auto options = renderOptions(*a, grid, s);
-        const auto upload = makeStackUpload(grid);
-        const auto scene = render::makeScene(grid, upload, options);
+        // A QuadStack on the CPU in exact mode is ray cast as it is (thesis 7.3); anything
+        // else renders the stacks.
+        FileFormat format = detectInputFormat(a->model.input, a->model.inputFormat);
+        const bool direct = a->cpu && format == FileFormat::QuadStack && a->mode != "stepped";
+        std::optional<quadstack::QuadStack> qs;
+        StackGrid grid;
+        if (direct) {
+            ReadCrashGuard guard(a->model.input);
+            qs = io::readQuadStackNetcdf(a->model.input);
+        } else {
+            grid = loadModelInput(a->model, s, format);
+        }
+        const MaterialTable& materials = direct ? qs->materials() : grid.materials();
+        const TopSurfaceFn qsTop = [&qs](double x, double y) -> std::optional<double> {
+            const auto c = qs->grid().cellAt(x, y);
+            if (!c) return std::nullopt;
+            std::vector<MaterialId> m;
+            std::vector<float> t;
+            qs->stackAt(c->i, c->j, m, t);
+            if (t.empty()) return std::nullopt;
+            return qs->zBase() + double(t.back());
+        };
+        const auto options = renderOptions(*a, materials, (direct ? qs->grid() : grid.grid()).srs,
+                                           direct ? qsTop : topSurfaceOf(grid), s);
+        std::optional<StackUpload> upload;
+        if (!direct) upload = makeStackUpload(grid);
+        const auto scene = direct ? render::makeScene(*qs, options)
+                                  : render::makeScene(grid, *upload, options);
         std::unique_ptr<render::GlRenderer> gl;
         if (!a->cpu) gl = std::make_unique<render::GlRenderer>(a->threads);
         const auto t0 = std::chrono::steady_clock::now();
-        const auto image = gl ? gl->render(grid, scene)
-                              : render::renderCpu(grid, upload, scene, a->threads);
+        std::optional<quadstack::RayBounds> bounds;
+        if (direct) bounds = quadstack::computeRayBounds(*qs);
+        const auto image =
+            direct ? render::shadeCpu(render::castRaysCpu(*qs, *bounds, scene, a->threads), scene,
+                                      a->threads)
+            : gl   ? gl->render(grid, scene)
+                   : render::renderCpu(grid, *upload, scene, a->threads);
         const double ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        const auto used = usedMaterials(materials.size(),
+                                        direct ? qs->entryMaterials() : grid.materialIds());
         io::writePreviewPng(image.rgba, image.width, image.height, a->output,
                             a->noLegend ? io::PreviewAnnotations{}
-                                        : annotations(grid, scene, options, image));
+                                        : annotations(materials, used, scene, options, image));
         if (a->depth) io::writeDepthPng(image.depth, image.width, image.height, *a->depth);
         if (!a->model.quiet) {
             s.err << "strata render: " << a->output << ": " << image.width << "x" << image.height
-                  << ", " << (gl ? "OpenGL " + gl->version() : std::string("CPU reference")) << ", "
-                  << (options.mode == render::SamplingMode::Exact ? "exact" : "stepped") << ", "
-                  << shortestDecimal(std::round(ms * 10.0) / 10.0) << " ms\n";
+                  << ", "
+                  << (gl       ? "OpenGL " + gl->version()
+                      : direct ? "CPU, QuadStack ray cast directly (bounds " +
+                                     std::to_string(bounds->bytes()) + " bytes)"
+                               : std::string("CPU reference"))
+                  << ", " << (options.mode == render::SamplingMode::Exact ? "exact" : "stepped")
+                  << ", " << shortestDecimal(std::round(ms * 10.0) / 10.0) << " ms\n";
         }
+        if (direct && (a->report || a->reportJson)) grid = qs->toStackGrid();
         if (a->report || a->reportJson) renderReport(grid, options, gl.get(), a->threads, s, a->reportJson);
         return 0;
     };

@@ -74,44 +74,44 @@ render::VectorLayer readCsv(const std::string& path, Rgb colour, const Streams& 
 }
 
 // A GeoJSON position: [x, y] or [x, y, z]; 2-D ones go on the model's top.
-std::optional<Point3> position(const nlohmann::json& c, const StackGrid& grid) {
+std::optional<Point3> position(const nlohmann::json& c, const TopSurfaceFn& top) {
     if (!c.is_array() || c.size() < 2 || !c[0].is_number() || !c[1].is_number()) return std::nullopt;
     Point3 p{c[0].get<double>(), c[1].get<double>(), 0.0};
     if (c.size() >= 3 && c[2].is_number()) {
         p.z = c[2].get<double>();
     } else {
-        const auto st = grid.stackAt(p.x, p.y);
-        if (!st || st->size() == 0) return std::nullopt;
-        p.z = grid.zBase() + double(st->top.back());
+        const auto z = top(p.x, p.y);
+        if (!z) return std::nullopt;
+        p.z = *z;
     }
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return std::nullopt;
     return p;
 }
 
-void addGeometry(const nlohmann::json& geom, const StackGrid& grid, render::VectorLayer& layer,
+void addGeometry(const nlohmann::json& geom, const TopSurfaceFn& top, render::VectorLayer& layer,
                  std::size_t& skipped) {
     if (!geom.is_object() || !geom.contains("type")) return;
     const auto type = geom.value("type", std::string());
     if (type == "GeometryCollection") {
         for (const auto& g : geom.value("geometries", nlohmann::json::array()))
-            addGeometry(g, grid, layer, skipped);
+            addGeometry(g, top, layer, skipped);
         return;
     }
     const auto& c = geom.contains("coordinates") ? geom["coordinates"] : nlohmann::json();
     const auto line = [&](const nlohmann::json& coords) {
         std::vector<Point3> pts;
         for (const auto& q : coords.is_array() ? coords : nlohmann::json::array()) {
-            if (auto p = position(q, grid)) pts.push_back(*p);
+            if (auto p = position(q, top)) pts.push_back(*p);
             else ++skipped;
         }
         if (pts.size() >= 2) layer.lines.push_back(std::move(pts));
     };
     if (type == "Point") {
-        if (auto p = position(c, grid)) layer.points.push_back(*p);
+        if (auto p = position(c, top)) layer.points.push_back(*p);
         else ++skipped;
     } else if (type == "MultiPoint") {
         for (const auto& q : c.is_array() ? c : nlohmann::json::array()) {
-            if (auto p = position(q, grid)) layer.points.push_back(*p);
+            if (auto p = position(q, top)) layer.points.push_back(*p);
             else ++skipped;
         }
     } else if (type == "LineString") {
@@ -121,7 +121,7 @@ void addGeometry(const nlohmann::json& geom, const StackGrid& grid, render::Vect
     }
 }
 
-render::VectorLayer readGeoJson(const std::string& path, const StackGrid& grid, Rgb colour,
+render::VectorLayer readGeoJson(const std::string& path, const TopSurfaceFn& top, Rgb colour,
                                 const Streams& s) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw IoError(path + ": cannot open the file");
@@ -136,11 +136,11 @@ render::VectorLayer readGeoJson(const std::string& path, const StackGrid& grid, 
     std::size_t skipped = 0;
     if (doc.value("type", std::string()) == "FeatureCollection") {
         for (const auto& f : doc.value("features", nlohmann::json::array()))
-            if (f.is_object() && f.contains("geometry")) addGeometry(f["geometry"], grid, layer, skipped);
+            if (f.is_object() && f.contains("geometry")) addGeometry(f["geometry"], top, layer, skipped);
     } else if (doc.value("type", std::string()) == "Feature" && doc.contains("geometry")) {
-        addGeometry(doc["geometry"], grid, layer, skipped);
+        addGeometry(doc["geometry"], top, layer, skipped);
     } else {
-        addGeometry(doc, grid, layer, skipped);
+        addGeometry(doc, top, layer, skipped);
     }
     if (skipped)
         s.err << "strata render: warning: " << path << ": " << skipped
@@ -149,10 +149,18 @@ render::VectorLayer readGeoJson(const std::string& path, const StackGrid& grid, 
 }
 } // namespace
 
-render::VectorLayer readVectorLayer(const std::string& path, const StackGrid& grid, Rgb colour,
+TopSurfaceFn topSurfaceOf(const StackGrid& grid) {
+    return [&grid](double x, double y) -> std::optional<double> {
+        const auto st = grid.stackAt(x, y);
+        if (!st || st->size() == 0) return std::nullopt;
+        return grid.zBase() + double(st->top.back());
+    };
+}
+
+render::VectorLayer readVectorLayer(const std::string& path, const TopSurfaceFn& top, Rgb colour,
                                     const Streams& s) {
     auto layer = endsWith(path, ".geojson") || endsWith(path, ".json")
-                     ? readGeoJson(path, grid, colour, s)
+                     ? readGeoJson(path, top, colour, s)
                      : readCsv(path, colour, s);
     if (layer.points.empty() && layer.lines.empty())
         throw ParseError(path + ": no point or polyline with a usable position");

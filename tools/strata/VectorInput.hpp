@@ -8,14 +8,23 @@
 #include "strata/core/StackGrid.hpp"
 #include "strata/render/RenderOptions.hpp"
 
+#include <functional>
+#include <optional>
 #include <string>
 
 namespace strata::cli {
 
-/// Read one vector layer for `grid`, drawn in `colour`. Rows or coordinates that carry no
+/// The height of a model's top surface at map (x, y), metres above the datum, or nothing
+/// where the model has no stack or an empty one.
+using TopSurfaceFn = std::function<std::optional<double>(double x, double y)>;
+
+/// The top surface of a grid of stacks.
+TopSurfaceFn topSurfaceOf(const StackGrid& grid);
+
+/// Read one vector layer for a model whose top surface is `top`, drawn in `colour`. Rows or coordinates that carry no
 /// position (missing or non-finite numbers; 2-D positions outside the model) are skipped
 /// with a warning on s.err naming file and line; ParseError for a file with nothing usable.
-render::VectorLayer readVectorLayer(const std::string& path, const StackGrid& grid, Rgb colour,
-                                    const Streams& s);
+render::VectorLayer readVectorLayer(const std::string& path, const TopSurfaceFn& top,
+                                    Rgb colour, const Streams& s);
 
 } // namespace strata::cli

@@ -154,6 +154,8 @@ class QuadStack {
     MaterialId sample(const Point3& p) const;
     /// f_m at cell (i, j) and height above z_base (metres).
     MaterialId sampleCell(std::uint32_t i, std::uint32_t j, double heightAboveBaseM) const;
+    /// Height of entry `entry` at cell (i, j) of its node, metres above z_base.
+    float entryHeight(std::uint32_t entry, std::uint32_t i, std::uint32_t j) const;
     /// f_m for many points, in parallel, each thread with an accessor (`out` sized as `points`).
     void sample(std::span<const Point3> points, std::span<MaterialId> out) const;
     /// The stack of cell (i, j): its materials and tops, bottom to top.
@@ -183,7 +185,6 @@ class QuadStack {
         CellRect rect;
     };
     CellRect rootRect() const { return {0, 0, m_grid.nx, m_grid.ny}; }
-    float entryHeight(std::uint32_t entry, std::uint32_t i, std::uint32_t j) const;
     void pathTo(std::uint32_t i, std::uint32_t j, std::vector<PathStep>& path) const;
     void collectStack(std::span<const PathStep> path, std::uint32_t i, std::uint32_t j,
                       std::vector<MaterialId>& material, std::vector<float>& top) const;

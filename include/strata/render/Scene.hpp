@@ -7,12 +7,14 @@
 
 #include "strata/core/StackGrid.hpp"
 #include "strata/core/StackUpload.hpp"
+#include "strata/quadstack/QuadStack.hpp"
 #include "strata/render/Camera.hpp"
 #include "strata/render/RenderOptions.hpp"
 
 #include <glm/vec3.hpp>
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -107,6 +109,19 @@ struct Scene {
 /// more than a quarter of one 8-bit step).
 inline constexpr double kOpaqueAlpha = 0.999;
 
+/// What makeScene reads of a model.
+struct SceneModel {
+    const Grid2D& grid;                     ///< horizontal grid
+    double zBase = 0.0;                     ///< base height, metres above the datum
+    const MaterialTable& materials;         ///< the materials (colours, names for options)
+    std::span<const std::uint8_t> cellFlags; ///< per-cell flags (borehole display), may be empty
+    float maxTop = 0.0f;                    ///< highest top, metres above z_base
+};
+
+/// Resolve `options` for a model; throws as the overload below.
+Scene makeScene(const SceneModel& model, const RenderOptions& options);
+/// Resolve `options` for a QuadStack (its highest top read from its heightfields).
+Scene makeScene(const quadstack::QuadStack& qs, const RenderOptions& options);
 /// Resolve `options` for `grid` (whose upload view is `upload`). Throws ValueError for an
 /// empty grid, a non-positive or non-finite exaggeration, image size or step rate, a kernel
 /// that is even or outside 3 .. 15, a cutting plane with a zero normal, borehole display on a
