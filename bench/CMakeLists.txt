@@ -49,5 +49,5 @@ target_compile_definitions(bench_render PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOU
 # construction, sampling, gstack matching and the heightfield codec's block/quantum sweep.
 add_executable(bench_quadstack QuadStackBench.cpp)
 target_link_libraries(bench_quadstack PRIVATE strata_bench_support strata::quadstack strata::io
-  strata::io_netcdf benchmark::benchmark)
+  strata::io_netcdf strata::render benchmark::benchmark)
 target_compile_definitions(bench_quadstack PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

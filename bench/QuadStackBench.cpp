@@ -13,6 +13,8 @@
 #include "strata/io/netcdf/QuadStackNetcdf.hpp"
 #include "strata/quadstack/GstackMatching.hpp"
 #include "strata/quadstack/QuadStack.hpp"
+#include "strata/quadstack/RayBounds.hpp"
+#include "strata/render/CpuRenderer.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -261,6 +263,29 @@ void codecSweep(benchmark::State& state, std::string name, std::uint32_t block, 
         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
     state.counters["at_ns"] = atNs;
 }
+// The CPU ray casters at the thesis viewport: the QuadStack directly (thesis 7.3) against its
+// stacks, same scene; MRays/s and the bounds' bytes.
+void renderCpu(benchmark::State& state, std::string name, bool quadstack, double opacity) {
+    const StackGrid& g = model(name);
+    const auto qs = quadstack::buildQuadStack(g);
+    const auto bounds = quadstack::computeRayBounds(qs);
+    const auto upload = makeStackUpload(g);
+    render::RenderOptions o;
+    o.camera.width = 1056;
+    o.camera.height = 884;
+    o.zScale = name == "sample" ? 30.0 : 1.0;
+    if (opacity < 1.0)
+        for (MaterialId m = 1; m < g.materials().size(); ++m) o.opacity[m] = opacity;
+    const auto scene = render::makeScene(g, upload, o);
+    for (auto _ : state) {
+        auto rays = quadstack ? render::castRaysCpu(qs, bounds, scene, 0)
+                              : render::castRaysCpu(g, upload, scene, 0);
+        benchmark::DoNotOptimize(rays.rgba.data());
+    }
+    state.counters["mrays_per_s"] = benchmark::Counter(
+        1056.0 * 884.0 * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+    if (quadstack) state.counters["bounds_bytes"] = double(bounds.bytes());
+}
 } // namespace
 
 int main(int argc, char** argv) {
@@ -299,6 +324,15 @@ int main(int argc, char** argv) {
                                              codecSweep, m, block, q)
                     ->Unit(ms);
             }
+    for (const char* m : {"A", "B", "sample"})
+        for (double opacity : {1.0, 0.05})
+            for (bool qsDirect : {false, true})
+                benchmark::RegisterBenchmark(
+                    ("render_cpu/" + std::string(qsDirect ? "quadstack/" : "stacks/") + m +
+                     (opacity < 1 ? "/semi" : "/opaque"))
+                        .c_str(),
+                    renderCpu, m, qsDirect, opacity)
+                    ->Unit(ms)->UseRealTime();
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
 }

@@ -287,7 +287,8 @@ class QuadStackTracer : public Tracer {
   protected:
     void exact(const glm::dvec3& o, const glm::dvec3& d, double t0, double t1, double realPerT,
                Accum& acc) const override {
-        if (!m_rects.empty()) visit(0, {}, o, d, t0, t1, realPerT, acc);
+        if (!m_rects.empty() && overRect(m_rects[0], o, d, t0, t1))
+            visit(0, {}, o, d, t0, t1, realPerT, acc);
     }
 
   private:
@@ -309,10 +310,10 @@ class QuadStackTracer : public Tracer {
         return a < b;
     }
 
+    // Node n for the part [a, b] of the ray over its rectangle.
     void visit(std::uint32_t n, std::span<const std::uint32_t> parentEff, const glm::dvec3& o,
                const glm::dvec3& d, double a, double b, double realPerT, Accum& acc) const {
         const quadstack::CellRect& r = m_rects[n];
-        if (!overRect(r, o, d, a, b)) return;
         const double zs = m_s.zScale;
         const double zlo = std::min(o.z + d.z * a, o.z + d.z * b);
         const double zhi = std::max(o.z + d.z * a, o.z + d.z * b);
@@ -353,17 +354,30 @@ class QuadStackTracer : public Tracer {
             cells(o, d, a, b, realPerT, r, acc, columnOf);
             return;
         }
-        // Children in the order the ray meets them.
-        std::array<std::pair<double, std::uint32_t>, 4> order;
-        const std::uint32_t count = r.childCount();
-        for (std::uint32_t c = 0; c < count; ++c) {
-            double ca = a, cb = b;
-            const bool hit = overRect(m_rects[node.firstChild + c], o, d, ca, cb);
-            order[c] = {hit ? ca : kInf, node.firstChild + c};
+        // Children in the order the ray meets them: [a, b] cut where it crosses the node's
+        // split lines, each piece in the child under its middle.
+        const std::uint32_t wl = (r.width + 1) / 2, hl = (r.height + 1) / 2;
+        std::array<double, 4> cut{a, b, b, b};
+        std::size_t cuts = 1;
+        if (r.width > 1 && d.x != 0.0) {
+            const double t = (double(r.x0 + wl) * m_s.dx - o.x) / d.x;
+            if (t > a && t < b) cut[cuts++] = t;
         }
-        std::sort(order.begin(), order.begin() + count);
-        for (std::uint32_t c = 0; c < count && order[c].first < kInf && !acc.done(); ++c)
-            visit(order[c].second, eff, o, d, a, b, realPerT, acc);
+        if (r.height > 1 && d.y != 0.0) {
+            const double t = (double(r.y0 + hl) * m_s.dy - o.y) / d.y;
+            if (t > a && t < b) cut[cuts++] = t;
+        }
+        cut[cuts] = b;
+        if (cuts == 3 && cut[2] < cut[1]) std::swap(cut[1], cut[2]);
+        for (std::size_t k = 0; k < cuts && !acc.done(); ++k) {
+            const double s0 = cut[k], s1 = cut[k + 1];
+            const glm::dvec3 p = o + d * (0.5 * (s0 + s1));
+            const auto i = std::uint32_t(std::clamp(std::floor(p.x / m_s.dx), double(r.x0),
+                                                    double(r.x0 + r.width - 1)));
+            const auto j = std::uint32_t(std::clamp(std::floor(p.y / m_s.dy), double(r.y0),
+                                                    double(r.y0 + r.height - 1)));
+            visit(node.firstChild + r.childAt(i, j), eff, o, d, s0, s1, realPerT, acc);
+        }
     }
 
     const quadstack::QuadStack& m_qs;
