@@ -267,13 +267,13 @@ float HeightfieldPool::at(std::uint32_t id, std::uint32_t x, std::uint32_t y) co
     return heightOf(n, static_cast<HeightMode>(hf[2] & 0xFFu), m_step);
 }
 
-void HeightfieldPool::decode(std::uint32_t id, std::span<float> out) const {
+template <class Visit>
+void HeightfieldPool::forEachValue(std::uint32_t id, std::size_t outSize, Visit&& visit) const {
     const std::uint32_t* hf = m_words.data() + m_index[id];
     const std::uint32_t w = hf[0], h = hf[1];
-    if (out.size() != std::uint64_t(w) * h)
-        throw ValueError(hfName(id) + "decode into " + std::to_string(out.size()) +
+    if (outSize != std::uint64_t(w) * h)
+        throw ValueError(hfName(id) + "decode into " + std::to_string(outSize) +
                          " values; the heightfield has " + std::to_string(std::uint64_t(w) * h));
-    const auto mode = static_cast<HeightMode>(hf[2] & 0xFFu);
     const std::uint64_t hfMin = std::uint64_t(hf[4]) << 32 | hf[3];
     const Layout lay(w, h, m_block);
     const std::uint32_t* data = hf + kHeaderWords + kDescriptorWords * lay.blocks();
@@ -283,13 +283,13 @@ void HeightfieldPool::decode(std::uint32_t id, std::span<float> out) const {
                 hf + kHeaderWords + kDescriptorWords * mortonRank(lay.nbx, lay.nby, bx, by);
             const std::uint32_t bits = desc[1] >> kOffsetBits;
             const std::uint64_t base = hfMin + desc[0];
-            float* dst =
-                out.data() + (std::uint64_t(by) * m_block) * w + std::uint64_t(bx) * m_block;
+            const std::uint64_t origin = (std::uint64_t(by) * m_block) * w + std::uint64_t(bx) * m_block;
             const auto& order = lay.orderOf(bx, by);
+            const auto at = [&](std::uint16_t local) {
+                return origin + (local / kMaxBlock) * std::uint64_t(w) + local % kMaxBlock;
+            };
             if (bits == 0) {
-                const float v = heightOf(base, mode, m_step);
-                for (auto local : order)
-                    dst[(local / kMaxBlock) * std::uint64_t(w) + local % kMaxBlock] = v;
+                for (auto local : order) visit(at(local), base);
                 continue;
             }
             // Sequential unpacking: each data word is read once.
@@ -302,12 +302,51 @@ void HeightfieldPool::decode(std::uint32_t id, std::span<float> out) const {
                     acc |= std::uint64_t(*p++) << have;
                     have += 32;
                 }
-                dst[(local / kMaxBlock) * std::uint64_t(w) + local % kMaxBlock] =
-                    heightOf(base + (acc & mask), mode, m_step);
+                visit(at(local), base + (acc & mask));
                 acc >>= bits;
                 have -= bits;
             }
         }
+}
+
+void HeightfieldPool::decode(std::uint32_t id, std::span<float> out) const {
+    const HeightMode m = mode(id);
+    forEachValue(id, out.size(), [&](std::uint64_t i, std::uint64_t n) {
+        out[i] = heightOf(n, m, m_step);
+    });
+}
+
+void HeightfieldPool::integers(std::uint32_t id, std::span<std::int64_t> out) const {
+    forEachValue(id, out.size(),
+                 [&](std::uint64_t i, std::uint64_t n) { out[i] = static_cast<std::int64_t>(n); });
+}
+
+std::uint32_t HeightfieldPool::addIntegers(std::uint32_t width, std::uint32_t height,
+                                           HeightMode mode, std::span<const std::int64_t> n) {
+    const std::size_t id = m_index.size();
+    if (std::uint64_t(width) * height != n.size())
+        throw ValueError(hfName(id) + "size " + std::to_string(width) + " x " +
+                         std::to_string(height) + " does not match " + std::to_string(n.size()) +
+                         " integers");
+    if (mode == HeightMode::Grid && !(m_step > 0.0))
+        throw ValueError(hfName(id) + "Grid mode in a pool without a vertical step");
+    std::vector<float> heights(n.size());
+    for (std::size_t i = 0; i < n.size(); ++i) {
+        // Only the integers encode() makes of their heights give back this heightfield: a
+        // FloatBits n is a 32-bit pattern, a Grid n the nearest multiple of its height.
+        const bool inRange = mode == HeightMode::Grid ? std::fabs(double(n[i])) < 0x1p62
+                                                      : n[i] >= 0 && n[i] <= INT64_C(0xFFFFFFFF);
+        heights[i] = inRange ? heightOf(std::uint64_t(n[i]), mode, m_step) : 0.0f;
+        if (!inRange || !std::isfinite(heights[i]) ||
+            (mode == HeightMode::Grid && std::llround(double(heights[i]) / m_step) != n[i]))
+            throw ValueError(hfName(id) + "integer " + std::to_string(n[i]) + " at (" +
+                             std::to_string(i % width) + ", " + std::to_string(i / width) +
+                             ") is not a height of its mode");
+    }
+    auto words = encode(width, height, heights);
+    if (words[2] != static_cast<std::uint32_t>(mode))
+        throw ValueError(hfName(id) + "its heights are not stored in the mode given");
+    return append(words);
 }
 
 std::uint32_t HeightfieldPool::size() const { return std::uint32_t(m_index.size()); }

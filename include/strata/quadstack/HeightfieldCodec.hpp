@@ -53,6 +53,14 @@ class HeightfieldPool {
     float at(std::uint32_t id, std::uint32_t x, std::uint32_t y) const;
     /// Decode a whole heightfield row-major into `out` (width * height values).
     void decode(std::uint32_t id, std::span<float> out) const;
+    /// The integers n of heightfield `id` row-major into `out` (width * height values): Grid
+    /// multiples of the step or FloatBits patterns, a form that compresses well in files.
+    void integers(std::uint32_t id, std::span<std::int64_t> out) const;
+    /// add() of the heightfield whose integers() in `mode` are `n`; returns its id. Throws
+    /// ValueError unless encoding those heights gives back exactly this mode and these
+    /// integers (so that a pool rebuilt from integers() equals the original).
+    std::uint32_t addIntegers(std::uint32_t width, std::uint32_t height, HeightMode mode,
+                              std::span<const std::int64_t> n);
 
     /// Number of heightfields.
     std::uint32_t size() const;
@@ -83,6 +91,11 @@ class HeightfieldPool {
     friend bool operator==(const HeightfieldPool&, const HeightfieldPool&) = default;
 
   private:
+    /// Call visit(row-major index, n) for every value of heightfield `id`; ValueError unless
+    /// `outSize` is its number of values.
+    template <class Visit>
+    void forEachValue(std::uint32_t id, std::size_t outSize, Visit&& visit) const;
+
     double m_step = 0.0;
     std::uint32_t m_block = 8;
     std::vector<std::uint64_t> m_index;

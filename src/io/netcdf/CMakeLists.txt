@@ -8,6 +8,7 @@ strata_add_layer(io_netcdf
     StackNetcdfHeader.cpp
     NcGroupReader.cpp
     NcGroupWriter.cpp
+    QuadStackNetcdfCodec.cpp
     QuadStackNetcdfWriter.cpp
     QuadStackNetcdfReader.cpp
   PUBLIC_DEPS strata::core strata::quadstack

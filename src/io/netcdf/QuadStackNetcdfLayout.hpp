@@ -9,44 +9,28 @@ namespace strata::io::qsnc {
 
 /// Value of the global attribute strata_format that marks a QuadStack file.
 inline constexpr const char* kFormatName = "quadstack";
-/// Version of the layout this code writes and reads.
-inline constexpr int kFormatVersion = 1;
+/// Version of the layout this code writes and reads (1, the pool's words as stored in
+/// memory, was never released and is not read).
+inline constexpr int kFormatVersion = 2;
 
-// Group "tree": one value per quadtree node, root first.
+// Group "tree": one value per quadtree node, root first, children numbered breadth first.
 inline constexpr const char* kGroupTree = "tree";
 inline constexpr const char* kDimNode = "node";
-
-/// One uint variable of group tree per Node field.
-struct NodeField {
-    const char* name;                ///< variable name
-    std::uint32_t quadstack::Node::*member; ///< the field
-    const char* longName;            ///< CF long_name
-};
-
-/// The Node fields in the order they are stored (a node's rectangle is not stored: it follows
-/// from the grid and the split rule of quadstack::CellRect).
-inline constexpr NodeField kNodeFields[] = {
-    {"first_child", &quadstack::Node::firstChild,
-     "index of the first child (the children are consecutive, after their parent), 0 for a "
-     "leaf"},
-    {"entry_begin", &quadstack::Node::entryBegin, "first entry of the node's gstack"},
-    {"entry_count", &quadstack::Node::entryCount,
-     "entries of the node's gstack (0: the node only routes)"},
-};
+inline constexpr const char* kVarSplit = "split";
+inline constexpr const char* kVarEntryCount = "entry_count";
 
 // Group "gstacks": one value per gstack entry (interval of a node), bottom to top per node.
 inline constexpr const char* kGroupGstacks = "gstacks";
 inline constexpr const char* kDimEntry = "entry";
 inline constexpr const char* kVarEntryMaterial = "material";
-inline constexpr const char* kVarEntryHeightfield = "heightfield";
+inline constexpr const char* kVarHeightfieldBack = "heightfield_back";
 
-// Group "heightfields": the heightfield pool in its storage form.
+// Group "heightfields": per heightfield its mode, and the residual stream of all of them.
 inline constexpr const char* kGroupHeightfields = "heightfields";
 inline constexpr const char* kDimHeightfield = "heightfield";
-inline constexpr const char* kDimWord = "word";
-inline constexpr const char* kVarIndex = "index";
-inline constexpr const char* kVarOwner = "owner";
-inline constexpr const char* kVarWords = "words";
+inline constexpr const char* kDimResidualByte = "residual_byte";
+inline constexpr const char* kVarMode = "mode";
+inline constexpr const char* kVarResiduals = "residuals";
 inline constexpr const char* kAttStep = "step_m";
 inline constexpr const char* kAttBlockSize = "block_size";
 

@@ -6,10 +6,12 @@
 #include "strata/io/netcdf/QuadStackNetcdf.hpp"
 
 #include "io/common/InputLimits.hpp"
+#include "io/netcdf/QuadStackNetcdfCodec.hpp"
 #include "io/netcdf/QuadStackNetcdfLayout.hpp"
 #include "io/netcdf/StackNetcdfHeader.hpp"
 #include "strata/util/Error.hpp"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -17,7 +19,6 @@ namespace strata::io {
 
 namespace {
 using namespace qsnc;
-using quadstack::Node;
 using quadstack::QuadStack;
 
 /// What the reader expects of strata_format (title and comment are the writer's).
@@ -35,16 +36,15 @@ class QuadStackReader {
     /// Find and check every group and variable, then bound the data they hold by the file.
     void checkLayout(const Grid2D& grid);
     std::size_t requireCount(const NcGroupReader& group, const char* dim) const;
-    std::vector<Node> readNodes() const;
-    quadstack::HeightfieldPool readPool() const;
+    quadstack::HeightfieldPool readPool(const std::vector<quadstack::CellRect>& rects) const;
 
     NcGroupReader m_root;
     std::optional<NcGroupReader> m_tree, m_gstacks, m_heightfields;
     std::optional<int> m_varFlags;
-    std::vector<int> m_varNode;
-    int m_varMaterial = -1, m_varHeightfield = -1;
-    int m_varIndex = -1, m_varOwner = -1, m_varWords = -1;
-    std::size_t m_nodes = 0, m_entries = 0, m_count = 0, m_words = 0;
+    int m_varSplit = -1, m_varEntryCount = -1;
+    int m_varMaterial = -1, m_varBack = -1;
+    int m_varMode = -1, m_varResiduals = -1;
+    std::size_t m_nodes = 0, m_entries = 0, m_count = 0, m_residualBytes = 0;
 };
 
 std::size_t QuadStackReader::requireCount(const NcGroupReader& group, const char* dim) const {
@@ -60,24 +60,24 @@ void QuadStackReader::checkLayout(const Grid2D& grid) {
     m_varFlags = stacknc::findCellFlags(m_root);
     m_tree.emplace(m_root.requireGroup(kGroupTree));
     m_nodes = requireCount(*m_tree, kDimNode);
-    for (const NodeField& f : kNodeFields)
-        m_varNode.push_back(m_tree->requireVar(f.name, NC_UINT, {kDimNode}));
+    m_varSplit = m_tree->requireVar(kVarSplit, NC_UBYTE, {kDimNode});
+    m_varEntryCount = m_tree->requireVar(kVarEntryCount, NC_UINT, {kDimNode});
     m_gstacks.emplace(m_root.requireGroup(kGroupGstacks));
     m_entries = requireCount(*m_gstacks, kDimEntry);
     m_varMaterial = m_gstacks->requireVar(kVarEntryMaterial, NC_USHORT, {kDimEntry});
-    m_varHeightfield = m_gstacks->requireVar(kVarEntryHeightfield, NC_UINT, {kDimEntry});
+    m_varBack = m_gstacks->requireVar(kVarHeightfieldBack, NC_UINT, {kDimEntry});
     m_heightfields.emplace(m_root.requireGroup(kGroupHeightfields));
     m_count = requireCount(*m_heightfields, kDimHeightfield);
-    m_words = m_heightfields->requireDim(kDimWord);
-    m_varIndex = m_heightfields->requireVar(kVarIndex, NC_UINT64, {kDimHeightfield});
-    m_varOwner = m_heightfields->requireVar(kVarOwner, NC_UINT, {kDimHeightfield});
-    m_varWords = m_heightfields->requireVar(kVarWords, NC_UINT, {kDimWord});
-    // The decoded bytes the file must supply, before any of them is allocated.
+    m_residualBytes = m_heightfields->requireDim(kDimResidualByte);
+    m_varMode = m_heightfields->requireVar(kVarMode, NC_UBYTE, {kDimHeightfield});
+    m_varResiduals = m_heightfields->requireVar(kVarResiduals, NC_UBYTE, {kDimResidualByte});
+    // The decoded bytes the file must supply, before any of them is allocated (the
+    // heightfields' values are bounded by the residual bytes once the tree is read).
     const std::uint64_t parts[] = {
-        checkedProduct({m_nodes, sizeof(Node)}, "tree"),
+        checkedProduct({m_nodes, 1 + sizeof(std::uint32_t)}, "tree"),
         checkedProduct({m_entries, sizeof(MaterialId) + sizeof(std::uint32_t)}, "gstacks"),
-        checkedProduct({m_count, sizeof(std::uint64_t) + sizeof(std::uint32_t)}, "heightfields"),
-        checkedProduct({m_words, sizeof(std::uint32_t)}, "heightfield words"),
+        m_count,
+        m_residualBytes,
         m_varFlags ? grid.cellCount() : 0,
     };
     std::uint64_t bytes = 0;
@@ -87,20 +87,13 @@ void QuadStackReader::checkLayout(const Grid2D& grid) {
     }
     const std::string what = "the QuadStack arrays (" + std::to_string(m_nodes) + " nodes, " +
                              std::to_string(m_entries) + " entries, " + std::to_string(m_count) +
-                             " heightfields of " + std::to_string(m_words) + " words)";
+                             " heightfields of " + std::to_string(m_residualBytes) +
+                             " residual bytes)";
     checkDecodedSize(m_root.file().name(), bytes, m_root.compressed(), what.c_str());
 }
 
-std::vector<Node> QuadStackReader::readNodes() const {
-    std::vector<Node> nodes(m_nodes);
-    for (std::size_t f = 0; f < std::size(kNodeFields); ++f) {
-        const auto values = m_tree->readColumn<std::uint32_t>(m_varNode[f], m_nodes);
-        for (std::size_t n = 0; n < m_nodes; ++n) nodes[n].*kNodeFields[f].member = values[n];
-    }
-    return nodes;
-}
-
-quadstack::HeightfieldPool QuadStackReader::readPool() const {
+quadstack::HeightfieldPool
+QuadStackReader::readPool(const std::vector<quadstack::CellRect>& rects) const {
     const NcGroupReader& g = *m_heightfields;
     const double step = g.doubleAttribute(NC_GLOBAL, kAttStep,
                                           "the vertical grid of the heights in metres (0: none)");
@@ -111,11 +104,14 @@ quadstack::HeightfieldPool QuadStackReader::readPool() const {
     if (*block < 1 || *block > 64)
         g.valueError("global attribute block_size = " + std::to_string(*block) +
                      " is not a block side 1 to 64");
-    auto index = g.readColumn<std::uint64_t>(m_varIndex, m_count);
-    auto words = g.readColumn<std::uint32_t>(m_varWords, m_words);
+    if (!std::isfinite(step) || step < 0.0)
+        g.valueError("global attribute step_m = " + std::to_string(step) +
+                     " is not a vertical step >= 0 m");
+    const auto modes = g.readColumn<std::uint8_t>(m_varMode, m_count);
+    const auto residuals = g.readColumn<std::uint8_t>(m_varResiduals, m_residualBytes);
     try {
-        return quadstack::HeightfieldPool::fromStorage(step, static_cast<std::uint32_t>(*block),
-                                                       std::move(index), std::move(words));
+        return poolFromResiduals(step, static_cast<std::uint32_t>(*block), rects, modes,
+                                 residuals);
     } catch (const ValueError& e) {
         g.valueError(e.what());
     }
@@ -124,15 +120,16 @@ quadstack::HeightfieldPool QuadStackReader::readPool() const {
 QuadStack QuadStackReader::read() {
     stacknc::Header header =
         stacknc::readHeader(m_root, kQuadStackFormat, [&](const Grid2D& g) { checkLayout(g); });
-    std::vector<Node> nodes = readNodes();
+    CompactTree stored{m_tree->readColumn<std::uint8_t>(m_varSplit, m_nodes),
+                       m_tree->readColumn<std::uint32_t>(m_varEntryCount, m_nodes),
+                       m_gstacks->readColumn<std::uint32_t>(m_varBack, m_entries)};
     auto material = m_gstacks->readColumn<MaterialId>(m_varMaterial, m_entries);
-    auto heightfield = m_gstacks->readColumn<std::uint32_t>(m_varHeightfield, m_entries);
-    auto owner = m_heightfields->readColumn<std::uint32_t>(m_varOwner, m_count);
-    auto pool = readPool();
     try {
+        ExpandedTree tree = expandTree(header.grid.nx, header.grid.ny, stored, m_entries);
+        auto pool = readPool(tree.ownerRect);
         QuadStack qs(std::move(header.grid), header.zBase, std::move(header.materials),
-                     std::move(nodes), std::move(material), std::move(heightfield),
-                     std::move(owner), std::move(pool));
+                     std::move(tree.nodes), std::move(material), std::move(tree.entryHeightfield),
+                     std::move(tree.heightfieldOwner), std::move(pool));
         if (m_varFlags)
             qs.setCellFlags(m_root.readColumn<std::uint8_t>(*m_varFlags, qs.cellCount()));
         qs.setVoxelSource(std::move(header.voxelSource));

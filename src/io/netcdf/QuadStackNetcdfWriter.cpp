@@ -4,6 +4,7 @@
 
 #include "strata/io/netcdf/QuadStackNetcdf.hpp"
 
+#include "io/netcdf/QuadStackNetcdfCodec.hpp"
 #include "io/netcdf/QuadStackNetcdfLayout.hpp"
 #include "io/netcdf/StackNetcdfHeader.hpp"
 #include "strata/util/Error.hpp"
@@ -22,25 +23,40 @@ const stacknc::FileFormat kQuadStackFormat{
     "QuadStack of a layered geological volume (quadtree of gstacks)",
     "The root group holds the grid, z_base and the material_* table as a Strata stack file "
     "does, but no ragged arrays. Group 'tree' holds the quadtree, one value per node, root "
-    "first: the root covers the x/y grid, and a node of w x h cells with children has 4 "
-    "(south-west, south-east, north-west, north-east: split at (w + 1) / 2 and (h + 1) / 2) "
-    "when w and h exceed 1, else 2 (split along the axis longer than 1); they are the nodes "
-    "first_child, first_child + 1, ... (first_child = 0: a leaf). The gstack of a node is the "
-    "entries [entry_begin, entry_begin + entry_count) of group 'gstacks', intervals bottom to "
-    "top. Entry e has "
-    "material(e) (65535: a *-interval, standing for the intervals the node's descendants hold) "
-    "and its top in every cell of the node is the heightfield heightfield(e) of group "
-    "'heightfields', metres above z_base, which covers the rectangle of node owner(h) (this "
-    "node or an ancestor). Heightfields are stored in Strata's block codec: index(h) is the "
-    "offset of heightfield h in words, step_m the vertical grid of the heights (0: float bits), "
-    "block_size the block side. A cell's stack is read from the root down to its leaf."};
+    "first: the root covers the x/y grid, and a node of w x h cells with split = 1 has 4 "
+    "children (south-west, south-east, north-west, north-east: split at (w + 1) / 2 and "
+    "(h + 1) / 2) when w and h exceed 1, else 2 (split along the axis longer than 1); children "
+    "are numbered breadth first (the children of node k follow those of the split nodes before "
+    "k, node 0 being the root). The gstack of a node is the next entry_count entries of group "
+    "'gstacks', intervals bottom to top, nodes in order. Entry e has material(e) (65535: a "
+    "*-interval, standing for the intervals the node's descendants hold) and its top in every "
+    "cell of the node is a heightfield of group 'heightfields', metres above z_base: "
+    "heightfield_back(e) = 0 introduces the next heightfield (ids 0, 1, ... in entry order), "
+    "which covers this node's rectangle; otherwise the entry reuses heightfield "
+    "next - heightfield_back(e), next being the number introduced before e. Heightfield h has "
+    "mode(h) (0: integers n with height = float(n * step_m); 1: n is the float's "
+    "order-preserving bit pattern, ~bits for negative floats, bits | 2^31 otherwise). "
+    "residuals is, heightfield after heightfield, row by row (x fastest), n minus the MED "
+    "prediction from the left (a), previous-row (b) and diagonal (c) values (first value 0, "
+    "first row a, first column b, else min(a, b) if c >= max(a, b), max(a, b) if "
+    "c <= min(a, b), a + b - c otherwise), zig-zag mapped (2r, or -2r - 1 for r < 0) and "
+    "written in LEB128 bytes (7 bits a byte, low first, high bit set on all but the last). "
+    "block_size is the in-memory block side. A cell's stack is read from the root down to its "
+    "leaf."};
 
 class QuadStackWriter {
   public:
-    QuadStackWriter(const QuadStack& qs, NetcdfFile& file, const QuadStackNetcdfWriteOptions& o)
+    QuadStackWriter(const QuadStack& qs, qsnc::CompactTree tree, NetcdfFile& file,
+                    const QuadStackNetcdfWriteOptions& o)
         : m_qs(qs), m_options(o), m_root(file.group(file.id()), o.deflateLevel),
           m_headerData{qs.grid(), qs.zBase(), qs.materials(), qs.voxelSource()},
-          m_header(m_root, m_headerData) {}
+          m_header(m_root, m_headerData), m_compact(std::move(tree)),
+          m_residuals(heightfieldResiduals(qs.heightfields())) {
+        const auto& pool = qs.heightfields();
+        m_modes.reserve(pool.size());
+        for (std::uint32_t h = 0; h < pool.size(); ++h)
+            m_modes.push_back(static_cast<std::uint8_t>(pool.mode(h)));
+    }
 
     /// Define groups, dimensions, variables and attributes, then leave define mode.
     void define();
@@ -65,11 +81,13 @@ class QuadStackWriter {
     NcGroupWriter m_root;
     stacknc::Header m_headerData;
     stacknc::HeaderWriter m_header;
+    qsnc::CompactTree m_compact;
+    std::vector<std::uint8_t> m_residuals, m_modes;
     std::optional<NcGroupWriter> m_tree, m_gstacks, m_heightfields;
     int m_varFlags = -1;
-    std::vector<int> m_varNode;
-    int m_varMaterial = -1, m_varHeightfield = -1;
-    int m_varIndex = -1, m_varOwner = -1, m_varWords = -1;
+    int m_varSplit = -1, m_varEntryCount = -1;
+    int m_varMaterial = -1, m_varBack = -1;
+    int m_varMode = -1, m_varResiduals = -1;
     std::uint64_t m_total = 0, m_done = 0;
 };
 
@@ -86,11 +104,11 @@ void QuadStackWriter::defineTree() {
     m_tree.emplace(m_root.defineGroup(kGroupTree));
     const std::size_t n = m_qs.nodes().size();
     const int dim = m_tree->defineDim(kDimNode, n);
-    for (const NodeField& f : kNodeFields) {
-        const int var = m_tree->defineArray(f.name, NC_UINT, dim, n);
-        m_tree->putText(var, "long_name", f.longName);
-        m_varNode.push_back(var);
-    }
+    m_varSplit = m_tree->defineArray(kVarSplit, NC_UBYTE, dim, n);
+    m_tree->putText(m_varSplit, "long_name", "1 if the node has children, 0 for a leaf");
+    m_varEntryCount = m_tree->defineArray(kVarEntryCount, NC_UINT, dim, n);
+    m_tree->putText(m_varEntryCount, "long_name",
+                    "entries of the node's gstack (0: the node only routes)");
 }
 
 void QuadStackWriter::defineGstacks() {
@@ -102,10 +120,10 @@ void QuadStackWriter::defineGstacks() {
                        "material of the gstack entry, an id of the root group's material "
                        "table, or 65535 for a *-interval");
     m_header.putMaterialFlags(*m_gstacks, m_varMaterial, quadstack::kStar);
-    m_varHeightfield = m_gstacks->defineArray(kVarEntryHeightfield, NC_UINT, dim, n);
-    m_gstacks->putText(m_varHeightfield, "long_name",
-                       "heightfield holding the top of the entry, an index of group "
-                       "heightfields");
+    m_varBack = m_gstacks->defineArray(kVarHeightfieldBack, NC_UINT, dim, n);
+    m_gstacks->putText(m_varBack, "long_name",
+                       "0: the entry introduces the next heightfield; else how many ids below "
+                       "the next one the entry's heightfield is");
 }
 
 void QuadStackWriter::defineHeightfields() {
@@ -114,54 +132,47 @@ void QuadStackWriter::defineHeightfields() {
     const NcGroupWriter& g = *m_heightfields;
     g.putDouble(NC_GLOBAL, kAttStep, pool.step());
     g.putInt(NC_GLOBAL, kAttBlockSize, pool.blockSize(), NC_UINT);
-    const std::size_t count = pool.size(), words = pool.words().size();
-    const int dim = g.defineDim(kDimHeightfield, count);
-    const int dimWord = g.defineDim(kDimWord, words);
-    m_varIndex = g.defineArray(kVarIndex, NC_UINT64, dim, count);
-    g.putText(m_varIndex, "long_name", "offset of the heightfield's header in words");
-    m_varOwner = g.defineArray(kVarOwner, NC_UINT, dim, count);
-    g.putText(m_varOwner, "long_name", "node of group tree whose rectangle the heightfield covers");
-    m_varWords = g.defineArray(kVarWords, NC_UINT, dimWord, words);
-    g.putText(m_varWords, "long_name",
-              "the heightfield pool: per heightfield a header, block descriptors, packed deltas");
+    const int dim = g.defineDim(kDimHeightfield, m_modes.size());
+    const int dimBytes = g.defineDim(kDimResidualByte, m_residuals.size());
+    m_varMode = g.defineArray(kVarMode, NC_UBYTE, dim, m_modes.size());
+    g.putText(m_varMode, "long_name", "0: multiples of step_m, 1: order-preserving float bits");
+    m_varResiduals = g.defineArray(kVarResiduals, NC_UBYTE, dimBytes, m_residuals.size());
+    g.putText(m_varResiduals, "long_name",
+              "per heightfield, row by row: zig-zag LEB128 residuals of its integers against "
+              "the MED predictor");
 }
 
 void QuadStackWriter::write() {
-    const auto nodes = m_qs.nodes();
-    const auto& pool = m_qs.heightfields();
-    m_total = nodes.size() * std::size(kNodeFields) + 2 * m_qs.entryMaterials().size() +
-              2 * pool.size() + pool.words().size() + m_qs.cellFlags().size();
+    const std::size_t nodes = m_compact.split.size(), entries = m_qs.entryMaterials().size();
+    m_total = 2 * nodes + 2 * entries + m_modes.size() + m_residuals.size() +
+              m_qs.cellFlags().size();
     reportProgress(m_options.progress, "writing", 0.0);
     m_header.write();
     if (m_varFlags >= 0)
         writeColumn(m_root, m_varFlags, m_qs.cellFlags().data(), m_qs.cellFlags().size(), 1);
-    std::vector<std::uint32_t> field(nodes.size());
-    for (std::size_t f = 0; f < std::size(kNodeFields); ++f) {
-        for (std::size_t n = 0; n < nodes.size(); ++n) field[n] = nodes[n].*kNodeFields[f].member;
-        writeColumn(*m_tree, m_varNode[f], field.data(), field.size(), sizeof(std::uint32_t));
-    }
-    writeColumn(*m_gstacks, m_varMaterial, m_qs.entryMaterials().data(),
-                m_qs.entryMaterials().size(), sizeof(MaterialId));
-    writeColumn(*m_gstacks, m_varHeightfield, m_qs.entryHeightfields().data(),
-                m_qs.entryHeightfields().size(), sizeof(std::uint32_t));
-    writeColumn(*m_heightfields, m_varIndex, pool.index().data(), pool.index().size(),
-                sizeof(std::uint64_t));
-    writeColumn(*m_heightfields, m_varOwner, m_qs.heightfieldOwners().data(),
-                m_qs.heightfieldOwners().size(), sizeof(std::uint32_t));
-    writeColumn(*m_heightfields, m_varWords, pool.words().data(), pool.words().size(),
+    writeColumn(*m_tree, m_varSplit, m_compact.split.data(), nodes, 1);
+    writeColumn(*m_tree, m_varEntryCount, m_compact.entryCount.data(), nodes,
                 sizeof(std::uint32_t));
+    writeColumn(*m_gstacks, m_varMaterial, m_qs.entryMaterials().data(), entries,
+                sizeof(MaterialId));
+    writeColumn(*m_gstacks, m_varBack, m_compact.heightfieldBack.data(), entries,
+                sizeof(std::uint32_t));
+    writeColumn(*m_heightfields, m_varMode, m_modes.data(), m_modes.size(), 1);
+    writeColumn(*m_heightfields, m_varResiduals, m_residuals.data(), m_residuals.size(), 1);
     if (m_done < m_total) reportProgress(m_options.progress, "writing", 1.0);
 }
 
-/// Refuse QuadStacks this layout cannot hold, before any file is touched.
-void checkWritable(const QuadStack& qs, const std::filesystem::path& path,
-                   const QuadStackNetcdfWriteOptions& options) {
+/// Refuse QuadStacks this layout cannot hold, before any file is touched; returns the
+/// stored form of the tree.
+qsnc::CompactTree checkWritable(const QuadStack& qs, const std::filesystem::path& path,
+                                const QuadStackNetcdfWriteOptions& options) {
     const std::string where = path.string() + ": cannot write QuadStack NetCDF: ";
     stacknc::checkDeflateLevel(options.deflateLevel, where);
     try {
         // A grid without cells has no x/y coordinates to write and reads back as an error.
         qs.grid().validate();
         qs.validate();
+        return compactTree(qs);
     } catch (const ValueError& e) {
         throw ValueError(where + e.what());
     }
@@ -170,9 +181,9 @@ void checkWritable(const QuadStack& qs, const std::filesystem::path& path,
 
 void writeQuadStackNetcdf(const QuadStack& qs, const std::filesystem::path& path,
                           const QuadStackNetcdfWriteOptions& options) {
-    checkWritable(qs, path, options);
+    qsnc::CompactTree tree = checkWritable(qs, path, options);
     stacknc::writeNetcdf4Atomically(path, [&](NetcdfFile& file) {
-        QuadStackWriter writer(qs, file, options);
+        QuadStackWriter writer(qs, std::move(tree), file, options);
         writer.define();
         writer.write();
     });

@@ -1,0 +1,185 @@
+#include "io/netcdf/QuadStackNetcdfCodec.hpp"
+
+#include "strata/util/Error.hpp"
+
+#include <algorithm>
+#include <string>
+
+namespace strata::io::qsnc {
+
+namespace {
+using quadstack::CellRect;
+using quadstack::HeightfieldPool;
+using quadstack::HeightMode;
+using quadstack::Node;
+using quadstack::QuadStack;
+
+[[noreturn]] void fail(const std::string& what) {
+    throw ValueError("QuadStack file form: " + what);
+}
+
+std::string nodeAt(std::size_t n) { return "node " + std::to_string(n) + ": "; }
+std::string hfAt(std::size_t h) { return "heightfield " + std::to_string(h) + ": "; }
+
+/// The MED (LOCO-I) prediction of value (x, y) of a row-major heightfield from its decoded
+/// neighbours: left a, previous row b, both c. Wrapping arithmetic: a corrupt stream gives
+/// wrong values (rejected later), never signed overflow.
+std::int64_t predict(const std::int64_t* v, std::size_t width, std::size_t x, std::size_t y) {
+    const std::size_t i = y * width + x;
+    if (y == 0) return x == 0 ? 0 : v[i - 1];
+    if (x == 0) return v[i - width];
+    const std::int64_t a = v[i - 1], b = v[i - width], c = v[i - width - 1];
+    if (c >= std::max(a, b)) return std::min(a, b);
+    if (c <= std::min(a, b)) return std::max(a, b);
+    return static_cast<std::int64_t>(std::uint64_t(a) + std::uint64_t(b) - std::uint64_t(c));
+}
+} // namespace
+
+CompactTree compactTree(const QuadStack& qs) {
+    const auto nodes = qs.nodes();
+    const auto entryHf = qs.entryHeightfields();
+    const auto owners = qs.heightfieldOwners();
+    const auto rects = qs.nodeRects();
+    CompactTree out;
+    out.split.reserve(nodes.size());
+    out.entryCount.reserve(nodes.size());
+    out.heightfieldBack.reserve(entryHf.size());
+    std::uint64_t nextChild = 1, nextEntry = 0;
+    std::uint32_t nextHf = 0;
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+        const Node& node = nodes[n];
+        if (!node.isLeaf() && node.firstChild != nextChild)
+            fail(nodeAt(n) + "children not numbered breadth first");
+        if (node.entryBegin != nextEntry) fail(nodeAt(n) + "entries not in node order");
+        nextChild += node.isLeaf() ? 0 : rects[n].childCount();
+        nextEntry += node.entryCount;
+        out.split.push_back(node.isLeaf() ? 0 : 1);
+        out.entryCount.push_back(node.entryCount);
+        for (std::uint32_t e = node.entryBegin; e < node.entryBegin + node.entryCount; ++e) {
+            const std::uint32_t hf = entryHf[e];
+            if (hf > nextHf || (hf == nextHf && owners[hf] != n))
+                fail("entry " + std::to_string(e) +
+                     ": heightfields not numbered and owned in the order of their first entries");
+            out.heightfieldBack.push_back(nextHf - hf);
+            nextHf += hf == nextHf;
+        }
+    }
+    if (nextEntry != entryHf.size()) fail("entries outside every gstack");
+    if (nextHf != owners.size()) fail("heightfields no entry refers to");
+    return out;
+}
+
+ExpandedTree expandTree(std::uint32_t nx, std::uint32_t ny, const CompactTree& stored,
+                        std::size_t entries) {
+    const std::size_t n = stored.split.size();
+    if (stored.entryCount.size() != n || stored.heightfieldBack.size() != entries)
+        fail("tree arrays of different lengths");
+    ExpandedTree out;
+    out.nodes.resize(n);
+    std::vector<CellRect> rects(n);
+    if (n > 0) rects[0] = {0, 0, nx, ny};
+    std::uint64_t nextChild = 1, nextEntry = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        Node& node = out.nodes[k];
+        node.entryBegin = std::uint32_t(std::min<std::uint64_t>(nextEntry, UINT32_MAX));
+        node.entryCount = stored.entryCount[k];
+        nextEntry += node.entryCount;
+        if (nextEntry > entries) fail(nodeAt(k) + "entries beyond the entry table");
+        if (stored.split[k] > 1)
+            fail(nodeAt(k) + "split flag " + std::to_string(stored.split[k]) + " (0 or 1)");
+        if (stored.split[k] == 0) continue;
+        const std::uint32_t count = rects[k].childCount();
+        if (count == 0) fail(nodeAt(k) + "a single cell with children");
+        if (nextChild + count > n) fail(nodeAt(k) + "children beyond the node table");
+        node.firstChild = std::uint32_t(nextChild);
+        for (std::uint32_t c = 0; c < count; ++c) rects[nextChild + c] = rects[k].child(c);
+        nextChild += count;
+    }
+    if (n > 0 && nextChild != n) fail(nodeAt(nextChild) + "not the child of any node");
+    if (nextEntry != entries) fail("entry " + std::to_string(nextEntry) + ": in no gstack");
+    out.entryHeightfield.reserve(entries);
+    for (std::size_t k = 0; k < n; ++k)
+        for (std::uint64_t e = out.nodes[k].entryBegin;
+             e < out.nodes[k].entryBegin + std::uint64_t(out.nodes[k].entryCount); ++e) {
+            const std::uint32_t back = stored.heightfieldBack[e];
+            const auto nextHf = std::uint32_t(out.heightfieldOwner.size());
+            if (back > nextHf)
+                fail("entry " + std::to_string(e) + ": heightfield back reference " +
+                     std::to_string(back) + " before heightfield 0");
+            if (back == 0) {
+                out.heightfieldOwner.push_back(std::uint32_t(k));
+                out.ownerRect.push_back(rects[k]);
+            }
+            out.entryHeightfield.push_back(back == 0 ? nextHf : nextHf - back);
+        }
+    return out;
+}
+
+std::vector<std::uint8_t> heightfieldResiduals(const HeightfieldPool& pool) {
+    std::vector<std::uint8_t> out;
+    std::vector<std::int64_t> v;
+    for (std::uint32_t h = 0; h < pool.size(); ++h) {
+        const std::size_t w = pool.width(h), rows = pool.height(h);
+        v.resize(w * rows);
+        pool.integers(h, v);
+        for (std::size_t y = 0; y < rows; ++y)
+            for (std::size_t x = 0; x < w; ++x) {
+                const std::uint64_t r =
+                    std::uint64_t(v[y * w + x]) - std::uint64_t(predict(v.data(), w, x, y));
+                std::uint64_t z = (r << 1) ^ std::uint64_t(static_cast<std::int64_t>(r) >> 63);
+                for (; z >= 0x80; z >>= 7) out.push_back(std::uint8_t(z | 0x80));
+                out.push_back(std::uint8_t(z));
+            }
+    }
+    return out;
+}
+
+HeightfieldPool poolFromResiduals(double stepM, std::uint32_t blockSize,
+                                  const std::vector<CellRect>& rects,
+                                  const std::vector<std::uint8_t>& modes,
+                                  const std::vector<std::uint8_t>& residuals) {
+    HeightfieldPool pool(stepM, blockSize);
+    if (modes.size() != rects.size())
+        fail(std::to_string(modes.size()) + " heightfield modes, but the entries introduce " +
+             std::to_string(rects.size()) + " heightfields");
+    // Every value takes at least one byte: bound the values before any is allocated.
+    std::uint64_t values = 0;
+    for (const CellRect& r : rects) values += std::uint64_t(r.width) * r.height;
+    if (values > residuals.size())
+        fail("the heightfields hold " + std::to_string(values) + " values, more than the " +
+             std::to_string(residuals.size()) + " residual bytes can encode");
+    std::size_t at = 0;
+    std::vector<std::int64_t> v;
+    for (std::size_t h = 0; h < rects.size(); ++h) {
+        if (modes[h] > 1) fail(hfAt(h) + "unknown mode " + std::to_string(modes[h]));
+        const std::size_t w = rects[h].width, rows = rects[h].height;
+        v.resize(w * rows);
+        for (std::size_t y = 0; y < rows; ++y)
+            for (std::size_t x = 0; x < w; ++x) {
+                std::uint64_t z = 0;
+                for (unsigned shift = 0;; shift += 7) {
+                    if (at == residuals.size()) fail(hfAt(h) + "residual stream ends early");
+                    const std::uint8_t b = residuals[at++];
+                    if (shift == 63 && b > 1)
+                        fail(hfAt(h) + "residual at byte " + std::to_string(at - 1) +
+                             " exceeds 64 bits");
+                    z |= std::uint64_t(b & 0x7F) << shift;
+                    if (!(b & 0x80)) break;
+                }
+                const std::uint64_t r = (z >> 1) ^ (0 - (z & 1));
+                v[y * w + x] = static_cast<std::int64_t>(
+                    r + std::uint64_t(predict(v.data(), w, x, y)));
+            }
+        try {
+            pool.addIntegers(rects[h].width, rects[h].height, static_cast<HeightMode>(modes[h]),
+                             v);
+        } catch (const ValueError& e) {
+            fail(e.what());
+        }
+    }
+    if (at != residuals.size())
+        fail(std::to_string(residuals.size() - at) + " residual bytes after the last heightfield");
+    return pool;
+}
+
+} // namespace strata::io::qsnc
