@@ -3,6 +3,7 @@
 #include "strata/util/Error.hpp"
 
 #include <algorithm>
+#include <span>
 #include <string>
 
 namespace strata::io::qsnc {
@@ -33,6 +34,20 @@ std::int64_t predict(const std::int64_t* v, std::size_t width, std::size_t x, st
     if (c <= std::min(a, b)) return std::max(a, b);
     return static_cast<std::int64_t>(std::uint64_t(a) + std::uint64_t(b) - std::uint64_t(c));
 }
+/// The entries of the ancestors of node n, the parent's bottom to top, then the grandparent's,
+/// ...: 1 + the rank of the first for which match(rank, entry) holds, 0 if none does.
+template <class Match>
+std::uint32_t ancestorRef(std::span<const Node> nodes, const std::vector<std::uint32_t>& parent,
+                          std::size_t n, Match&& match) {
+    std::uint64_t rank = 0;
+    while (n != 0) {
+        n = parent[n];
+        const Node& a = nodes[n];
+        for (std::uint32_t i = 0; i < a.entryCount; ++i, ++rank)
+            if (match(rank, a.entryBegin + i)) return std::uint32_t(rank + 1);
+    }
+    return 0;
+}
 } // namespace
 
 CompactTree compactTree(const QuadStack& qs) {
@@ -43,13 +58,16 @@ CompactTree compactTree(const QuadStack& qs) {
     CompactTree out;
     out.split.reserve(nodes.size());
     out.entryCount.reserve(nodes.size());
-    out.heightfieldBack.reserve(entryHf.size());
+    out.heightfieldRef.reserve(entryHf.size());
+    std::vector<std::uint32_t> parent(nodes.size(), 0);
     std::uint64_t nextChild = 1, nextEntry = 0;
     std::uint32_t nextHf = 0;
     for (std::size_t n = 0; n < nodes.size(); ++n) {
         const Node& node = nodes[n];
         if (!node.isLeaf() && node.firstChild != nextChild)
             fail(nodeAt(n) + "children not numbered breadth first");
+        for (std::uint32_t c = 0; !node.isLeaf() && c < rects[n].childCount(); ++c)
+            parent[node.firstChild + c] = std::uint32_t(n);
         if (node.entryBegin != nextEntry) fail(nodeAt(n) + "entries not in node order");
         nextChild += node.isLeaf() ? 0 : rects[n].childCount();
         nextEntry += node.entryCount;
@@ -60,8 +78,17 @@ CompactTree compactTree(const QuadStack& qs) {
             if (hf > nextHf || (hf == nextHf && owners[hf] != n))
                 fail("entry " + std::to_string(e) +
                      ": heightfields not numbered and owned in the order of their first entries");
-            out.heightfieldBack.push_back(nextHf - hf);
-            nextHf += hf == nextHf;
+            if (hf == nextHf) {
+                out.heightfieldRef.push_back(0);
+                ++nextHf;
+                continue;
+            }
+            const std::uint32_t ref = ancestorRef(
+                nodes, parent, n, [&](std::uint64_t, std::uint32_t entry) {
+                    return entryHf[entry] == hf;
+                });
+            if (ref == 0) fail("entry " + std::to_string(e) + ": heightfield of no ancestor entry");
+            out.heightfieldRef.push_back(ref);
         }
     }
     if (nextEntry != entryHf.size()) fail("entries outside every gstack");
@@ -72,11 +99,12 @@ CompactTree compactTree(const QuadStack& qs) {
 ExpandedTree expandTree(std::uint32_t nx, std::uint32_t ny, const CompactTree& stored,
                         std::size_t entries) {
     const std::size_t n = stored.split.size();
-    if (stored.entryCount.size() != n || stored.heightfieldBack.size() != entries)
+    if (stored.entryCount.size() != n || stored.heightfieldRef.size() != entries)
         fail("tree arrays of different lengths");
     ExpandedTree out;
     out.nodes.resize(n);
     std::vector<CellRect> rects(n);
+    std::vector<std::uint32_t> parent(n, 0);
     if (n > 0) rects[0] = {0, 0, nx, ny};
     std::uint64_t nextChild = 1, nextEntry = 0;
     for (std::size_t k = 0; k < n; ++k) {
@@ -92,7 +120,10 @@ ExpandedTree expandTree(std::uint32_t nx, std::uint32_t ny, const CompactTree& s
         if (count == 0) fail(nodeAt(k) + "a single cell with children");
         if (nextChild + count > n) fail(nodeAt(k) + "children beyond the node table");
         node.firstChild = std::uint32_t(nextChild);
-        for (std::uint32_t c = 0; c < count; ++c) rects[nextChild + c] = rects[k].child(c);
+        for (std::uint32_t c = 0; c < count; ++c) {
+            rects[nextChild + c] = rects[k].child(c);
+            parent[nextChild + c] = std::uint32_t(k);
+        }
         nextChild += count;
     }
     if (n > 0 && nextChild != n) fail(nodeAt(nextChild) + "not the child of any node");
@@ -101,16 +132,22 @@ ExpandedTree expandTree(std::uint32_t nx, std::uint32_t ny, const CompactTree& s
     for (std::size_t k = 0; k < n; ++k)
         for (std::uint64_t e = out.nodes[k].entryBegin;
              e < out.nodes[k].entryBegin + std::uint64_t(out.nodes[k].entryCount); ++e) {
-            const std::uint32_t back = stored.heightfieldBack[e];
-            const auto nextHf = std::uint32_t(out.heightfieldOwner.size());
-            if (back > nextHf)
-                fail("entry " + std::to_string(e) + ": heightfield back reference " +
-                     std::to_string(back) + " before heightfield 0");
-            if (back == 0) {
+            const std::uint32_t ref = stored.heightfieldRef[e];
+            if (ref == 0) {
+                out.entryHeightfield.push_back(std::uint32_t(out.heightfieldOwner.size()));
                 out.heightfieldOwner.push_back(std::uint32_t(k));
                 out.ownerRect.push_back(rects[k]);
+                continue;
             }
-            out.entryHeightfield.push_back(back == 0 ? nextHf : nextHf - back);
+            // Ancestors come before k, so their entries are decoded already.
+            std::uint32_t found = 0;
+            if (ancestorRef(out.nodes, parent, k, [&](std::uint64_t rank, std::uint32_t entry) {
+                    found = out.entryHeightfield[entry];
+                    return rank + 1 == ref;
+                }) == 0)
+                fail("entry " + std::to_string(e) + ": heightfield reference " +
+                     std::to_string(ref) + " beyond the entries of the node's ancestors");
+            out.entryHeightfield.push_back(found);
         }
     return out;
 }

@@ -2,7 +2,8 @@
 // Private to io/netcdf: the compact file form of a QuadStack's tree, entry references and
 // heightfields (layout version 2). What follows from the structure is not stored: children
 // are numbered breadth first (as buildQuadStack numbers them), a node's entries follow its
-// predecessor's, a heightfield belongs to the node of its first entry, and heightfields are
+// predecessor's, a heightfield belongs to the node of its first entry (later ones name an
+// entry of an ancestor with the same heightfield: small numbers), and heightfields are
 // stored as residuals of their integers, which deflate far better than the packed words.
 
 #include "strata/quadstack/QuadStack.hpp"
@@ -16,8 +17,8 @@ namespace strata::io::qsnc {
 struct CompactTree {
     std::vector<std::uint8_t> split;           ///< per node: 1 if it has children
     std::vector<std::uint32_t> entryCount;     ///< per node: entries of its gstack
-    std::vector<std::uint32_t> heightfieldBack; ///< per entry: 0 = the next new heightfield,
-                                                ///< else how many ids below the next new one
+    std::vector<std::uint32_t> heightfieldRef; ///< per entry: 0 = the next new heightfield,
+                                               ///< else 1 + rank of an ancestor entry with it
 };
 
 /// The stored form of `qs`. Throws ValueError if `qs` is not in the order that form implies
@@ -36,7 +37,7 @@ struct ExpandedTree {
 /// Inverse of compactTree for a grid of nx x ny cells (entry counts and back references as
 /// many as the stored arrays hold). Throws ValueError naming the node or entry for stored
 /// values that describe no tree (children of a single cell or beyond the node table, entries
-/// beyond the entry table, a back reference before heightfield 0).
+/// beyond the entry table, a reference beyond the ancestors' entries).
 ExpandedTree expandTree(std::uint32_t nx, std::uint32_t ny, const CompactTree& stored,
                         std::size_t entries);
 

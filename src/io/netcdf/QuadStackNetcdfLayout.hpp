@@ -23,7 +23,7 @@ inline constexpr const char* kVarEntryCount = "entry_count";
 inline constexpr const char* kGroupGstacks = "gstacks";
 inline constexpr const char* kDimEntry = "entry";
 inline constexpr const char* kVarEntryMaterial = "material";
-inline constexpr const char* kVarHeightfieldBack = "heightfield_back";
+inline constexpr const char* kVarHeightfieldRef = "heightfield_ref";
 
 // Group "heightfields": per heightfield its mode, and the residual stream of all of them.
 inline constexpr const char* kGroupHeightfields = "heightfields";

@@ -42,7 +42,7 @@ class QuadStackReader {
     std::optional<NcGroupReader> m_tree, m_gstacks, m_heightfields;
     std::optional<int> m_varFlags;
     int m_varSplit = -1, m_varEntryCount = -1;
-    int m_varMaterial = -1, m_varBack = -1;
+    int m_varMaterial = -1, m_varRef = -1;
     int m_varMode = -1, m_varResiduals = -1;
     std::size_t m_nodes = 0, m_entries = 0, m_count = 0, m_residualBytes = 0;
 };
@@ -65,7 +65,7 @@ void QuadStackReader::checkLayout(const Grid2D& grid) {
     m_gstacks.emplace(m_root.requireGroup(kGroupGstacks));
     m_entries = requireCount(*m_gstacks, kDimEntry);
     m_varMaterial = m_gstacks->requireVar(kVarEntryMaterial, NC_USHORT, {kDimEntry});
-    m_varBack = m_gstacks->requireVar(kVarHeightfieldBack, NC_UINT, {kDimEntry});
+    m_varRef = m_gstacks->requireVar(kVarHeightfieldRef, NC_UINT, {kDimEntry});
     m_heightfields.emplace(m_root.requireGroup(kGroupHeightfields));
     m_count = requireCount(*m_heightfields, kDimHeightfield);
     m_residualBytes = m_heightfields->requireDim(kDimResidualByte);
@@ -122,7 +122,7 @@ QuadStack QuadStackReader::read() {
         stacknc::readHeader(m_root, kQuadStackFormat, [&](const Grid2D& g) { checkLayout(g); });
     CompactTree stored{m_tree->readColumn<std::uint8_t>(m_varSplit, m_nodes),
                        m_tree->readColumn<std::uint32_t>(m_varEntryCount, m_nodes),
-                       m_gstacks->readColumn<std::uint32_t>(m_varBack, m_entries)};
+                       m_gstacks->readColumn<std::uint32_t>(m_varRef, m_entries)};
     auto material = m_gstacks->readColumn<MaterialId>(m_varMaterial, m_entries);
     try {
         ExpandedTree tree = expandTree(header.grid.nx, header.grid.ny, stored, m_entries);

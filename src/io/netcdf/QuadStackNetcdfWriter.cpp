@@ -86,7 +86,7 @@ class QuadStackWriter {
     std::optional<NcGroupWriter> m_tree, m_gstacks, m_heightfields;
     int m_varFlags = -1;
     int m_varSplit = -1, m_varEntryCount = -1;
-    int m_varMaterial = -1, m_varBack = -1;
+    int m_varMaterial = -1, m_varRef = -1;
     int m_varMode = -1, m_varResiduals = -1;
     std::uint64_t m_total = 0, m_done = 0;
 };
@@ -120,8 +120,8 @@ void QuadStackWriter::defineGstacks() {
                        "material of the gstack entry, an id of the root group's material "
                        "table, or 65535 for a *-interval");
     m_header.putMaterialFlags(*m_gstacks, m_varMaterial, quadstack::kStar);
-    m_varBack = m_gstacks->defineArray(kVarHeightfieldBack, NC_UINT, dim, n);
-    m_gstacks->putText(m_varBack, "long_name",
+    m_varRef = m_gstacks->defineArray(kVarHeightfieldRef, NC_UINT, dim, n);
+    m_gstacks->putText(m_varRef, "long_name",
                        "0: the entry introduces the next heightfield; else how many ids below "
                        "the next one the entry's heightfield is");
 }
@@ -155,7 +155,7 @@ void QuadStackWriter::write() {
                 sizeof(std::uint32_t));
     writeColumn(*m_gstacks, m_varMaterial, m_qs.entryMaterials().data(), entries,
                 sizeof(MaterialId));
-    writeColumn(*m_gstacks, m_varBack, m_compact.heightfieldBack.data(), entries,
+    writeColumn(*m_gstacks, m_varRef, m_compact.heightfieldRef.data(), entries,
                 sizeof(std::uint32_t));
     writeColumn(*m_heightfields, m_varMode, m_modes.data(), m_modes.size(), 1);
     writeColumn(*m_heightfields, m_varResiduals, m_residuals.data(), m_residuals.size(), 1);
