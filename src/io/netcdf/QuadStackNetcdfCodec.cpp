@@ -159,6 +159,7 @@ std::vector<std::uint8_t> heightfieldResiduals(const HeightfieldPool& pool) {
         const std::size_t w = pool.width(h), rows = pool.height(h);
         v.resize(w * rows);
         pool.integers(h, v);
+        out.push_back(static_cast<std::uint8_t>(pool.mode(h)));
         for (std::size_t y = 0; y < rows; ++y)
             for (std::size_t x = 0; x < w; ++x) {
                 const std::uint64_t r =
@@ -173,22 +174,20 @@ std::vector<std::uint8_t> heightfieldResiduals(const HeightfieldPool& pool) {
 
 HeightfieldPool poolFromResiduals(double stepM, std::uint32_t blockSize,
                                   const std::vector<CellRect>& rects,
-                                  const std::vector<std::uint8_t>& modes,
                                   const std::vector<std::uint8_t>& residuals) {
     HeightfieldPool pool(stepM, blockSize);
-    if (modes.size() != rects.size())
-        fail(std::to_string(modes.size()) + " heightfield modes, but the entries introduce " +
-             std::to_string(rects.size()) + " heightfields");
-    // Every value takes at least one byte: bound the values before any is allocated.
-    std::uint64_t values = 0;
+    // Every mode and value takes at least one byte: bound them before any is allocated.
+    std::uint64_t values = rects.size();
     for (const CellRect& r : rects) values += std::uint64_t(r.width) * r.height;
     if (values > residuals.size())
-        fail("the heightfields hold " + std::to_string(values) + " values, more than the " +
-             std::to_string(residuals.size()) + " residual bytes can encode");
+        fail(std::to_string(rects.size()) + " heightfields of " +
+             std::to_string(values - rects.size()) + " values in all need more than the " +
+             std::to_string(residuals.size()) + " residual bytes");
     std::size_t at = 0;
     std::vector<std::int64_t> v;
     for (std::size_t h = 0; h < rects.size(); ++h) {
-        if (modes[h] > 1) fail(hfAt(h) + "unknown mode " + std::to_string(modes[h]));
+        const std::uint8_t mode = residuals[at++];
+        if (mode > 1) fail(hfAt(h) + "unknown mode " + std::to_string(mode));
         const std::size_t w = rects[h].width, rows = rects[h].height;
         v.resize(w * rows);
         for (std::size_t y = 0; y < rows; ++y)
@@ -208,7 +207,7 @@ HeightfieldPool poolFromResiduals(double stepM, std::uint32_t blockSize,
                     r + std::uint64_t(predict(v.data(), w, x, y)));
             }
         try {
-            pool.addIntegers(rects[h].width, rects[h].height, static_cast<HeightMode>(modes[h]),
+            pool.addIntegers(rects[h].width, rects[h].height, static_cast<HeightMode>(mode),
                              v);
         } catch (const ValueError& e) {
             fail(e.what());

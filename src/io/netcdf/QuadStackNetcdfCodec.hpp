@@ -41,17 +41,16 @@ struct ExpandedTree {
 ExpandedTree expandTree(std::uint32_t nx, std::uint32_t ny, const CompactTree& stored,
                         std::size_t entries);
 
-/// The residual stream of every heightfield of `pool`, in id order: its integers row-major,
-/// each minus the MED (LOCO-I) prediction from its left, lower and lower-left neighbours,
+/// The residual stream of every heightfield of `pool`, in id order: a byte of its mode, then
+/// its integers row-major, each minus the MED (LOCO-I) prediction from its left, lower and lower-left neighbours,
 /// zig-zag mapped and written as LEB128 bytes (7 bits a byte, low first).
 std::vector<std::uint8_t> heightfieldResiduals(const quadstack::HeightfieldPool& pool);
 
-/// The pool whose heightfields have the sizes of `rects`, the modes `modes` and the stream
-/// `residuals` (inverse of heightfieldResiduals). Throws ValueError naming the heightfield
+/// The pool whose heightfields have the sizes of `rects` and the stream `residuals` (inverse
+/// of heightfieldResiduals). Throws ValueError naming the heightfield
 /// for a stream too short, too long, or decoding to integers that are no heights of the mode.
 quadstack::HeightfieldPool poolFromResiduals(double stepM, std::uint32_t blockSize,
                                              const std::vector<quadstack::CellRect>& rects,
-                                             const std::vector<std::uint8_t>& modes,
                                              const std::vector<std::uint8_t>& residuals);
 
 } // namespace strata::io::qsnc

@@ -25,11 +25,9 @@ inline constexpr const char* kDimEntry = "entry";
 inline constexpr const char* kVarEntryMaterial = "material";
 inline constexpr const char* kVarHeightfieldRef = "heightfield_ref";
 
-// Group "heightfields": per heightfield its mode, and the residual stream of all of them.
+// Group "heightfields": the residual stream of every heightfield (QuadStackNetcdfCodec.hpp).
 inline constexpr const char* kGroupHeightfields = "heightfields";
-inline constexpr const char* kDimHeightfield = "heightfield";
 inline constexpr const char* kDimResidualByte = "residual_byte";
-inline constexpr const char* kVarMode = "mode";
 inline constexpr const char* kVarResiduals = "residuals";
 inline constexpr const char* kAttStep = "step_m";
 inline constexpr const char* kAttBlockSize = "block_size";

@@ -43,8 +43,8 @@ class QuadStackReader {
     std::optional<int> m_varFlags;
     int m_varSplit = -1, m_varEntryCount = -1;
     int m_varMaterial = -1, m_varRef = -1;
-    int m_varMode = -1, m_varResiduals = -1;
-    std::size_t m_nodes = 0, m_entries = 0, m_count = 0, m_residualBytes = 0;
+    int m_varResiduals = -1;
+    std::size_t m_nodes = 0, m_entries = 0, m_residualBytes = 0;
 };
 
 std::size_t QuadStackReader::requireCount(const NcGroupReader& group, const char* dim) const {
@@ -67,16 +67,13 @@ void QuadStackReader::checkLayout(const Grid2D& grid) {
     m_varMaterial = m_gstacks->requireVar(kVarEntryMaterial, NC_USHORT, {kDimEntry});
     m_varRef = m_gstacks->requireVar(kVarHeightfieldRef, NC_UINT, {kDimEntry});
     m_heightfields.emplace(m_root.requireGroup(kGroupHeightfields));
-    m_count = requireCount(*m_heightfields, kDimHeightfield);
     m_residualBytes = m_heightfields->requireDim(kDimResidualByte);
-    m_varMode = m_heightfields->requireVar(kVarMode, NC_UBYTE, {kDimHeightfield});
     m_varResiduals = m_heightfields->requireVar(kVarResiduals, NC_UBYTE, {kDimResidualByte});
     // The decoded bytes the file must supply, before any of them is allocated (the
     // heightfields' values are bounded by the residual bytes once the tree is read).
     const std::uint64_t parts[] = {
         checkedProduct({m_nodes, 1 + sizeof(std::uint32_t)}, "tree"),
         checkedProduct({m_entries, sizeof(MaterialId) + sizeof(std::uint32_t)}, "gstacks"),
-        m_count,
         m_residualBytes,
         m_varFlags ? grid.cellCount() : 0,
     };
@@ -86,9 +83,8 @@ void QuadStackReader::checkLayout(const Grid2D& grid) {
         bytes += p;
     }
     const std::string what = "the QuadStack arrays (" + std::to_string(m_nodes) + " nodes, " +
-                             std::to_string(m_entries) + " entries, " + std::to_string(m_count) +
-                             " heightfields of " + std::to_string(m_residualBytes) +
-                             " residual bytes)";
+                             std::to_string(m_entries) + " entries, " +
+                             std::to_string(m_residualBytes) + " heightfield residual bytes)";
     checkDecodedSize(m_root.file().name(), bytes, m_root.compressed(), what.c_str());
 }
 
@@ -107,11 +103,9 @@ QuadStackReader::readPool(const std::vector<quadstack::CellRect>& rects) const {
     if (!std::isfinite(step) || step < 0.0)
         g.valueError("global attribute step_m = " + std::to_string(step) +
                      " is not a vertical step >= 0 m");
-    const auto modes = g.readColumn<std::uint8_t>(m_varMode, m_count);
     const auto residuals = g.readColumn<std::uint8_t>(m_varResiduals, m_residualBytes);
     try {
-        return poolFromResiduals(step, static_cast<std::uint32_t>(*block), rects, modes,
-                                 residuals);
+        return poolFromResiduals(step, static_cast<std::uint32_t>(*block), rects, residuals);
     } catch (const ValueError& e) {
         g.valueError(e.what());
     }

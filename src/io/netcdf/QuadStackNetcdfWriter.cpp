@@ -51,12 +51,7 @@ class QuadStackWriter {
         : m_qs(qs), m_options(o), m_root(file.group(file.id()), o.deflateLevel),
           m_headerData{qs.grid(), qs.zBase(), qs.materials(), qs.voxelSource()},
           m_header(m_root, m_headerData), m_compact(std::move(tree)),
-          m_residuals(heightfieldResiduals(qs.heightfields())) {
-        const auto& pool = qs.heightfields();
-        m_modes.reserve(pool.size());
-        for (std::uint32_t h = 0; h < pool.size(); ++h)
-            m_modes.push_back(static_cast<std::uint8_t>(pool.mode(h)));
-    }
+          m_residuals(heightfieldResiduals(qs.heightfields())) {}
 
     /// Define groups, dimensions, variables and attributes, then leave define mode.
     void define();
@@ -82,12 +77,12 @@ class QuadStackWriter {
     stacknc::Header m_headerData;
     stacknc::HeaderWriter m_header;
     qsnc::CompactTree m_compact;
-    std::vector<std::uint8_t> m_residuals, m_modes;
+    std::vector<std::uint8_t> m_residuals;
     std::optional<NcGroupWriter> m_tree, m_gstacks, m_heightfields;
     int m_varFlags = -1;
     int m_varSplit = -1, m_varEntryCount = -1;
     int m_varMaterial = -1, m_varRef = -1;
-    int m_varMode = -1, m_varResiduals = -1;
+    int m_varResiduals = -1;
     std::uint64_t m_total = 0, m_done = 0;
 };
 
@@ -132,19 +127,16 @@ void QuadStackWriter::defineHeightfields() {
     const NcGroupWriter& g = *m_heightfields;
     g.putDouble(NC_GLOBAL, kAttStep, pool.step());
     g.putInt(NC_GLOBAL, kAttBlockSize, pool.blockSize(), NC_UINT);
-    const int dim = g.defineDim(kDimHeightfield, m_modes.size());
     const int dimBytes = g.defineDim(kDimResidualByte, m_residuals.size());
-    m_varMode = g.defineArray(kVarMode, NC_UBYTE, dim, m_modes.size());
-    g.putText(m_varMode, "long_name", "0: multiples of step_m, 1: order-preserving float bits");
     m_varResiduals = g.defineArray(kVarResiduals, NC_UBYTE, dimBytes, m_residuals.size());
     g.putText(m_varResiduals, "long_name",
-              "per heightfield, row by row: zig-zag LEB128 residuals of its integers against "
-              "the MED predictor");
+              "per heightfield: its mode, then row by row the zig-zag LEB128 residuals of its "
+              "integers against the MED predictor");
 }
 
 void QuadStackWriter::write() {
     const std::size_t nodes = m_compact.split.size(), entries = m_qs.entryMaterials().size();
-    m_total = 2 * nodes + 2 * entries + m_modes.size() + m_residuals.size() +
+    m_total = 2 * nodes + 2 * entries + m_residuals.size() +
               m_qs.cellFlags().size();
     reportProgress(m_options.progress, "writing", 0.0);
     m_header.write();
@@ -157,7 +149,6 @@ void QuadStackWriter::write() {
                 sizeof(MaterialId));
     writeColumn(*m_gstacks, m_varRef, m_compact.heightfieldRef.data(), entries,
                 sizeof(std::uint32_t));
-    writeColumn(*m_heightfields, m_varMode, m_modes.data(), m_modes.size(), 1);
     writeColumn(*m_heightfields, m_varResiduals, m_residuals.data(), m_residuals.size(), 1);
     if (m_done < m_total) reportProgress(m_options.progress, "writing", 1.0);
 }

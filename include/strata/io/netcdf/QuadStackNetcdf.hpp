@@ -13,7 +13,7 @@ namespace strata::io {
 
 /// Options of the QuadStack writer.
 struct QuadStackNetcdfWriteOptions {
-    int deflateLevel = 4; ///< zlib level 0-9 (0 = none); shuffle is on when > 0
+    int deflateLevel = 9; ///< zlib level 0-9 (0 = none); shuffle is on when > 0
     ProgressFn progress;  ///< progress (stage "writing")
 };
 
