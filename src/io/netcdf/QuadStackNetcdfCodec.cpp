@@ -3,6 +3,8 @@
 #include "strata/util/Error.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -14,6 +16,9 @@ using quadstack::HeightfieldPool;
 using quadstack::HeightMode;
 using quadstack::Node;
 using quadstack::QuadStack;
+
+/// Bytes before the first heightfield: the block size, then the step as a little-endian double.
+constexpr std::size_t kStreamHeaderBytes = 9;
 
 [[noreturn]] void fail(const std::string& what) {
     throw ValueError("QuadStack file form: " + what);
@@ -108,6 +113,7 @@ ExpandedTree expandTree(std::uint32_t nx, std::uint32_t ny, const CompactTree& s
     if (n > 0) rects[0] = {0, 0, nx, ny};
     std::uint64_t nextChild = 1, nextEntry = 0;
     for (std::size_t k = 0; k < n; ++k) {
+        if (k >= nextChild) fail(nodeAt(k) + "not the child of any node");
         Node& node = out.nodes[k];
         node.entryBegin = std::uint32_t(std::min<std::uint64_t>(nextEntry, UINT32_MAX));
         node.entryCount = stored.entryCount[k];
@@ -126,7 +132,6 @@ ExpandedTree expandTree(std::uint32_t nx, std::uint32_t ny, const CompactTree& s
         }
         nextChild += count;
     }
-    if (n > 0 && nextChild != n) fail(nodeAt(nextChild) + "not the child of any node");
     if (nextEntry != entries) fail("entry " + std::to_string(nextEntry) + ": in no gstack");
     out.entryHeightfield.reserve(entries);
     for (std::size_t k = 0; k < n; ++k)
@@ -154,6 +159,9 @@ ExpandedTree expandTree(std::uint32_t nx, std::uint32_t ny, const CompactTree& s
 
 std::vector<std::uint8_t> heightfieldResiduals(const HeightfieldPool& pool) {
     std::vector<std::uint8_t> out;
+    out.push_back(std::uint8_t(pool.blockSize()));
+    const auto step = std::bit_cast<std::uint64_t>(pool.step());
+    for (unsigned b = 0; b < 8; ++b) out.push_back(std::uint8_t(step >> (8 * b)));
     std::vector<std::int64_t> v;
     for (std::uint32_t h = 0; h < pool.size(); ++h) {
         const std::size_t w = pool.width(h), rows = pool.height(h);
@@ -172,18 +180,29 @@ std::vector<std::uint8_t> heightfieldResiduals(const HeightfieldPool& pool) {
     return out;
 }
 
-HeightfieldPool poolFromResiduals(double stepM, std::uint32_t blockSize,
-                                  const std::vector<CellRect>& rects,
+HeightfieldPool poolFromResiduals(const std::vector<CellRect>& rects,
                                   const std::vector<std::uint8_t>& residuals) {
-    HeightfieldPool pool(stepM, blockSize);
+    if (residuals.size() < kStreamHeaderBytes)
+        fail("the residual stream lacks its " + std::to_string(kStreamHeaderBytes) +
+             "-byte header");
+    std::uint64_t step = 0;
+    for (unsigned b = 0; b < 8; ++b) step |= std::uint64_t(residuals[1 + b]) << (8 * b);
+    std::optional<HeightfieldPool> made;
+    try {
+        made.emplace(std::bit_cast<double>(step), residuals[0]);
+    } catch (const ValueError& e) {
+        fail(e.what());
+    }
+    HeightfieldPool& pool = *made;
     // Every mode and value takes at least one byte: bound them before any is allocated.
-    std::uint64_t values = rects.size();
+    std::uint64_t values = kStreamHeaderBytes + rects.size();
     for (const CellRect& r : rects) values += std::uint64_t(r.width) * r.height;
     if (values > residuals.size())
         fail(std::to_string(rects.size()) + " heightfields of " +
-             std::to_string(values - rects.size()) + " values in all need more than the " +
+             std::to_string(values - kStreamHeaderBytes - rects.size()) +
+             " values in all need more than the " +
              std::to_string(residuals.size()) + " residual bytes");
-    std::size_t at = 0;
+    std::size_t at = kStreamHeaderBytes;
     std::vector<std::int64_t> v;
     for (std::size_t h = 0; h < rects.size(); ++h) {
         const std::uint8_t mode = residuals[at++];
@@ -215,7 +234,7 @@ HeightfieldPool poolFromResiduals(double stepM, std::uint32_t blockSize,
     }
     if (at != residuals.size())
         fail(std::to_string(residuals.size() - at) + " residual bytes after the last heightfield");
-    return pool;
+    return std::move(pool);
 }
 
 } // namespace strata::io::qsnc

@@ -41,16 +41,18 @@ struct ExpandedTree {
 ExpandedTree expandTree(std::uint32_t nx, std::uint32_t ny, const CompactTree& stored,
                         std::size_t entries);
 
-/// The residual stream of every heightfield of `pool`, in id order: a byte of its mode, then
+/// The residual stream of `pool`: its block size (a byte) and step (a little-endian double),
+/// kept in checksummed data as a changed one would silently give other heights; then every
+/// heightfield in id order: a byte of its mode, then
 /// its integers row-major, each minus the MED (LOCO-I) prediction from its left, lower and lower-left neighbours,
 /// zig-zag mapped and written as LEB128 bytes (7 bits a byte, low first).
 std::vector<std::uint8_t> heightfieldResiduals(const quadstack::HeightfieldPool& pool);
 
 /// The pool whose heightfields have the sizes of `rects` and the stream `residuals` (inverse
 /// of heightfieldResiduals). Throws ValueError naming the heightfield
-/// for a stream too short, too long, or decoding to integers that are no heights of the mode.
-quadstack::HeightfieldPool poolFromResiduals(double stepM, std::uint32_t blockSize,
-                                             const std::vector<quadstack::CellRect>& rects,
+/// for a stream too short, too long, with a bad block size or step, or decoding to integers
+/// that are no heights of their mode.
+quadstack::HeightfieldPool poolFromResiduals(const std::vector<quadstack::CellRect>& rects,
                                              const std::vector<std::uint8_t>& residuals);
 
 } // namespace strata::io::qsnc

@@ -29,7 +29,5 @@ inline constexpr const char* kVarHeightfieldRef = "heightfield_ref";
 inline constexpr const char* kGroupHeightfields = "heightfields";
 inline constexpr const char* kDimResidualByte = "residual_byte";
 inline constexpr const char* kVarResiduals = "residuals";
-inline constexpr const char* kAttStep = "step_m";
-inline constexpr const char* kAttBlockSize = "block_size";
 
 } // namespace strata::io::qsnc

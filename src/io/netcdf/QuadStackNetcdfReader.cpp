@@ -11,7 +11,6 @@
 #include "io/netcdf/StackNetcdfHeader.hpp"
 #include "strata/util/Error.hpp"
 
-#include <cmath>
 #include <string>
 #include <vector>
 
@@ -91,21 +90,9 @@ void QuadStackReader::checkLayout(const Grid2D& grid) {
 quadstack::HeightfieldPool
 QuadStackReader::readPool(const std::vector<quadstack::CellRect>& rects) const {
     const NcGroupReader& g = *m_heightfields;
-    const double step = g.doubleAttribute(NC_GLOBAL, kAttStep,
-                                          "the vertical grid of the heights in metres (0: none)");
-    const auto block = g.integerAttribute(NC_GLOBAL, kAttBlockSize);
-    if (!block)
-        g.layoutError("global attribute block_size is missing; expected the heightfield block "
-                      "side, 1 to 64");
-    if (*block < 1 || *block > 64)
-        g.valueError("global attribute block_size = " + std::to_string(*block) +
-                     " is not a block side 1 to 64");
-    if (!std::isfinite(step) || step < 0.0)
-        g.valueError("global attribute step_m = " + std::to_string(step) +
-                     " is not a vertical step >= 0 m");
     const auto residuals = g.readColumn<std::uint8_t>(m_varResiduals, m_residualBytes);
     try {
-        return poolFromResiduals(step, static_cast<std::uint32_t>(*block), rects, residuals);
+        return poolFromResiduals(rects, residuals);
     } catch (const ValueError& e) {
         g.valueError(e.what());
     }

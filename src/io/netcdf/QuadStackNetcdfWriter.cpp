@@ -123,15 +123,12 @@ void QuadStackWriter::defineGstacks() {
 
 void QuadStackWriter::defineHeightfields() {
     m_heightfields.emplace(m_root.defineGroup(kGroupHeightfields));
-    const auto& pool = m_qs.heightfields();
     const NcGroupWriter& g = *m_heightfields;
-    g.putDouble(NC_GLOBAL, kAttStep, pool.step());
-    g.putInt(NC_GLOBAL, kAttBlockSize, pool.blockSize(), NC_UINT);
     const int dimBytes = g.defineDim(kDimResidualByte, m_residuals.size());
     m_varResiduals = g.defineArray(kVarResiduals, NC_UBYTE, dimBytes, m_residuals.size());
     g.putText(m_varResiduals, "long_name",
-              "per heightfield: its mode, then row by row the zig-zag LEB128 residuals of its "
-              "integers against the MED predictor");
+              "block size, step (double); per heightfield its mode, then row by row the "
+              "zig-zag LEB128 residuals of its integers against the MED predictor");
 }
 
 void QuadStackWriter::write() {

@@ -5,6 +5,7 @@
 
 #include "StackNetcdfTestUtil.hpp"
 #include "algebra/RandomStacks.hpp"
+#include "io/netcdf/QuadStackNetcdfCodec.hpp"
 #include "strata/core/StackBuilder.hpp"
 #include "strata/core/VoxelConversion.hpp"
 #include "support/SyntheticModel.hpp"
@@ -190,16 +191,17 @@ TEST(QuadStackNetcdf, NcdumpShowsTheLayout) {
     const std::string cdl = runCommand("ncdump -h '" + f.path.string() + "'", status);
     ASSERT_EQ(status, 0) << cdl;
     for (const char* expected :
-         {":strata_format = \"quadstack\"", "group: tree", "uint first_child(node)",
-          "group: gstacks", "ushort material(entry)",
+         {":strata_format = \"quadstack\"", ":strata_format_version = 2", "group: tree",
+          "ubyte split(node)", "uint entry_count(node)", "group: gstacks",
+          "ushort material(entry)", "uint heightfield_ref(entry)",
           "material:flag_values = 0US, 1US, 2US, 3US, 65535US",
           "material:flag_meanings = \"unknown m1 m2 m3 star_interval\"", "group: heightfields",
-          "uint64 index(heightfield)", "uint words(word)", ":block_size = 8U",
+          "ubyte residuals(residual_byte)",
           "ubyte cell_flags(cell)", "material_name(material_table, material_name_strlen)"})
         EXPECT_NE(cdl.find(expected), std::string::npos) << expected << " not in:\n" << cdl;
     // The header's attributes stay on its own variables.
     EXPECT_EQ(cdl.find("x:flag_values"), std::string::npos) << cdl;
-    EXPECT_GT(cdl.find("uint64 index(heightfield)"), cdl.find("group: heightfields")) << cdl;
+    EXPECT_GT(cdl.find("ubyte residuals(residual_byte)"), cdl.find("group: heightfields")) << cdl;
 }
 
 TEST(QuadStackNetcdf, StackFileIsNotAQuadStack) {
@@ -231,15 +233,15 @@ TEST(QuadStackNetcdfBadInput, DamagedDataIsAChecksumError) {
     const auto path = f.dir / "raw.qs.nc";
     writeQuadStackNetcdf(f.qs, path, o);
     const std::string bytes = test::readFile(path);
-    const auto words = f.qs.heightfields().words();
-    ASSERT_GE(words.size(), 8u);
-    const std::string pattern(reinterpret_cast<const char*>(words.data()), 8 * sizeof(std::uint32_t));
+    const auto residuals = qsnc::heightfieldResiduals(f.qs.heightfields());
+    ASSERT_GE(residuals.size(), 32u);
+    const std::string pattern(reinterpret_cast<const char*>(residuals.data()), 32);
     const auto at = bytes.find(pattern);
     ASSERT_NE(at, std::string::npos);
     std::string damaged = bytes;
-    damaged[at + 9] = char(damaged[at + 9] ^ 0x04);
+    damaged[at + 20] = char(damaged[at + 20] ^ 0x04);
     test::writeFile(path, damaged);
-    expectQsError<IoError>(path, "variable 'words': checksum error");
+    expectQsError<IoError>(path, "variable 'residuals': checksum error");
 }
 
 /// Outcomes of readInChild (not 0 or 1, which a sanitizer's abort also exits with).
@@ -313,60 +315,97 @@ TEST(QuadStackNetcdfBadInput, OverwrittenBytes) {
     EXPECT_GT(failures, 0);
 }
 
+/// Replace heightfields/residuals by `bytes` (of any length) of netCDF type `type` with the C API.
+void replaceResiduals(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes,
+                      nc_type type = NC_UBYTE) {
+    GroupEdit e(path, "heightfields");
+    int var = -1, dim = -1;
+    ncOk(nc_inq_varid(e.group, "residuals", &var), "residuals");
+    ncOk(nc_rename_var(e.group, var, "residuals_old"), "rename");
+    ncOk(nc_inq_dimid(e.group, "residual_byte", &dim), "residual_byte");
+    ncOk(nc_rename_dim(e.group, dim, "residual_byte_old"), "rename dim");
+    ncOk(nc_def_dim(e.group, "residual_byte", bytes.size(), &dim), "define dim");
+    ncOk(nc_def_var(e.group, "residuals", type, 1, &dim, &var), "define");
+    ncOk(nc_put_var(e.group, var, bytes.data()), "write");
+}
+
 TEST(QuadStackNetcdfBadInput, ForgedValues) {
     ValidFile f;
     ASSERT_GT(f.qs.nodes().size(), 1u);
-    // An internal node below the root, whose first child is made to point back at itself.
-    std::uint32_t inner = 1;
-    while (inner < f.qs.nodes().size() && f.qs.nodes()[inner].isLeaf()) ++inner;
-    ASSERT_LT(inner, f.qs.nodes().size());
-    {
-        auto path = f.copy("backwards.qs.nc");
-        GroupEdit(path, "tree").put<std::uint32_t>("first_child", inner, inner);
-        expectQsError<ValueError>(path,
-                                  "node " + std::to_string(inner) + ": children out of order");
-    }
     {
         // The root made a leaf: its children belong to no node.
         auto path = f.copy("orphans.qs.nc");
-        GroupEdit(path, "tree").put<std::uint32_t>("first_child", 0, 0);
+        GroupEdit(path, "tree").put<std::uint8_t>("split", 0, 0);
         expectQsError<ValueError>(path, "node 1: not the child of any node");
     }
     {
-        auto path = f.copy("far_child.qs.nc");
-        GroupEdit(path, "tree").put<std::uint32_t>("first_child", 0, 0xFFFFFFF0u);
-        expectQsError<ValueError>(path, "beyond the node table");
+        // A lone root of 2 x 2 cells that splits: its children lie beyond the node table.
+        const qsnc::CompactTree tree{{1}, {0}, {}};
+        EXPECT_THROW(
+            {
+                try {
+                    (void)qsnc::expandTree(2, 2, tree, 0);
+                } catch (const ValueError& e) {
+                    EXPECT_NE(std::string(e.what()).find("node 0: children beyond the node table"),
+                              std::string::npos)
+                        << e.what();
+                    throw;
+                }
+            },
+            ValueError);
+    }
+    {
+        auto path = f.copy("flag.qs.nc");
+        GroupEdit(path, "tree").put<std::uint8_t>("split", 0, 2);
+        expectQsError<ValueError>(path, "node 0: split flag 2");
+    }
+    {
+        auto path = f.copy("count.qs.nc");
+        GroupEdit(path, "tree").put<std::uint32_t>("entry_count", 0, 0xFFFFFFF0u);
+        expectQsError<ValueError>(path, "node 0: entries beyond the entry table");
     }
     {
         auto path = f.copy("hf.qs.nc");
-        GroupEdit(path, "gstacks").put<std::uint32_t>("heightfield", 0, 1000000);
-        expectQsError<ValueError>(path, "heightfield beyond the pool");
+        GroupEdit(path, "gstacks").put<std::uint32_t>("heightfield_ref", 0, 1000000);
+        expectQsError<ValueError>(path, "beyond the entries of the node's ancestors");
     }
     {
         auto path = f.copy("material.qs.nc");
         GroupEdit(path, "gstacks").put<std::uint16_t>("material", 0, 999);
         expectQsError<ValueError>(path, "not in the table");
     }
+    const auto residuals = qsnc::heightfieldResiduals(f.qs.heightfields());
+    const auto forged = [&](const std::string& name, const std::vector<std::uint8_t>& bytes,
+                            const std::string& fragment) {
+        auto path = f.copy(name);
+        replaceResiduals(path, bytes);
+        expectQsError<ValueError>(path, fragment);
+    };
     {
-        auto path = f.copy("owner.qs.nc");
-        GroupEdit(path, "heightfields").put<std::uint32_t>("owner", 0, 77777);
-        expectQsError<ValueError>(path, "QuadStack");
+        // The rewrite alone changes nothing.
+        auto path = f.copy("same.qs.nc");
+        replaceResiduals(path, residuals);
+        EXPECT_EQ(readQuadStackNetcdf(path), f.qs);
     }
-    {
-        auto path = f.copy("index.qs.nc");
-        GroupEdit(path, "heightfields").put<std::uint64_t>("index", 0, 1ull << 40);
-        expectQsError<ValueError>(path, "group 'heightfields'");
-    }
-    {
-        auto path = f.copy("words.qs.nc");
-        GroupEdit(path, "heightfields").put<std::uint32_t>("words", 0, 0xFFFFFFFFu);
-        try {
-            // The first word is a header; whatever a forged one says, the read must not crash.
-            EXPECT_EQ(readQuadStackNetcdf(path), f.qs);
-        } catch (const ValueError& e) {
-            EXPECT_TRUE(std::string(e.what()).starts_with(path.string())) << e.what();
-        }
-    }
+    forged("short.qs.nc", {residuals.begin(), residuals.end() - 1}, "residual");
+    auto longer = residuals;
+    longer.push_back(0);
+    forged("long.qs.nc", longer, "1 residual bytes after the last heightfield");
+    forged("header.qs.nc", {residuals.begin(), residuals.begin() + 5}, "lacks its 9-byte header");
+    auto block = residuals;
+    block[0] = 65;
+    forged("block.qs.nc", block, "block size must be in 1 .. 64");
+    auto mode = residuals;
+    mode[9] = 7;
+    forged("mode.qs.nc", mode, "heightfield 0: unknown mode 7");
+    // The first value of heightfield 0 (predicted 0) made -2^62: no height of either mode.
+    auto range = residuals;
+    std::size_t first = 10;
+    while (range[first] & 0x80) ++first;
+    range.erase(range.begin() + 10, range.begin() + std::ptrdiff_t(first) + 1);
+    const std::uint8_t huge[] = {0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0x7F};
+    range.insert(range.begin() + 10, std::begin(huge), std::end(huge));
+    forged("range.qs.nc", range, "heightfield 0: integer -4611686018427387904 at (0, 0)");
 }
 
 TEST(QuadStackNetcdfBadInput, ForgedAttributesAndTypes) {
@@ -374,30 +413,17 @@ TEST(QuadStackNetcdfBadInput, ForgedAttributesAndTypes) {
     {
         auto path = f.copy("version.qs.nc");
         EditFile e(path);
-        const int two = 2;
-        ncOk(nc_put_att_int(e.id(), NC_GLOBAL, "strata_format_version", NC_INT, 1, &two), "v");
+        // Version 1 (the pool's words as in memory) was never released and is not read.
+        const int one = 1;
+        ncOk(nc_put_att_int(e.id(), NC_GLOBAL, "strata_format_version", NC_INT, 1, &one), "v");
     }
-    expectQsError<UnsupportedError>(f.dir / "version.qs.nc", "QuadStack format version 2");
-    {
-        auto path = f.copy("block.qs.nc");
-        GroupEdit e(path, "heightfields");
-        const unsigned block = 65;
-        ncOk(nc_put_att_uint(e.group, NC_GLOBAL, "block_size", NC_UINT, 1, &block), "block");
-    }
-    expectQsError<ValueError>(f.dir / "block.qs.nc", "block_size = 65");
-    {
-        // Replace tree/entry_count by an int variable: the message gives both declarations.
-        auto path = f.copy("type.qs.nc");
-        GroupEdit e(path, "tree");
-        int var = -1, dim = -1;
-        ncOk(nc_inq_varid(e.group, "entry_count", &var), "entry_count");
-        ncOk(nc_rename_var(e.group, var, "entry_count_old"), "rename");
-        ncOk(nc_inq_dimid(e.group, "node", &dim), "node");
-        ncOk(nc_def_var(e.group, "entry_count", NC_INT, 1, &dim, &var), "define");
-    }
-    expectQsError<ParseError>(f.dir / "type.qs.nc", "group 'tree': variable 'entry_count' is int "
-                                                    "entry_count(node); expected uint "
-                                                    "entry_count(node)");
+    expectQsError<UnsupportedError>(f.dir / "version.qs.nc", "QuadStack format version 1");
+    // Residuals of another type: the message gives both declarations.
+    replaceResiduals(f.copy("type.qs.nc"), qsnc::heightfieldResiduals(f.qs.heightfields()),
+                     NC_BYTE);
+    expectQsError<ParseError>(f.dir / "type.qs.nc",
+                              "group 'heightfields': variable 'residuals' is byte "
+                              "residuals(residual_byte); expected ubyte residuals(residual_byte)");
 }
 
 /// A file with a valid root header (written by the C API here) and groups of the given sizes,
@@ -406,8 +432,8 @@ void forgeFile(const std::filesystem::path& path, std::size_t nodes, bool withGs
     int id = -1, dx = -1, dy = -1, dc = -1, var = -1;
     ncOk(nc_create(path.c_str(), NC_NETCDF4 | NC_CLOBBER, &id), "create");
     ncOk(nc_put_att_text(id, NC_GLOBAL, "strata_format", 9, "quadstack"), "format");
-    const int one = 1;
-    ncOk(nc_put_att_int(id, NC_GLOBAL, "strata_format_version", NC_INT, 1, &one), "version");
+    const int version = 2;
+    ncOk(nc_put_att_int(id, NC_GLOBAL, "strata_format_version", NC_INT, 1, &version), "version");
     for (const char* name : {"x0", "y0", "dx", "dy"}) {
         const double v = 1.0;
         ncOk(nc_put_att_double(id, NC_GLOBAL, name, NC_DOUBLE, 1, &v), name);
@@ -419,14 +445,14 @@ void forgeFile(const std::filesystem::path& path, std::size_t nodes, bool withGs
     int tree = -1, dn = -1;
     ncOk(nc_def_grp(id, "tree", &tree), "tree");
     ncOk(nc_def_dim(tree, "node", nodes, &dn), "node");
-    for (const char* name : {"first_child", "entry_begin", "entry_count"})
-        ncOk(nc_def_var(tree, name, NC_UINT, 1, &dn, &var), name);
+    ncOk(nc_def_var(tree, "split", NC_UBYTE, 1, &dn, &var), "split");
+    ncOk(nc_def_var(tree, "entry_count", NC_UINT, 1, &dn, &var), "entry_count");
     if (withGstacks) {
         int g = -1, de = -1;
         ncOk(nc_def_grp(id, "gstacks", &g), "gstacks");
         ncOk(nc_def_dim(g, "entry", 4, &de), "entry");
         ncOk(nc_def_var(g, "material", NC_USHORT, 1, &de, &var), "material");
-        ncOk(nc_def_var(g, "heightfield", NC_UINT, 1, &de, &var), "heightfield");
+        ncOk(nc_def_var(g, "heightfield_ref", NC_UINT, 1, &de, &var), "heightfield_ref");
     }
     ncOk(nc_close(id), "close");
 }
@@ -438,14 +464,11 @@ TEST(QuadStackNetcdfBadInput, ForgedHeaders) {
     // Sizes the file cannot hold are refused before anything is allocated.
     forgeFile(dir / "huge.qs.nc", std::size_t(2) << 30, true);
     {
-        int id = -1, g = -1, dh = -1, dw = -1, var = -1;
+        int id = -1, g = -1, dr = -1, var = -1;
         ncOk(nc_open((dir / "huge.qs.nc").c_str(), NC_WRITE, &id), "open");
         ncOk(nc_def_grp(id, "heightfields", &g), "heightfields");
-        ncOk(nc_def_dim(g, "heightfield", 1, &dh), "heightfield");
-        ncOk(nc_def_dim(g, "word", std::size_t(1) << 40, &dw), "word");
-        ncOk(nc_def_var(g, "index", NC_UINT64, 1, &dh, &var), "index");
-        ncOk(nc_def_var(g, "owner", NC_UINT, 1, &dh, &var), "owner");
-        ncOk(nc_def_var(g, "words", NC_UINT, 1, &dw, &var), "words");
+        ncOk(nc_def_dim(g, "residual_byte", std::size_t(1) << 40, &dr), "residual_byte");
+        ncOk(nc_def_var(g, "residuals", NC_UBYTE, 1, &dr, &var), "residuals");
         ncOk(nc_close(id), "close");
     }
     expectQsError<ValueError>(dir / "huge.qs.nc", "QuadStack arrays");
