@@ -126,6 +126,40 @@ TEST(QuadStackNetcdf, RandomStacksWithFlagsRoundTrip) {
         }
 }
 
+/// Number of heightfields of `qs` stored in `mode`.
+std::uint32_t modeCount(const QuadStack& qs, quadstack::HeightMode mode) {
+    std::uint32_t n = 0;
+    for (std::uint32_t h = 0; h < qs.heightfields().size(); ++h) n += qs.heightfields().mode(h) == mode;
+    return n;
+}
+
+TEST(QuadStackNetcdf, BothHeightModesRoundTrip) {
+    TempDir dir("qsnc");
+    // From voxels: every heightfield on the voxel grid.
+    const QuadStack voxels = quadstack::buildQuadStack(layered(19, 13));
+    ASSERT_GT(voxels.heightfields().size(), 0u);
+    EXPECT_EQ(modeCount(voxels, quadstack::HeightMode::Grid), voxels.heightfields().size());
+    expectRoundTrip(voxels, dir / "grid.qs.nc");
+    // Tops on no decimal grid: float bits (with and without a vertical step to try).
+    for (double stepM : {0.0, 0.25}) {
+        test::RandomStacksSpec r;
+        r.nx = 11, r.ny = 6, r.dzM = 0.3713, r.seed = 7;
+        BuildOptions o;
+        o.stepM = stepM;
+        const QuadStack floats = quadstack::buildQuadStack(test::randomStacks(r), o);
+        EXPECT_GT(modeCount(floats, quadstack::HeightMode::FloatBits), 0u) << stepM;
+        expectRoundTrip(floats, dir / "floats.qs.nc");
+    }
+    // Quantised to a quantum: on its grid again.
+    test::RandomStacksSpec r;
+    r.nx = 9, r.ny = 8, r.dzM = 0.3713, r.seed = 8;
+    BuildOptions o;
+    o.quantumM = 0.25;
+    const QuadStack quantised = quadstack::buildQuadStack(test::randomStacks(r), o);
+    EXPECT_GT(modeCount(quantised, quadstack::HeightMode::Grid), 0u);
+    expectRoundTrip(quantised, dir / "quantum.qs.nc");
+}
+
 TEST(QuadStackNetcdf, SingleCellAndNoSrsRoundTrip) {
     TempDir dir("qsnc");
     test::RandomStacksSpec r;
