@@ -102,7 +102,6 @@ void buildQuadStack(benchmark::State& state, std::string name, double quantum) {
     const auto naive = naiveBytes(g);
     auto file = std::filesystem::temp_directory_path() / "strata_bench.qs.nc";
     io::writeQuadStackNetcdf(qs, file);
-    std::filesystem::copy_file(file, "/tmp/qsf_" + std::to_string(g.grid().nx) + ".nc", std::filesystem::copy_options::overwrite_existing); // TMPDEBUG
     const auto voxels = denseVoxels(g);
     state.counters["intervals"] = double(g.intervalCount());
     state.counters["nodes"] = double(qs.nodes().size());

@@ -21,7 +21,7 @@ struct BuildArgs {
     std::string output;
     std::uint32_t block = 8;
     double quantum = 0.0;
-    int deflate = 4;
+    int deflate = io::QuadStackNetcdfWriteOptions{}.deflateLevel;
     bool json = false;
 };
 

@@ -39,17 +39,18 @@ std::int64_t predict(const std::int64_t* v, std::size_t width, std::size_t x, st
     if (c <= std::min(a, b)) return std::max(a, b);
     return static_cast<std::int64_t>(std::uint64_t(a) + std::uint64_t(b) - std::uint64_t(c));
 }
+
 /// The entries of the ancestors of node n, the parent's bottom to top, then the grandparent's,
-/// ...: 1 + the rank of the first for which match(rank, entry) holds, 0 if none does.
-template <class Match>
+/// ...: 1 + the rank of the first with heightfield hf, 0 if none has it.
 std::uint32_t ancestorRef(std::span<const Node> nodes, const std::vector<std::uint32_t>& parent,
-                          std::size_t n, Match&& match) {
+                          std::size_t n, std::span<const std::uint32_t> entryHf,
+                          std::uint32_t hf) {
     std::uint64_t rank = 0;
     while (n != 0) {
         n = parent[n];
         const Node& a = nodes[n];
         for (std::uint32_t i = 0; i < a.entryCount; ++i, ++rank)
-            if (match(rank, a.entryBegin + i)) return std::uint32_t(rank + 1);
+            if (entryHf[a.entryBegin + i] == hf) return std::uint32_t(rank + 1);
     }
     return 0;
 }
@@ -88,10 +89,7 @@ CompactTree compactTree(const QuadStack& qs) {
                 ++nextHf;
                 continue;
             }
-            const std::uint32_t ref = ancestorRef(
-                nodes, parent, n, [&](std::uint64_t, std::uint32_t entry) {
-                    return entryHf[entry] == hf;
-                });
+            const std::uint32_t ref = ancestorRef(nodes, parent, n, entryHf, hf);
             if (ref == 0) fail("entry " + std::to_string(e) + ": heightfield of no ancestor entry");
             out.heightfieldRef.push_back(ref);
         }
@@ -144,15 +142,20 @@ ExpandedTree expandTree(std::uint32_t nx, std::uint32_t ny, const CompactTree& s
                 out.ownerRect.push_back(rects[k]);
                 continue;
             }
-            // Ancestors come before k, so their entries are decoded already.
-            std::uint32_t found = 0;
-            if (ancestorRef(out.nodes, parent, k, [&](std::uint64_t rank, std::uint32_t entry) {
-                    found = out.entryHeightfield[entry];
-                    return rank + 1 == ref;
-                }) == 0)
+            // Ancestors come before k, so their entries are decoded already; whole gstacks
+            // are skipped, so a forged reference costs the depth of the tree, not its entries.
+            std::uint64_t skip = ref - 1;
+            std::size_t a = k;
+            bool found = false;
+            while (a != 0 && !found) {
+                a = parent[a];
+                found = skip < out.nodes[a].entryCount;
+                if (!found) skip -= out.nodes[a].entryCount;
+            }
+            if (!found)
                 fail("entry " + std::to_string(e) + ": heightfield reference " +
                      std::to_string(ref) + " beyond the entries of the node's ancestors");
-            out.entryHeightfield.push_back(found);
+            out.entryHeightfield.push_back(out.entryHeightfield[out.nodes[a].entryBegin + skip]);
         }
     return out;
 }

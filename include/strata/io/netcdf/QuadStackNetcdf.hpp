@@ -13,7 +13,9 @@ namespace strata::io {
 
 /// Options of the QuadStack writer.
 struct QuadStackNetcdfWriteOptions {
-    int deflateLevel = 9; ///< zlib level 0-9 (0 = none); shuffle is on when > 0
+    /// zlib level 0-9 (0 = none; shuffle is on when > 0): 9 by default, as the residual
+    /// stream, most of the file, comes out ~8 % smaller than at 4 for little time.
+    int deflateLevel = 9;
     ProgressFn progress;  ///< progress (stage "writing")
 };
 
