@@ -272,6 +272,33 @@ TEST(HeightfieldCodec, SeveralHeightfieldsInOnePool) {
     EXPECT_THROW(pool.decode(0, wrong), ValueError);
 }
 
+TEST(HeightfieldCodec, IntegersRebuildThePool) {
+    HeightfieldPool pool(0.5, 6);
+    pool.add(20, 9, smooth(20, 9, 1, 10.0, 0.5)); // Grid
+    pool.add(7, 31, smooth(7, 31, 2, 900.0));     // FloatBits
+    pool.add(1, 1, smooth(1, 1, 3, -4.0));
+    HeightfieldPool copy(pool.step(), pool.blockSize());
+    for (std::uint32_t h = 0; h < pool.size(); ++h) {
+        std::vector<std::int64_t> n(std::size_t(pool.width(h)) * pool.height(h));
+        pool.integers(h, n);
+        EXPECT_EQ(copy.addIntegers(pool.width(h), pool.height(h), pool.mode(h), n), h);
+    }
+    EXPECT_EQ(copy, pool);
+    // Integers encode() would not make of their heights are refused, the pool unchanged.
+    const std::int64_t onGrid[] = {4, 6};
+    // The float bits of 2 and 3 m, which lie on the pool's grid: encode() stores them Grid.
+    const std::int64_t gridFloats[] = {std::bit_cast<std::uint32_t>(2.0f) | 0x80000000u,
+                                       std::bit_cast<std::uint32_t>(3.0f) | 0x80000000u};
+    EXPECT_THROW(copy.addIntegers(2, 1, HeightMode::FloatBits, gridFloats), ValueError);
+    const std::int64_t tooWide[] = {std::int64_t(1) << 40};
+    EXPECT_THROW(copy.addIntegers(1, 1, HeightMode::FloatBits, tooWide), ValueError);
+    const std::int64_t huge[] = {std::int64_t(1) << 62};
+    EXPECT_THROW(copy.addIntegers(1, 1, HeightMode::Grid, huge), ValueError);
+    EXPECT_THROW(copy.addIntegers(2, 2, HeightMode::Grid, onGrid), ValueError);
+    EXPECT_THROW(HeightfieldPool(0.0, 8).addIntegers(2, 1, HeightMode::Grid, onGrid), ValueError);
+    EXPECT_EQ(copy, pool);
+}
+
 TEST(HeightfieldCodec, RejectsBadInput) {
     EXPECT_THROW(HeightfieldPool(0.5, 0), ValueError);
     EXPECT_THROW(HeightfieldPool(0.5, 65), ValueError);
