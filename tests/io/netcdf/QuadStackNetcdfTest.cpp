@@ -188,6 +188,34 @@ TEST(QuadStackNetcdf, GridWithoutCellsIsRefused) {
     EXPECT_FALSE(std::filesystem::exists(path));
 }
 
+TEST(QuadStackNetcdf, OrderTheFileLeavesImplicitIsRequired) {
+    TempDir dir("qsnc");
+    test::RandomStacksSpec r;
+    r.nx = 1, r.ny = 1, r.maxIntervals = 9, r.seed = 5;
+    const QuadStack built = quadstack::buildQuadStack(test::randomStacks(r));
+    ASSERT_GE(built.entryHeightfields().size(), 2u);
+    // The same single-cell stack with its heightfields numbered top first: valid in memory,
+    // but not in the order the file implies.
+    std::vector<std::uint32_t> reversed(built.entryHeightfields().rbegin(),
+                                        built.entryHeightfields().rend());
+    const QuadStack qs(built.grid(), built.zBase(), built.materials(),
+                       {built.nodes().begin(), built.nodes().end()},
+                       {built.entryMaterials().begin(), built.entryMaterials().end()}, reversed,
+                       {built.heightfieldOwners().begin(), built.heightfieldOwners().end()},
+                       built.heightfields());
+    qs.validate();
+    try {
+        writeQuadStackNetcdf(qs, dir / "order.qs.nc");
+        ADD_FAILURE() << "written";
+    } catch (const ValueError& e) {
+        EXPECT_NE(std::string(e.what()).find("cannot write QuadStack NetCDF: QuadStack file form: "
+                                             "entry 0: heightfields not numbered"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "order.qs.nc"));
+}
+
 TEST(QuadStackNetcdf, QuantisedBuildRoundTrip) {
     TempDir dir("qsnc");
     StackBuildSpec spec;

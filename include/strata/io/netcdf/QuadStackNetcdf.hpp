@@ -20,7 +20,8 @@ struct QuadStackNetcdfWriteOptions {
 };
 
 /// Write a QuadStack to `path` through a temporary file renamed at the end. Throws IoError or
-/// ValueError (a QuadStack that does not validate).
+/// ValueError (a QuadStack that does not validate, or whose nodes, entries or heightfields
+/// are not numbered in the order buildQuadStack gives them, which the file leaves implicit).
 void writeQuadStackNetcdf(const quadstack::QuadStack& qs, const std::filesystem::path& path,
                           const QuadStackNetcdfWriteOptions& options = {});
 
