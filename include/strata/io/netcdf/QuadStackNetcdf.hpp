@@ -13,12 +13,15 @@ namespace strata::io {
 
 /// Options of the QuadStack writer.
 struct QuadStackNetcdfWriteOptions {
-    int deflateLevel = 4; ///< zlib level 0-9 (0 = none); shuffle is on when > 0
+    /// zlib level 0-9 (0 = none; shuffle is on when > 0): 9 by default, as the residual
+    /// stream, most of the file, comes out ~8 % smaller than at 4 for little time.
+    int deflateLevel = 9;
     ProgressFn progress;  ///< progress (stage "writing")
 };
 
 /// Write a QuadStack to `path` through a temporary file renamed at the end. Throws IoError or
-/// ValueError (a QuadStack that does not validate).
+/// ValueError (a QuadStack that does not validate, or whose nodes, entries or heightfields
+/// are not numbered in the order buildQuadStack gives them, which the file leaves implicit).
 void writeQuadStackNetcdf(const quadstack::QuadStack& qs, const std::filesystem::path& path,
                           const QuadStackNetcdfWriteOptions& options = {});
 
