@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fuzz one reader for long and keep what it learns: tools/fuzz.sh TARGET MINUTES
-#   TARGET: gml, ags, csv, bro, script, stacknc, voxelnc or sidecar (the *_reader_fuzz /
+#   TARGET: gml, ags, csv, bro, script, stacknc, voxelnc, qsnc or sidecar (the *_reader_fuzz /
 #   script_parser_fuzz binaries of the fuzz preset, built here if needed).
 # Runs from the checked-in seed corpus plus the build tree's working corpus, then merges the
 # inputs that add coverage into the checked-in corpus (minimised with -merge=1), so the short
@@ -9,7 +9,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 if [[ $# -ne 2 || ! "$2" =~ ^[0-9]+$ ]]; then
-  echo "usage: tools/fuzz.sh TARGET MINUTES (TARGET: gml ags csv bro script stacknc voxelnc sidecar)" >&2
+  echo "usage: tools/fuzz.sh TARGET MINUTES (TARGET: gml ags csv bro script stacknc voxelnc qsnc sidecar)" >&2
   exit 2
 fi
 target="$1" minutes="$2"
@@ -17,7 +17,7 @@ case "$target" in
   gml) binary=gml_reader_fuzz seeds=tests/fuzz/corpus dict=tests/fuzz/gml.dict ;;
   script) binary=script_parser_fuzz seeds=tests/fuzz/corpus-script dict=tests/fuzz/script.dict ;;
   bro) binary=bro_reader_fuzz seeds=tests/fuzz/corpus-bro dict=tests/fuzz/bro.dict ;;
-  ags|csv|stacknc|voxelnc|sidecar) binary=${target}_reader_fuzz seeds=tests/fuzz/corpus-$target dict= ;;
+  ags|csv|stacknc|voxelnc|qsnc|sidecar) binary=${target}_reader_fuzz seeds=tests/fuzz/corpus-$target dict= ;;
   *) echo "tools/fuzz.sh: unknown target '$target'" >&2; exit 2 ;;
 esac
 cmake --preset fuzz > /dev/null
@@ -34,7 +34,7 @@ args=(-max_total_time=$((minutes * 60)) -timeout=10 -rss_limit_mb=2048 -max_len=
 # $crashes; triage by stack: a Strata frame on top is a bug to fix, a libhdf5/libnetcdf
 # frame goes to KNOWN.md.
 case "$target" in
-  stacknc|voxelnc) args+=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1) ;;
+  stacknc|voxelnc|qsnc) args+=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1) ;;
 esac
 status=0
 "$exe" "${args[@]}" "$work" "$seeds" || status=$?

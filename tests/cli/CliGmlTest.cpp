@@ -78,7 +78,7 @@ TEST(CliGmlTest, validateRefusesAFileOfAnotherFormatSayingHowToConvertIt) {
     auto v = strataCli("validate " + q(dir / "stacks.nc"));
     EXPECT_EQ(v.exitCode, 1);
     EXPECT_NE(v.err.find("stacks.nc: validate checks GML documents, not '.nc' files (formats "
-                         "stacks, voxels, layers); convert it to .gml first"),
+                         "stacks, voxels, layers, quadstack); convert it to .gml first"),
               std::string::npos)
         << v.err;
 }

@@ -65,17 +65,19 @@ add_test(NAME script_fuzz_10s
     ${CMAKE_CURRENT_SOURCE_DIR}/corpus-script)
 set_tests_properties(script_fuzz_10s PROPERTIES TIMEOUT 120)
 
-# The NetCDF readers (stack files, voxel models) and the raw-voxel JSON sidecar, each input a
+# The NetCDF readers (stack files, voxel models, QuadStacks) and the raw-voxel JSON sidecar, each input a
 # file in /dev/shm opened by path (MemoryFile.hpp). 10 s each in tools/test.sh; tools/fuzz.sh runs one
 # for long and merges what it finds into the checked-in corpus.
 add_executable(stacknc_reader_fuzz StackNetcdfFuzz.cpp)
 target_link_libraries(stacknc_reader_fuzz PRIVATE strata::io_netcdf)
 add_executable(voxelnc_reader_fuzz VoxelNetcdfFuzz.cpp)
 target_link_libraries(voxelnc_reader_fuzz PRIVATE strata::io_voxel)
+add_executable(qsnc_reader_fuzz QuadStackNetcdfFuzz.cpp)
+target_link_libraries(qsnc_reader_fuzz PRIVATE strata::io_netcdf)
 add_executable(sidecar_reader_fuzz RawSidecarFuzz.cpp)
 target_include_directories(sidecar_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sidecar_reader_fuzz PRIVATE strata::io_voxel)
-foreach(reader stacknc voxelnc sidecar)
+foreach(reader stacknc voxelnc qsnc sidecar)
   target_link_options(${reader}_reader_fuzz PRIVATE -fsanitize=fuzzer)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus-${reader})
   file(MAKE_DIRECTORY ${work})

@@ -4,4 +4,5 @@ strata_add_gtest(quadstack_tests
     HeightfieldCodecTest.cpp
     GstackMatchingTest.cpp
     QuadStackTest.cpp
-  LIBS strata::quadstack OpenMP::OpenMP_CXX)
+  LIBS strata::quadstack strata::io OpenMP::OpenMP_CXX)
+target_compile_definitions(quadstack_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

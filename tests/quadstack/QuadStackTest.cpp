@@ -5,6 +5,7 @@
 #include "algebra/RandomStacks.hpp"
 #include "strata/core/StackBuilder.hpp"
 #include "strata/core/VoxelConversion.hpp"
+#include "strata/io/ModelFormats.hpp"
 #include "strata/util/Error.hpp"
 #include "support/SyntheticModel.hpp"
 
@@ -234,6 +235,43 @@ TEST(QuadStackBuild, BatchedSamplingAndBoxes) {
             EXPECT_TRUE(std::equal(s.top.begin(), s.top.end(), t.top.begin(), t.top.end()));
         }
     EXPECT_THROW(qs.extract(25, 0, 6, 1), ValueError);
+}
+
+// The bundled GeoTOP sample at every voxel centre, and a larger layered model at a million
+// random points, against the stacks the QuadStack was built from.
+TEST(QuadStackBuild, SampleModelAtEveryVoxelAndMillionsOfRandomPoints) {
+    const StackGrid sample = io::readModel(STRATA_SOURCE_DIR "/samples/geotop_sample.nc");
+    const QuadStack qs = buildQuadStack(sample);
+    ASSERT_TRUE(sample.voxelSource());
+    const auto& src = *sample.voxelSource();
+    const Grid2D& gr = sample.grid();
+    std::vector<Point3> centres;
+    for (std::uint32_t k = 0; k < src.nz; ++k)
+        for (std::uint32_t j = 0; j < gr.ny; ++j)
+            for (std::uint32_t i = 0; i < gr.nx; ++i)
+                centres.push_back({gr.centreX(i), gr.centreY(j),
+                                   sample.zBase() + (double(k) + 0.5) * src.dz});
+    std::vector<MaterialId> a(centres.size()), b(centres.size());
+    sample.sample(centres, a);
+    qs.sample(centres, b);
+    EXPECT_EQ(a, b);
+
+    const StackGrid big = layered(120, 90, 9, 6, 11);
+    const QuadStack qsBig = buildQuadStack(big);
+    std::mt19937_64 rng(17);
+    const Grid2D& g = big.grid();
+    std::uniform_real_distribution<double> x(g.x0, g.x0 + g.nx * g.dx), y(g.y0, g.y0 + g.ny * g.dy),
+        z(big.zBase() - 1.0, big.zBase() + big.maxTop() + 1.0);
+    std::vector<Point3> pts(1 << 20);
+    for (auto& p : pts) p = {x(rng), y(rng), z(rng)};
+    a.resize(pts.size());
+    b.resize(pts.size());
+    big.sample(pts, a);
+    qsBig.sample(pts, b);
+    EXPECT_EQ(a, b);
+    std::size_t known = 0;
+    for (auto m : a) known += m != kUnknownMaterial;
+    EXPECT_GT(known, pts.size() / 2); // most points fall inside the model
 }
 
 TEST(QuadStackBuild, BadInputAndCorruptParts) {

@@ -5,10 +5,12 @@
 #include "ModelInput.hpp"
 #include "PointsCsv.hpp"
 
+#include "strata/io/netcdf/QuadStackNetcdf.hpp"
 #include "strata/util/AtomicFile.hpp"
 #include "strata/util/Error.hpp"
 
 #include <fstream>
+#include <optional>
 #include <ostream>
 
 namespace strata::cli {
@@ -21,7 +23,9 @@ struct SampleArgs {
     std::optional<std::string> output;
 };
 
-void samplePoints(const StackGrid& grid, PointsCsvReader& reader, std::ostream& out) {
+// Model: a StackGrid or a QuadStack (sampled as it is, never expanded to stacks).
+template <class Model>
+void samplePoints(const Model& grid, PointsCsvReader& reader, std::ostream& out) {
     out << "x,y,z,code,material\n";
     std::vector<CsvPoint> batch;
     std::vector<Point3> pts;
@@ -59,17 +63,28 @@ Runner declareSample(CLI::App& app) {
                      "--columns x=E,y=N,z=depth");
     app.add_option("--out", a->output, "output CSV (default: standard output)");
     return [a](const Streams& s) {
-        FileFormat format;
-        auto grid = loadModelInput(a->model, s, format);
+        std::optional<quadstack::QuadStack> qs;
+        StackGrid grid;
+        if (detectInputFormat(a->model.input, a->model.inputFormat) == FileFormat::QuadStack) {
+            ReadCrashGuard guard(a->model.input);
+            qs = io::readQuadStackNetcdf(a->model.input);
+        } else {
+            FileFormat format;
+            grid = loadModelInput(a->model, s, format);
+        }
         PointsCsvReader reader(a->points, a->columns);
+        const auto sampleTo = [&](std::ostream& out) {
+            if (qs) samplePoints(*qs, reader, out);
+            else samplePoints(grid, reader, out);
+        };
         if (!a->output) {
-            samplePoints(grid, reader, s.out);
+            sampleTo(s.out);
             return 0;
         }
         AtomicFile file(*a->output);
         {
             std::ofstream out(file.tempPath());
-            samplePoints(grid, reader, out);
+            sampleTo(out);
             out.flush();
             if (!out) throw IoError(*a->output + ": write error");
         }

@@ -35,6 +35,14 @@ ModelReadOptions readAs(ModelFormat f) {
     return o;
 }
 
+TEST(ModelFormatsTest, quadStackOutputsByNameOrFormat) {
+    EXPECT_EQ(detectWriteFormat("model.qs.nc"), ModelFormat::QuadStack);
+    EXPECT_EQ(detectWriteFormat("MODEL.QS.NC4"), ModelFormat::QuadStack);
+    EXPECT_EQ(detectWriteFormat("model.nc"), ModelFormat::StackNetcdf);
+    EXPECT_EQ(detectWriteFormat("qs.nc"), ModelFormat::StackNetcdf);
+    EXPECT_EQ(detectWriteFormat("model.nc", std::string("quadstack")), ModelFormat::QuadStack);
+}
+
 TEST(ModelFormatsTest, namesAreUniqueAndParseBack) {
     std::set<std::string> seen;
     for (const auto& f : modelFormats()) {
@@ -45,14 +53,15 @@ TEST(ModelFormatsTest, namesAreUniqueAndParseBack) {
         EXPECT_TRUE(f.canRead || f.canWrite) << f.name;
     }
     EXPECT_EQ(modelFormatNames(), (std::vector<std::string>{"stacks", "voxels", "raw", "vtu", "gml",
-                                                            "boreholes", "layers"}));
+                                                            "boreholes", "layers", "quadstack"}));
     try {
         parseModelFormat("tiff");
         FAIL() << "no throw";
     } catch (const ValueError& e) {
         EXPECT_STREQ(
             e.what(),
-            "--format 'tiff' is not one of stacks, voxels, raw, vtu, gml, boreholes, layers");
+            "--format 'tiff' is not one of stacks, voxels, raw, vtu, gml, boreholes, layers, "
+            "quadstack");
     }
 }
 
