@@ -16,7 +16,8 @@ const std::vector<Command>& commandTable() {
     static const std::vector<Command> table = {
         {"calc", "Run a map-algebra script over models (reclass, overlay, zonal, sections, ...)",
          declareCalc},
-        {"convert", "Convert between voxel models (NetCDF, raw), SBRT stacks (NetCDF, GML) and VTK",
+        {"convert", "Convert between voxel models (NetCDF, raw), SBRT stacks (NetCDF, GML), "
+                    "QuadStacks and VTK",
          declareConvert},
         {"info", "Describe a model: grid, SRS, materials, stack statistics, memory", declareInfo},
         {"quadstack", "Build a QuadStack (quadtree-compressed stacks) from a model",
