@@ -145,16 +145,9 @@ void setRate(benchmark::State& state) {
 void sampleDense(benchmark::State& state, char name) {
     const auto& v = bench::dataset(name, VoxelOrder::XFastest);
     const auto pts = randomPoints(model(std::string(1, name)));
-    const auto& g = v.geometry.grid;
     std::vector<std::uint8_t> out(kPoints);
     for (auto _ : state) {
-        for (std::size_t k = 0; k < kPoints; ++k) {
-            auto i = std::min<std::uint64_t>(std::uint64_t((pts[k].x - g.x0) / g.dx), g.nx - 1);
-            auto j = std::min<std::uint64_t>(std::uint64_t((pts[k].y - g.y0) / g.dy), g.ny - 1);
-            double h = std::ceil((pts[k].z - v.geometry.zBase) / v.geometry.dz) - 1;
-            auto kk = std::min<std::uint64_t>(std::uint64_t(std::max(h, 0.0)), v.geometry.nz - 1);
-            out[k] = v.data[i + g.nx * (j + g.ny * kk)];
-        }
+        for (std::size_t k = 0; k < kPoints; ++k) out[k] = bench::denseLabelAt(v, pts[k]);
         benchmark::DoNotOptimize(out.data());
     }
     setRate(state);

@@ -35,9 +35,9 @@ struct Work {
     std::vector<std::uint32_t> sharedHeightfield; // per entry: the parent's, or UINT32_MAX
 };
 
-// The grid with only materials (properties left out) in canonical form.
-StackGrid materialsOnly(const StackGrid& in) {
-    if (in.properties().empty() && in.isCanonical()) return in;
+// The grid rebuilt with only materials (properties left out), every top through `topOf`
+// (kept non-decreasing), in canonical form; flags and voxel source kept.
+template <class TopOf> StackGrid restack(const StackGrid& in, const TopOf& topOf) {
     StackBuildSpec spec;
     spec.grid = in.grid();
     spec.zBase = in.zBase();
@@ -46,11 +46,18 @@ StackGrid materialsOnly(const StackGrid& in) {
     const auto flags = in.cellFlags();
     StackGrid out = buildStackGrid(spec, [&](std::uint64_t c, StackSink& sink) {
         auto s = in.stack(c);
-        for (std::size_t k = 0; k < s.size(); ++k) sink.push(s.material[k], s.top[k]);
+        for (std::size_t k = 0; k < s.size(); ++k)
+            sink.push(s.material[k], std::max(topOf(s.top[k]), sink.currentTop()));
         if (!flags.empty()) sink.setFlags(flags[c]);
     });
     out.setVoxelSource(in.voxelSource());
     return out;
+}
+
+// The grid with only materials, in canonical form.
+StackGrid materialsOnly(const StackGrid& in) {
+    if (in.properties().empty() && in.isCanonical()) return in;
+    return restack(in, [](float t) { return t; });
 }
 
 bool onGrid(float t, double step) {
@@ -362,19 +369,7 @@ class Builder {
 StackGrid quantizeHeights(const StackGrid& in, double q, BuildStats* stats) {
     if (!(q > 0.0) || !std::isfinite(q))
         throw ValueError("height quantum " + shortestDecimal(q) + " m: must be a finite number > 0");
-    StackBuildSpec spec;
-    spec.grid = in.grid();
-    spec.zBase = in.zBase();
-    spec.materials = in.materials();
-    spec.cellFlags = !in.cellFlags().empty();
-    const auto flags = in.cellFlags();
-    StackGrid out = buildStackGrid(spec, [&](std::uint64_t c, StackSink& sink) {
-        auto s = in.stack(c);
-        for (std::size_t k = 0; k < s.size(); ++k)
-            sink.push(s.material[k], std::max(quantizeTop(s.top[k], q), sink.currentTop()));
-        if (!flags.empty()) sink.setFlags(flags[c]);
-    });
-    out.setVoxelSource(in.voxelSource());
+    StackGrid out = restack(in, [q](float t) { return quantizeTop(t, q); });
     if (stats) {
         const auto tops = in.tops();
         double worst = 0.0;
