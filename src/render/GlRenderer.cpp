@@ -4,6 +4,7 @@
 
 #include "GlShaders.hpp"
 #include "strata/core/StackUpload.hpp"
+#include "strata/quadstack/QuadStackUpload.hpp"
 #include "strata/util/Error.hpp"
 
 // Prototypes of GL 4.x from glext.h, which osmesa.h pulls in through gl.h; libOSMesa exports
@@ -12,12 +13,14 @@
 #include <GL/osmesa.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <map>
+#include <span>
 #include <string_view>
 #include <thread>
 
@@ -105,6 +108,27 @@ std::size_t fingerprint(const StackGrid& g) {
     return h;
 }
 
+// The same for a QuadStack: its tree, entries, heightfield words, flags and grid.
+std::size_t fingerprint(const quadstack::QuadStack& qs) {
+    const auto bytes = [](const auto& span) {
+        return std::hash<std::string_view>{}(std::string_view(
+            reinterpret_cast<const char*>(span.data()), span.size() * sizeof(span[0])));
+    };
+    std::size_t h = 0x51u; // a QuadStack and a grid of equal bytes are different models
+    h = h * 1000003u ^ bytes(qs.nodes());
+    h = h * 1000003u ^ bytes(qs.entryMaterials());
+    h = h * 1000003u ^ bytes(qs.entryHeightfields());
+    h = h * 1000003u ^ bytes(qs.heightfieldOwners());
+    h = h * 1000003u ^ bytes(qs.heightfields().words());
+    h = h * 1000003u ^ bytes(qs.heightfields().index());
+    h = h * 1000003u ^ bytes(qs.cellFlags());
+    const auto& gr = qs.grid();
+    for (double v : {gr.x0, gr.y0, gr.dx, gr.dy, double(gr.nx), double(gr.ny), qs.zBase(),
+                     qs.heightfields().step(), double(qs.heightfields().blockSize())})
+        h = h * 1000003u ^ std::hash<double>{}(v);
+    return h;
+}
+
 GLint loc(GLuint prog, const char* name) { return glGetUniformLocation(prog, name); }
 
 void setCamera(GLuint prog, const Scene& s) {
@@ -131,6 +155,9 @@ struct GlRenderer::Impl {
     GLuint cellTopBuf = 0, shadeBuf = 0, flagBuf = 0;
     std::vector<GLuint> tileBufs;
     std::vector<GLuint> tileMatBase, tileTopBase, tileFirstRow;
+    std::vector<GLuint> qsBufs; // a QuadStack: nodes, effective gstacks, entries, fields, pool
+    double qsStep = 0.0;
+    GLuint qsBlock = 8;
     std::map<std::string, std::uint64_t> bufferBytes;
     // Shader variants by their source.
     std::map<std::string, GLuint> programs;
@@ -162,6 +189,8 @@ struct GlRenderer::Impl {
             if (*b) glDeleteBuffers(1, b), *b = 0;
         if (!tileBufs.empty()) glDeleteBuffers(GLsizei(tileBufs.size()), tileBufs.data());
         tileBufs.clear();
+        if (!qsBufs.empty()) glDeleteBuffers(GLsizei(qsBufs.size()), qsBufs.data());
+        qsBufs.clear();
         bufferBytes.clear();
         hasModel = false;
     }
@@ -187,7 +216,12 @@ struct GlRenderer::Impl {
         return b;
     }
 
-    void uploadModel(const StackGrid& g) {
+    void makeCurrent();
+    /// The ray pass of `ray` (its model's buffers and uniforms set), the compose pass and
+    /// the read-back; the frame's statistics completed into `st`.
+    RenderedImage frame(const Scene& scene, GLuint ray, GlFrameStats& st);
+
+    void uploadModel(const StackGrid& g, std::size_t fp) {
         releaseModel();
         // Each tile holds offsets (4 bytes per cell), materials (2 per interval) and tops (4).
         const std::uint64_t words = maxBlock / 4;
@@ -224,12 +258,34 @@ struct GlRenderer::Impl {
             tileBufs.push_back(makeBuffer("tiles", data.data(), data.size() * 4));
         }
         hasModel = true;
-        modelFingerprint = fingerprint(g);
+        modelFingerprint = fp;
     }
 
-    void uploadFlags(const StackGrid& g) {
-        const auto flags = g.cellFlags();
-        std::vector<std::uint32_t> words((g.cellCount() + 3) / 4, 0u);
+    void uploadQuadStack(const quadstack::QuadStack& qs, const quadstack::RayBounds& bounds,
+                         std::size_t fp) {
+        releaseModel();
+        const auto up = quadstack::makeQuadStackUpload(qs, bounds);
+        const auto add = [&](const char* name, std::span<const std::uint32_t> words) {
+            if (4 * std::uint64_t(words.size()) > maxBlock)
+                throw UnsupportedError(std::string("render (OpenGL): the QuadStack's ") + name +
+                                       " (" + std::to_string(4 * words.size()) +
+                                       " bytes) exceed the largest storage buffer (" +
+                                       std::to_string(maxBlock) + " bytes); use --cpu");
+            qsBufs.push_back(makeBuffer(name, words.data(), 4 * std::uint64_t(words.size())));
+        };
+        add("quadtree", up.nodes); // bindings 3 .. 7 in this order
+        add("effective_gstacks", up.effective);
+        add("gstack_entries", up.entries);
+        add("heightfield_index", up.fields);
+        add("heightfields", up.pool);
+        qsStep = up.step;
+        qsBlock = up.blockSize;
+        hasModel = true;
+        modelFingerprint = fp;
+    }
+
+    void uploadFlags(std::span<const std::uint8_t> flags, std::uint64_t cells) {
+        std::vector<std::uint32_t> words((cells + 3) / 4, 0u);
         for (std::size_t c = 0; c < flags.size(); ++c)
             words[c >> 2] |= std::uint32_t(flags[c]) << ((c & 3u) * 8u);
         flagBuf = makeBuffer("cell_flags", words.data(), words.size() * 4);
@@ -391,29 +447,85 @@ void GlRenderer::limitTileIntervals(std::uint64_t intervals) {
     m_impl->hasModel = false; // upload again at the next render
 }
 
-RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
-    auto& m = *m_impl;
-    if (!OSMesaMakeCurrent(m.ctx, m.osmesaBuffer.data(), GL_UNSIGNED_BYTE, 1, 1))
+void GlRenderer::Impl::makeCurrent() {
+    if (!OSMesaMakeCurrent(ctx, osmesaBuffer.data(), GL_UNSIGNED_BYTE, 1, 1))
         throw UnsupportedError("render: OSMesaMakeCurrent failed");
-    GlFrameStats st;
-    auto t = Clock::now();
-    if (!m.hasModel || m.modelFingerprint != fingerprint(grid)) m.uploadModel(grid);
-    if (scene.features.boreholes && !m.flagBuf) m.uploadFlags(grid);
-    m.uploadShades(scene);
-    st.uploadMs = msSince(t);
-    const auto& cam = scene.camera;
-    m.ensureFramebuffers(cam.width, cam.height);
+}
 
+namespace {
+std::vector<std::string> sortedDefines(const Scene& scene) {
     auto defines = scene.features.defines();
     std::sort(defines.begin(), defines.end());
+    return defines;
+}
+} // namespace
+
+RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
+    auto& m = *m_impl;
+    m.makeCurrent();
+    GlFrameStats st;
+    const auto t = Clock::now();
+    const std::size_t fp = fingerprint(grid);
+    if (!m.hasModel || m.modelFingerprint != fp) m.uploadModel(grid, fp);
+    if (scene.features.boreholes && !m.flagBuf) m.uploadFlags(grid.cellFlags(), grid.cellCount());
+    m.uploadShades(scene);
+    st.uploadMs = msSince(t);
+    const auto defines = sortedDefines(scene);
     const unsigned tiles = unsigned(m.tileBufs.size());
     const GLuint ray = m.program(detail::rayPassShader(defines, tiles), "ray-pass", st.compileMs);
-    const GLuint compose = m.program(detail::composePassShader(defines, scene.features.shading ? scene.kernel / 2 : 0),
-                  "compose", st.compileMs);
+    glUseProgram(ray);
+    glUniform1uiv(loc(ray, "tileFirstRow"), GLsizei(tiles), m.tileFirstRow.data());
+    glUniform1uiv(loc(ray, "tileMatBase"), GLsizei(tiles), m.tileMatBase.data());
+    glUniform1uiv(loc(ray, "tileTopBase"), GLsizei(tiles), m.tileTopBase.data());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, m.cellTopBuf);
+    for (unsigned k = 0; k < tiles; ++k)
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3 + k, m.tileBufs[k]);
+    st.defines = defines;
+    st.tiles = tiles;
+    return m.frame(scene, ray, st);
+}
+
+RenderedImage GlRenderer::render(const quadstack::QuadStack& qs,
+                                 const quadstack::RayBounds& bounds, const Scene& scene) {
+    if (scene.features.stepped)
+        throw UnsupportedError("render: a QuadStack is ray cast in exact mode only; render its "
+                               "stacks for the stepped mode");
+    auto& m = *m_impl;
+    m.makeCurrent();
+    GlFrameStats st;
+    const auto t = Clock::now();
+    const std::size_t fp = fingerprint(qs);
+    if (!m.hasModel || m.modelFingerprint != fp) m.uploadQuadStack(qs, bounds, fp);
+    if (scene.features.boreholes && !m.flagBuf) m.uploadFlags(qs.cellFlags(), qs.cellCount());
+    m.uploadShades(scene);
+    st.uploadMs = msSince(t);
+    auto defines = sortedDefines(scene);
+    const GLuint ray =
+        m.program(detail::quadStackRayPassShader(defines), "QuadStack ray-pass", st.compileMs);
+    glUseProgram(ray);
+    // As bits: libOSMesa exports no glUniform1d.
+    const auto step = std::bit_cast<std::uint64_t>(m.qsStep);
+    glUniform2ui(loc(ray, "qsStepBits"), GLuint(step), GLuint(step >> 32));
+    glUniform1ui(loc(ray, "qsBlock"), m.qsBlock);
+    for (unsigned k = 0; k < m.qsBufs.size(); ++k)
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3 + k, m.qsBufs[k]);
+    defines.push_back("STRATA_QUADSTACK");
+    std::sort(defines.begin(), defines.end());
+    st.defines = defines;
+    return m.frame(scene, ray, st);
+}
+
+RenderedImage GlRenderer::Impl::frame(const Scene& scene, GLuint ray, GlFrameStats& st) {
+    const auto& cam = scene.camera;
+    ensureFramebuffers(cam.width, cam.height);
+    const GLuint compose = program(
+        detail::composePassShader(sortedDefines(scene),
+                                  scene.features.shading ? scene.kernel / 2 : 0),
+        "compose", st.compileMs);
 
     // Ray pass.
-    t = Clock::now();
-    glBindFramebuffer(GL_FRAMEBUFFER, m.rayFbo);
+    auto t = Clock::now();
+    glBindFramebuffer(GL_FRAMEBUFFER, rayFbo);
     glViewport(0, 0, GLsizei(cam.width), GLsizei(cam.height));
     glUseProgram(ray);
     setCamera(ray, scene);
@@ -422,9 +534,6 @@ RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
     glUniform2i(loc(ray, "gridSize"), GLint(scene.nx), GLint(scene.ny));
     glUniform1f(loc(ray, "zScale"), float(scene.zScale));
     glUniform1f(loc(ray, "stepLength"), float(scene.stepLength));
-    glUniform1uiv(loc(ray, "tileFirstRow"), GLsizei(tiles), m.tileFirstRow.data());
-    glUniform1uiv(loc(ray, "tileMatBase"), GLsizei(tiles), m.tileMatBase.data());
-    glUniform1uiv(loc(ray, "tileTopBase"), GLsizei(tiles), m.tileTopBase.data());
     if (scene.features.boreholes)
         glUniform1f(loc(ray, "contextOpacity"), float(scene.contextOpacity));
     if (scene.features.sections) {
@@ -445,9 +554,9 @@ RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
                     float(scene.cutawayHalf.z));
     if (scene.features.drape) {
         const auto& d = *scene.drape;
-        m.uploadDrape(scene.drape);
+        uploadDrape(scene.drape);
         glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, m.drapeTex);
+        glBindTexture(GL_TEXTURE_2D, drapeTex);
         glUniform1i(loc(ray, "drapeTex"), 0);
         glUniform2f(loc(ray, "drapeOrigin"), float(d.grid.x0), float(d.grid.y0));
         glUniform2f(loc(ray, "drapeSize"), float(d.grid.dx * d.grid.nx), float(d.grid.dy * d.grid.ny));
@@ -455,17 +564,14 @@ RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
         glUniform1f(loc(ray, "drapeBlend"), float(d.blend));
     }
     if (scene.features.vectors) {
-        m.uploadVectors(scene.vectors);
+        uploadVectors(scene.vectors);
         glActiveTexture(GL_TEXTURE1);
-        glBindTexture(GL_TEXTURE_2D, m.vectorTex);
+        glBindTexture(GL_TEXTURE_2D, vectorTex);
         glUniform1i(loc(ray, "vectorTex"), 1);
     }
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, m.cellTopBuf);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, m.shadeBuf);
-    if (scene.features.boreholes) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, m.flagBuf);
-    for (unsigned k = 0; k < tiles; ++k)
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3 + k, m.tileBufs[k]);
-    glBindVertexArray(m.vao);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, shadeBuf);
+    if (scene.features.boreholes) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, flagBuf);
+    glBindVertexArray(vao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glFinish();
     checkGl("ray pass");
@@ -473,14 +579,14 @@ RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
 
     // Compose pass: shading and background.
     t = Clock::now();
-    glBindFramebuffer(GL_FRAMEBUFFER, m.outFbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, outFbo);
     glUseProgram(compose);
     setCamera(compose, scene);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, m.colourTex);
+    glBindTexture(GL_TEXTURE_2D, colourTex);
     glUniform1i(loc(compose, "colourTex"), 0);
     glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, m.depthTex);
+    glBindTexture(GL_TEXTURE_2D, depthTex);
     glUniform1i(loc(compose, "depthTex"), 1);
     glUniform3f(loc(compose, "background"), float(scene.background.r), float(scene.background.g),
                 float(scene.background.b));
@@ -507,7 +613,7 @@ RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glReadPixels(0, 0, GLsizei(w), GLsizei(h), GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-    glBindFramebuffer(GL_FRAMEBUFFER, m.rayFbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, rayFbo);
     glReadBuffer(GL_COLOR_ATTACHMENT1);
     glReadPixels(0, 0, GLsizei(w), GLsizei(h), GL_RED, GL_FLOAT, depth.data());
     checkGl("read back");
@@ -519,8 +625,7 @@ RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
     }
     st.readbackMs = msSince(t);
 
-    st.defines = defines;
-    for (const auto& [name, bytes] : m.bufferBytes) {
+    for (const auto& [name, bytes] : bufferBytes) {
         st.buffers.push_back(name);
         st.bufferBytes += bytes;
     }
@@ -531,10 +636,9 @@ RenderedImage GlRenderer::render(const StackGrid& grid, const Scene& scene) {
     }
     if (scene.features.drape) {
         st.buffers.push_back("drape_texture");
-        st.bufferBytes += m.drapeBytes;
+        st.bufferBytes += drapeBytes;
     }
-    st.tiles = tiles;
-    m.stats = std::move(st);
+    stats = std::move(st);
     return img;
 }
 

@@ -32,8 +32,7 @@ vec3 rayDir(vec2 p) {
 vec2 imagePixel() { return vec2(gl_FragCoord.x, viewport.y - gl_FragCoord.y); }
 )";
 
-const char* kRayPass = R"(
-layout(std430, binding = 0) readonly buffer CellTopBuf { float cellTop[]; };
+const char* kRayCommon = R"(
 layout(std430, binding = 1) readonly buffer ShadeBuf { vec4 shade[]; }; // rgb, sigma (< 0: opaque)
 #ifdef STRATA_BOREHOLES
 layout(std430, binding = 2) readonly buffer FlagBuf { uint flagWords[]; }; // 4 cells per word
@@ -47,9 +46,6 @@ uniform float stepLength;
 #ifdef STRATA_CUTAWAY
 uniform vec3 cutawayHalf;
 #endif
-uniform uint tileFirstRow[TILE_COUNT];
-uniform uint tileMatBase[TILE_COUNT];
-uniform uint tileTopBase[TILE_COUNT];
 #ifdef STRATA_SECTIONS
 uniform int planeCount;
 uniform vec3 planePoint[MAX_PLANES];
@@ -136,40 +132,6 @@ float cellFactor(uint c) {
 #endif
 }
 
-uint tileOf(uint j) {
-    uint t = uint(TILE_COUNT) - 1u;
-    while (t > 0u && tileFirstRow[t] > j) --t;
-    return t;
-}
-
-// Stack of cell (i, j): [first, end) word indices of its tops; materials at matBase + k / 2.
-struct Stack { uint tile; uint first; uint n; };
-
-Stack stackOf(uint i, uint j) {
-    Stack s;
-    s.tile = tileOf(j);
-    uint local = (j - tileFirstRow[s.tile]) * uint(gridSize.x) + i;
-    s.first = tileWord(s.tile, local);
-    s.n = tileWord(s.tile, local + 1u) - s.first;
-    return s;
-}
-float topOf(Stack s, uint k) {
-    return uintBitsToFloat(tileWord(s.tile, tileTopBase[s.tile] + s.first + k)) * zScale;
-}
-uint materialOf(Stack s, uint k) {
-    uint idx = s.first + k;
-    return (tileWord(s.tile, tileMatBase[s.tile] + (idx >> 1)) >> ((idx & 1u) * 16u)) & 0xffffu;
-}
-// First interval whose top is at or above z (n if none).
-uint lowerBound(Stack s, float z) {
-    uint lo = 0u, hi = s.n;
-    while (lo < hi) {
-        uint mid = (lo + hi) >> 1;
-        if (topOf(s, mid) < z) lo = mid + 1u; else hi = mid;
-    }
-    return lo;
-}
-
 bool clipRay(vec3 o, vec3 d, out float t0, out float t1) {
     t0 = 0.0;
     t1 = INF;
@@ -196,14 +158,161 @@ bool clipRay(vec3 o, vec3 d, out float t0, out float t1) {
     return t0 < t1;
 }
 
+)";
+
+// The stacks of a StackGrid: per-cell tops for skipping empty space and the tile buffers.
+const char* kGridStacks = R"(
+layout(std430, binding = 0) readonly buffer CellTopBuf { float cellTop[]; };
+uniform uint tileFirstRow[TILE_COUNT];
+uniform uint tileMatBase[TILE_COUNT];
+uniform uint tileTopBase[TILE_COUNT];
+
+uint tileOf(uint j) {
+    uint t = uint(TILE_COUNT) - 1u;
+    while (t > 0u && tileFirstRow[t] > j) --t;
+    return t;
+}
+
+// Stack of cell (i, j): [first, end) word indices of its tops; materials at matBase + k / 2.
+struct Stack { uint tile; uint first; uint n; };
+
+Stack stackOf(uint i, uint j) {
+    Stack s;
+    s.tile = tileOf(j);
+    uint local = (j - tileFirstRow[s.tile]) * uint(gridSize.x) + i;
+    s.first = tileWord(s.tile, local);
+    s.n = tileWord(s.tile, local + 1u) - s.first;
+    return s;
+}
+float topOf(Stack s, uint k) {
+    return uintBitsToFloat(tileWord(s.tile, tileTopBase[s.tile] + s.first + k)) * zScale;
+}
+uint materialOf(Stack s, uint k) {
+    uint idx = s.first + k;
+    return (tileWord(s.tile, tileMatBase[s.tile] + (idx >> 1)) >> ((idx & 1u) * 16u)) & 0xffffu;
+}
+// Highest top of cell c, exaggerated, without reading its stack.
+float cellTopOf(uint c) { return cellTop[c] * zScale; }
+)";
+
+// A QuadStack read as it is (thesis 7.3): the records of quadstack/QuadStackUpload.hpp and the
+// compressed heightfield pool, decoded as HeightfieldPool::at does (HeightfieldCodec.cpp; keep
+// the two in step).
+const char* kQuadStack = R"(
+layout(std430, binding = 3) readonly buffer QsNodeBuf { uvec4 qsNode[]; };   // child, eff, count, top
+layout(std430, binding = 4) readonly buffer QsEffBuf { uint qsEff[]; };
+layout(std430, binding = 5) readonly buffer QsEntryBuf { uvec4 qsEntry[]; }; // material, field, min, max
+layout(std430, binding = 6) readonly buffer QsFieldBuf { uvec4 qsField[]; }; // header, i0, j0, 0
+layout(std430, binding = 7) readonly buffer QsPoolBuf { uint qsPool[]; };
+uniform uvec2 qsStepBits; // the double: metres per integer step of Grid-mode heightfields
+uniform uint qsBlock;   // block side, values
+const uint STAR = 0xffffu;
+
+// The bits of v (< 2^16) moved to the even positions.
+uint spreadBits(uint v) {
+    v = (v | (v << 8)) & 0x00ff00ffu;
+    v = (v | (v << 4)) & 0x0f0f0f0fu;
+    v = (v | (v << 2)) & 0x33333333u;
+    return (v | (v << 1)) & 0x55555555u;
+}
+
+// Rank of (x, y) in the Morton order of the valid cells of an nx x ny grid.
+uint mortonRank(uint nx, uint ny, uint x, uint y) {
+    uint side = max(nx, ny);
+    int level = side > 1u ? findMSB(side - 1u) + 1 : 0;
+    uint rank = 0u, ox = 0u, oy = 0u;
+    while (level-- > 0) {
+        uint s = 1u << uint(level);
+        if (nx - ox >= 2u * s && ny - oy >= 2u * s)
+            return rank + (spreadBits(x & (2u * s - 1u)) | (spreadBits(y & (2u * s - 1u)) << 1));
+        uint wl = min(s, nx - ox), hb = min(s, ny - oy);
+        uint wr = nx > ox + s ? min(s, nx - ox - s) : 0u;
+        bool right = ((x >> uint(level)) & 1u) != 0u, top = ((y >> uint(level)) & 1u) != 0u;
+        if (top) {
+            rank += (wl + wr) * hb;
+            oy += s;
+        }
+        if (right) {
+            rank += wl * (top ? min(s, ny - oy) : hb);
+            ox += s;
+        }
+    }
+    return rank;
+}
+
+// Delta number `rank` of `width` bits (1..32) packed LSB-first from word `data`.
+uint readDelta(uint data, uint rank, uint width) {
+    uint bit = rank * width; // < 2^32: a block has at most 4096 values of 32 bits
+    uint word = data + (bit >> 5), shift = bit & 31u;
+    uint v = qsPool[word] >> shift;
+    if (shift + width > 32u) v |= qsPool[word + 1u] << (32u - shift);
+    return width == 32u ? v : v & ((1u << width) - 1u);
+}
+
+// Height of entry e at cell (i, j), metres above z_base: the integer n of its heightfield
+// (64 bits: the heightfield's minimum + the block's base + the delta, wrapping) as a height.
+float qsHeight(uint e, uint i, uint j) {
+    uvec4 f = qsField[qsEntry[e].y];
+    uint h0 = f.x, x = i - f.y, y = j - f.z, b = qsBlock;
+    uint w = qsPool[h0], hgt = qsPool[h0 + 1u];
+    uint bx = x / b, by = y / b;
+    uint nbx = (w - 1u) / b + 1u, nby = (hgt - 1u) / b + 1u;
+    uint desc = h0 + 5u + 2u * mortonRank(nbx, nby, bx, by);
+    uint bits = qsPool[desc + 1u] >> 26;
+    uint carry;
+    uint lo = uaddCarry(qsPool[h0 + 3u], qsPool[desc], carry);
+    uint hi = qsPool[h0 + 4u] + carry;
+    if (bits != 0u) {
+        uint data = h0 + 5u + 2u * nbx * nby + (qsPool[desc + 1u] & 0x3ffffffu);
+        uint bw = min(b, w - bx * b), bh = min(b, hgt - by * b);
+        lo = uaddCarry(lo, readDelta(data, mortonRank(bw, bh, x - bx * b, y - by * b), bits), carry);
+        hi += carry;
+    }
+    if ((qsPool[h0 + 2u] & 0xffu) == 0u) { // Grid mode: n (signed) steps of the grid
+        double n = (hi & 0x80000000u) != 0u
+                       ? -(double(~hi) * 4294967296.0LF + double(~lo) + 1.0LF)
+                       : double(hi) * 4294967296.0LF + double(lo);
+        return float(n * packDouble2x32(qsStepBits));
+    }
+    return uintBitsToFloat((lo & 0x80000000u) != 0u ? (lo & 0x7fffffffu) : ~lo); // float bits
+}
+
+// The leaf the ray is in: its effective gstack (no *-intervals) is every column's stack.
+uint leafFirst = 0u, leafCount = 0u;
+
+struct Stack { uint first; uint n; uint i; uint j; };
+
+Stack stackOf(uint i, uint j) { return Stack(leafFirst, leafCount, i, j); }
+float topOf(Stack s, uint k) { return qsHeight(qsEff[s.first + k], s.i, s.j) * zScale; }
+uint materialOf(Stack s, uint k) { return qsEntry[qsEff[s.first + k]].x; }
+)";
+
+// The exact traversal of one column and the 2-D DDA over a rectangle of cells; the stepped
+// traversal (stacks only).
+const char* kTraversal = R"(
+// First interval whose top is at or above z (n if none).
+uint lowerBound(Stack s, float z) {
+    uint lo = 0u, hi = s.n;
+    while (lo < hi) {
+        uint mid = (lo + hi) >> 1;
+        if (topOf(s, mid) < z) lo = mid + 1u; else hi = mid;
+    }
+    return lo;
+}
+
 #ifndef STRATA_STEPPED
 void column(uint i, uint j, vec3 o, vec3 d, float t, float tEnd, float realPerT) {
     uint c = i + uint(gridSize.x) * j;
     float za = o.z + d.z * t, zb = o.z + d.z * tEnd;
-    if (min(za, zb) >= cellTop[c] * zScale) return;
+#ifndef STRATA_QUADSTACK
+    if (min(za, zb) >= cellTopOf(c)) return;
+#endif
     float factor = cellFactor(c);
     if (factor == 0.0) return;
     Stack s = stackOf(i, j);
+#ifdef STRATA_QUADSTACK
+    if (s.n == 0u || min(za, zb) >= topOf(s, s.n - 1u)) return;
+#endif
     uint k = lowerBound(s, za);
     if (d.z < 0.0) {
         bool topFace = k == s.n || (k + 1u == s.n && za >= topOf(s, k) - 1e-5 * boxHi.z);
@@ -233,10 +342,12 @@ void column(uint i, uint j, vec3 o, vec3 d, float t, float tEnd, float realPerT)
     }
 }
 
-void traverse(vec3 o, vec3 d, float t0, float t1, float realPerT) {
+// The cells of rectangle r (first column, first row, columns, rows) crossed over [t0, t1],
+// which lies over r.
+void cells(uvec4 r, vec3 o, vec3 d, float t0, float t1, float realPerT) {
     vec3 p = o + d * t0;
-    int i = int(clamp(floor(p.x / cellSize.x), 0.0, float(gridSize.x - 1)));
-    int j = int(clamp(floor(p.y / cellSize.y), 0.0, float(gridSize.y - 1)));
+    int i = int(clamp(floor(p.x / cellSize.x), float(r.x), float(r.x + r.z - 1u)));
+    int j = int(clamp(floor(p.y / cellSize.y), float(r.y), float(r.y + r.w - 1u)));
     int si = d.x > 0.0 ? 1 : -1, sj = d.y > 0.0 ? 1 : -1;
     float tdx = d.x != 0.0 ? cellSize.x / abs(d.x) : INF;
     float tdy = d.y != 0.0 ? cellSize.y / abs(d.y) : INF;
@@ -251,14 +362,20 @@ void traverse(vec3 o, vec3 d, float t0, float t1, float realPerT) {
         if (tmx <= tmy) {
             i += si;
             tmx += tdx;
-            if (i < 0 || i >= gridSize.x) return;
+            if (i < int(r.x) || i >= int(r.x + r.z)) return;
         } else {
             j += sj;
             tmy += tdy;
-            if (j < 0 || j >= gridSize.y) return;
+            if (j < int(r.y) || j >= int(r.y + r.w)) return;
         }
     }
 }
+
+#ifndef STRATA_QUADSTACK
+void traverse(vec3 o, vec3 d, float t0, float t1, float realPerT) {
+    cells(uvec4(0u, 0u, uvec2(gridSize)), o, d, t0, t1, realPerT);
+}
+#endif
 #else
 void traverse(vec3 o, vec3 d, float t0, float t1, float realPerT) {
     float h = stepLength;
@@ -267,7 +384,7 @@ void traverse(vec3 o, vec3 d, float t0, float t1, float realPerT) {
         uint i = uint(clamp(floor(p.x / cellSize.x), 0.0, float(gridSize.x - 1)));
         uint j = uint(clamp(floor(p.y / cellSize.y), 0.0, float(gridSize.y - 1)));
         uint c = i + uint(gridSize.x) * j;
-        if (p.z > cellTop[c] * zScale || p.z <= 0.0) continue;
+        if (p.z > cellTopOf(c) || p.z <= 0.0) continue;
         float factor = cellFactor(c);
         if (factor == 0.0) continue;
         Stack s = stackOf(i, j);
@@ -279,7 +396,94 @@ void traverse(vec3 o, vec3 d, float t0, float t1, float realPerT) {
     }
 }
 #endif
+)";
 
+// The quadtree level of the QuadStack traversal (CpuTraversal.cpp's QuadStackTracer without
+// recursion): from the root down to the node that holds the ray's next piece, which is
+// skipped when it lies above the node's highest top, composited at once when it stays inside
+// one interval of the node's effective gstack, or crossed cell by cell in a leaf; then again
+// from the root at the piece's end. Pieces end where the ray crosses a node's split lines,
+// so every step moves forward.
+const char* kQuadTraversal = R"(
+// The child of rectangle r holding cell (i, j), and a child's rectangle (CellRect's rule).
+uint childAt(uvec4 r, uint i, uint j) {
+    bool east = i >= r.x + (r.z + 1u) / 2u, north = j >= r.y + (r.w + 1u) / 2u;
+    if (r.z > 1u && r.w > 1u) return uint(east) + 2u * uint(north);
+    return uint(r.z > 1u ? east : north);
+}
+uvec4 childRect(uvec4 r, uint c) {
+    uint wl = (r.z + 1u) / 2u, hl = (r.w + 1u) / 2u;
+    bool east = r.z > 1u && (r.w > 1u ? (c & 1u) != 0u : c == 1u);
+    bool north = r.w > 1u && (r.z > 1u ? (c & 2u) != 0u : c == 1u);
+    return uvec4(east ? r.x + wl : r.x, north ? r.y + hl : r.y,
+                 r.z > 1u ? (east ? r.z - wl : wl) : r.z, r.w > 1u ? (north ? r.w - hl : hl) : r.w);
+}
+
+#if !defined(STRATA_DRAPE) && !defined(STRATA_BOREHOLES)
+// [a, b], at heights zlo .. zhi, inside one interval of node nd's effective gstack over the
+// whole node: composited at once. False when it is not, or when the interval is a *.
+bool wholeInterval(uvec4 nd, float zlo, float zhi, float a, float b, float realPerT, vec3 o,
+                   vec3 d) {
+    float below = 0.0; // highest bottom of the entry, over its node
+    for (uint k = 0u; k < nd.z; ++k) {
+        uvec4 en = qsEntry[qsEff[nd.y + k]];
+        if (zlo > below * zScale && zhi <= uintBitsToFloat(en.z) * zScale) {
+            if (en.x == STAR) return false; // the children tell
+            addSegment(en.x, 1.0, a, b, realPerT, false, o, d);
+            return true;
+        }
+        below = max(below, uintBitsToFloat(en.w));
+        if (below * zScale >= zhi) return false;
+    }
+    return false;
+}
+#endif
+
+void traverse(vec3 o, vec3 d, float t0, float t1, float realPerT) {
+    float t = t0;
+    while (t < t1 && accAlpha < OPAQUE_ALPHA) {
+        uint n = 0u;
+        uvec4 r = uvec4(0u, 0u, uvec2(gridSize));
+        float e = t1; // end of the ray's piece over node n
+        for (;;) {
+            uvec4 nd = qsNode[n];
+            float za = o.z + d.z * t, zb = o.z + d.z * e;
+            float zlo = min(za, zb), zhi = max(za, zb);
+            if (zlo >= uintBitsToFloat(nd.w) * zScale) break; // empty space above the node
+#if !defined(STRATA_DRAPE) && !defined(STRATA_BOREHOLES)
+            if (wholeInterval(nd, zlo, zhi, t, e, realPerT, o, d)) break;
+#endif
+            if (nd.x == 0u) {
+                leafFirst = nd.y;
+                leafCount = nd.z;
+                cells(r, o, d, t, e, realPerT);
+                break;
+            }
+            // The piece of [t, e] in one child: up to the first split line crossed after t.
+            uint wl = (r.z + 1u) / 2u, hl = (r.w + 1u) / 2u;
+            float pe = e;
+            if (r.z > 1u && d.x != 0.0) {
+                float c = (float(r.x + wl) * cellSize.x - o.x) / d.x;
+                if (c > t && c < pe) pe = c;
+            }
+            if (r.w > 1u && d.y != 0.0) {
+                float c = (float(r.y + hl) * cellSize.y - o.y) / d.y;
+                if (c > t && c < pe) pe = c;
+            }
+            vec3 p = o + d * (0.5 * (t + pe));
+            uint i = uint(clamp(floor(p.x / cellSize.x), float(r.x), float(r.x + r.z - 1u)));
+            uint j = uint(clamp(floor(p.y / cellSize.y), float(r.y), float(r.y + r.w - 1u)));
+            uint c = childAt(r, i, j);
+            n = nd.x + c;
+            r = childRect(r, c);
+            e = pe;
+        }
+        t = e;
+    }
+}
+)";
+
+const char* kRayMain = R"(
 void main() {
     vec3 d = rayDir(imagePixel());
 #ifdef STRATA_VECTORS
@@ -427,7 +631,13 @@ void main() {
 
 std::string rayPassShader(const std::vector<std::string>& defines, unsigned tileCount) {
     return header(defines) + "#define TILE_COUNT " + std::to_string(tileCount) + "\n" + kCamera +
-           tileAccess(tileCount) + kRayPass;
+           tileAccess(tileCount) + kRayCommon + kGridStacks + kTraversal + kRayMain;
+}
+
+std::string quadStackRayPassShader(std::vector<std::string> defines) {
+    defines.push_back("STRATA_QUADSTACK");
+    return header(defines) + kCamera + kRayCommon + kQuadStack + kTraversal + kQuadTraversal +
+           kRayMain;
 }
 
 std::string composePassShader(const std::vector<std::string>& defines, unsigned kernelRadius) {

@@ -8,5 +8,6 @@ strata_add_gtest(render_tests
     DrapeTest.cpp
     VectorLayerTest.cpp
     QuadStackRenderTest.cpp
+    GlQuadStackTest.cpp
   LIBS strata::render strata::quadstack strata::io_image strata::io strata::io_raster PkgConfig::OpenImageIO)
 target_compile_definitions(render_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,6 +7,7 @@
 /// compiled (shader variants by defines).
 
 #include "strata/core/StackGrid.hpp"
+#include "strata/quadstack/RayBounds.hpp"
 #include "strata/render/Image.hpp"
 #include "strata/render/Scene.hpp"
 
@@ -22,7 +23,7 @@ struct GlFrameStats {
     std::vector<std::string> defines;    ///< defines of the ray-pass variant, sorted
     std::vector<std::string> buffers;    ///< names of the storage buffers created, e.g. "cell_top"
     std::uint64_t bufferBytes = 0;       ///< bytes of every storage buffer and texture allocated
-    unsigned tiles = 0;                  ///< tile buffers of the model
+    unsigned tiles = 0;                  ///< tile buffers of the model (0 for a QuadStack)
     double uploadMs = 0.0;               ///< model upload (0 when the model was already there)
     double compileMs = 0.0;              ///< shader compilation (0 when the variant was cached)
     double rayPassMs = 0.0;              ///< ray pass, finished (glFinish)
@@ -56,6 +57,13 @@ class GlRenderer {
     /// shader may bind (render it with the CPU renderer) and for GL failures (with GL's
     /// message: shader log, framebuffer status, out of memory).
     RenderedImage render(const StackGrid& grid, const Scene& scene);
+
+    /// Ray cast a QuadStack as it is (thesis 7.3), with its bounds: the tree, entries and
+    /// compressed heightfields in storage buffers, decoded by the shader; the image is the one
+    /// of its stacks. Kept between calls as the stacks are. Exact mode only: UnsupportedError
+    /// for a stepped scene, for a part larger than the largest storage buffer, and as above.
+    RenderedImage render(const quadstack::QuadStack& qs, const quadstack::RayBounds& bounds,
+                         const Scene& scene);
 
     /// Cap the intervals per tile buffer below what the largest storage block holds (0 = no
     /// cap); only so tests can exercise tiling on small models. Takes effect at the next upload.
