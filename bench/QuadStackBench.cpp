@@ -15,6 +15,7 @@
 #include "strata/quadstack/QuadStack.hpp"
 #include "strata/quadstack/RayBounds.hpp"
 #include "strata/render/CpuRenderer.hpp"
+#include "strata/render/GlRenderer.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -258,18 +259,22 @@ void codecSweep(benchmark::State& state, std::string name, std::uint32_t block, 
 }
 // The CPU ray casters at the thesis viewport: the QuadStack directly (thesis 7.3) against its
 // stacks, same scene; MRays/s and the bounds' bytes.
-void renderCpu(benchmark::State& state, std::string name, bool quadstack, double opacity) {
-    const StackGrid& g = model(name);
-    const auto qs = quadstack::buildQuadStack(g);
-    const auto bounds = quadstack::computeRayBounds(qs);
-    const auto upload = makeStackUpload(g);
+render::RenderOptions renderOptions(const std::string& name, const StackGrid& g, double opacity) {
     render::RenderOptions o;
     o.camera.width = 1056;
     o.camera.height = 884;
     o.zScale = name == "sample" ? 30.0 : 1.0;
     if (opacity < 1.0)
         for (MaterialId m = 1; m < g.materials().size(); ++m) o.opacity[m] = opacity;
-    const auto scene = render::makeScene(g, upload, o);
+    return o;
+}
+
+void renderCpu(benchmark::State& state, std::string name, bool quadstack, double opacity) {
+    const StackGrid& g = model(name);
+    const auto qs = quadstack::buildQuadStack(g);
+    const auto bounds = quadstack::computeRayBounds(qs);
+    const auto upload = makeStackUpload(g);
+    const auto scene = render::makeScene(g, upload, renderOptions(name, g, opacity));
     for (auto _ : state) {
         auto rays = quadstack ? render::castRaysCpu(qs, bounds, scene, 0)
                               : render::castRaysCpu(g, upload, scene, 0);
@@ -278,6 +283,35 @@ void renderCpu(benchmark::State& state, std::string name, bool quadstack, double
     state.counters["mrays_per_s"] = benchmark::Counter(
         1056.0 * 884.0 * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
     if (quadstack) state.counters["bounds_bytes"] = double(bounds.bytes());
+}
+
+render::GlRenderer& gl() {
+    static render::GlRenderer r(0);
+    return r;
+}
+
+// The OpenGL ray caster, same scenes: the QuadStack read as it is from its five buffers
+// against the stacks' tiles; ray pass and compose, upload and compilation left out (one
+// render before the timing); the bytes of the storage buffers.
+void renderGl(benchmark::State& state, std::string name, bool quadstack, double opacity) {
+    const StackGrid& g = model(name);
+    const auto qs = quadstack::buildQuadStack(g);
+    const auto bounds = quadstack::computeRayBounds(qs);
+    const auto upload = makeStackUpload(g);
+    const auto scene = render::makeScene(g, upload, renderOptions(name, g, opacity));
+    const auto once = [&] { return quadstack ? gl().render(qs, bounds, scene) : gl().render(g, scene); };
+    once();
+    double rayMs = 0.0;
+    for (auto _ : state) {
+        auto image = once();
+        benchmark::DoNotOptimize(image.rgba.data());
+        rayMs += gl().stats().rayPassMs;
+    }
+    state.counters["mrays_per_s"] = benchmark::Counter(
+        1056.0 * 884.0 * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["ray_pass_ms"] = rayMs / double(state.iterations());
+    const std::uint64_t storage = gl().stats().bufferBytes - std::uint64_t(1056) * 884 * 24; // without framebuffers
+    state.counters["storage_bytes"] = double(storage);
 }
 } // namespace
 
@@ -325,6 +359,15 @@ int main(int argc, char** argv) {
                      (opacity < 1 ? "/semi" : "/opaque"))
                         .c_str(),
                     renderCpu, m, qsDirect, opacity)
+                    ->Unit(ms)->UseRealTime();
+    for (const char* m : {"A", "B", "sample"})
+        for (double opacity : {1.0, 0.05})
+            for (bool qsDirect : {false, true})
+                benchmark::RegisterBenchmark(
+                    ("render_gl/" + std::string(qsDirect ? "quadstack/" : "stacks/") + m +
+                     (opacity < 1 ? "/semi" : "/opaque"))
+                        .c_str(),
+                    renderGl, m, qsDirect, opacity)
                     ->Unit(ms)->UseRealTime();
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();

@@ -249,6 +249,24 @@ std::vector<std::uint32_t> HeightfieldPool::encode(std::uint32_t width, std::uin
     return out;
 }
 
+std::vector<std::uint32_t> HeightfieldPool::rowMajorDescriptorWords() const {
+    std::vector<std::uint32_t> out(m_words);
+    for (const std::uint64_t at : m_index) {
+        const std::uint32_t* hf = m_words.data() + at;
+        const std::uint32_t nbx = ceilDiv(hf[0], m_block), nby = ceilDiv(hf[1], m_block);
+        const std::uint32_t* from = hf + kHeaderWords;
+        std::uint32_t* to = out.data() + at + kHeaderWords;
+        for (std::uint32_t by = 0; by < nby; ++by)
+            for (std::uint32_t bx = 0; bx < nbx; ++bx) {
+                const std::uint64_t r = mortonRank(nbx, nby, bx, by);
+                const std::uint64_t k = std::uint64_t(by) * nbx + bx;
+                to[kDescriptorWords * k] = from[kDescriptorWords * r];
+                to[kDescriptorWords * k + 1] = from[kDescriptorWords * r + 1];
+            }
+    }
+    return out;
+}
+
 float HeightfieldPool::at(std::uint32_t id, std::uint32_t x, std::uint32_t y) const {
     const std::uint32_t* hf = m_words.data() + m_index[id];
     const std::uint32_t w = hf[0], h = hf[1], b = m_block;

@@ -22,12 +22,9 @@ QuadStackUpload makeQuadStackUpload(const QuadStack& qs, const RayBounds& bounds
     const auto rects = qs.nodeRects();
     const auto& pool = qs.heightfields();
     if (pool.words().size() >= UINT32_MAX) refuse("heightfield pool");
-    up.pool = pool.words();
+    up.pool = pool.rowMajorDescriptorWords();
     up.step = pool.step();
     up.blockSize = pool.blockSize();
-    // The shader's Morton rank spreads 16-bit block coordinates.
-    const std::uint64_t maxSide = std::uint64_t(65536) * pool.blockSize();
-    if (qs.grid().nx > maxSide || qs.grid().ny > maxSide) refuse("heightfield blocks");
 
     // Effective gstacks: internal nodes' from the bounds, each leaf's merged from its parent's.
     up.nodes.resize(kUploadRecordWords * nodes.size());

@@ -197,7 +197,7 @@ float cellTopOf(uint c) { return cellTop[c] * zScale; }
 
 // A QuadStack read as it is (thesis 7.3): the records of quadstack/QuadStackUpload.hpp and the
 // compressed heightfield pool, decoded as HeightfieldPool::at does (HeightfieldCodec.cpp; keep
-// the two in step).
+// the two in step), except that blocks are found in row-major order.
 const char* kQuadStack = R"(
 layout(std430, binding = 3) readonly buffer QsNodeBuf { uvec4 qsNode[]; };   // child, eff, count, top
 layout(std430, binding = 4) readonly buffer QsEffBuf { uint qsEff[]; };
@@ -216,7 +216,8 @@ uint spreadBits(uint v) {
     return (v | (v << 1)) & 0x55555555u;
 }
 
-// Rank of (x, y) in the Morton order of the valid cells of an nx x ny grid.
+// Rank of (x, y) in the Morton order of the valid cells of an nx x ny grid (of the values
+// inside a block: at most 64 x 64).
 uint mortonRank(uint nx, uint ny, uint x, uint y) {
     uint side = max(nx, ny);
     int level = side > 1u ? findMSB(side - 1u) + 1 : 0;
@@ -257,7 +258,7 @@ float qsHeight(uint e, uint i, uint j) {
     uint w = qsPool[h0], hgt = qsPool[h0 + 1u];
     uint bx = x / b, by = y / b;
     uint nbx = (w - 1u) / b + 1u, nby = (hgt - 1u) / b + 1u;
-    uint desc = h0 + 5u + 2u * mortonRank(nbx, nby, bx, by);
+    uint desc = h0 + 5u + 2u * (bx + nbx * by); // descriptors uploaded in row-major order
     uint bits = qsPool[desc + 1u] >> 26;
     uint carry;
     uint lo = uaddCarry(qsPool[h0 + 3u], qsPool[desc], carry);
@@ -399,11 +400,11 @@ void traverse(vec3 o, vec3 d, float t0, float t1, float realPerT) {
 )";
 
 // The quadtree level of the QuadStack traversal (CpuTraversal.cpp's QuadStackTracer without
-// recursion): from the root down to the node that holds the ray's next piece, which is
+// recursion, which GLSL lacks): down to the node that holds the ray's next piece, which is
 // skipped when it lies above the node's highest top, composited at once when it stays inside
-// one interval of the node's effective gstack, or crossed cell by cell in a leaf; then again
-// from the root at the piece's end. Pieces end where the ray crosses a node's split lines,
-// so every step moves forward.
+// one interval of the node's effective gstack, or crossed cell by cell in a leaf; then back
+// up the path to the deepest node the ray has not left, and down again. Pieces end where the
+// ray crosses a node's split lines, so every step moves forward.
 const char* kQuadTraversal = R"(
 // The child of rectangle r holding cell (i, j), and a child's rectangle (CellRect's rule).
 uint childAt(uvec4 r, uint i, uint j) {
@@ -439,46 +440,70 @@ bool wholeInterval(uvec4 nd, float zlo, float zhi, float a, float b, float realP
 }
 #endif
 
+// The path from the root to the node of the ray's current piece: per level the node, its
+// rectangle and where the ray's piece over it ends. A w x h rectangle reaches one cell in
+// at most ceil(log2(max(w, h))) splits, so 34 levels hold any 32-bit grid.
+const int MAX_DEPTH = 34;
+uint pathNode[MAX_DEPTH];
+uvec4 pathRect[MAX_DEPTH];
+float pathEnd[MAX_DEPTH];
+
 void traverse(vec3 o, vec3 d, float t0, float t1, float realPerT) {
+    int level = 0;
+    pathNode[0] = 0u;
+    pathRect[0] = uvec4(0u, 0u, uvec2(gridSize));
+    pathEnd[0] = t1;
     float t = t0;
-    while (t < t1 && accAlpha < OPAQUE_ALPHA) {
-        uint n = 0u;
-        uvec4 r = uvec4(0u, 0u, uvec2(gridSize));
-        float e = t1; // end of the ray's piece over node n
-        for (;;) {
-            uvec4 nd = qsNode[n];
+    bool entered = true; // the node at `level` is met for the first time, over [t, pathEnd]
+    for (;;) {
+        uint n = pathNode[level];
+        uvec4 r = pathRect[level];
+        float e = pathEnd[level];
+        uvec4 nd = qsNode[n];
+        bool done = false; // the piece [t, e] is finished at this node
+        if (entered) {
             float za = o.z + d.z * t, zb = o.z + d.z * e;
             float zlo = min(za, zb), zhi = max(za, zb);
-            if (zlo >= uintBitsToFloat(nd.w) * zScale) break; // empty space above the node
+            done = zlo >= uintBitsToFloat(nd.w) * zScale; // empty space above the node
 #if !defined(STRATA_DRAPE) && !defined(STRATA_BOREHOLES)
-            if (wholeInterval(nd, zlo, zhi, t, e, realPerT, o, d)) break;
+            if (!done) done = wholeInterval(nd, zlo, zhi, t, e, realPerT, o, d);
 #endif
-            if (nd.x == 0u) {
+            if (!done && nd.x == 0u) {
                 leafFirst = nd.y;
                 leafCount = nd.z;
                 cells(r, o, d, t, e, realPerT);
-                break;
+                done = true;
             }
-            // The piece of [t, e] in one child: up to the first split line crossed after t.
-            uint wl = (r.z + 1u) / 2u, hl = (r.w + 1u) / 2u;
-            float pe = e;
-            if (r.z > 1u && d.x != 0.0) {
-                float c = (float(r.x + wl) * cellSize.x - o.x) / d.x;
-                if (c > t && c < pe) pe = c;
-            }
-            if (r.w > 1u && d.y != 0.0) {
-                float c = (float(r.y + hl) * cellSize.y - o.y) / d.y;
-                if (c > t && c < pe) pe = c;
-            }
-            vec3 p = o + d * (0.5 * (t + pe));
-            uint i = uint(clamp(floor(p.x / cellSize.x), float(r.x), float(r.x + r.z - 1u)));
-            uint j = uint(clamp(floor(p.y / cellSize.y), float(r.y), float(r.y + r.w - 1u)));
-            uint c = childAt(r, i, j);
-            n = nd.x + c;
-            r = childRect(r, c);
-            e = pe;
         }
-        t = e;
+        if (done) {
+            if (accAlpha >= OPAQUE_ALPHA) return;
+            t = e;
+            // Up to the deepest ancestor whose piece goes on beyond t.
+            while (level >= 0 && pathEnd[level] <= t) --level;
+            if (level < 0) return;
+            entered = false;
+            continue;
+        }
+        // The next piece of [t, e] in one child: up to the first split line crossed after t.
+        uint wl = (r.z + 1u) / 2u, hl = (r.w + 1u) / 2u;
+        float pe = e;
+        if (r.z > 1u && d.x != 0.0) {
+            float c = (float(r.x + wl) * cellSize.x - o.x) / d.x;
+            if (c > t && c < pe) pe = c;
+        }
+        if (r.w > 1u && d.y != 0.0) {
+            float c = (float(r.y + hl) * cellSize.y - o.y) / d.y;
+            if (c > t && c < pe) pe = c;
+        }
+        vec3 p = o + d * (0.5 * (t + pe));
+        uint i = uint(clamp(floor(p.x / cellSize.x), float(r.x), float(r.x + r.z - 1u)));
+        uint j = uint(clamp(floor(p.y / cellSize.y), float(r.y), float(r.y + r.w - 1u)));
+        uint c = childAt(r, i, j);
+        ++level;
+        pathNode[level] = nd.x + c;
+        pathRect[level] = childRect(r, c);
+        pathEnd[level] = pe;
+        entered = true;
     }
 }
 )";

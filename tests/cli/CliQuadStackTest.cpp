@@ -108,22 +108,28 @@ TEST(CliQuadStackTest, sampleAndCalcLoadQuadStackFiles) {
     EXPECT_NE(r.out.find("35517 intervals"), std::string::npos) << r.out;
 }
 
-TEST(CliQuadStackTest, renderRayCastsTheQuadStackOnTheCpu) {
+TEST(CliQuadStackTest, renderRayCastsTheQuadStackOnTheCpuAndOnOpenGl) {
     TempDir dir("qs-render");
     ASSERT_EQ(strataCli("quadstack build -q " + q(sample()) + " " + q(dir / "m.qs.nc")).exitCode, 0);
-    const std::string common = " --cpu --z-scale 30 --size 320x240 --no-legend";
-    auto r = strataCli("render " + q(dir / "m.qs.nc") + " " + q(dir / "qs.png") + common);
-    ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_NE(r.err.find("QuadStack ray cast directly"), std::string::npos) << r.err;
-    r = strataCli("render " + q(sample()) + " " + q(dir / "stacks.png") + common);
-    ASSERT_EQ(r.exitCode, 0) << r.err;
-    const auto a = io::readImageRgba(dir / "qs.png"), b = io::readImageRgba(dir / "stacks.png");
-    ASSERT_EQ(a.rgba.size(), b.rgba.size());
-    std::size_t off = 0;
-    for (std::size_t k = 0; k < a.rgba.size(); ++k) off += std::abs(int(a.rgba[k]) - int(b.rgba[k])) > 2;
-    EXPECT_LT(off, a.rgba.size() / 500) << off << " channel values differ by more than 2";
+    for (const std::string renderer : {" --cpu", ""}) {
+        const std::string opts = " --z-scale 30 --size 320x240 --no-legend" + renderer;
+        auto r = strataCli("render " + q(dir / "m.qs.nc") + " " + q(dir / "qs.png") + opts);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        EXPECT_NE(r.err.find("QuadStack ray cast directly"), std::string::npos) << r.err;
+        EXPECT_EQ(r.err.find("OpenGL") == std::string::npos, !renderer.empty()) << r.err;
+        r = strataCli("render " + q(sample()) + " " + q(dir / "stacks.png") + opts);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const auto a = io::readImageRgba(dir / "qs.png"), b = io::readImageRgba(dir / "stacks.png");
+        ASSERT_EQ(a.rgba.size(), b.rgba.size());
+        std::size_t off = 0;
+        for (std::size_t k = 0; k < a.rgba.size(); ++k)
+            off += std::abs(int(a.rgba[k]) - int(b.rgba[k])) > 2;
+        EXPECT_LT(off, a.rgba.size() / 500)
+            << renderer << ": " << off << " channel values differ by more than 2";
+    }
     // Stepped mode renders the stacks.
-    r = strataCli("render " + q(dir / "m.qs.nc") + " " + q(dir / "st.png") + common + " --mode stepped");
+    auto r = strataCli("render " + q(dir / "m.qs.nc") + " " + q(dir / "st.png") +
+                       " --cpu --z-scale 30 --size 320x240 --no-legend --mode stepped");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(r.err.find("ray cast directly"), std::string::npos) << r.err;
 }

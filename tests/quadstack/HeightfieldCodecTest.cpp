@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <set>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -249,6 +250,39 @@ TEST(HeightfieldCodec, BlocksAreInCompactMortonOrder) {
     EXPECT_EQ(descriptors(pool, id)[1] >> 26, 1u);
     EXPECT_EQ(pool.words()[pool.index()[id] + 7], (1u << 0) | (1u << 10) | (1u << 13));
     expectExact(pool, id, one);
+}
+
+TEST(HeightfieldCodec, RowMajorDescriptorsForTheGpu) {
+    // Blocks holding their row-major number, in two heightfields of one pool (partial blocks
+    // at the edges): in the reordered words descriptor k is block k's; headers and packed
+    // data are the pool's.
+    HeightfieldPool pool(1.0, 3);
+    std::vector<std::uint32_t> ids;
+    for (auto [w, h] : std::vector<std::pair<std::uint32_t, std::uint32_t>>{{37, 19}, {8, 23}}) {
+        std::vector<float> v(std::size_t(w) * h);
+        const std::uint32_t nbx = (w + 2) / 3;
+        for (std::uint32_t y = 0; y < h; ++y)
+            for (std::uint32_t x = 0; x < w; ++x)
+                v[y * w + x] = float(x / 3 + nbx * (y / 3)) + float((x + y) % 2); // 1-bit deltas
+        ids.push_back(pool.add(w, h, v));
+    }
+    const auto words = pool.rowMajorDescriptorWords();
+    ASSERT_EQ(words.size(), pool.words().size());
+    for (const auto id : ids) {
+        const std::uint64_t at = pool.index()[id];
+        const std::uint32_t blocks = ((pool.width(id) + 2) / 3) * ((pool.height(id) + 2) / 3);
+        for (std::uint32_t k = 0; k < 5; ++k) EXPECT_EQ(words[at + k], pool.words()[at + k]);
+        std::multiset<std::uint32_t> moved, kept;
+        for (std::uint32_t k = 0; k < blocks; ++k) {
+            EXPECT_EQ(words[at + 5 + 2 * k], k) << "heightfield " << id << ", block " << k;
+            moved.insert(words[at + 5 + 2 * k + 1]);
+            kept.insert(pool.words()[at + 5 + 2 * k + 1]);
+        }
+        EXPECT_EQ(moved, kept);
+        const std::uint64_t end = id + 1 < pool.size() ? pool.index()[id + 1] : words.size();
+        for (std::uint64_t k = at + 5 + 2 * blocks; k < end; ++k)
+            EXPECT_EQ(words[k], pool.words()[k]) << "packed data word " << k;
+    }
 }
 
 TEST(HeightfieldCodec, SeveralHeightfieldsInOnePool) {

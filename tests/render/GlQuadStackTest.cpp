@@ -147,6 +147,8 @@ TEST_F(GlQuadStackTest, BuffersAreTheQuadStacksOwnAndFlagsOnlyForBoreholes) {
     // The compressed pool is uploaded as it is, not expanded.
     const auto up = quadstack::makeQuadStackUpload(qs, bounds);
     EXPECT_EQ(up.pool.size(), qs.heightfields().words().size());
+    EXPECT_EQ(gl->stats().bufferBytes - 160 * 120 * 24, up.bytes() + 4 * 4 * qs.materials().size())
+        << "the buffers are the records, the pool and the material shades";
     o.boreholes = true;
     o.contextOpacity = 0.2;
     expectSameImage(g, o, "borehole display");

@@ -320,10 +320,10 @@ Runner declareRender(CLI::App& app) {
                                         "against the CPU reference");
     app.add_option("--report-json", a->reportJson, "write the --report table as JSON");
     return [a](const Streams& s) {
-        // A QuadStack on the CPU in exact mode is ray cast as it is (thesis 7.3); anything
-        // else renders the stacks.
+        // A QuadStack in exact mode is ray cast as it is (thesis 7.3), on OpenGL or the CPU;
+        // in stepped mode its stacks are rendered.
         FileFormat format = detectInputFormat(a->model.input, a->model.inputFormat);
-        const bool direct = a->cpu && format == FileFormat::QuadStack && a->mode != "stepped";
+        const bool direct = format == FileFormat::QuadStack && a->mode != "stepped";
         std::optional<quadstack::QuadStack> qs;
         StackGrid grid;
         if (direct) {
@@ -354,10 +354,11 @@ Runner declareRender(CLI::App& app) {
         std::optional<quadstack::RayBounds> bounds;
         if (direct) bounds = quadstack::computeRayBounds(*qs);
         const auto image =
-            direct ? render::shadeCpu(render::castRaysCpu(*qs, *bounds, scene, a->threads), scene,
-                                      a->threads)
-            : gl   ? gl->render(grid, scene)
-                   : render::renderCpu(grid, *upload, scene, a->threads);
+            direct && gl ? gl->render(*qs, *bounds, scene)
+            : direct     ? render::shadeCpu(render::castRaysCpu(*qs, *bounds, scene, a->threads),
+                                            scene, a->threads)
+            : gl         ? gl->render(grid, scene)
+                         : render::renderCpu(grid, *upload, scene, a->threads);
         const double ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         const auto used = usedMaterials(materials.size(),
@@ -369,10 +370,10 @@ Runner declareRender(CLI::App& app) {
         if (!a->model.quiet) {
             s.err << "strata render: " << a->output << ": " << image.width << "x" << image.height
                   << ", "
-                  << (gl       ? "OpenGL " + gl->version()
-                      : direct ? "CPU, QuadStack ray cast directly (bounds " +
-                                     std::to_string(bounds->bytes()) + " bytes)"
-                               : std::string("CPU reference"))
+                  << (gl ? "OpenGL " + gl->version() : std::string("CPU reference"))
+                  << (direct ? ", QuadStack ray cast directly (bounds " +
+                                   std::to_string(bounds->bytes()) + " bytes)"
+                             : std::string())
                   << ", " << (options.mode == render::SamplingMode::Exact ? "exact" : "stepped")
                   << ", " << shortestDecimal(std::round(ms * 10.0) / 10.0) << " ms\n";
         }

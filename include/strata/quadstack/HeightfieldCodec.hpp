@@ -81,6 +81,11 @@ class HeightfieldPool {
     std::span<const std::uint64_t> index() const { return m_index; }
     /// The pool's words: per heightfield a header, its block descriptors, then its data.
     std::span<const std::uint32_t> words() const { return m_words; }
+    /// words() with each heightfield's block descriptors in row-major block order instead of
+    /// Morton order (the packed data unchanged, so index() still applies): for a GPU, where a
+    /// block's rank would cost a loop per height read; block (bx, by)'s descriptor is then
+    /// number bx + ceil(width / blockSize) * by.
+    std::vector<std::uint32_t> rowMajorDescriptorWords() const;
     /// Rebuild a pool from index() and words() as stored in a file. Checks every header,
     /// descriptor and address against the sizes given (throws ValueError naming the
     /// heightfield and the problem), so that at() never reads outside words.

@@ -5,7 +5,8 @@
 /// node carries its effective gstack, leaves included (a shader has no stack to merge its
 /// parent's on the way down), its highest top and its first child; every entry its material,
 /// heightfield and min-max bounds; every heightfield where its header is in the pool and the
-/// origin of the rectangle it covers. The heightfield pool is the QuadStack's own, compressed.
+/// origin of the rectangle it covers. The heightfield pool is the QuadStack's, compressed; only
+/// its block descriptors are reordered.
 
 #include "strata/quadstack/QuadStack.hpp"
 #include "strata/quadstack/RayBounds.hpp"
@@ -33,8 +34,10 @@ struct QuadStackUpload {
     /// Per heightfield: word offset of its header in `pool`, first column and first row of
     /// the rectangle it covers, and 0.
     std::vector<std::uint32_t> fields;
-    /// The heightfield pool's words (a view into the QuadStack's).
-    std::span<const std::uint32_t> pool;
+    /// The heightfield pool's words, compressed as the QuadStack holds them, with each
+    /// heightfield's block descriptors in row-major order
+    /// (HeightfieldPool::rowMajorDescriptorWords).
+    std::vector<std::uint32_t> pool;
     /// Vertical grid step of Grid-mode heightfields, metres (0: none).
     double step = 0.0;
     /// Heightfield block side, values.
@@ -47,7 +50,7 @@ struct QuadStackUpload {
 
 /// The upload view of a validated QuadStack and its bounds. Throws UnsupportedError when a
 /// part cannot be addressed with 32-bit indices in a shader (a pool or effective list of
-/// 2^32 words or more, a heightfield of more than 65536 blocks along a side).
+/// 2^32 words or more).
 QuadStackUpload makeQuadStackUpload(const QuadStack& qs, const RayBounds& bounds);
 
 } // namespace strata::quadstack
