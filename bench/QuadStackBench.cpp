@@ -274,7 +274,7 @@ void renderCpu(benchmark::State& state, std::string name, bool quadstack, double
     const auto qs = quadstack::buildQuadStack(g);
     const auto bounds = quadstack::computeRayBounds(qs);
     const auto upload = makeStackUpload(g);
-    const auto scene = render::makeScene(g, upload, renderOptions(name, g, opacity));
+    const auto scene = render::makeScene(g, renderOptions(name, g, opacity));
     for (auto _ : state) {
         auto rays = quadstack ? render::castRaysCpu(qs, bounds, scene, 0)
                               : render::castRaysCpu(g, upload, scene, 0);
@@ -297,8 +297,7 @@ void renderGl(benchmark::State& state, std::string name, bool quadstack, double 
     const StackGrid& g = model(name);
     const auto qs = quadstack::buildQuadStack(g);
     const auto bounds = quadstack::computeRayBounds(qs);
-    const auto upload = makeStackUpload(g);
-    const auto scene = render::makeScene(g, upload, renderOptions(name, g, opacity));
+    const auto scene = render::makeScene(g, renderOptions(name, g, opacity));
     const auto once = [&] { return quadstack ? gl().render(qs, bounds, scene) : gl().render(g, scene); };
     once();
     double rayMs = 0.0;

@@ -89,8 +89,7 @@ void BM_Gl(benchmark::State& state, char d, bool translucent, bool stepped, bool
     const auto& g = model(d);
     auto o = options(translucent, stepped, flat);
     setOpacities(o, g);
-    const auto up = makeStackUpload(g);
-    const auto scene = render::makeScene(g, up, o);
+    const auto scene = render::makeScene(g, o);
     gl().render(g, scene); // upload and compile outside the timing
     double ms = 0.0;
     const double cpu0 = processCpuMs();
@@ -114,7 +113,7 @@ void BM_Cpu(benchmark::State& state, char d, bool translucent) {
     auto o = options(translucent, false);
     setOpacities(o, g);
     const auto up = makeStackUpload(g);
-    const auto scene = render::makeScene(g, up, o);
+    const auto scene = render::makeScene(g, o);
     double ms = 0.0;
     for (auto _ : state) {
         const auto t = std::chrono::steady_clock::now();
@@ -132,7 +131,7 @@ void BM_CpuShading(benchmark::State& state, char d) {
     const auto& g = model(d);
     const auto o = options(false, false);
     const auto up = makeStackUpload(g);
-    const auto scene = render::makeScene(g, up, o);
+    const auto scene = render::makeScene(g, o);
     const auto rays = render::castRaysCpu(g, up, scene, 0);
     for (auto _ : state) benchmark::DoNotOptimize(render::shadeCpu(rays, scene, 0));
     state.counters["kernel"] = scene.kernel;

@@ -134,9 +134,9 @@ Camera placeCamera(const CameraSpec& spec, const Scene& s) {
 }
 } // namespace
 
-Scene makeScene(const StackGrid& grid, const StackUpload& upload, const RenderOptions& options) {
+Scene makeScene(const StackGrid& grid, const RenderOptions& options) {
     return makeScene(SceneModel{grid.grid(), grid.zBase(), grid.materials(), grid.cellFlags(),
-                                upload.maxTop},
+                                grid.maxTop()},
                      options);
 }
 

@@ -202,19 +202,18 @@ TEST(CpuRenderer, OneCellGridAndShadingGiveFiniteImages) {
 
 TEST(CpuRenderer, SceneRefusesWhatItCannotDraw) {
     const auto g = test::foldedModel(4, 4);
-    const auto up = makeStackUpload(g);
     RenderOptions o;
     o.zScale = 0.0;
-    EXPECT_THROW(makeScene(g, up, o), ValueError);
+    EXPECT_THROW(makeScene(g, o), ValueError);
     o = {};
     o.shading.kernel = 4;
-    EXPECT_THROW(makeScene(g, up, o), ValueError);
+    EXPECT_THROW(makeScene(g, o), ValueError);
     o = {};
     o.boreholes = true; // no flagged cells
-    EXPECT_THROW(makeScene(g, up, o), ValueError);
+    EXPECT_THROW(makeScene(g, o), ValueError);
     o = {};
     o.sections.push_back({{0, 0, 0}, {0, 0, 0}});
-    EXPECT_THROW(makeScene(g, up, o), ValueError);
+    EXPECT_THROW(makeScene(g, o), ValueError);
 }
 
 } // namespace

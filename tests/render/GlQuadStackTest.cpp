@@ -38,8 +38,7 @@ class GlQuadStackTest : public ::testing::Test {
         const auto defines = gl->stats().defines;
         EXPECT_NE(std::find(defines.begin(), defines.end(), "STRATA_QUADSTACK"), defines.end());
         const auto cpuDirect = shadeCpu(castRaysCpu(qs, bounds, qsScene, 2), qsScene, 2);
-        const auto up = makeStackUpload(g);
-        const auto stacks = gl->render(g, makeScene(g, up, o));
+        const auto stacks = gl->render(g, makeScene(g, o));
         const auto vsStacks = compareImages(direct, stacks);
         EXPECT_GT(vsStacks.psnrDb, 50.0) << what << ": RMSE " << vsStacks.rmse;
         EXPECT_LT(vsStacks.shareOff2, 0.002) << what;
@@ -165,10 +164,9 @@ TEST_F(GlQuadStackTest, AGridAndItsQuadStackInTurnAreEachUploaded) {
     const auto qs = quadstack::buildQuadStack(g);
     const auto bounds = quadstack::computeRayBounds(qs);
     const auto o = options(1.0);
-    const auto up = makeStackUpload(g);
-    const auto first = gl->render(g, makeScene(g, up, o));
+    const auto first = gl->render(g, makeScene(g, o));
     const auto direct = gl->render(qs, bounds, makeScene(qs, o));
-    const auto again = gl->render(g, makeScene(g, up, o));
+    const auto again = gl->render(g, makeScene(g, o));
     EXPECT_EQ(first.rgba, again.rgba);
     EXPECT_GT(compareImages(first, direct).psnrDb, 50.0);
 }

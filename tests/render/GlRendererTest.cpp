@@ -28,7 +28,7 @@ class GlRendererTest : public ::testing::Test {
 
     static ImageDifference glAgainstCpu(const StackGrid& g, const RenderOptions& o) {
         const auto up = makeStackUpload(g);
-        const auto scene = makeScene(g, up, o);
+        const auto scene = makeScene(g, o);
         const auto cpu = renderCpu(g, up, scene, 2);
         const auto img = gl->render(g, scene);
         return compareImages(img, cpu);
@@ -146,8 +146,7 @@ TEST_F(GlRendererTest, CentimetreLayersAt9000mShowInFloat) {
     o.shading.enabled = false;
     o.camera.target = Point3{250000.05, 6100000.05, 9000.1};
     o.camera.eye = Point3{250000.05, 6100000.05 - 0.45, 9000.1};
-    const auto up = makeStackUpload(g);
-    const auto img = gl->render(g, makeScene(g, up, o));
+    const auto img = gl->render(g, makeScene(g, o));
     std::vector<Rgb> bands;
     for (std::uint32_t y = 0; y < img.height; ++y) {
         const auto c = test::pixelAt(img, 32, y);
@@ -158,8 +157,7 @@ TEST_F(GlRendererTest, CentimetreLayersAt9000mShowInFloat) {
 
 TEST_F(GlRendererTest, TiledUploadRendersTheSameImage) {
     const auto g = test::foldedModel();
-    const auto up = makeStackUpload(g);
-    const auto scene = makeScene(g, up, small());
+    const auto scene = makeScene(g, small());
     const auto whole = gl->render(g, scene);
     EXPECT_EQ(gl->stats().tiles, 1u);
     gl->limitTileIntervals(g.intervalCount() / 4);
@@ -195,7 +193,7 @@ TEST_F(GlRendererTest, ThousandsOfIntervalsInAStack) {
     const auto d = glAgainstCpu(g, o);
     EXPECT_GE(d.psnrDb, kMinPsnrDb) << "rmse " << d.rmse;
     const auto up = makeStackUpload(g);
-    const auto img = renderCpu(g, up, makeScene(g, up, o), 2);
+    const auto img = renderCpu(g, up, makeScene(g, o), 2);
     const auto c = test::pixelAt(img, 24, 24);
     const auto a = test::modelColour(1), b = test::modelColour(2);
     // Alternating thin layers of equal opacity: each material contributes about half.

@@ -35,7 +35,7 @@ RenderedImage readGolden(const std::filesystem::path& file) {
 
 void checkGolden(const char* name, const StackGrid& g, const RenderOptions& o) {
     const auto up = makeStackUpload(g);
-    const auto img = renderCpu(g, up, makeScene(g, up, o), 2);
+    const auto img = renderCpu(g, up, makeScene(g, o), 2);
     const std::filesystem::path file =
         std::filesystem::path(STRATA_SOURCE_DIR) / "tests/render/golden" / name;
     if (std::getenv("STRATA_UPDATE_GOLDEN")) {

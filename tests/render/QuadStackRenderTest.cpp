@@ -22,7 +22,7 @@ RenderedImage direct(const quadstack::QuadStack& qs, const RenderOptions& o) {
 
 RenderedImage viaStacks(const StackGrid& g, const RenderOptions& o) {
     const auto upload = makeStackUpload(g);
-    return renderCpu(g, upload, makeScene(g, upload, o), 2);
+    return renderCpu(g, upload, makeScene(g, o), 2);
 }
 
 void expectSameImage(const StackGrid& g, const RenderOptions& o, const char* what) {

@@ -57,7 +57,7 @@ StackGrid foldedModel(std::uint32_t nx, std::uint32_t ny) {
 render::RenderedImage renderOnCpu(const StackGrid& grid, const render::RenderOptions& options,
                                   render::Scene* sceneOut) {
     const auto up = makeStackUpload(grid);
-    const auto scene = render::makeScene(grid, up, options);
+    const auto scene = render::makeScene(grid, options);
     if (sceneOut) *sceneOut = scene;
     return render::renderCpu(grid, up, scene, 2);
 }

@@ -86,7 +86,7 @@ TEST(VectorLayers, GlDrawsTheSamePixelsAndCompilesTheVariant) {
     pts.colour = {255, 0, 255};
     o.vectors.push_back(pts);
     const auto up = makeStackUpload(g);
-    const auto scene = makeScene(g, up, o);
+    const auto scene = makeScene(g, o);
     const auto c = renderCpu(g, up, scene, 2);
     GlRenderer gl(2);
     const auto img = gl.render(g, scene);

@@ -344,12 +344,12 @@ Runner declareRender(CLI::App& app) {
         };
         const auto options = renderOptions(*a, materials, (direct ? qs->grid() : grid.grid()).srs,
                                            direct ? qsTop : topSurfaceOf(grid), s);
-        std::optional<StackUpload> upload;
-        if (!direct) upload = makeStackUpload(grid);
-        const auto scene = direct ? render::makeScene(*qs, options)
-                                  : render::makeScene(grid, *upload, options);
+        const auto scene =
+            direct ? render::makeScene(*qs, options) : render::makeScene(grid, options);
         std::unique_ptr<render::GlRenderer> gl;
         if (!a->cpu) gl = std::make_unique<render::GlRenderer>(a->threads);
+        std::optional<StackUpload> upload; // the CPU renderer's view (GlRenderer makes its own)
+        if (!direct && !gl) upload = makeStackUpload(grid);
         const auto t0 = std::chrono::steady_clock::now();
         std::optional<quadstack::RayBounds> bounds;
         if (direct) bounds = quadstack::computeRayBounds(*qs);

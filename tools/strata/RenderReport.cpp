@@ -35,7 +35,7 @@ void renderReport(const StackGrid& grid, const render::RenderOptions& options,
     const auto upload = makeStackUpload(grid);
     auto exactOptions = options;
     exactOptions.mode = render::SamplingMode::Exact;
-    const auto refScene = render::makeScene(grid, upload, exactOptions);
+    const auto refScene = render::makeScene(grid, exactOptions);
     auto t = Clock::now();
     const auto reference = render::renderCpu(grid, upload, refScene, threads);
     const double refMs = std::chrono::duration<double, std::milli>(Clock::now() - t).count();
@@ -46,7 +46,7 @@ void renderReport(const StackGrid& grid, const render::RenderOptions& options,
         auto o = options;
         o.mode = mode;
         o.stepRate = rate;
-        const auto scene = render::makeScene(grid, upload, o);
+        const auto scene = render::makeScene(grid, o);
         Row r{gl ? "gl" : "cpu", mode == render::SamplingMode::Exact ? "exact" : "stepped",
               mode == render::SamplingMode::Exact ? 0.0 : rate, 0.0, {}};
         render::RenderedImage img;

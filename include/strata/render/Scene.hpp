@@ -6,7 +6,6 @@
 /// create and compile only those.
 
 #include "strata/core/StackGrid.hpp"
-#include "strata/core/StackUpload.hpp"
 #include "strata/quadstack/QuadStack.hpp"
 #include "strata/render/Camera.hpp"
 #include "strata/render/RenderOptions.hpp"
@@ -122,11 +121,11 @@ struct SceneModel {
 Scene makeScene(const SceneModel& model, const RenderOptions& options);
 /// Resolve `options` for a QuadStack (its highest top read from its heightfields).
 Scene makeScene(const quadstack::QuadStack& qs, const RenderOptions& options);
-/// Resolve `options` for `grid` (whose upload view is `upload`). Throws ValueError for an
+/// Resolve `options` for `grid`. Throws ValueError for an
 /// empty grid, a non-positive or non-finite exaggeration, image size or step rate, a kernel
 /// that is even or outside 3 .. 15, a cutting plane with a zero normal, borehole display on a
 /// model without borehole cells, an explicit eye without a target, a drape without pixels
 /// or a blend outside 0 .. 1, or a cut-away box without a positive size.
-Scene makeScene(const StackGrid& grid, const StackUpload& upload, const RenderOptions& options);
+Scene makeScene(const StackGrid& grid, const RenderOptions& options);
 
 } // namespace strata::render
