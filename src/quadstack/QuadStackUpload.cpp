@@ -5,6 +5,7 @@
 #include "strata/util/Error.hpp"
 
 #include <bit>
+#include <vector>
 #include <string>
 
 namespace strata::quadstack {
@@ -27,6 +28,7 @@ QuadStackUpload makeQuadStackUpload(const QuadStack& qs, const RayBounds& bounds
     up.blockSize = pool.blockSize();
 
     // Effective gstacks: internal nodes' from the bounds, each leaf's merged from its parent's.
+    const auto mats = qs.entryMaterials();
     up.nodes.resize(kUploadRecordWords * nodes.size());
     std::vector<std::uint32_t> leaf;
     const auto place = [&](std::uint32_t n, std::span<const std::uint32_t> list) {
@@ -44,7 +46,11 @@ QuadStackUpload makeQuadStackUpload(const QuadStack& qs, const RayBounds& bounds
         for (std::uint32_t c = 0; c < rects[n].childCount(); ++c) {
             const std::uint32_t child = nodes[n].firstChild + c;
             if (nodes[child].isLeaf()) {
+                // A leaf without entries keeps its parent's *-intervals, which have no
+                // thickness over it (there is nothing they stand for): a shader reading the
+                // leaf's columns must not meet them.
                 effectiveGstack(qs, bounds.effectiveOf(n), child, rects[child], leaf);
+                std::erase_if(leaf, [&](std::uint32_t e) { return mats[e] == kStar; });
                 place(child, leaf);
             } else {
                 place(child, bounds.effectiveOf(child));
@@ -52,7 +58,6 @@ QuadStackUpload makeQuadStackUpload(const QuadStack& qs, const RayBounds& bounds
         }
     }
 
-    const auto mats = qs.entryMaterials();
     const auto hfOf = qs.entryHeightfields();
     up.entries.resize(kUploadRecordWords * mats.size());
     for (std::size_t e = 0; e < mats.size(); ++e) {

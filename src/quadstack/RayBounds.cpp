@@ -107,6 +107,8 @@ RayBounds computeRayBounds(const QuadStack& qs) {
     // Highest top per node: at a leaf the top of each column's last interval, above it the
     // largest of the children's.
     b.nodeTop.assign(nodes.size(), 0.0f);
+    b.cellTop.assign(qs.cellCount(), 0.0f);
+    const std::uint64_t nx = qs.grid().nx;
     for (std::size_t n = nodes.size(); n-- > 0;) {
         const CellRect& r = rects[n];
         float top = 0.0f;
@@ -114,8 +116,11 @@ RayBounds computeRayBounds(const QuadStack& qs) {
             const auto& list = eff[n];
             if (!list.empty())
                 for (std::uint32_t j = r.y0; j < r.y0 + r.height; ++j)
-                    for (std::uint32_t i = r.x0; i < r.x0 + r.width; ++i)
-                        top = std::max(top, height(list.back(), i, j));
+                    for (std::uint32_t i = r.x0; i < r.x0 + r.width; ++i) {
+                        const float h = height(list.back(), i, j);
+                        b.cellTop[i + nx * j] = h;
+                        top = std::max(top, h);
+                    }
         } else {
             for (std::uint32_t c = 0; c < r.childCount(); ++c)
                 top = std::max(top, b.nodeTop[nodes[n].firstChild + c]);

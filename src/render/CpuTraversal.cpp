@@ -121,7 +121,7 @@ class Tracer {
     /// The exact traversal of [t0, t1], inside the box and the kept side of the planes.
     virtual void exact(const glm::dvec3& o, const glm::dvec3& d, double t0, double t1,
                        double realPerT, Accum& acc) const {
-        cells(o, d, t0, t1, realPerT, {0, 0, m_s.nx, m_s.ny}, acc,
+        cells(o, d, t0, t1, realPerT, {0, 0, m_s.nx, m_s.ny}, m_up->cellTop, acc,
               [&](std::uint64_t c) { return Column{m_grid->stack(c), double(m_up->cellTop[c])}; });
     }
 
@@ -209,10 +209,11 @@ class Tracer {
     }
 
     // The 2-D DDA over the cells of `r` crossed over [t0, t1] (which must lie over r), each
-    // cell's column from `columnOf`.
+    // cell's column from `columnOf` unless the ray passes above `cellTop`'s top of the cell.
     template <class ColumnOf>
     void cells(const glm::dvec3& o, const glm::dvec3& d, double t0, double t1, double realPerT,
-               const quadstack::CellRect& r, Accum& acc, const ColumnOf& columnOf) const {
+               const quadstack::CellRect& r, std::span<const float> cellTop, Accum& acc,
+               const ColumnOf& columnOf) const {
         const double dx = m_s.dx, dy = m_s.dy;
         const glm::dvec3 p = o + d * t0;
         auto i = std::int64_t(std::clamp(std::floor(p.x / dx), double(r.x0), double(r.x0 + r.width - 1)));
@@ -226,7 +227,8 @@ class Tracer {
         for (;;) {
             const double te = std::min({tmx, tmy, t1});
             const std::uint64_t c = std::uint64_t(i) + std::uint64_t(m_s.nx) * std::uint64_t(j);
-            column(c, columnOf(c), o, d, t, te, realPerT, acc);
+            if (std::min(o.z + d.z * t, o.z + d.z * te) < double(cellTop[c]) * m_s.zScale)
+                column(c, columnOf(c), o, d, t, te, realPerT, acc);
             if (acc.done() || te >= t1) return;
             t = te;
             if (tmx <= tmy) {
@@ -351,7 +353,7 @@ class QuadStackTracer : public Tracer {
                     }
                 return Column{StackView{material, top}, top.empty() ? 0.0 : double(top.back())};
             };
-            cells(o, d, a, b, realPerT, r, acc, columnOf);
+            cells(o, d, a, b, realPerT, r, m_b.cellTop, acc, columnOf);
             return;
         }
         // Children in the order the ray meets them: [a, b] cut where it crosses the node's

@@ -273,6 +273,7 @@ struct GlRenderer::Impl {
                                        std::to_string(maxBlock) + " bytes); use --cpu");
             qsBufs.push_back(makeBuffer(name, words.data(), 4 * std::uint64_t(words.size())));
         };
+        cellTopBuf = makeBuffer("cell_top", bounds.cellTop.data(), 4 * bounds.cellTop.size());
         add("quadtree", up.nodes); // bindings 3 .. 7 in this order
         add("effective_gstacks", up.effective);
         add("gstack_entries", up.entries);
@@ -507,6 +508,7 @@ RenderedImage GlRenderer::render(const quadstack::QuadStack& qs,
     const auto step = std::bit_cast<std::uint64_t>(m.qsStep);
     glUniform2ui(loc(ray, "qsStepBits"), GLuint(step), GLuint(step >> 32));
     glUniform1ui(loc(ray, "qsBlock"), m.qsBlock);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, m.cellTopBuf);
     for (unsigned k = 0; k < m.qsBufs.size(); ++k)
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3 + k, m.qsBufs[k]);
     defines.push_back("STRATA_QUADSTACK");

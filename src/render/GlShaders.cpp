@@ -33,6 +33,7 @@ vec2 imagePixel() { return vec2(gl_FragCoord.x, viewport.y - gl_FragCoord.y); }
 )";
 
 const char* kRayCommon = R"(
+layout(std430, binding = 0) readonly buffer CellTopBuf { float cellTop[]; };
 layout(std430, binding = 1) readonly buffer ShadeBuf { vec4 shade[]; }; // rgb, sigma (< 0: opaque)
 #ifdef STRATA_BOREHOLES
 layout(std430, binding = 2) readonly buffer FlagBuf { uint flagWords[]; }; // 4 cells per word
@@ -123,6 +124,9 @@ void addSegment(uint m, float factor, float ta, float tb, float realPerT, bool t
     addColour(s.rgb, s.w, factor, ta, tb, realPerT);
 }
 
+// Highest top of cell c, exaggerated, without reading its stack.
+float cellTopOf(uint c) { return cellTop[c] * zScale; }
+
 float cellFactor(uint c) {
 #ifdef STRATA_BOREHOLES
     uint f = (flagWords[c >> 2] >> ((c & 3u) * 8u)) & 1u;
@@ -162,7 +166,6 @@ bool clipRay(vec3 o, vec3 d, out float t0, out float t1) {
 
 // The stacks of a StackGrid: per-cell tops for skipping empty space and the tile buffers.
 const char* kGridStacks = R"(
-layout(std430, binding = 0) readonly buffer CellTopBuf { float cellTop[]; };
 uniform uint tileFirstRow[TILE_COUNT];
 uniform uint tileMatBase[TILE_COUNT];
 uniform uint tileTopBase[TILE_COUNT];
@@ -191,8 +194,6 @@ uint materialOf(Stack s, uint k) {
     uint idx = s.first + k;
     return (tileWord(s.tile, tileMatBase[s.tile] + (idx >> 1)) >> ((idx & 1u) * 16u)) & 0xffffu;
 }
-// Highest top of cell c, exaggerated, without reading its stack.
-float cellTopOf(uint c) { return cellTop[c] * zScale; }
 )";
 
 // A QuadStack read as it is (thesis 7.3): the records of quadstack/QuadStackUpload.hpp and the
@@ -305,15 +306,10 @@ uint lowerBound(Stack s, float z) {
 void column(uint i, uint j, vec3 o, vec3 d, float t, float tEnd, float realPerT) {
     uint c = i + uint(gridSize.x) * j;
     float za = o.z + d.z * t, zb = o.z + d.z * tEnd;
-#ifndef STRATA_QUADSTACK
     if (min(za, zb) >= cellTopOf(c)) return;
-#endif
     float factor = cellFactor(c);
     if (factor == 0.0) return;
     Stack s = stackOf(i, j);
-#ifdef STRATA_QUADSTACK
-    if (s.n == 0u || min(za, zb) >= topOf(s, s.n - 1u)) return;
-#endif
     uint k = lowerBound(s, za);
     if (d.z < 0.0) {
         bool topFace = k == s.n || (k + 1u == s.n && za >= topOf(s, k) - 1e-5 * boxHi.z);

@@ -139,15 +139,18 @@ TEST_F(GlQuadStackTest, BuffersAreTheQuadStacksOwnAndFlagsOnlyForBoreholes) {
     const auto bounds = quadstack::computeRayBounds(qs);
     auto o = options(1.0);
     gl->render(qs, bounds, makeScene(qs, o));
-    const std::vector<std::string> own{"effective_gstacks", "gstack_entries", "heightfield_index",
-                                       "heightfields", "material_shades", "quadtree"};
+    const std::vector<std::string> own{"cell_top",          "effective_gstacks",
+                                       "gstack_entries",    "heightfield_index",
+                                       "heightfields",      "material_shades",
+                                       "quadtree"};
     EXPECT_EQ(gl->stats().buffers, own);
     EXPECT_EQ(gl->stats().tiles, 0u);
     // The compressed pool is uploaded as it is, not expanded.
     const auto up = quadstack::makeQuadStackUpload(qs, bounds);
     EXPECT_EQ(up.pool.size(), qs.heightfields().words().size());
-    EXPECT_EQ(gl->stats().bufferBytes - 160 * 120 * 24, up.bytes() + 4 * 4 * qs.materials().size())
-        << "the buffers are the records, the pool and the material shades";
+    EXPECT_EQ(gl->stats().bufferBytes - 160 * 120 * 24,
+              up.bytes() + 4 * bounds.cellTop.size() + 4 * 4 * qs.materials().size())
+        << "the buffers are the records, the pool, the cell tops and the material shades";
     o.boreholes = true;
     o.contextOpacity = 0.2;
     expectSameImage(g, o, "borehole display");

@@ -18,6 +18,10 @@ namespace strata::quadstack {
 /// Bounds and effective gstacks of a QuadStack for ray casting.
 struct RayBounds {
     std::vector<float> nodeTop;                ///< per node: highest stack top, metres above z_base
+    /// Per cell (row-major): its stack's top, metres above z_base (0 if empty): the finest
+    /// level of the top surface's max mipmap, so that a ray over a cell is skipped without
+    /// decoding a height.
+    std::vector<float> cellTop;
     std::vector<float> entryMin;               ///< per entry: lowest height over its node
     std::vector<float> entryMax;               ///< per entry: highest height over its node
     std::vector<std::uint32_t> effectiveBegin; ///< per node + 1: offsets into `effective`
@@ -30,8 +34,8 @@ struct RayBounds {
     }
     /// Bytes of all arrays.
     std::uint64_t bytes() const {
-        return 4 * (nodeTop.size() + entryMin.size() + entryMax.size() + effectiveBegin.size() +
-                    effective.size());
+        return 4 * (nodeTop.size() + cellTop.size() + entryMin.size() + entryMax.size() +
+                    effectiveBegin.size() + effective.size());
     }
 };
 
