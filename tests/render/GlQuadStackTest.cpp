@@ -4,14 +4,12 @@
 
 #include "render/RenderModels.hpp"
 
-#include "strata/core/VoxelConversion.hpp"
 #include "strata/io/ModelFormats.hpp"
 #include "strata/quadstack/QuadStackUpload.hpp"
 #include "strata/quadstack/RayBounds.hpp"
 #include "strata/render/CpuRenderer.hpp"
 #include "strata/render/GlRenderer.hpp"
 #include "strata/util/Error.hpp"
-#include "support/SyntheticModel.hpp"
 
 #include <gtest/gtest.h>
 
@@ -61,24 +59,9 @@ RenderOptions options(double zScale) {
     return o;
 }
 
-StackGrid layered() {
-    test::LayeredSpec spec;
-    spec.nx = 40, spec.ny = 30, spec.nz = 60, spec.layers = 7, spec.lenses = 4;
-    return buildStacks(test::makeLayeredVolume(spec));
-}
-
 TEST_F(GlQuadStackTest, LayeredModelLikeItsStacks) {
-    const StackGrid g = layered();
-    auto o = options(20.0);
-    expectSameImage(g, o, "oblique, opaque");
-    o.camera.azimuthDeg = 200;
-    o.camera.elevationDeg = 15;
-    expectSameImage(g, o, "low, from the south-west");
-    o.opacity = {{2, 0.05}, {3, 0.2}};
-    expectSameImage(g, o, "translucent layers");
-    o.opacity.clear();
-    o.sections.push_back({{g.grid().x0 + 1800, g.grid().y0 + 1500, 0}, {1, 0.3, 0}});
-    expectSameImage(g, o, "a section");
+    const StackGrid g = test::quadStackTestModel();
+    for (const auto& [name, o] : test::quadStackTestScenes(g)) expectSameImage(g, o, name.c_str());
 }
 
 TEST_F(GlQuadStackTest, FoldedAndSampleModelsFromEveryView) {
@@ -105,7 +88,7 @@ TEST_F(GlQuadStackTest, EveryHeightfieldLayoutDecodesInTheShader) {
         b.blockSize = block;
         expectSameImage(folded, options(1.0), ("block " + std::to_string(block)).c_str(), b);
     }
-    const StackGrid g = layered();
+    const StackGrid g = test::quadStackTestModel();
     b.blockSize = 8;
     b.quantumM = 0.25;
     const auto quantised = quadstack::quantizeHeights(g, 0.25);

@@ -3,12 +3,10 @@
 
 #include "render/RenderModels.hpp"
 
-#include "strata/core/VoxelConversion.hpp"
 #include "strata/io/ModelFormats.hpp"
 #include "strata/quadstack/RayBounds.hpp"
 #include "strata/render/CpuRenderer.hpp"
 #include "strata/util/Error.hpp"
-#include "support/SyntheticModel.hpp"
 
 #include <gtest/gtest.h>
 
@@ -48,19 +46,8 @@ RenderOptions options(double zScale) {
 }
 
 TEST(QuadStackRender, LayeredModelLikeItsStacks) {
-    test::LayeredSpec spec;
-    spec.nx = 40, spec.ny = 30, spec.nz = 60, spec.layers = 7, spec.lenses = 4;
-    const StackGrid g = buildStacks(test::makeLayeredVolume(spec));
-    auto o = options(20.0);
-    expectSameImage(g, o, "oblique, opaque");
-    o.camera.azimuthDeg = 200;
-    o.camera.elevationDeg = 15;
-    expectSameImage(g, o, "low, from the south-west");
-    o.opacity = {{2, 0.05}, {3, 0.2}};
-    expectSameImage(g, o, "translucent layers");
-    o.opacity.clear();
-    o.sections.push_back({{g.grid().x0 + 1800, g.grid().y0 + 1500, 0}, {1, 0.3, 0}});
-    expectSameImage(g, o, "a section");
+    const StackGrid g = test::quadStackTestModel();
+    for (const auto& [name, o] : test::quadStackTestScenes(g)) expectSameImage(g, o, name.c_str());
 }
 
 TEST(QuadStackRender, FoldedAndSampleModels) {

@@ -1,7 +1,9 @@
 #include "render/RenderModels.hpp"
 
 #include "strata/core/StackGridBuilder.hpp"
+#include "strata/core/VoxelConversion.hpp"
 #include "strata/render/CpuRenderer.hpp"
+#include "support/SyntheticModel.hpp"
 
 #include <cmath>
 
@@ -79,6 +81,29 @@ Point3 hitPoint(const render::Scene& scene, const render::RenderedImage& img, st
     const double t = img.depth[std::size_t(y) * img.width + x];
     const auto d = scene.camera.rayDirection(x + 0.5, y + 0.5);
     return scene.toMap(scene.camera.eye + d * (t + inside));
+}
+
+StackGrid quadStackTestModel() {
+    LayeredSpec spec;
+    spec.nx = 40, spec.ny = 30, spec.nz = 60, spec.layers = 7, spec.lenses = 4;
+    return buildStacks(makeLayeredVolume(spec));
+}
+
+std::vector<NamedScene> quadStackTestScenes(const StackGrid& g) {
+    render::RenderOptions o;
+    o.camera.width = 160;
+    o.camera.height = 120;
+    o.zScale = 20.0;
+    std::vector<NamedScene> scenes{{"oblique, opaque", o}};
+    o.camera.azimuthDeg = 200;
+    o.camera.elevationDeg = 15;
+    scenes.push_back({"low, from the south-west", o});
+    o.opacity = {{2, 0.05}, {3, 0.2}};
+    scenes.push_back({"translucent layers", o});
+    o.opacity.clear();
+    o.sections.push_back({{g.grid().x0 + 1800, g.grid().y0 + 1500, 0}, {1, 0.3, 0}});
+    scenes.push_back({"a section", o});
+    return scenes;
 }
 
 } // namespace strata::test

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace strata::test {
@@ -32,6 +33,18 @@ StackGrid columnsModel(std::uint32_t nx, std::uint32_t ny, double dx, double x0,
 
 /// A folded three-material model: thickness varies across the grid like gentle folds.
 StackGrid foldedModel(std::uint32_t nx = 24, std::uint32_t ny = 18);
+
+/// A named scene for comparing two ways of rendering one model.
+struct NamedScene {
+    std::string name;                ///< what the scene shows, for failure messages
+    render::RenderOptions options;   ///< 160 x 120 pixels
+};
+
+/// A layered model with lenses (40 x 30 cells, 7 formations, 4 lenses) and the scenes the
+/// QuadStack renderers are checked on: oblique, low from the south-west, translucent
+/// layers, a section.
+StackGrid quadStackTestModel();
+std::vector<NamedScene> quadStackTestScenes(const StackGrid& g);
 
 /// Render `options` of `grid` with the CPU reference (2 threads); the scene it used goes to
 /// `sceneOut` if given.
