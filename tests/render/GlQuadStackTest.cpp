@@ -42,22 +42,11 @@ class GlQuadStackTest : public ::testing::Test {
         EXPECT_LT(vsStacks.shareOff2, 0.002) << what;
         const auto vsCpu = compareImages(direct, cpuDirect);
         EXPECT_GT(vsCpu.psnrDb, 40.0) << what << ": against the CPU, RMSE " << vsCpu.rmse;
-        std::size_t drawn = 0;
-        for (std::size_t p = 0; p < direct.rgba.size(); p += 4)
-            drawn += direct.rgba[p] != 255 || direct.rgba[p + 1] != 255 || direct.rgba[p + 2] != 255;
-        EXPECT_GT(drawn, direct.rgba.size() / 4 / 10) << what << ": the model must cover the image";
+        EXPECT_GT(test::drawnShare(direct), 0.1) << what << ": the model must cover the image";
     }
     static std::unique_ptr<GlRenderer> gl;
 };
 std::unique_ptr<GlRenderer> GlQuadStackTest::gl;
-
-RenderOptions options(double zScale) {
-    RenderOptions o;
-    o.camera.width = 160;
-    o.camera.height = 120;
-    o.zScale = zScale;
-    return o;
-}
 
 TEST_F(GlQuadStackTest, LayeredModelLikeItsStacks) {
     const StackGrid g = test::quadStackTestModel();
@@ -67,7 +56,7 @@ TEST_F(GlQuadStackTest, LayeredModelLikeItsStacks) {
 TEST_F(GlQuadStackTest, FoldedAndSampleModelsFromEveryView) {
     const StackGrid sample = io::readModel(STRATA_SOURCE_DIR "/samples/geotop_sample.nc");
     for (auto v : {ViewPreset::Oblique, ViewPreset::Top, ViewPreset::North, ViewPreset::Below}) {
-        auto o = options(30.0);
+        auto o = test::smallImage(30.0);
         o.camera = viewPreset(v);
         o.camera.width = 160;
         o.camera.height = 120;
@@ -86,13 +75,13 @@ TEST_F(GlQuadStackTest, EveryHeightfieldLayoutDecodesInTheShader) {
     quadstack::BuildOptions b;
     for (std::uint32_t block : {1u, 3u, 64u}) {
         b.blockSize = block;
-        expectSameImage(folded, options(1.0), ("block " + std::to_string(block)).c_str(), b);
+        expectSameImage(folded, test::smallImage(1.0), ("block " + std::to_string(block)).c_str(), b);
     }
     const StackGrid g = test::quadStackTestModel();
     b.blockSize = 8;
     b.quantumM = 0.25;
     const auto quantised = quadstack::quantizeHeights(g, 0.25);
-    expectSameImage(quantised, options(20.0), "quantised to 0.25 m", b);
+    expectSameImage(quantised, test::smallImage(20.0), "quantised to 0.25 m", b);
 }
 
 TEST_F(GlQuadStackTest, DegenerateTrees) {
@@ -100,17 +89,17 @@ TEST_F(GlQuadStackTest, DegenerateTrees) {
     const auto one = test::columnsModel(1, 1, 100.0, 1000.0, 2000.0, -20.0, 3, [](auto, auto) {
         return std::vector<test::Layer>{{1, 5.0}, {2, 0.01}, {3, 8.0}};
     });
-    expectSameImage(one, options(5.0), "one cell");
+    expectSameImage(one, test::smallImage(5.0), "one cell");
     const auto flat = test::columnsModel(17, 9, 50.0, 1000.0, 2000.0, -20.0, 3, [](auto, auto) {
         return std::vector<test::Layer>{{1, 4.0}, {2, 2.0}, {3, 6.0}};
     });
     ASSERT_EQ(quadstack::buildQuadStack(flat).nodes().size(), 1u);
-    expectSameImage(flat, options(20.0), "a single gstack");
+    expectSameImage(flat, test::smallImage(20.0), "a single gstack");
     const auto checker = test::columnsModel(13, 11, 50.0, 1000.0, 2000.0, -20.0, 3, [](auto i, auto j) {
         const MaterialId m = MaterialId(1 + (i + 2 * j) % 3);
         return std::vector<test::Layer>{{m, 3.0 + 0.5 * double(i)}, {MaterialId(1 + m % 3), 2.0}};
     });
-    expectSameImage(checker, options(20.0), "one cell per leaf");
+    expectSameImage(checker, test::smallImage(20.0), "one cell per leaf");
 }
 
 TEST_F(GlQuadStackTest, BuffersAreTheQuadStacksOwnAndFlagsOnlyForBoreholes) {
@@ -120,7 +109,7 @@ TEST_F(GlQuadStackTest, BuffersAreTheQuadStacksOwnAndFlagsOnlyForBoreholes) {
     g.setCellFlags(flags);
     const auto qs = quadstack::buildQuadStack(g);
     const auto bounds = quadstack::computeRayBounds(qs);
-    auto o = options(1.0);
+    auto o = test::smallImage(1.0);
     gl->render(qs, bounds, makeScene(qs, o));
     const std::vector<std::string> own{"cell_top",          "effective_gstacks",
                                        "gstack_entries",    "heightfield_index",
@@ -149,7 +138,7 @@ TEST_F(GlQuadStackTest, AGridAndItsQuadStackInTurnAreEachUploaded) {
     const auto g = test::foldedModel();
     const auto qs = quadstack::buildQuadStack(g);
     const auto bounds = quadstack::computeRayBounds(qs);
-    const auto o = options(1.0);
+    const auto o = test::smallImage(1.0);
     const auto first = gl->render(g, makeScene(g, o));
     const auto direct = gl->render(qs, bounds, makeScene(qs, o));
     const auto again = gl->render(g, makeScene(g, o));
@@ -159,7 +148,7 @@ TEST_F(GlQuadStackTest, AGridAndItsQuadStackInTurnAreEachUploaded) {
 
 TEST_F(GlQuadStackTest, SteppedModeIsRefused) {
     const auto qs = quadstack::buildQuadStack(test::foldedModel());
-    auto o = options(1.0);
+    auto o = test::smallImage(1.0);
     o.mode = SamplingMode::Stepped;
     EXPECT_THROW(gl->render(qs, quadstack::computeRayBounds(qs), makeScene(qs, o)),
                  UnsupportedError);

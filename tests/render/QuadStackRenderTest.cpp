@@ -31,18 +31,7 @@ void expectSameImage(const StackGrid& g, const RenderOptions& o, const char* wha
     // to rounding of where they meet.
     EXPECT_GT(diff.psnrDb, 55.0) << what << ": RMSE " << diff.rmse;
     EXPECT_LT(diff.shareOff2, 0.002) << what;
-    std::size_t drawn = 0;
-    for (std::size_t p = 0; p < a.rgba.size(); p += 4)
-        drawn += a.rgba[p] != 255 || a.rgba[p + 1] != 255 || a.rgba[p + 2] != 255;
-    EXPECT_GT(drawn, a.rgba.size() / 4 / 10) << what << ": the model must cover the image";
-}
-
-RenderOptions options(double zScale) {
-    RenderOptions o;
-    o.camera.width = 160;
-    o.camera.height = 120;
-    o.zScale = zScale;
-    return o;
+    EXPECT_GT(test::drawnShare(a), 0.1) << what << ": the model must cover the image";
 }
 
 TEST(QuadStackRender, LayeredModelLikeItsStacks) {
@@ -51,14 +40,14 @@ TEST(QuadStackRender, LayeredModelLikeItsStacks) {
 }
 
 TEST(QuadStackRender, FoldedAndSampleModels) {
-    expectSameImage(test::foldedModel(), options(1.0), "folded");
+    expectSameImage(test::foldedModel(), test::smallImage(1.0), "folded");
     const StackGrid sample = io::readModel(STRATA_SOURCE_DIR "/samples/geotop_sample.nc");
-    expectSameImage(sample, options(30.0), "the GeoTOP sample");
+    expectSameImage(sample, test::smallImage(30.0), "the GeoTOP sample");
 }
 
 TEST(QuadStackRender, SteppedModeIsRefused) {
     const auto qs = quadstack::buildQuadStack(test::foldedModel());
-    auto o = options(1.0);
+    auto o = test::smallImage(1.0);
     o.mode = SamplingMode::Stepped;
     const Scene scene = makeScene(qs, o);
     EXPECT_THROW(castRaysCpu(qs, quadstack::computeRayBounds(qs), scene, 1), UnsupportedError);

@@ -83,6 +83,21 @@ Point3 hitPoint(const render::Scene& scene, const render::RenderedImage& img, st
     return scene.toMap(scene.camera.eye + d * (t + inside));
 }
 
+render::RenderOptions smallImage(double zScale) {
+    render::RenderOptions o;
+    o.camera.width = 160;
+    o.camera.height = 120;
+    o.zScale = zScale;
+    return o;
+}
+
+double drawnShare(const render::RenderedImage& img) {
+    std::size_t drawn = 0;
+    for (std::size_t p = 0; p < img.rgba.size(); p += 4)
+        drawn += img.rgba[p] != 255 || img.rgba[p + 1] != 255 || img.rgba[p + 2] != 255;
+    return img.rgba.empty() ? 0.0 : double(drawn) / double(img.rgba.size() / 4);
+}
+
 StackGrid quadStackTestModel() {
     LayeredSpec spec;
     spec.nx = 40, spec.ny = 30, spec.nz = 60, spec.layers = 7, spec.lenses = 4;
@@ -90,10 +105,7 @@ StackGrid quadStackTestModel() {
 }
 
 std::vector<NamedScene> quadStackTestScenes(const StackGrid& g) {
-    render::RenderOptions o;
-    o.camera.width = 160;
-    o.camera.height = 120;
-    o.zScale = 20.0;
+    auto o = smallImage(20.0);
     std::vector<NamedScene> scenes{{"oblique, opaque", o}};
     o.camera.azimuthDeg = 200;
     o.camera.elevationDeg = 15;

@@ -34,6 +34,12 @@ StackGrid columnsModel(std::uint32_t nx, std::uint32_t ny, double dx, double x0,
 /// A folded three-material model: thickness varies across the grid like gentle folds.
 StackGrid foldedModel(std::uint32_t nx = 24, std::uint32_t ny = 18);
 
+/// Options of a 160 x 120 image at vertical exaggeration `zScale`, all else default.
+render::RenderOptions smallImage(double zScale);
+
+/// Share of the image's pixels that are not the white background, 0..1.
+double drawnShare(const render::RenderedImage& img);
+
 /// A named scene for comparing two ways of rendering one model.
 struct NamedScene {
     std::string name;                ///< what the scene shows, for failure messages
