@@ -502,7 +502,8 @@ RenderedImage GlRenderer::render(const quadstack::QuadStack& qs,
     st.uploadMs = msSince(t);
     auto defines = sortedDefines(scene);
     const GLuint ray =
-        m.program(detail::quadStackRayPassShader(defines), "QuadStack ray-pass", st.compileMs);
+        m.program(detail::quadStackRayPassShader(defines, m.qsBlock), "QuadStack ray-pass",
+                  st.compileMs);
     glUseProgram(ray);
     // As bits: libOSMesa exports no glUniform1d.
     const auto step = std::bit_cast<std::uint64_t>(m.qsStep);

@@ -3,6 +3,8 @@
 
 #include "GlShaders.hpp"
 
+#include <bit>
+
 namespace strata::render::detail {
 
 namespace {
@@ -207,6 +209,15 @@ layout(std430, binding = 6) readonly buffer QsFieldBuf { uvec4 qsField[]; }; // 
 layout(std430, binding = 7) readonly buffer QsPoolBuf { uint qsPool[]; };
 uniform uvec2 qsStepBits; // the double: metres per integer step of Grid-mode heightfields
 uniform uint qsBlock;   // block side, values
+// Division by the block side: a shift when it is a power of two (QS_BLOCK_SHIFT), since
+// llvmpipe divides vectors lane by lane.
+uint blocksOf(uint v) {
+#ifdef QS_BLOCK_SHIFT
+    return v >> QS_BLOCK_SHIFT;
+#else
+    return v / qsBlock;
+#endif
+}
 const uint STAR = 0xffffu;
 
 // The bits of v (< 2^16) moved to the even positions.
@@ -257,8 +268,8 @@ float qsHeight(uint e, uint i, uint j) {
     uvec4 f = qsField[qsEntry[e].y];
     uint h0 = f.x, x = i - f.y, y = j - f.z, b = qsBlock;
     uint w = qsPool[h0], hgt = qsPool[h0 + 1u];
-    uint bx = x / b, by = y / b;
-    uint nbx = (w - 1u) / b + 1u, nby = (hgt - 1u) / b + 1u;
+    uint bx = blocksOf(x), by = blocksOf(y);
+    uint nbx = blocksOf(w - 1u) + 1u, nby = blocksOf(hgt - 1u) + 1u;
     uint desc = h0 + 5u + 2u * (bx + nbx * by); // descriptors uploaded in row-major order
     uint bits = qsPool[desc + 1u] >> 26;
     uint carry;
@@ -655,9 +666,12 @@ std::string rayPassShader(const std::vector<std::string>& defines, unsigned tile
            tileAccess(tileCount) + kRayCommon + kGridStacks + kTraversal + kRayMain;
 }
 
-std::string quadStackRayPassShader(std::vector<std::string> defines) {
+std::string quadStackRayPassShader(std::vector<std::string> defines, unsigned blockSize) {
     defines.push_back("STRATA_QUADSTACK");
-    return header(defines) + kCamera + kRayCommon + kQuadStack + kTraversal + kQuadTraversal +
+    std::string block;
+    if (std::has_single_bit(blockSize))
+        block = "#define QS_BLOCK_SHIFT " + std::to_string(std::countr_zero(blockSize)) + "u\n";
+    return header(defines) + block + kCamera + kRayCommon + kQuadStack + kTraversal + kQuadTraversal +
            kRayMain;
 }
 
