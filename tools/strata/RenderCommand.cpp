@@ -216,7 +216,9 @@ Runner declareRender(CLI::App& app) {
     app.footer(
         "Render a preview image (PNG, RGBA 8-bit) of a model by ray casting its stacks: "
         "OpenGL 4.5 off screen through OSMesa (Mesa llvmpipe; no GPU, no display), or the "
-        "CPU reference renderer (--cpu). Materials are named by name or source code. "
+        "CPU reference renderer (--cpu). A QuadStack file is ray cast as it is (exact mode; "
+        "its stacks in stepped mode). "
+        "Materials are named by name or source code. "
         "Opacity is the share of light one metre of real (unexaggerated) path stops: 1 = "
         "opaque, 0 = hidden. Cutting planes remove the side their normal points to. Colours "
         "come from the model's material table, else a fixed 12-colour palette (ColorBrewer "
