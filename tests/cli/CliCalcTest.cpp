@@ -1,6 +1,7 @@
 // strata calc run as a user would: sample scripts, --expr, --set, --dry-run, errors, threads.
 
 #include "CliTestUtil.hpp"
+#include "SampleVoxels.hpp"
 
 #include "strata/io/netcdf/StackNetcdf.hpp"
 #include "strata/io/voxel/VoxelNetcdf.hpp"
@@ -87,26 +88,6 @@ TEST(CliCalcTest, localSampleScriptMatchesTheVoxelOracle) {
 }
 
 namespace {
-// The sample's voxels with their material names ("unknown" for no data), the oracles' input.
-struct SampleVoxels {
-    VoxelVolume v;
-    std::string name(std::uint32_t i, std::uint32_t j, std::uint32_t k) const {
-        const auto label = v.label(i, j, k);
-        if (v.nodata && label == *v.nodata) return "unknown";
-        return v.legend.count(label) ? v.legend.at(label).name : std::to_string(label);
-    }
-    Point3 centre(std::uint32_t i, std::uint32_t j, std::uint32_t k) const {
-        const auto& g = v.geometry;
-        return {g.grid.centreX(i), g.grid.centreY(j), g.zBase + (double(k) + 0.5) * g.dz};
-    }
-};
-
-SampleVoxels sampleVoxels() {
-    io::VoxelNetcdfReadOptions options;
-    options.legendCsv = sourceDir() / "samples/geotop_lithoklasse.csv";
-    return {io::readVoxelNetcdf(sourceDir() / "samples/geotop_sample.nc", options)};
-}
-
 // The number after the `field`-th comma of the table row starting with `zone,`.
 double zoneValue(const std::string& table, const std::string& zone, int field) {
     auto at = table.find("\n" + zone + ",");
