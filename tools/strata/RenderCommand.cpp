@@ -219,8 +219,8 @@ Runner declareRender(CLI::App& app) {
         "CPU reference renderer (--cpu). Materials are named by name or source code. "
         "Opacity is the share of light one metre of real (unexaggerated) path stops: 1 = "
         "opaque, 0 = hidden. Cutting planes remove the side their normal points to. Colours "
-        "come from the model's material table, else a fixed 12-colour palette (ColorBrewer "
-        "Paired) by material id.");
+        "come from the model's material table, else a fixed palette by material id (ColorBrewer "
+        "Paired, then further distinct colours up to 256 materials).");
     declareModelInput(app, a->model);
     app.add_option("OUTPUT", a->output, "the PNG image to write")->required();
     const auto numbers = [](std::size_t n, const char* type) {

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdlib>
 #include <set>
 #include <tuple>
@@ -81,8 +83,55 @@ TEST(MaterialPngTest, paletteUsesTableColoursThenTheFixedPalette) {
     const auto r = sectionRaster();
     EXPECT_EQ(materialDisplayColour(r.materials, 1), (Rgb{0, 146, 0}));
     EXPECT_EQ(materialDisplayColour(r.materials, 2), (Rgb{0x1f, 0x78, 0xb4}));
-    EXPECT_EQ(materialDisplayColour(r.materials, 13), (Rgb{0xa6, 0xce, 0xe3}));
+    EXPECT_EQ(materialDisplayColour(r.materials, 13), paletteColour(12));
+    EXPECT_NE(paletteColour(12), paletteColour(0)); // past Paired the palette goes on
     EXPECT_EQ(materialDisplayColour(r.materials, 0), (Rgb{255, 255, 255}));
+}
+
+/// CIELAB (D65) of an sRGB colour, written out here so the test does not trust the palette's.
+std::array<double, 3> lab(Rgb c) {
+    auto lin = [](int v) {
+        const double u = v / 255.0;
+        return u <= 0.04045 ? u / 12.92 : std::pow((u + 0.055) / 1.055, 2.4);
+    };
+    const double r = lin(c.r), g = lin(c.g), b = lin(c.b);
+    const double xyz[3] = {(0.4124564 * r + 0.3575761 * g + 0.1804375 * b) / 0.95047,
+                           0.2126729 * r + 0.7151522 * g + 0.0721750 * b,
+                           (0.0193339 * r + 0.1191920 * g + 0.9503041 * b) / 1.08883};
+    double f[3];
+    for (int k = 0; k < 3; ++k)
+        f[k] = xyz[k] > 216.0 / 24389.0 ? std::cbrt(xyz[k]) : (24389.0 / 27.0 * xyz[k] + 16.0) / 116.0;
+    return {116.0 * f[1] - 16.0, 500.0 * (f[0] - f[1]), 200.0 * (f[1] - f[2])};
+}
+
+double deltaE(Rgb p, Rgb q) {
+    const auto a = lab(p), b = lab(q);
+    return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+}
+
+// Models with more than 12 materials (the REGIS layer model has 20) need more colours than
+// Paired: every one of 256 ids gets its own, clearly apart from the others and from white.
+TEST(MaterialPngTest, thePaletteKeepsPairedThenGivesEveryIdItsOwnColour) {
+    EXPECT_EQ(paletteColour(0), (Rgb{0xa6, 0xce, 0xe3}));
+    EXPECT_EQ(paletteColour(11), (Rgb{0xb1, 0x59, 0x28}));
+    MaterialTable none;
+    for (int k = 0; k < 256; ++k)
+        none.add({"m" + std::to_string(k), std::to_string(k), std::nullopt});
+    double first40 = 1e9, all = 1e9, fromWhite = 1e9;
+    for (MaterialId i = 1; i <= 256; ++i) {
+        const Rgb a = materialDisplayColour(none, i);
+        EXPECT_EQ(a, paletteColour(i - 1u));
+        fromWhite = std::min(fromWhite, deltaE(a, {255, 255, 255}));
+        for (MaterialId j = 1; j < i; ++j) {
+            const double d = deltaE(a, materialDisplayColour(none, j));
+            all = std::min(all, d);
+            if (i <= 40) first40 = std::min(first40, d);
+        }
+    }
+    EXPECT_GT(first40, 20.0);
+    EXPECT_GT(all, 12.0);
+    EXPECT_GT(fromWhite, 10.0); // unknown is white
+    EXPECT_EQ(paletteColour(kPaletteSize + 5), paletteColour(5)); // repeats only past 256
 }
 
 TEST(MaterialPngTest, theLegendShowsExactlyThePresentMaterials) {

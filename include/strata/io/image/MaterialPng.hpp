@@ -6,6 +6,7 @@
 #include "strata/core/MaterialTable.hpp"
 #include "strata/field/GridRaster.hpp"
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -23,9 +24,18 @@ struct MaterialPngOptions {
 /// Largest width or height of the raster part of the image, pixels.
 inline constexpr std::uint32_t kMaxPngSidePx = 16384;
 
-/// The colour a material is drawn in: its table colour if it has one, else entry
-/// (id - 1) mod 12 of a fixed qualitative palette (ColorBrewer "Paired", in its order), so a
-/// material keeps its colour across images; unknown (id 0) is white.
+/// Colours in the fixed palette before it repeats.
+inline constexpr std::size_t kPaletteSize = 256;
+
+/// Entry `index` mod kPaletteSize of the fixed qualitative palette: the 12 colours of
+/// ColorBrewer "Paired" in its order, then colours each as far in CIELAB from all before it
+/// (and from white) as a 15-step sRGB lattice of lightness 30..90 allows, so any two of the
+/// first 40 differ by Delta E (1976) > 20 and any two of all 256 by > 12. The same on every run.
+Rgb paletteColour(std::size_t index);
+
+/// The colour a material is drawn in: its table colour if it has one, else
+/// paletteColour(id - 1), so a material keeps its colour across images and the materials of a
+/// model with up to 256 of them all differ; unknown (id 0) is white.
 Rgb materialDisplayColour(const MaterialTable& materials, MaterialId id);
 
 /// Write `raster` as an 8-bit RGB PNG, north (or the top of a section) up. Each raster column is
