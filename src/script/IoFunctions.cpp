@@ -82,7 +82,9 @@ void saveImage(const CallArgs& a, const field::MaterialRaster& image, const fs::
     auto ext = extensionOf(path);
     if (ext == ".png") {
         io::MaterialPngOptions o;
-        o.pixelScale = std::uint32_t(integerArg(a, "scale", 1, 256));
+        // Not given: the writer's automatic scale (at least 800 pixels on the longer side).
+        if (a.given("scale"))
+            o.pixelScale = std::uint32_t(integerArg(a, "scale", 1, 256));
         o.verticalExaggeration = finiteArg(a, "exaggeration", true);
         o.legend = a["legend"].asBool();
         io::writeMaterialPng(image, path, o);
@@ -179,7 +181,9 @@ void addIoFunctions(FunctionRegistry& r) {
                 "models: a --format name of strata convert"),
          option("dz", kNumberT, Value(), "the source voxel height",
                 "models as voxels: voxel height, metres"),
-         option("scale", kNumberT, Value::number(4), "4", "png: pixels per raster column"),
+         option("scale", kNumberT, Value(), "auto",
+                "png: pixels per raster column; auto = the smallest whole number giving the "
+                "raster at least 800 pixels on its longer side"),
          option("exaggeration", kNumberT, Value::number(1), "1",
                 "png sections: vertical exaggeration"),
          option("legend", kBoolT, Value::boolean(true), "true",

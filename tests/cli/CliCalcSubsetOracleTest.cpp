@@ -134,6 +134,7 @@ TEST_F(SubsetScriptOracle, sectionPngShowsTheVoxelsAlongThePath) {
     const double length = std::hypot(kToX - kFromX, kToY - kFromY);
     const auto nx = std::uint32_t(ds.size()), ny = std::uint32_t(zs.size());
     EXPECT_EQ(png.width % nx, 0) << "whole pixels per column";
+    EXPECT_GE(std::max(png.width, png.height), 800) << "enlarged to a readable size";
     EXPECT_EQ(wrongPixels(png, nx, ny,
                           [&](std::uint32_t i, std::uint32_t j) {
                               const double t = ds[i] / length;
@@ -148,8 +149,9 @@ TEST_F(SubsetScriptOracle, sectionPngShowsTheVoxelsAlongThePath) {
 TEST_F(SubsetScriptOracle, slicePngShowsTheVoxelsAtTheHeight) {
     const auto png = readFramedPng(dir->path() / "slice_minus5.png");
     const auto& g = voxels->v.geometry.grid;
-    EXPECT_EQ(png.width % g.nx, 0) << "whole pixels per cell";
-    EXPECT_EQ(png.height % g.ny, 0) << "whole pixels per cell";
+    // 80 x 60 cells enlarged to 800 pixels on the longer side: 10 x 10 pixels a cell.
+    EXPECT_EQ(png.width, 800);
+    EXPECT_EQ(png.height, 600);
     std::set<std::string> seen;
     EXPECT_EQ(wrongPixels(png, g.nx, g.ny,
                           [&](std::uint32_t i, std::uint32_t j) {

@@ -66,8 +66,6 @@ RasterPx rasterPixels(const field::MaterialRaster& r, const MaterialPngOptions& 
     if (r.values.size() != r.grid.cellCount())
         throw ValueError(where + "the raster holds " + std::to_string(r.values.size()) +
                          " values for " + std::to_string(r.grid.cellCount()) + " cells");
-    if (o.pixelScale == 0)
-        throw ValueError(where + "the pixel scale must be at least 1");
     if (!(o.verticalExaggeration > 0.0) || !std::isfinite(o.verticalExaggeration))
         throw ValueError(where + "vertical exaggeration " +
                          shortestDecimal(o.verticalExaggeration) + " must be a positive number");
@@ -77,9 +75,11 @@ RasterPx rasterPixels(const field::MaterialRaster& r, const MaterialPngOptions& 
                              " is not in the raster's material table");
     const double exaggeration =
         r.plane == field::RasterPlane::Vertical ? o.verticalExaggeration : 1.0;
-    const double w = double(r.grid.nx) * o.pixelScale;
+    const std::uint32_t scale =
+        o.pixelScale ? o.pixelScale : autoPixelScale(r, o.verticalExaggeration);
+    const double w = double(r.grid.nx) * scale;
     const double h = std::max(
-        1.0, std::round(double(r.grid.ny) * o.pixelScale * (r.grid.dy / r.grid.dx) * exaggeration));
+        1.0, std::round(double(r.grid.ny) * scale * (r.grid.dy / r.grid.dx) * exaggeration));
     if (w > kMaxPngSidePx || h > kMaxPngSidePx)
         throw ValueError(where + "the raster would be " + shortestDecimal(w) + " x " +
                          shortestDecimal(h) + " pixels, more than " +
@@ -232,6 +232,23 @@ PngCanvas framedImage(const field::MaterialRaster& r, const MaterialPngOptions& 
 }
 
 } // namespace
+
+std::uint32_t autoPixelScale(const field::MaterialRaster& raster, double verticalExaggeration) {
+    const auto& g = raster.grid;
+    if (g.nx == 0 || g.ny == 0 || !(g.dx > 0.0) || !(g.dy > 0.0))
+        return 1;
+    const double exaggeration =
+        raster.plane == field::RasterPlane::Vertical ? verticalExaggeration : 1.0;
+    // Sides of the raster part at one pixel per column.
+    const double w1 = double(g.nx), h1 = double(g.ny) * (g.dy / g.dx) * exaggeration;
+    if (!(h1 > 0.0) || !std::isfinite(h1))
+        return 1;
+    const double longer = std::max(w1, h1);
+    if (longer >= kMinPngSidePx)
+        return 1;
+    // k * longer < kMinPngSidePx + longer < 2 * kMinPngSidePx: far below kMaxPngSidePx.
+    return std::uint32_t(std::ceil(kMinPngSidePx / longer));
+}
 
 void writeMaterialPng(const field::MaterialRaster& raster, const std::filesystem::path& path,
                       const MaterialPngOptions& options) {

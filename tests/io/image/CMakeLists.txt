@@ -2,4 +2,5 @@
 strata_add_gtest(io_image_tests
   SOURCES
     MaterialPngTest.cpp
+    MaterialPngScaleTest.cpp
   LIBS strata::io_image PkgConfig::OpenImageIO)

@@ -175,7 +175,6 @@ TEST(MaterialPngTest, aSliceAndAOneCellRaster) {
 TEST(MaterialPngTest, badRastersAndOptionsAreRefused) {
     test::TempDir dir("png");
     auto r = sectionRaster();
-    EXPECT_THROW(writeMaterialPng(r, dir / "x.png", opts(0)), ValueError);
     EXPECT_THROW(writeMaterialPng(r, dir / "x.png", opts(4, 0)), ValueError);
     EXPECT_THROW(writeMaterialPng(r, dir / "x.png", opts(1000)), ValueError);
     r.values[5] = 77;

@@ -15,7 +15,7 @@ namespace strata::io {
 
 /// How writeMaterialPng() draws a raster.
 struct MaterialPngOptions {
-    std::uint32_t pixelScale = 4;      ///< image pixels per raster column, >= 1
+    std::uint32_t pixelScale = 0;      ///< image pixels per raster column; 0 = autoPixelScale()
     double verticalExaggeration = 1.0; ///< sections only: height drawn this many times taller
     bool legend = true;                ///< draw title, axes and legend (else the bare raster)
     std::string title;                 ///< title line; empty = describe the slice or section
@@ -23,6 +23,19 @@ struct MaterialPngOptions {
 
 /// Largest width or height of the raster part of the image, pixels.
 inline constexpr std::uint32_t kMaxPngSidePx = 16384;
+
+/// Longer side of the raster part an automatic pixel scale reaches at least, pixels: a slice
+/// or section of a small model is readable, not a thumbnail of one pixel per cell.
+inline constexpr std::uint32_t kMinPngSidePx = 800;
+
+/// The pixel scale writeMaterialPng() uses when none is given: the smallest whole number of
+/// pixels per raster column that makes the longer side of the raster part (height =
+/// rows * scale * dy / dx, times `verticalExaggeration` for a section) at least kMinPngSidePx,
+/// 1 if the raster is already that large (so a side never exceeds 2 * kMinPngSidePx by this
+/// rule). Whole numbers keep every column an equal block of pixels, and each pixel
+/// still takes the one cell under its centre, so categories stay exact. 1 for an empty raster.
+std::uint32_t autoPixelScale(const field::MaterialRaster& raster,
+                             double verticalExaggeration = 1.0);
 
 /// Colours in the fixed palette before it repeats.
 inline constexpr std::size_t kPaletteSize = 256;
@@ -39,7 +52,7 @@ Rgb paletteColour(std::size_t index);
 Rgb materialDisplayColour(const MaterialTable& materials, MaterialId id);
 
 /// Write `raster` as an 8-bit RGB PNG, north (or the top of a section) up. Each raster column is
-/// pixelScale pixels wide; rows are scaled by dy / dx (times the vertical exaggeration for a
+/// pixelScale pixels wide (autoPixelScale() if 0); rows are scaled by dy / dx (times the vertical exaggeration for a
 /// section) so distances are true to scale, each image pixel taking the cell under its centre.
 /// Unknown cells are white. With `legend`, the raster is framed, both axes carry tick labels
 /// (x, y in SRS units for a slice; distance along the path and height in metres for a
@@ -47,7 +60,7 @@ Rgb materialDisplayColour(const MaterialTable& materials, MaterialId id);
 /// swatches on the right. Text is set in DejaVu Sans (Debian package fonts-dejavu-core)
 /// through OpenImageIO's render_text. The file appears only complete (temporary file +
 /// rename); same input, same bytes. Throws ValueError for an empty raster, a value count that
-/// is not nx * ny, an id missing from the table, a zero scale, a non-positive exaggeration or
+/// is not nx * ny, an id missing from the table, a non-positive exaggeration or
 /// an image side over kMaxPngSidePx; UnsupportedError when no font can be loaded for a legend
 /// (install fonts-dejavu-core or set legend = false); IoError if the file cannot be written.
 void writeMaterialPng(const field::MaterialRaster& raster, const std::filesystem::path& path,
