@@ -38,6 +38,12 @@ add_executable(bench_algebra AlgebraBench.cpp VoxelAlgebra.cpp)
 target_link_libraries(bench_algebra PRIVATE strata_bench_support strata::algebra
   benchmark::benchmark OpenMP::OpenMP_CXX)
 
+# strata calc's overhead on dataset B: parse + check, load, the operators and save timed apart
+# through the library calls the command makes.
+add_executable(bench_calc CalcOverheadBench.cpp)
+target_link_libraries(bench_calc PRIVATE strata_bench_support strata::script_io strata::io_netcdf
+  benchmark::benchmark OpenMP::OpenMP_CXX)
+
 # strata render: MRays/s of the OSMesa renderer (exact, stepped) and the CPU reference at the
 # thesis viewport on A, B, C and the sample, opaque and semi-transparent.
 add_executable(bench_render RenderBench.cpp)
