@@ -25,25 +25,18 @@ namespace {
 // The script's flood: rain depth and tolerance, metres (samples/calc/focal.sma).
 constexpr double kRain = 0.5, kTolerance = 0.001;
 
-// Runs the script once for the whole suite.
-class FocalScriptOracle : public ::testing::Test {
-  protected:
-    static void SetUpTestSuite() {
-        dir = std::make_unique<TempDir>("calc-focal-oracle");
-        auto r = runCommand("cd " + q(sourceDir()) + " && " + shellQuote(STRATA_EXE) +
-                            " calc samples/calc/focal.sma -q --set out=" + q(dir->path()));
-        ASSERT_EQ(r.exitCode, 0) << r.err;
-        voxels = std::make_unique<SampleVoxels>(sampleVoxels());
-    }
-    static void TearDownTestSuite() {
-        dir.reset();
-        voxels.reset();
-    }
-    static std::unique_ptr<TempDir> dir;
-    static std::unique_ptr<SampleVoxels> voxels;
-};
-std::unique_ptr<TempDir> FocalScriptOracle::dir;
-std::unique_ptr<SampleVoxels> FocalScriptOracle::voxels;
+// The script's outputs and the oracle's input, shared by the checks below: one run of the
+// script serves them all (ctest runs every test in a process of its own, so one test).
+std::unique_ptr<TempDir> dir;
+std::unique_ptr<SampleVoxels> voxels;
+
+void runScript() {
+    dir = std::make_unique<TempDir>("calc-focal-oracle");
+    auto r = runCommand("cd " + q(sourceDir()) + " && " + shellQuote(STRATA_EXE) +
+                        " calc samples/calc/focal.sma -q --set out=" + q(dir->path()));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    voxels = std::make_unique<SampleVoxels>(sampleVoxels());
+}
 
 // A point key at millimetre resolution: face centres are far further apart.
 using Key = std::tuple<long long, long long, long long>;
@@ -109,11 +102,9 @@ Point3 kernelSum(const SampleVoxels& sv, const Point3& p) {
     return s;
 }
 
-} // namespace
-
 // Every face of the klei surface found in voxel space is in the script's table with the normal
 // of the voxel-space kernel, unless that kernel sums to zero; nothing else is in the table.
-TEST_F(FocalScriptOracle, normalsMatchAVoxelSpaceKernelAtEveryFace) {
+void normalsMatchAVoxelSpaceKernelAtEveryFace() {
     std::map<Key, Point3> table;
     CsvReader csv(dir->path() / "klei_normals.csv");
     CsvRecord rec;
@@ -150,7 +141,7 @@ TEST_F(FocalScriptOracle, normalsMatchAVoxelSpaceKernelAtEveryFace) {
 // the sample's voxels, then water up to the water level, then nothing; the depth raster is
 // that water's thickness; the rain's volume is all there (a closed boundary); and no column's
 // water stands above a lower neighbour's level beyond what the stopping rule allows.
-TEST_F(FocalScriptOracle, floodKeepsTheGroundConservesWaterAndBalances) {
+void floodKeepsTheGroundConservesWaterAndBalances() {
     const auto flooded = io::readStackNetcdf(dir->path() / "flooded.nc");
     const auto depthTif = io::readRaster(dir->path() / "water_depth.tif");
     const auto& g = voxels->v.geometry;
@@ -222,5 +213,21 @@ TEST_F(FocalScriptOracle, floodKeepsTheGroundConservesWaterAndBalances) {
             }
         }
     EXPECT_GT(wetPairs, 0u);
-    RecordProperty("worst_excess_m", std::to_string(worst));
+    ::testing::Test::RecordProperty("worst_excess_m", std::to_string(worst));
+}
+
+} // namespace
+
+TEST(CliCalcTest, focalSampleScriptMatchesTheVoxelOracle) {
+    runScript();
+    ASSERT_FALSE(HasFatalFailure());
+    {
+        SCOPED_TRACE("normalsMatchAVoxelSpaceKernelAtEveryFace");
+        normalsMatchAVoxelSpaceKernelAtEveryFace();
+    }
+    {
+        SCOPED_TRACE("floodKeepsTheGroundConservesWaterAndBalances");
+        floodKeepsTheGroundConservesWaterAndBalances();
+    }
+    dir.reset();
 }

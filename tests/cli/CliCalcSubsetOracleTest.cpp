@@ -28,36 +28,27 @@ constexpr double kFromX = 98050, kFromY = 486050, kToX = 105950, kToY = 491950;
 constexpr double kSliceZ = -5;
 constexpr double kBoxMin[3] = {100000, 487000, -30}, kBoxMax[3] = {103000, 490000, 5};
 
-// Runs the script once for the whole suite: every test reads one of its outputs.
-class SubsetScriptOracle : public ::testing::Test {
-  protected:
-    static void SetUpTestSuite() {
-        dir = std::make_unique<TempDir>("calc-subset-oracle");
-        auto r = runCommand("cd " + q(sourceDir()) + " && " + shellQuote(STRATA_EXE) +
-                            " calc samples/calc/subset.sma -q --set out=" + q(dir->path()));
-        ASSERT_EQ(r.exitCode, 0) << r.err;
-        voxels = std::make_unique<SampleVoxels>(sampleVoxels());
-        // The colours the images use: the table the script's load() makes.
-        io::ModelReadOptions o;
-        o.voxel.legendCsv = sourceDir() / "samples/geotop_lithoklasse.csv";
-        const auto model = io::readModel(sourceDir() / "samples/geotop_sample.nc", o);
-        for (std::size_t id = 0; id < model.materials().size(); ++id)
-            colours[id == 0 ? "unknown" : model.materials().at(MaterialId(id)).name] =
-                io::materialDisplayColour(model.materials(), MaterialId(id));
-    }
-    static void TearDownTestSuite() {
-        dir.reset();
-        voxels.reset();
-    }
-    static Rgb colour(const std::string& name) { return colours.at(name); }
+// The script's outputs and the oracle's input, shared by the checks below: one run of the
+// script serves them all (ctest runs every test in a process of its own, so one test).
+std::unique_ptr<TempDir> dir;
+std::unique_ptr<SampleVoxels> voxels;
+std::map<std::string, Rgb> colours; // display colour of each material name
 
-    static std::unique_ptr<TempDir> dir;
-    static std::unique_ptr<SampleVoxels> voxels;
-    static std::map<std::string, Rgb> colours;
-};
-std::unique_ptr<TempDir> SubsetScriptOracle::dir;
-std::unique_ptr<SampleVoxels> SubsetScriptOracle::voxels;
-std::map<std::string, Rgb> SubsetScriptOracle::colours;
+void runScript() {
+    dir = std::make_unique<TempDir>("calc-subset-oracle");
+    auto r = runCommand("cd " + q(sourceDir()) + " && " + shellQuote(STRATA_EXE) +
+                        " calc samples/calc/subset.sma -q --set out=" + q(dir->path()));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    voxels = std::make_unique<SampleVoxels>(sampleVoxels());
+    // The colours the images use: the table the script's load() makes.
+    io::ModelReadOptions o;
+    o.voxel.legendCsv = sourceDir() / "samples/geotop_lithoklasse.csv";
+    const auto model = io::readModel(sourceDir() / "samples/geotop_sample.nc", o);
+    for (std::size_t id = 0; id < model.materials().size(); ++id)
+        colours[id == 0 ? "unknown" : model.materials().at(MaterialId(id)).name] =
+            io::materialDisplayColour(model.materials(), MaterialId(id));
+}
+Rgb colour(const std::string& name) { return colours.at(name); }
 
 // One row of section.csv.
 struct SectionSample {
@@ -84,12 +75,10 @@ std::vector<double> distinct(const std::vector<SectionSample>& s, double Section
     return {v.begin(), v.end()};
 }
 
-} // namespace
-
 // Every sample of the section sits on the path at its column's centre distance, at a row-centre
 // height, and holds the material of the voxel there; the columns' voxels above the top row
 // are all unknown, so the section leaves out nothing.
-TEST_F(SubsetScriptOracle, sectionCsvMatchesVoxelLookupsAlongThePath) {
+void sectionCsvMatchesVoxelLookupsAlongThePath() {
     const auto samples = readSectionCsv(dir->path() / "section.csv");
     const auto ds = distinct(samples, &SectionSample::distance);
     const auto zs = distinct(samples, &SectionSample::z);
@@ -126,7 +115,7 @@ TEST_F(SubsetScriptOracle, sectionCsvMatchesVoxelLookupsAlongThePath) {
 
 // The section image: each pixel of the raster shows the colour of the voxel at its column's
 // path point and its row's height.
-TEST_F(SubsetScriptOracle, sectionPngShowsTheVoxelsAlongThePath) {
+void sectionPngShowsTheVoxelsAlongThePath() {
     const auto samples = readSectionCsv(dir->path() / "section.csv");
     const auto ds = distinct(samples, &SectionSample::distance);
     const auto zs = distinct(samples, &SectionSample::z);
@@ -146,7 +135,7 @@ TEST_F(SubsetScriptOracle, sectionPngShowsTheVoxelsAlongThePath) {
 
 // The slice image: each pixel shows the voxel at its cell's centre and the slice height (a
 // height on a voxel boundary takes the voxel below, as intervals span (base, top]).
-TEST_F(SubsetScriptOracle, slicePngShowsTheVoxelsAtTheHeight) {
+void slicePngShowsTheVoxelsAtTheHeight() {
     const auto png = readFramedPng(dir->path() / "slice_minus5.png");
     const auto& g = voxels->v.geometry.grid;
     // 80 x 60 cells enlarged to 800 pixels on the longer side: 10 x 10 pixels a cell.
@@ -165,7 +154,7 @@ TEST_F(SubsetScriptOracle, slicePngShowsTheVoxelsAtTheHeight) {
 
 // The clipped block: the cells whose centres are in the box, and there every voxel centre
 // inside the box's heights keeps its material while those outside are unknown.
-TEST_F(SubsetScriptOracle, clippedBlockHoldsTheVoxelsInsideTheBox) {
+void clippedBlockHoldsTheVoxelsInsideTheBox() {
     const auto block = io::readStackNetcdf(dir->path() / "block.nc");
     const auto& g = voxels->v.geometry;
     const auto nameOf = [&](const Point3& p) {
@@ -194,7 +183,6 @@ TEST_F(SubsetScriptOracle, clippedBlockHoldsTheVoxelsInsideTheBox) {
     EXPECT_GT(inside, 0u);
 }
 
-namespace {
 // Per cell of the sample: the highest top and lowest base of the voxels of `names`, and their
 // total thickness (NaN where the column has none), metres.
 struct ColumnHorizons {
@@ -223,10 +211,9 @@ ColumnHorizons columnHorizons(const SampleVoxels& sv, const std::set<std::string
 bool sameValue(double a, double b) {
     return (std::isnan(a) && std::isnan(b)) || std::abs(a - b) <= 1e-4;
 }
-} // namespace
 
 // The horizon maps (GeoTIFF and CSV) against the voxel columns.
-TEST_F(SubsetScriptOracle, horizonMapsMatchTheVoxelColumns) {
+void horizonMapsMatchTheVoxelColumns() {
     const auto& g = voxels->v.geometry.grid;
     const auto klei = columnHorizons(*voxels, {"klei"});
     const auto sand = columnHorizons(*voxels, {"zand fijn", "zand midden", "zand grof"});
@@ -266,4 +253,32 @@ TEST_F(SubsetScriptOracle, horizonMapsMatchTheVoxelColumns) {
         ++rows;
     }
     EXPECT_EQ(rows, g.cellCount());
+}
+
+} // namespace
+
+TEST(CliCalcTest, subsetSampleScriptMatchesTheVoxelOracle) {
+    runScript();
+    ASSERT_FALSE(HasFatalFailure());
+    {
+        SCOPED_TRACE("sectionCsvMatchesVoxelLookupsAlongThePath");
+        sectionCsvMatchesVoxelLookupsAlongThePath();
+    }
+    {
+        SCOPED_TRACE("sectionPngShowsTheVoxelsAlongThePath");
+        sectionPngShowsTheVoxelsAlongThePath();
+    }
+    {
+        SCOPED_TRACE("slicePngShowsTheVoxelsAtTheHeight");
+        slicePngShowsTheVoxelsAtTheHeight();
+    }
+    {
+        SCOPED_TRACE("clippedBlockHoldsTheVoxelsInsideTheBox");
+        clippedBlockHoldsTheVoxelsInsideTheBox();
+    }
+    {
+        SCOPED_TRACE("horizonMapsMatchTheVoxelColumns");
+        horizonMapsMatchTheVoxelColumns();
+    }
+    dir.reset();
 }
