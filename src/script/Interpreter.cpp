@@ -78,6 +78,7 @@ class Interpreter {
         m_context.out = options.out;
         m_context.progress = options.progress;
         m_context.threads = options.threads;
+        m_context.readScope = options.readScope;
         m_context.variables = &m_vars;
     }
 

@@ -23,6 +23,15 @@ namespace {
 
 std::string extensionOf(const fs::path& p) { return asciiLower(p.extension().string()); }
 
+/// Run `read` of the input `path` under the running script's read scope (the CLI's crash
+/// guard), or as is when it has none.
+void readingFile(const CallArgs& a, const fs::path& path, const std::function<void()>& read) {
+    if (a.context().readScope)
+        a.context().readScope(path, read);
+    else
+        read();
+}
+
 Value loadImpl(const CallArgs& a) {
     fs::path path = a["path"].asString();
     if (!fs::exists(path))
@@ -49,13 +58,18 @@ Value loadImpl(const CallArgs& a) {
                          : io::CoordinateMode::Corner;
     o.threads = a.context().threads;
     o.progress = a.context().progress;
-    auto format = o.format ? *o.format : io::detectReadFormat(path);
+    // Detecting the format already decodes a NetCDF file's metadata: both under the scope.
+    io::ModelFormat format{};
+    readingFile(a, path, [&] { format = o.format ? *o.format : io::detectReadFormat(path); });
     if (format == io::ModelFormat::Boreholes)
         a.fail("path", path.string() +
                            " holds borehole logs; load reads models: build one "
                            "first with strata convert " +
                            path.string() + " model.nc");
-    return Value::stacks(io::readModel(path, o));
+    o.format = format;
+    StackGrid grid;
+    readingFile(a, path, [&] { grid = io::readModel(path, o); });
+    return Value::stacks(std::move(grid));
 }
 
 [[noreturn]] void badExtension(const CallArgs& a, const Value& v, const std::string& accepted) {

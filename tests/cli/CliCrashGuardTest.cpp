@@ -124,3 +124,14 @@ TEST(CliCrashGuard, nestedGuardsNameTheInnerFileAndRestoreTheHandlers) {
     ::waitpid(pid, &status, 0);
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGFPE);
 }
+
+// calc's load reads inside the script library, which installs no handlers: calc passes
+// guardedRead as the read scope, and a crash inside it names the loaded file.
+TEST(CliCrashGuard, guardedReadNamesItsFileWhileTheReadRuns) {
+    if (!crashGuardsActive()) GTEST_SKIP() << "sanitizer build: no handlers";
+    auto c = crashInChild("calc", "script.sma",
+                          [] { guardedRead("/data/loaded.nc", faultInLibc); });
+    EXPECT_EQ(c.exitCode, 1) << c.err;
+    EXPECT_EQ(c.err, "strata calc: error: /data/loaded.nc: reading failed inside libc.so.6 "
+                     "(the file is probably damaged)\n");
+}

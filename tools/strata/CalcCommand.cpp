@@ -1,6 +1,7 @@
 // strata calc SCRIPT.sma | --expr 'STATEMENTS' [--set NAME=VALUE ...] [--dry-run]: map algebra.
 
 #include "Command.hpp"
+#include "CrashGuard.hpp"
 #include "TerminalProgress.hpp"
 
 #include "strata/script/Checker.hpp"
@@ -124,6 +125,7 @@ Runner declareCalc(CLI::App& app) {
         options.out = &s.out;
         options.progress = terminalProgress(s.err, a->quiet);
         options.threads = a->threads;
+        options.readScope = guardedRead; // a crash inside libhdf5 & co. names the loaded file
         script::runProgram(program, registry, std::move(vars), options);
         endProgress(s.err, a->quiet);
         double seconds =

@@ -164,4 +164,9 @@ ReadCrashGuard::~ReadCrashGuard() {
     if (--g_state.depth == 0) restore();
 }
 
+void guardedRead(const std::filesystem::path& file, const std::function<void()>& read) {
+    ReadCrashGuard guard(file);
+    read();
+}
+
 } // namespace strata::cli

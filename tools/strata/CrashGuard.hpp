@@ -6,6 +6,7 @@
 // signals to the sanitizer, whose report is worth more.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace strata::cli {
@@ -30,5 +31,9 @@ class ReadCrashGuard {
   private:
     std::string m_previousFile; // the enclosing guard's file, restored by the destructor
 };
+
+/// Run `read` under a ReadCrashGuard for `file`: the read scope calc gives its scripts, whose
+/// load decodes files in the script library (which must not install handlers itself).
+void guardedRead(const std::filesystem::path& file, const std::function<void()>& read);
 
 } // namespace strata::cli

@@ -8,6 +8,7 @@
 #include "strata/script/Value.hpp"
 #include "strata/util/Progress.hpp"
 
+#include <filesystem>
 #include <functional>
 #include <iosfwd>
 #include <map>
@@ -17,12 +18,19 @@
 
 namespace strata::script {
 
+/// Runs `read`, which decodes the input file `path` (load's format detection and reading). The
+/// CLI passes one that installs its crash guard around third-party decoders: the library
+/// itself never takes over a program's signals.
+using ReadScope =
+    std::function<void(const std::filesystem::path& path, const std::function<void()>& read)>;
+
 /// What a running script gives the functions it calls.
 struct RunContext {
     std::ostream* out = nullptr;                             ///< where print() writes (may be null)
     ProgressFn progress;                                     ///< progress of long operators
     unsigned threads = 0;                                    ///< threads, 0 = all cores
     const std::map<std::string, Value>* variables = nullptr; ///< script variables (for rules)
+    ReadScope readScope; ///< around every input file read (empty: the read runs as is)
 };
 
 /// One declared parameter.

@@ -25,6 +25,7 @@ struct RunOptions {
     std::ostream* out = nullptr; ///< where print() writes (null: nowhere)
     ProgressFn progress;         ///< progress of long operators (may be empty)
     unsigned threads = 0;        ///< threads for operators, 0 = all cores
+    ReadScope readScope;         ///< around every input file load reads (may be empty)
 };
 
 /// Run every statement of `program` (already checked) with `predefined` variables; returns
