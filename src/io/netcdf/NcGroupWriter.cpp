@@ -56,16 +56,32 @@ int NcGroupWriter::defineArray(const std::string& name, nc_type type, int dim,
     return var;
 }
 
+void WriteProgress::start(std::uint64_t total) {
+    m_total = total;
+    m_done = 0;
+    reportProgress(m_progress, "writing", 0.0);
+}
+
+void WriteProgress::advance(std::uint64_t values) {
+    m_done += values;
+    reportProgress(m_progress, "writing", m_total ? double(m_done) / double(m_total) : 1.0);
+}
+
+void WriteProgress::finish() {
+    if (m_done >= m_total) return;
+    m_done = m_total;
+    reportProgress(m_progress, "writing", 1.0);
+}
+
 void NcGroupWriter::writeColumn(int var, const void* data, std::size_t count,
-                                std::size_t valueBytes,
-                                const std::function<void(std::uint64_t)>& advance) const {
+                                std::size_t valueBytes, WriteProgress* progress) const {
     const auto* bytes = static_cast<const unsigned char*>(data);
     for (std::size_t start = 0; start < count; start += kWriteBlock) {
         const std::size_t n = std::min(kWriteBlock, count - start);
         // nc_put_vara writes memory of the variable's own type, so no conversion happens.
         m_group.check(nc_put_vara(id(), var, &start, &n, bytes + start * valueBytes),
                       "cannot write variable " + m_group.varName(var));
-        if (advance) advance(n);
+        if (progress) progress->advance(n);
     }
 }
 

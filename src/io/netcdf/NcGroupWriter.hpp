@@ -3,9 +3,9 @@
 // or a subgroup) the way every Strata NetCDF writer does: checksummed, chunked, deflated.
 
 #include "io/common/NetcdfFile.hpp"
+#include "strata/util/Progress.hpp"
 
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,6 +16,24 @@ namespace strata::io {
 inline constexpr std::size_t kChunkValues = std::size_t(1) << 20;
 /// Values per write call: whole chunks, so every chunk is compressed once.
 inline constexpr std::size_t kWriteBlock = 4 * kChunkValues;
+
+/// The "writing" progress of one file: the share of its values written so far. One counter
+/// for every NetCDF writer, so that they all report alike: 0 first, 1 last, rising between.
+class WriteProgress {
+  public:
+    /// Report to `progress` (may be empty: nothing is reported).
+    explicit WriteProgress(ProgressFn progress) : m_progress(std::move(progress)) {}
+    /// Expect `total` values in all and report 0.
+    void start(std::uint64_t total);
+    /// `values` more were written: report the share done.
+    void advance(std::uint64_t values);
+    /// Report 1 unless the writes already got there (nothing reported for a total of 0).
+    void finish();
+
+  private:
+    ProgressFn m_progress;
+    std::uint64_t m_total = 0, m_done = 0;
+};
 
 /// Writer of one group of a NetCDF-4 file in define mode (then data mode for the writes).
 class NcGroupWriter {
@@ -46,9 +64,9 @@ class NcGroupWriter {
     /// defineVar + compress for a 1-D array over `dim` of `length` values.
     int defineArray(const std::string& name, nc_type type, int dim, std::size_t length) const;
     /// Write `count` values of `valueBytes` bytes each (memory of the variable's own type) in
-    /// blocks of whole chunks, calling `advance(values)` after each block.
+    /// blocks of whole chunks, advancing `progress` (if given) after each block.
     void writeColumn(int var, const void* data, std::size_t count, std::size_t valueBytes,
-                     const std::function<void(std::uint64_t)>& advance = {}) const;
+                     WriteProgress* progress = nullptr) const;
 
   private:
     NetcdfFile m_group;

@@ -48,7 +48,7 @@ class QuadStackWriter {
   public:
     QuadStackWriter(const QuadStack& qs, qsnc::CompactTree tree, NetcdfFile& file,
                     const QuadStackNetcdfWriteOptions& o)
-        : m_qs(qs), m_options(o), m_root(file.group(file.id()), o.deflateLevel),
+        : m_qs(qs), m_progress(o.progress), m_root(file.group(file.id()), o.deflateLevel),
           m_headerData{qs.grid(), qs.zBase(), qs.materials(), qs.voxelSource()},
           m_header(m_root, m_headerData), m_compact(std::move(tree)),
           m_residuals(heightfieldResiduals(qs.heightfields())) {}
@@ -64,15 +64,11 @@ class QuadStackWriter {
     void defineHeightfields();
     void writeColumn(const NcGroupWriter& group, int var, const void* data, std::size_t count,
                      std::size_t valueBytes) {
-        group.writeColumn(var, data, count, valueBytes, [this](std::uint64_t values) {
-            m_done += values;
-            reportProgress(m_options.progress, "writing",
-                           m_total ? double(m_done) / double(m_total) : 1.0);
-        });
+        group.writeColumn(var, data, count, valueBytes, &m_progress);
     }
 
     const QuadStack& m_qs;
-    const QuadStackNetcdfWriteOptions& m_options;
+    WriteProgress m_progress;
     NcGroupWriter m_root;
     stacknc::Header m_headerData;
     stacknc::HeaderWriter m_header;
@@ -83,7 +79,6 @@ class QuadStackWriter {
     int m_varSplit = -1, m_varEntryCount = -1;
     int m_varMaterial = -1, m_varRef = -1;
     int m_varResiduals = -1;
-    std::uint64_t m_total = 0, m_done = 0;
 };
 
 void QuadStackWriter::define() {
@@ -133,9 +128,7 @@ void QuadStackWriter::defineHeightfields() {
 
 void QuadStackWriter::write() {
     const std::size_t nodes = m_compact.split.size(), entries = m_qs.entryMaterials().size();
-    m_total = 2 * nodes + 2 * entries + m_residuals.size() +
-              m_qs.cellFlags().size();
-    reportProgress(m_options.progress, "writing", 0.0);
+    m_progress.start(2 * nodes + 2 * entries + m_residuals.size() + m_qs.cellFlags().size());
     m_header.write();
     if (m_varFlags >= 0)
         writeColumn(m_root, m_varFlags, m_qs.cellFlags().data(), m_qs.cellFlags().size(), 1);
@@ -147,7 +140,7 @@ void QuadStackWriter::write() {
     writeColumn(*m_gstacks, m_varRef, m_compact.heightfieldRef.data(), entries,
                 sizeof(std::uint32_t));
     writeColumn(*m_heightfields, m_varResiduals, m_residuals.data(), m_residuals.size(), 1);
-    if (m_done < m_total) reportProgress(m_options.progress, "writing", 1.0);
+    m_progress.finish();
 }
 
 /// Refuse QuadStacks this layout cannot hold, before any file is touched; returns the

@@ -29,7 +29,8 @@ const FileFormat kStackFormat{
 class StackWriter {
   public:
     StackWriter(const StackGrid& grid, NetcdfFile& file, const StackNetcdfWriteOptions& options)
-        : m_grid(grid), m_options(options), m_root(file.group(file.id()), options.deflateLevel),
+        : m_grid(grid), m_progress(options.progress),
+          m_root(file.group(file.id()), options.deflateLevel),
           m_headerData{grid.grid(), grid.zBase(), grid.materials(), grid.voxelSource()},
           m_header(m_root, m_headerData) {}
 
@@ -54,24 +55,17 @@ class StackWriter {
     void defineStacks();
     void writeStackSizes();
     void writeColumn(int var, const void* data, std::size_t count, std::size_t valueBytes) {
-        m_root.writeColumn(var, data, count, valueBytes,
-                           [this](std::uint64_t values) { advance(values); });
-    }
-    void advance(std::uint64_t values) {
-        m_done += values;
-        reportProgress(m_options.progress, "writing",
-                       m_total ? double(m_done) / double(m_total) : 1.0);
+        m_root.writeColumn(var, data, count, valueBytes, &m_progress);
     }
 
     const StackGrid& m_grid;
-    const StackNetcdfWriteOptions& m_options;
+    WriteProgress m_progress;
     NcGroupWriter m_root;
     Header m_headerData;
     HeaderWriter m_header;
     int m_dimInterval = -1;
     int m_varStackSize = -1, m_varMaterial = -1, m_varTop = -1, m_varFlags = -1;
     std::vector<int> m_varProperties;
-    std::uint64_t m_total = 0, m_done = 0;
 };
 
 void StackWriter::defineStacks() {
@@ -118,15 +112,14 @@ void StackWriter::writeStackSizes() {
         const std::size_t first = start;
         m_root.file().check(nc_put_vara_int(id(), m_varStackSize, &first, &count, block.data()),
                             "cannot write variable stack_size");
-        advance(count);
+        m_progress.advance(count);
     }
 }
 
 void StackWriter::write() {
     const std::uint64_t cells = m_grid.cellCount(), intervals = m_grid.intervalCount();
-    m_total = cells * (m_grid.cellFlags().empty() ? 1 : 2) +
-              intervals * (2 + m_grid.properties().size());
-    reportProgress(m_options.progress, "writing", 0.0);
+    m_progress.start(cells * (m_grid.cellFlags().empty() ? 1 : 2) +
+                     intervals * (2 + m_grid.properties().size()));
     m_header.write();
     writeStackSizes();
     writeColumn(m_varMaterial, m_grid.materialIds().data(), intervals, sizeof(MaterialId));
@@ -135,7 +128,7 @@ void StackWriter::write() {
         writeColumn(m_varProperties[p], m_grid.properties()[p].values.data(), intervals,
                     sizeof(float));
     if (m_varFlags >= 0) writeColumn(m_varFlags, m_grid.cellFlags().data(), cells, 1);
-    if (m_done < m_total) advance(m_total - m_done);
+    m_progress.finish();
 }
 
 /// Refuse grids this layout cannot hold, before any file is touched.

@@ -6,4 +6,5 @@ strata_add_gtest(io_netcdf_tests
     StackNetcdfBadInputTest.cpp
     StackNetcdfReliabilityTest.cpp
     QuadStackNetcdfTest.cpp
+    WriteProgressTest.cpp
   LIBS strata::io_netcdf strata::quadstack netCDF::netcdf)

@@ -160,6 +160,17 @@ TEST(QuadStackNetcdf, BothHeightModesRoundTrip) {
     expectRoundTrip(quantised, dir / "quantum.qs.nc");
 }
 
+TEST(QuadStackNetcdf, ProgressReachesOne) {
+    // The QuadStack writer counts its progress with the stack writer's counter.
+    TempDir dir("qsnc");
+    const QuadStack qs = quadstack::buildQuadStack(layered(9, 7));
+    expectWriteProgress([&](ProgressFn progress) {
+        QuadStackNetcdfWriteOptions options;
+        options.progress = std::move(progress);
+        writeQuadStackNetcdf(qs, dir / "p.qs.nc", options);
+    });
+}
+
 TEST(QuadStackNetcdf, SingleCellAndNoSrsRoundTrip) {
     TempDir dir("qsnc");
     test::RandomStacksSpec r;

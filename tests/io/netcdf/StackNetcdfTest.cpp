@@ -251,17 +251,11 @@ TEST(StackNetcdfFormat, SameGridGivesSameBytes) {
 
 TEST(StackNetcdfFormat, ProgressReachesOne) {
     TempDir dir("stacknc");
-    std::vector<double> seen;
-    StackNetcdfWriteOptions options;
-    options.progress = [&](std::string_view stage, double f) {
-        EXPECT_EQ(stage, "writing");
-        seen.push_back(f);
-    };
-    writeStackNetcdf(patternGrid(5, 5), dir / "p.nc", options);
-    ASSERT_GE(seen.size(), 3u);
-    EXPECT_EQ(seen.front(), 0.0);
-    EXPECT_EQ(seen.back(), 1.0);
-    EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+    expectWriteProgress([&](ProgressFn progress) {
+        StackNetcdfWriteOptions options;
+        options.progress = std::move(progress);
+        writeStackNetcdf(patternGrid(5, 5), dir / "p.nc", options);
+    });
 }
 
 TEST(StackNetcdfFormat, CfFlagWords) {

@@ -9,16 +9,33 @@
 #include <gtest/gtest.h>
 #include <netcdf.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace strata::io::testutil {
 
 /// Throw (failing the test) unless a netCDF call succeeded.
 inline void ncOk(int status, const std::string& what) {
     if (status != NC_NOERR) throw std::runtime_error(what + ": " + nc_strerror(status));
+}
+
+/// Run `write` with a progress callback and expect what every NetCDF writer reports: stage
+/// "writing", 0 first, 1 last, never falling, at least one report between.
+template <class Write> void expectWriteProgress(Write write) {
+    std::vector<double> seen;
+    write([&](std::string_view stage, double f) {
+        EXPECT_EQ(stage, "writing");
+        seen.push_back(f);
+    });
+    ASSERT_GE(seen.size(), 3u);
+    EXPECT_EQ(seen.front(), 0.0);
+    EXPECT_EQ(seen.back(), 1.0);
+    EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
 }
 
 /// A small projected grid with a nontrivial origin.
