@@ -8,5 +8,6 @@ strata_add_layer(quadstack
     Build.cpp
     Sampling.cpp
     RayBounds.cpp
+    RayBoundsBytes.cpp
   PUBLIC_DEPS strata::core
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

@@ -145,6 +145,14 @@ Scene makeScene(const quadstack::QuadStack& qs, const RenderOptions& options) {
                      options);
 }
 
+Scene makeScene(const quadstack::QuadStack& qs, const quadstack::RayBounds& bounds,
+                const RenderOptions& options) {
+    // The root's highest top is the model's (QuadStack::maxTop, without decoding the pool).
+    const float top = bounds.nodeTop.empty() ? 0.0f : bounds.nodeTop[0];
+    return makeScene(SceneModel{qs.grid(), qs.zBase(), qs.materials(), qs.cellFlags(), top},
+                     options);
+}
+
 Scene makeScene(const SceneModel& model, const RenderOptions& options) {
     const auto& g = model.grid;
     if (g.cellCount() == 0) throw ValueError("render: the model has no cells");

@@ -6,6 +6,7 @@
 #include "strata/io/image/ImageRead.hpp"
 #include "strata/io/netcdf/QuadStackNetcdf.hpp"
 #include "strata/io/netcdf/StackNetcdf.hpp"
+#include "strata/quadstack/RayBounds.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -67,6 +68,11 @@ TEST(CliQuadStackTest, infoPrintsTheBreakdownWithTheStackKeys) {
     EXPECT_EQ(parts, qsj["total_with_mipmaps_bytes"].get<double>());
     EXPECT_EQ(parts - qsj["mipmaps"]["bytes"].get<double>(), j["total_bytes"].get<double>());
     EXPECT_GT(qsj["mipmaps"]["bytes"].get<double>(), 0.0);
+    // Counted from the tree, as many bytes as the bounds a direct render builds.
+    const auto qs = io::readQuadStackNetcdf(dir / "m.qs.nc");
+    EXPECT_EQ(qsj["mipmaps"]["bytes"].get<std::uint64_t>(),
+              quadstack::computeRayBounds(qs).bytes());
+    EXPECT_EQ(j["z_top"].get<double>(), qs.zBase() + double(qs.maxTop()));
     EXPECT_LT(j["bits_per_voxel"].get<double>(), stacks["bits_per_voxel"].get<double>());
     r = strataCli("info " + q(dir / "m.qs.nc"));
     ASSERT_EQ(r.exitCode, 0) << r.err;

@@ -4,5 +4,6 @@ strata_add_gtest(quadstack_tests
     HeightfieldCodecTest.cpp
     GstackMatchingTest.cpp
     QuadStackTest.cpp
+    RayBoundsTest.cpp
   LIBS strata::quadstack strata::io OpenMP::OpenMP_CXX)
 target_compile_definitions(quadstack_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

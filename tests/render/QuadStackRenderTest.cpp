@@ -15,9 +15,11 @@
 namespace strata::render {
 namespace {
 
+// As `strata render --cpu` does: the bounds first, the scene's top from them.
 RenderedImage direct(const quadstack::QuadStack& qs, const RenderOptions& o) {
-    const Scene scene = makeScene(qs, o);
-    return shadeCpu(castRaysCpu(qs, quadstack::computeRayBounds(qs), scene, 2), scene, 2);
+    const auto bounds = quadstack::computeRayBounds(qs);
+    const Scene scene = makeScene(qs, bounds, o);
+    return shadeCpu(castRaysCpu(qs, bounds, scene, 2), scene, 2);
 }
 
 RenderedImage viaStacks(const StackGrid& g, const RenderOptions& o) {
@@ -67,6 +69,16 @@ TEST(QuadStackRender, FoldedAndSampleModels) {
     expectSameImage(test::foldedModel(), options(1.0), "folded");
     const StackGrid sample = io::readModel(STRATA_SOURCE_DIR "/samples/geotop_sample.nc");
     expectSameImage(sample, options(30.0), "the GeoTOP sample");
+}
+
+TEST(QuadStackRender, TheSceneFromTheBoundsIsTheSceneFromTheHeightfields) {
+    const auto qs = quadstack::buildQuadStack(test::foldedModel());
+    const auto o = options(3.0);
+    const Scene fromPool = makeScene(qs, o);
+    const Scene fromBounds = makeScene(qs, quadstack::computeRayBounds(qs), o);
+    EXPECT_EQ(fromBounds.boxLo, fromPool.boxLo);
+    EXPECT_EQ(fromBounds.boxHi, fromPool.boxHi);
+    EXPECT_EQ(fromBounds.camera.eye, fromPool.camera.eye);
 }
 
 TEST(QuadStackRender, SteppedModeIsRefused) {

@@ -25,8 +25,9 @@ nlohmann::ordered_json quadStackSummary(const quadstack::QuadStack& qs) {
     }
     auto mem = qs.memoryUsage();
     // The bounds direct rendering builds (thesis 7.3: min-max mipmaps) are counted as in
-    // table 7.7, though a QuadStack that is only sampled never carries them.
-    mem.mipmapBytes = quadstack::computeRayBounds(qs).bytes();
+    // table 7.7, though a QuadStack that is only sampled never carries them; their size
+    // follows from the tree, so the heightfields are not decoded for it.
+    mem.mipmapBytes = quadstack::rayBoundsBytes(qs);
     const std::uint64_t total = mem.totalBytes();
     auto part = [total](std::uint64_t bytes) {
         return ordered_json{{"bytes", bytes},

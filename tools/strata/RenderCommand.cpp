@@ -346,13 +346,17 @@ Runner declareRender(CLI::App& app) {
                                            direct ? qsTop : topSurfaceOf(grid), s);
         std::optional<StackUpload> upload;
         if (!direct) upload = makeStackUpload(grid);
-        const auto scene = direct ? render::makeScene(*qs, options)
+        // The bounds first: the scene takes the model's top from them (one pass over the
+        // heightfields). Building them is part of the time reported.
+        std::optional<quadstack::RayBounds> bounds;
+        const auto tb = std::chrono::steady_clock::now();
+        if (direct) bounds = quadstack::computeRayBounds(*qs);
+        const auto boundsTime = std::chrono::steady_clock::now() - tb;
+        const auto scene = direct ? render::makeScene(*qs, *bounds, options)
                                   : render::makeScene(grid, *upload, options);
         std::unique_ptr<render::GlRenderer> gl;
         if (!a->cpu) gl = std::make_unique<render::GlRenderer>(a->threads);
-        const auto t0 = std::chrono::steady_clock::now();
-        std::optional<quadstack::RayBounds> bounds;
-        if (direct) bounds = quadstack::computeRayBounds(*qs);
+        const auto t0 = std::chrono::steady_clock::now() - boundsTime; // bounds included
         const auto image =
             direct ? render::shadeCpu(render::castRaysCpu(*qs, *bounds, scene, a->threads), scene,
                                       a->threads)

@@ -44,4 +44,10 @@ void effectiveGstack(const QuadStack& qs, std::span<const std::uint32_t> parentE
 /// Compute the bounds of a validated QuadStack (all threads).
 RayBounds computeRayBounds(const QuadStack& qs);
 
+/// computeRayBounds(qs).bytes() without computing them: the array sizes follow from the tree
+/// and the entries' materials alone (an effective gstack holds its parent's terminal entries
+/// and the node's own, or the parent's whole list when the node has none), so no heightfield
+/// is decoded. For reports (`strata info`) of a validated QuadStack.
+std::uint64_t rayBoundsBytes(const QuadStack& qs);
+
 } // namespace strata::quadstack

@@ -8,6 +8,7 @@
 #include "strata/core/StackGrid.hpp"
 #include "strata/core/StackUpload.hpp"
 #include "strata/quadstack/QuadStack.hpp"
+#include "strata/quadstack/RayBounds.hpp"
 #include "strata/render/Camera.hpp"
 #include "strata/render/RenderOptions.hpp"
 
@@ -122,6 +123,10 @@ struct SceneModel {
 Scene makeScene(const SceneModel& model, const RenderOptions& options);
 /// Resolve `options` for a QuadStack (its highest top read from its heightfields).
 Scene makeScene(const quadstack::QuadStack& qs, const RenderOptions& options);
+/// Resolve `options` for a QuadStack whose ray bounds are built (the highest top is theirs,
+/// so the heightfields are not decoded again).
+Scene makeScene(const quadstack::QuadStack& qs, const quadstack::RayBounds& bounds,
+                const RenderOptions& options);
 /// Resolve `options` for `grid` (whose upload view is `upload`). Throws ValueError for an
 /// empty grid, a non-positive or non-finite exaggeration, image size or step rate, a kernel
 /// that is even or outside 3 .. 15, a cutting plane with a zero normal, borehole display on a
