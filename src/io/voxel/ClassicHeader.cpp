@@ -15,10 +15,12 @@ constexpr std::size_t kMaxHeaderBytes = std::size_t(4) << 20;
 constexpr std::uint32_t kDimensionTag = 0x0A, kVariableTag = 0x0B, kAttributeTag = 0x0C;
 
 /// Thrown inside the walk; `pastRead` = it ran past the bytes read (not a proof of damage
-/// unless they are the whole file).
+/// unless they are the whole file); `forged` = no NetCDF file has this (libnetcdf refuses it
+/// too, but only after allocating what the rest of the header declares).
 struct BadHeader {
     bool pastRead = false;
     std::string problem;
+    bool forged = false;
 };
 
 class HeaderCursor {
@@ -47,6 +49,18 @@ class HeaderCursor {
         m_pos += std::size_t(padded);
     }
     void skipName() { skip(count()); }
+    /// Read a name (for messages: bytes outside printable ASCII become '?', at most 64 kept).
+    std::string name() {
+        const auto n = count();
+        const std::size_t start = m_pos;
+        skip(n); // bounds-checked: the name lies inside the bytes read
+        std::string out;
+        for (std::size_t k = 0; k < std::min<std::uint64_t>(n, 64); ++k) {
+            const auto c = m_bytes[start + k];
+            out += c >= 0x20 && c < 0x7f ? char(c) : '?';
+        }
+        return n > 64 ? out + "..." : out;
+    }
     /// Skip an attribute list (ABSENT or NC_ATTRIBUTE nelems [attr ...]).
     void skipAttributes() {
         const auto tag = u32();
@@ -144,7 +158,7 @@ std::uint64_t dataEnd(HeaderCursor& h) {
     std::vector<Var> vars;
     std::uint64_t recordSize = 0;
     for (std::uint64_t v = 0; v < n; ++v) {
-        h.skipName();
+        const std::string name = h.name();
         const auto rank = h.count();
         h.needItems(rank, h.countBytes());
         std::uint64_t labels = 1;
@@ -152,7 +166,14 @@ std::uint64_t dataEnd(HeaderCursor& h) {
         for (std::uint64_t r = 0; r < rank; ++r) {
             const auto id = h.count();
             if (id >= dims.size())
-                throw BadHeader{false, "a variable uses dimension id " + std::to_string(id)};
+                throw BadHeader{false,
+                                "variable '" + name + "' uses dimension id " +
+                                    std::to_string(id) + ", but the header defines " +
+                                    std::to_string(dims.size()) + " dimensions" +
+                                    (dims.empty() ? ""
+                                                  : " (ids 0 to " +
+                                                        std::to_string(dims.size() - 1) + ")"),
+                                true};
             if (dims[id] == 0 && r == 0)
                 record = true; // the unlimited dimension
             else
@@ -202,9 +223,11 @@ ClassicHeader inspectClassicHeader(const std::filesystem::path& path) {
         out.dataEnd = dataEnd(h);
         out.status = ClassicHeader::Status::Valid;
     } catch (const BadHeader& e) {
-        // Only a header running past the end of the file is proof of damage; anything else
-        // the netCDF library judges itself.
-        out.status = e.pastRead && wholeFile ? ClassicHeader::Status::Invalid
+        // Proof of damage: a header running past the end of the file, or one no NetCDF file
+        // has (which libnetcdf refuses only after allocating for the rest). Anything else the
+        // netCDF library judges itself.
+        out.pastEnd = e.pastRead && wholeFile;
+        out.status = out.pastEnd || e.forged ? ClassicHeader::Status::Invalid
                                              : ClassicHeader::Status::Unchecked;
         out.problem = e.problem;
     }

@@ -16,12 +16,15 @@ struct ClassicHeader {
     enum class Status {
         NotClassic, ///< not a CDF file (NetCDF-4/HDF5, missing, or not NetCDF at all)
         Unchecked,  ///< not understood here (or longer than the part read): nothing is known
-        Invalid,    ///< the header runs past the end of the file
+        Invalid,    ///< the header runs past the end of the file, or is forged (see `pastEnd`)
         Valid,      ///< parsed: `dataEnd` is known
     };
     Status status = Status::NotClassic; ///< outcome
     std::uint64_t dataEnd = 0;          ///< byte offset where the last variable's data end
     std::string problem;                ///< for Invalid: what is wrong
+    /// For Invalid: the header runs past the end of the file (truncated); false for a header
+    /// no NetCDF writer makes, e.g. a variable on a dimension id that is not defined.
+    bool pastEnd = false;
 };
 
 /// Walk the header of a file (bounds-checked, no allocation beyond its first few megabytes).

@@ -279,7 +279,8 @@ NetcdfFile openVoxelFile(const std::filesystem::path& path, ClassicHeader& heade
     header = inspectClassicHeader(path);
     if (header.status == ClassicHeader::Status::Invalid)
         throw ParseError(path.string() + ": the classic NetCDF header is damaged (" +
-                         header.problem + "): the file is truncated or not NetCDF");
+                         header.problem + "): the file is " +
+                         (header.pastEnd ? "truncated or not NetCDF" : "damaged or forged"));
     return NetcdfFile::openRead(path);
 }
 

@@ -32,6 +32,18 @@ std::string readError(const std::filesystem::path& path, const VoxelNetcdfReadOp
     return {};
 }
 
+/// The bytes of a small valid classic (CDF-1) voxel file, 3 x 2 x 4 int8 labels "lithok" on
+/// dimensions z, y, x (written as dir/ok.nc): the base of the forged headers.
+std::string smallClassicFile(const test::TempDir& dir) {
+    test::LayeredSpec s;
+    s.nx = 3, s.ny = 2, s.nz = 4;
+    s.type = VoxelType::Int8;
+    test::NcLayout l;
+    l.mode = 0;
+    test::writeTestNetcdf(dir / "ok.nc", test::makeLayeredVolume(s), l);
+    return test::readFile(dir / "ok.nc");
+}
+
 /// A file with x, y, z coordinates (sizes 3, 4, 5) and whatever `addVars` defines on them.
 template <class F>
 void writeGrid(const std::filesystem::path& path, F&& addVars,
@@ -122,13 +134,7 @@ TEST(VoxelNetcdfErrors, ForgedLengthsInClassicHeader) {
     // The netCDF library allocates what a classic header declares before reading it: a
     // forged name length or list size must be refused first.
     test::TempDir dir("voxel_err_forged");
-    test::LayeredSpec s;
-    s.nx = 3, s.ny = 2, s.nz = 4;
-    s.type = VoxelType::Int8;
-    test::NcLayout l;
-    l.mode = 0;
-    test::writeTestNetcdf(dir / "ok.nc", test::makeLayeredVolume(s), l);
-    auto bytes = test::readFile(dir / "ok.nc");
+    auto bytes = smallClassicFile(dir);
     // CDF-1: magic, numrecs, NC_DIMENSION, count, then the first name's length at byte 16.
     ASSERT_EQ(bytes.substr(0, 4), std::string("CDF\x01"));
     auto name = bytes, count = bytes;
@@ -149,13 +155,7 @@ TEST(VoxelNetcdfErrors, EmptyListsWithAnyTagAreWalkedOver) {
     // stopped at such a tag and left the rest unchecked, and a forged count behind it made
     // libnetcdf allocate 9 GB for a 140-byte file (found by voxelnc_reader_fuzz).
     test::TempDir dir("voxel_err_tag");
-    test::LayeredSpec s;
-    s.nx = 3, s.ny = 2, s.nz = 4;
-    s.type = VoxelType::Int8;
-    test::NcLayout l;
-    l.mode = 0;
-    test::writeTestNetcdf(dir / "ok.nc", test::makeLayeredVolume(s), l);
-    auto bytes = test::readFile(dir / "ok.nc");
+    auto bytes = smallClassicFile(dir);
     // CDF-1: magic, numrecs, NC_DIMENSION, 3, then z, y, x (name length, 1 padded letter,
     // length): 16 + 3 * 12 = 52 is the global attribute list, 60 the variable list.
     ASSERT_EQ(bytes.substr(0, 16), std::string("CDF\x01\0\0\0\0\0\0\0\x0a\0\0\0\x03", 16));
@@ -171,6 +171,28 @@ TEST(VoxelNetcdfErrors, EmptyListsWithAnyTagAreWalkedOver) {
     auto m = readError<ParseError>(dir / "forged.nc");
     EXPECT_NE(m.find("classic NetCDF header is damaged"), std::string::npos) << m;
     EXPECT_NE(m.find("runs past the end"), std::string::npos) << m;
+}
+
+TEST(VoxelNetcdfErrors, DimensionIdsOutOfRangeAreRefusedByTheWalk) {
+    // A forged CDF-1 header naming dimension id 64 of 3 (voxelnc_reader_fuzz, 671 bytes):
+    // libnetcdf refuses it ("Invalid argument") but only after going past 2 GB under ASan, so
+    // the header walk refuses it first, naming the variable and the id.
+    test::TempDir dir("voxel_err_dimid");
+    auto bytes = smallClassicFile(dir);
+    ASSERT_EQ(bytes.substr(0, 4), std::string("CDF\x01"));
+    // The label variable: name length 6, "lithok" padded to 8, rank 3, then its dimension ids.
+    const auto at = bytes.find(std::string("\0\0\0\x06lithok\0\0\0\0\0\x03", 16));
+    ASSERT_NE(at, std::string::npos);
+    auto forged = bytes;
+    forged.replace(at + 16 + 8, 4, std::string("\0\0\0\x40", 4)); // the last id: 64
+    test::writeFile(dir / "dimid.nc", forged);
+    auto m = readError<ParseError>(dir / "dimid.nc");
+    EXPECT_NE(m.find("classic NetCDF header is damaged"), std::string::npos) << m;
+    EXPECT_NE(m.find("variable 'lithok' uses dimension id 64, but the header defines 3 "
+                     "dimensions (ids 0 to 2)"),
+              std::string::npos)
+        << m;
+    EXPECT_NE(m.find("damaged or forged"), std::string::npos) << m;
 }
 
 TEST(VoxelNetcdfErrors, TwoDimensionalVariable) {
