@@ -9,5 +9,6 @@ strata_add_layer(quadstack
     Sampling.cpp
     RayBounds.cpp
     QuadStackUpload.cpp
+    RayBoundsBytes.cpp
   PUBLIC_DEPS strata::core
   PRIVATE_DEPS OpenMP::OpenMP_CXX)

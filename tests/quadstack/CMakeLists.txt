@@ -5,5 +5,6 @@ strata_add_gtest(quadstack_tests
     GstackMatchingTest.cpp
     QuadStackTest.cpp
     RayBoundsTest.cpp
+    RayBoundsBytesTest.cpp
   LIBS strata::quadstack strata::io OpenMP::OpenMP_CXX)
 target_compile_definitions(quadstack_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
