@@ -48,6 +48,17 @@ void checkGl(const char* what) {
                            }() + ")");
 }
 
+// The info log of a shader or program whose compile or link failed (`getiv` and `getLog`
+// are the glGetShader* or glGetProgram* pair).
+template <class GetIv, class GetLog>
+std::string infoLog(GLuint object, GetIv getiv, GetLog getLog) {
+    GLint len = 0;
+    getiv(object, GL_INFO_LOG_LENGTH, &len);
+    std::string log(std::size_t(std::max(len, 1)), '\0');
+    getLog(object, len, nullptr, log.data());
+    return log.c_str();
+}
+
 GLuint compile(GLenum type, const std::string& src, const char* what) {
     const GLuint sh = glCreateShader(type);
     const char* p = src.c_str();
@@ -56,13 +67,10 @@ GLuint compile(GLenum type, const std::string& src, const char* what) {
     GLint ok = 0;
     glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
     if (!ok) {
-        GLint len = 0;
-        glGetShaderiv(sh, GL_INFO_LOG_LENGTH, &len);
-        std::string log(std::size_t(std::max(len, 1)), '\0');
-        glGetShaderInfoLog(sh, len, nullptr, log.data());
+        const std::string log = infoLog(sh, glGetShaderiv, glGetShaderInfoLog);
         glDeleteShader(sh);
         throw UnsupportedError(std::string("render (OpenGL): the ") + what +
-                               " shader does not compile: " + log.c_str());
+                               " shader does not compile: " + log);
     }
     return sh;
 }
@@ -79,13 +87,10 @@ GLuint link(const std::string& vs, const std::string& fs, const char* what) {
     GLint ok = 0;
     glGetProgramiv(prog, GL_LINK_STATUS, &ok);
     if (!ok) {
-        GLint len = 0;
-        glGetProgramiv(prog, GL_INFO_LOG_LENGTH, &len);
-        std::string log(std::size_t(std::max(len, 1)), '\0');
-        glGetProgramInfoLog(prog, len, nullptr, log.data());
+        const std::string log = infoLog(prog, glGetProgramiv, glGetProgramInfoLog);
         glDeleteProgram(prog);
         throw UnsupportedError(std::string("render (OpenGL): the ") + what +
-                               " program does not link: " + log.c_str());
+                               " program does not link: " + log);
     }
     return prog;
 }

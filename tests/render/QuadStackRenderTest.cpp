@@ -49,7 +49,7 @@ TEST(QuadStackRender, FoldedAndSampleModels) {
 
 TEST(QuadStackRender, TheSceneFromTheBoundsIsTheSceneFromTheHeightfields) {
     const auto qs = quadstack::buildQuadStack(test::foldedModel());
-    const auto o = options(3.0);
+    const auto o = test::smallImage(3.0);
     const Scene fromPool = makeScene(qs, o);
     const Scene fromBounds = makeScene(qs, quadstack::computeRayBounds(qs), o);
     EXPECT_EQ(fromBounds.boxLo, fromPool.boxLo);
