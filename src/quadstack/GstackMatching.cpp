@@ -377,12 +377,158 @@ std::optional<CommonMapping> distinctSymbols(std::span<const std::span<const Sym
     return m;
 }
 
+/// Bounds of the allocation-free path: sequences of a geological stack (a material may
+/// repeat, as the bottom and top formation of a fold) and the tuples they make.
+constexpr std::size_t kSmallLength = 64;
+constexpr std::size_t kSmallTuples = 1024;
+
+/// reduce() for sequences of at most kSmallLength, in fixed arrays: the same kept entries,
+/// dense ids in the order of their first occurrence in sequence 0.
+struct SmallReduced {
+    std::size_t k = 0;
+    std::uint32_t symbolCount = 0;
+    std::array<std::uint8_t, kMaxSiblings> len{};
+    std::array<std::array<std::uint8_t, kSmallLength>, kMaxSiblings> seq{};
+    std::array<std::array<std::uint8_t, kSmallLength>, kMaxSiblings> origin{};
+    std::array<std::array<std::uint8_t, kSmallLength>, kMaxSiblings> count{};
+};
+
+bool reduceSmall(std::span<const std::span<const Symbol>> sequences, SmallReduced& r) {
+    r.k = sequences.size();
+    for (const auto& q : sequences)
+        if (q.size() > kSmallLength) return false;
+    std::array<Symbol, kSmallLength> candidate;
+    std::array<std::uint8_t, kSmallLength> seen{};
+    std::size_t candidates = 0;
+    const auto find = [&](Symbol s) {
+        std::size_t i = 0;
+        while (i < candidates && candidate[i] != s) ++i;
+        return i; // candidates: not a candidate
+    };
+    for (Symbol s : sequences[0])
+        if (s != kWildcard && find(s) == candidates) seen[candidates] = 1, candidate[candidates++] = s;
+    for (std::size_t c = 1; c < r.k; ++c)
+        for (Symbol s : sequences[c])
+            if (s != kWildcard)
+                if (const auto i = find(s); i < candidates) seen[i] |= std::uint8_t(1u << c);
+    const std::uint8_t all = std::uint8_t((1u << r.k) - 1);
+    std::array<std::uint8_t, kSmallLength> dense;
+    for (std::size_t i = 0; i < candidates; ++i)
+        dense[i] = seen[i] == all ? std::uint8_t(r.symbolCount++) : std::uint8_t(0xFF);
+    for (std::size_t c = 0; c < r.k; ++c)
+        for (std::size_t i = 0; i < sequences[c].size(); ++i) {
+            const Symbol s = sequences[c][i];
+            const std::size_t at = s == kWildcard ? candidates : find(s);
+            if (at == candidates || dense[at] == 0xFF) continue;
+            r.seq[c][r.len[c]] = dense[at];
+            r.origin[c][r.len[c]++] = std::uint8_t(i);
+            ++r.count[c][dense[at]];
+        }
+    return true;
+}
+
+/// sparse() on a SmallReduced: the same tuples in the same order, the same layer scan, so
+/// the same chain; layers are linked lists in insertion order instead of vectors.
+CommonMapping sparseSmall(const SmallReduced& r) {
+    const std::size_t k = r.k;
+    // occurrences[c] of each symbol: positions grouped by symbol, ascending.
+    std::array<std::array<std::uint8_t, kSmallLength + 1>, kMaxSiblings> first{};
+    std::array<std::array<std::uint8_t, kSmallLength>, kMaxSiblings> occ{};
+    for (std::size_t c = 1; c < k; ++c) {
+        for (std::uint32_t s = 0; s < r.symbolCount; ++s)
+            first[c][s + 1] = std::uint8_t(first[c][s] + r.count[c][s]);
+        std::array<std::uint8_t, kSmallLength> fill{};
+        for (std::size_t i = 0; i < r.len[c]; ++i) {
+            const auto s = r.seq[c][i];
+            occ[c][first[c][s] + fill[s]++] = std::uint8_t(i);
+        }
+    }
+    using SmallTuple = std::array<std::uint8_t, kMaxSiblings>;
+    constexpr std::uint16_t kNone = 0xFFFF;
+    std::array<SmallTuple, kSmallTuples> tuples;
+    std::array<std::uint16_t, kSmallTuples> pred, layerOf, next;
+    std::array<std::uint16_t, kSmallTuples> head, tail; // per layer
+    std::size_t layers = 0, n = 0;
+    for (std::size_t i0 = 0; i0 < r.len[0]; ++i0) {
+        const std::uint8_t s = r.seq[0][i0];
+        const std::size_t begin = n;
+        std::array<std::size_t, kMaxSiblings> at{};
+        for (;;) {
+            SmallTuple t{};
+            t[0] = std::uint8_t(i0);
+            for (std::size_t c = 1; c < k; ++c) t[c] = occ[c][first[c][s] + at[c]];
+            tuples[n++] = t;
+            std::size_t c = k - 1;
+            while (c >= 1 && ++at[c] == r.count[c][s]) at[c--] = 0;
+            if (c == 0) break;
+        }
+        // A group shares its first position: all are placed before any joins a layer.
+        for (std::size_t t = begin; t < n; ++t) {
+            pred[t] = kNone, layerOf[t] = 0;
+            for (std::size_t l = layers; l-- > 0 && pred[t] == kNone;)
+                for (std::uint16_t u = head[l]; u != kNone; u = next[u]) {
+                    bool below = true;
+                    for (std::size_t c = 1; c < k && below; ++c) below = tuples[u][c] < tuples[t][c];
+                    if (below) {
+                        pred[t] = u, layerOf[t] = std::uint16_t(l + 1);
+                        break;
+                    }
+                }
+        }
+        for (std::size_t t = begin; t < n; ++t) {
+            const std::size_t l = layerOf[t];
+            next[t] = kNone;
+            if (l == layers) head[layers++] = std::uint16_t(t);
+            else next[tail[l]] = std::uint16_t(t);
+            tail[l] = std::uint16_t(t);
+        }
+    }
+    CommonMapping out;
+    out.method = MatchMethod::Sparse;
+    if (layers == 0) return out;
+    std::size_t length = 0;
+    for (std::uint16_t t = head[layers - 1]; t != kNone; t = pred[t]) ++length;
+    out.positions.resize(length);
+    for (std::uint16_t t = head[layers - 1]; t != kNone; t = pred[t]) {
+        auto& p = out.positions[--length];
+        for (std::size_t c = 0; c < k; ++c) p[c] = r.origin[c][tuples[t][c]];
+    }
+    return out;
+}
+
+/// matchGstacks for short sequences whose choice is the sparse search over few tuples,
+/// without allocations (the general path allocates some thirty vectors per call); nothing
+/// otherwise. Same answer as the general path, method included.
+std::optional<CommonMapping> smallSparse(std::span<const std::span<const Symbol>> sequences,
+                                         std::uint64_t cellBudget) {
+    if (sequences.size() < 2) return std::nullopt;
+    SmallReduced r;
+    if (!reduceSmall(sequences, r)) return std::nullopt;
+    std::uint64_t tuples = 0, cells = 1;
+    for (std::uint32_t s = 0; s < r.symbolCount; ++s) {
+        std::uint64_t p = 1;
+        for (std::size_t c = 0; c < r.k; ++c) p *= r.count[c][s];
+        tuples += p; // at most 64^4 per symbol: no overflow
+    }
+    for (std::size_t c = 0; c < r.k; ++c) {
+        if (r.len[c] == 0) return CommonMapping{}; // trivial(): a sequence without terminals
+        cells *= r.len[c] + 1u;
+    }
+    if (tuples > kSmallTuples) return std::nullopt;
+    // The choice of matchGstacks, on the same counts.
+    const std::uint64_t pairs = tuples * tuples;
+    const bool sparseFits = pairs <= cellBudget, denseFits = cells <= cellBudget;
+    if (!(sparseFits && (!denseFits || pairs / 8 <= cells))) return std::nullopt;
+    return sparseSmall(r);
+}
+
 CommonMapping matchGstacks(std::span<const std::span<const Symbol>> sequences,
                            std::uint64_t cellBudget) {
     checkCount(sequences);
     // Its chain search compares at most 64^2 pairs, within any budget that large.
     if (cellBudget >= 64 * 64)
         if (auto m = distinctSymbols(sequences)) return *m;
+    if (auto m = smallSparse(sequences, cellBudget)) return *m;
     const Reduced r = reduce(sequences);
     if (auto t = trivial(sequences, r)) return *t;
     // Sparse compares up to T^2 / 2 pairs, dense visits every cell once: the cheaper of the

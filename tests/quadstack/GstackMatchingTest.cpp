@@ -184,6 +184,30 @@ TEST(GstackMatchTest, forcedMethodsAgreeOnMediumInputs) {
     }
 }
 
+TEST(GstackMatchTest, shortSequencesWithRepeatsGiveTheGeneralSparseMapping) {
+    // Stacks that begin and end in one formation (a fold) repeat a material, so they take the
+    // allocation-free short path: its mapping must be the general sparse search's, to the
+    // position, for a QuadStack built either way to be the same.
+    std::mt19937 rng(1217);
+    std::size_t compared = 0, common = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+        const std::size_t k = 2 + std::size_t(trial % 3);
+        Sequences s = trial % 2 ? randomSequences(rng, k, 0, 12, 4 + Symbol(trial % 5), 0.1)
+                                : pinchedStacks(rng, 6 + Symbol(trial % 7), common);
+        s.resize(k);
+        for (auto& q : s)
+            if (!q.empty()) q.push_back(q.front()); // the fold's top
+        SCOPED_TRACE("trial " + std::to_string(trial));
+        const CommonMapping chosen = match(s);
+        if (chosen.method != MatchMethod::Sparse) continue;
+        const CommonMapping general = forced(s, MatchMethod::Sparse);
+        EXPECT_EQ(chosen.positions, general.positions);
+        ++compared;
+        if (::testing::Test::HasFailure()) break;
+    }
+    EXPECT_GT(compared, 2000u);
+}
+
 TEST(GstackMatchTest, identicalSequencesMatchEveryTerminal) {
     const std::vector<Symbol> one{3, 1, kWildcard, 4, 1, 5, kWildcard, kWildcard, 9, 2, 6};
     for (std::size_t k = 1; k <= 4; ++k) {
