@@ -54,10 +54,33 @@ template <class TopOf> StackGrid restack(const StackGrid& in, const TopOf& topOf
     return out;
 }
 
-// The grid with only materials, in canonical form.
-StackGrid materialsOnly(const StackGrid& in) {
-    if (in.properties().empty() && in.isCanonical()) return in;
-    return restack(in, [](float t) { return t; });
+// StackGrid::isCanonical for a grid without properties, on all threads (a serial scan of
+// every interval costs a tenth of the build).
+bool canonicalMaterials(const StackGrid& g) {
+    const auto& offsets = g.offsets();
+    const auto material = g.materialIds();
+    const auto tops = g.tops();
+    bool all = true;
+#pragma omp parallel for reduction(&& : all) schedule(static)
+    for (std::int64_t c = 0; c < std::int64_t(g.cellCount()); ++c) {
+        const auto b = offsets[std::size_t(c)], e = offsets[std::size_t(c) + 1];
+        bool ok = e == b || material[e - 1] != kUnknownMaterial;
+        float prev = 0.0f;
+        for (auto k = b; k < e && ok; ++k) {
+            ok = tops[k] > prev && (k == b || material[k] != material[k - 1]);
+            prev = tops[k];
+        }
+        all = all && ok;
+    }
+    return all;
+}
+
+// The grid with only materials, in canonical form: `in` itself if it already is (no copy),
+// else rebuilt into `storage`.
+const StackGrid& materialsOnly(const StackGrid& in, StackGrid& storage) {
+    if (in.properties().empty() && canonicalMaterials(in)) return in;
+    storage = restack(in, [](float t) { return t; });
+    return storage;
 }
 
 bool onGrid(float t, double step) {
@@ -401,7 +424,8 @@ QuadStack buildQuadStack(const StackGrid& grid, const BuildOptions& options, Bui
     s = {};
     StackGrid source = options.quantumM > 0.0 ? quantizeHeights(grid, options.quantumM, &s)
                                               : StackGrid{};
-    StackGrid canonical = materialsOnly(options.quantumM > 0.0 ? source : grid);
+    StackGrid restacked;
+    const StackGrid& canonical = materialsOnly(options.quantumM > 0.0 ? source : grid, restacked);
     QuadStack qs = Builder(canonical, options).run(s);
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return qs;

@@ -427,8 +427,29 @@ bool reduceSmall(std::span<const std::span<const Symbol>> sequences, SmallReduce
     return true;
 }
 
+/// Positions 1..3 of a short tuple, a byte each (position 0 orders the scan, it is not
+/// compared): one subtraction tests the dominance of all three.
+using Packed = std::uint32_t;
+constexpr Packed kHighBits = 0x80808080u;
+
+/// True if every position of `u` is below that of `t` (positions < 128, unused bytes 0 in
+/// both; `ones` has 1 in the bytes in use). Each byte of (t | 0x80) - (u + 1) keeps its high
+/// bit exactly when t >= u + 1, and no byte borrows from the next.
+inline bool dominates(Packed t, Packed u, Packed ones) {
+    return (((t | kHighBits) - (u + ones)) & kHighBits) == kHighBits;
+}
+
+/// Byte-wise minimum.
+inline Packed minBytes(Packed a, Packed b) {
+    Packed out = 0;
+    for (unsigned s = 0; s < 32; s += 8) out |= std::min((a >> s) & 0xFFu, (b >> s) & 0xFFu) << s;
+    return out;
+}
+
 /// sparse() on a SmallReduced: the same tuples in the same order, the same layer scan, so
-/// the same chain; layers are linked lists in insertion order instead of vectors.
+/// the same chain; layers are linked lists in insertion order instead of vectors, and a
+/// layer whose byte-wise minimum the tuple does not dominate holds nothing it dominates, so
+/// the scan skips it without visiting its members.
 CommonMapping sparseSmall(const SmallReduced& r) {
     const std::size_t k = r.k;
     // occurrences[c] of each symbol: positions grouped by symbol, ascending.
@@ -443,43 +464,52 @@ CommonMapping sparseSmall(const SmallReduced& r) {
             occ[c][first[c][s] + fill[s]++] = std::uint8_t(i);
         }
     }
-    using SmallTuple = std::array<std::uint8_t, kMaxSiblings>;
+    Packed ones = 0;
+    for (std::size_t c = 1; c < k; ++c) ones |= Packed(1) << (8 * (c - 1));
     constexpr std::uint16_t kNone = 0xFFFF;
-    std::array<SmallTuple, kSmallTuples> tuples;
+    std::array<std::uint8_t, kSmallTuples> firstPos;
+    std::array<Packed, kSmallTuples> packed;
     std::array<std::uint16_t, kSmallTuples> pred, layerOf, next;
     std::array<std::uint16_t, kSmallTuples> head, tail; // per layer
+    std::array<Packed, kSmallTuples> layerMin;
     std::size_t layers = 0, n = 0;
     for (std::size_t i0 = 0; i0 < r.len[0]; ++i0) {
         const std::uint8_t s = r.seq[0][i0];
         const std::size_t begin = n;
         std::array<std::size_t, kMaxSiblings> at{};
         for (;;) {
-            SmallTuple t{};
-            t[0] = std::uint8_t(i0);
-            for (std::size_t c = 1; c < k; ++c) t[c] = occ[c][first[c][s] + at[c]];
-            tuples[n++] = t;
+            Packed t = 0;
+            for (std::size_t c = 1; c < k; ++c)
+                t |= Packed(occ[c][first[c][s] + at[c]]) << (8 * (c - 1));
+            firstPos[n] = std::uint8_t(i0);
+            packed[n++] = t;
             std::size_t c = k - 1;
             while (c >= 1 && ++at[c] == r.count[c][s]) at[c--] = 0;
             if (c == 0) break;
         }
         // A group shares its first position: all are placed before any joins a layer.
         for (std::size_t t = begin; t < n; ++t) {
+            const Packed pt = packed[t];
             pred[t] = kNone, layerOf[t] = 0;
-            for (std::size_t l = layers; l-- > 0 && pred[t] == kNone;)
-                for (std::uint16_t u = head[l]; u != kNone; u = next[u]) {
-                    bool below = true;
-                    for (std::size_t c = 1; c < k && below; ++c) below = tuples[u][c] < tuples[t][c];
-                    if (below) {
+            for (std::size_t l = layers; l-- > 0 && pred[t] == kNone;) {
+                if (!dominates(pt, layerMin[l], ones)) continue;
+                for (std::uint16_t u = head[l]; u != kNone; u = next[u])
+                    if (dominates(pt, packed[u], ones)) {
                         pred[t] = u, layerOf[t] = std::uint16_t(l + 1);
                         break;
                     }
-                }
+            }
         }
         for (std::size_t t = begin; t < n; ++t) {
             const std::size_t l = layerOf[t];
             next[t] = kNone;
-            if (l == layers) head[layers++] = std::uint16_t(t);
-            else next[tail[l]] = std::uint16_t(t);
+            if (l == layers) {
+                head[layers++] = std::uint16_t(t);
+                layerMin[l] = packed[t];
+            } else {
+                next[tail[l]] = std::uint16_t(t);
+                layerMin[l] = minBytes(layerMin[l], packed[t]);
+            }
             tail[l] = std::uint16_t(t);
         }
     }
@@ -491,7 +521,8 @@ CommonMapping sparseSmall(const SmallReduced& r) {
     out.positions.resize(length);
     for (std::uint16_t t = head[layers - 1]; t != kNone; t = pred[t]) {
         auto& p = out.positions[--length];
-        for (std::size_t c = 0; c < k; ++c) p[c] = r.origin[c][tuples[t][c]];
+        p[0] = r.origin[0][firstPos[t]];
+        for (std::size_t c = 1; c < k; ++c) p[c] = r.origin[c][(packed[t] >> (8 * (c - 1))) & 0xFFu];
     }
     return out;
 }

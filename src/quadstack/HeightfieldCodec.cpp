@@ -106,7 +106,12 @@ struct Layout {
 
     Layout(std::uint32_t width, std::uint32_t height, std::uint32_t block)
         : w(width), h(height), b(block), nbx(ceilDiv(width, block)), nby(ceilDiv(height, block)) {
+        // Only the shapes some block has: most heightfields are smaller than one block, and
+        // the full shape's order would cost b * b ranks for nothing.
+        const bool fullX = w / b > 0, clippedX = w % b != 0;
+        const bool fullY = h / b > 0, clippedY = h % b != 0;
         for (std::uint32_t s = 0; s < 4; ++s) {
+            if (!((s & 1u) ? clippedX : fullX) || !((s & 2u) ? clippedY : fullY)) continue;
             const std::uint32_t bw = (s & 1u) ? w - (nbx - 1) * b : b;
             const std::uint32_t bh = (s & 2u) ? h - (nby - 1) * b : b;
             auto& o = order[s];
