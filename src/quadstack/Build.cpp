@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -120,9 +121,9 @@ std::uint64_t sequenceHash(std::span<const MaterialId> m) {
 
 // Runs `body(k)` for k in [0, n) on all threads; the first exception is rethrown after all
 // threads finished (exceptions must not leave an OpenMP region).
-template <class Body> void parallelFor(std::size_t n, Body body) {
+template <class Body> void parallelFor(std::size_t n, Body body, int chunk = 8) {
     std::exception_ptr error;
-#pragma omp parallel for schedule(dynamic, 8)
+#pragma omp parallel for schedule(dynamic, chunk)
     for (std::int64_t k = 0; k < std::int64_t(n); ++k) {
         try {
             body(std::size_t(k));
@@ -145,26 +146,19 @@ class Builder {
                              HeightfieldPool(0.0, m_options.blockSize));
         }
         hashCells();
-        subdivide();
-        // Bottom-up, one level at a time: the nodes of a level are independent.
-        for (std::size_t l = m_levels.size(); l-- > 0;) {
-            const auto& level = m_levels[l];
-            std::uint64_t leaves = 0, propagated = 0, matches = 0, heuristic = 0;
-            std::vector<MergeCounts> counts(level.size());
-            parallelFor(level.size(), [&](std::size_t k) { counts[k] = merge(level[k]); });
-            for (const auto& c : counts) {
-                leaves += c.leaf, propagated += c.propagated, matches += c.matched;
-                heuristic += c.heuristic;
-            }
-            stats.leaves += leaves, stats.propagated += propagated, stats.matches += matches;
-            stats.heuristicMatches += heuristic;
-        }
+        const MergeCounts c = buildTree();
+        stats.leaves += c.leaf, stats.propagated += c.propagated, stats.matches += c.matched;
+        stats.heuristicMatches += c.heuristic;
         return assemble();
     }
 
   private:
     struct MergeCounts {
         std::uint64_t leaf = 0, propagated = 0, matched = 0, heuristic = 0;
+        void add(const MergeCounts& o) {
+            leaf += o.leaf, propagated += o.propagated, matched += o.matched;
+            heuristic += o.heuristic;
+        }
     };
 
     void hashCells() {
@@ -195,43 +189,106 @@ class Builder {
         return true;
     }
 
-    // Top-down, breadth first: a node is a leaf when its stacks share one attribute
-    // sequence; children are allocated together, after their parent.
-    void subdivide() {
+    static std::uint64_t area(const CellRect& r) { return std::uint64_t(r.width) * r.height; }
+
+    // Subtrees of at most this many cells are built, subdivided then merged, as one task:
+    // one parallel region for the whole tree instead of two per level, each of whose
+    // barriers waits for a thread the other processes of a loaded machine may hold.
+    static constexpr std::uint64_t kTreeTaskCells = 4096;
+
+    // The tree: the nodes above the tasks serially, the subtrees in parallel, then the merges
+    // above them. Nodes are stored in the order they were made (assemble() numbers them
+    // breadth first, as the file and every reader expect).
+    MergeCounts buildTree() {
         m_work.assign(1, {});
         m_work[0].rect = {0, 0, m_grid.grid().nx, m_grid.grid().ny};
+        std::vector<std::uint32_t> pending;
+        const auto top = subdivide(m_work, kTreeTaskCells, &pending);
+        std::vector<char> isPending(m_work.size(), 0);
+        for (auto n : pending) isPending[n] = 1;
+        std::vector<Subtree> sub(pending.size());
+        parallelFor(pending.size(), [&](std::size_t k) {
+            sub[k] = buildSubtree(m_work[pending[k]].rect);
+        }, 1);
+        MergeCounts total;
+        for (std::size_t k = 0; k < pending.size(); ++k) {
+            graft(pending[k], std::move(sub[k].nodes));
+            total.add(sub[k].counts);
+        }
+        for (std::size_t l = top.size(); l-- > 0;)
+            for (auto n : top[l])
+                if (!isPending[n]) total.add(merge(m_work, n));
+        return total;
+    }
+
+    // A subtree built apart: its nodes, root first, children after their parent.
+    struct Subtree {
+        std::vector<Work> nodes;
+        MergeCounts counts;
+    };
+
+    Subtree buildSubtree(const CellRect& r) const {
+        Subtree out;
+        out.nodes.assign(1, {});
+        out.nodes[0].rect = r;
+        const auto levels = subdivide(out.nodes, 0, nullptr);
+        // Bottom-up, one level at a time: children are merged before their parent.
+        for (std::size_t l = levels.size(); l-- > 0;)
+            for (auto n : levels[l]) out.counts.add(merge(out.nodes, n));
+        return out;
+    }
+
+    // Put a subtree built apart in place of node `at` (its root), its other nodes at the end.
+    void graft(std::uint32_t at, std::vector<Work> nodes) {
+        // Local node i > 0 goes to base + i.
+        const auto base = std::uint32_t(m_work.size() - 1);
+        for (Work& w : nodes)
+            if (w.childCount) w.firstChild += base;
+        m_work[at] = std::move(nodes[0]);
+        for (std::size_t i = 1; i < nodes.size(); ++i) m_work.push_back(std::move(nodes[i]));
+    }
+
+    // Top-down, breadth first from nodes[0]: a node is a leaf when its stacks share one
+    // attribute sequence; children are allocated together, after their parent. With
+    // `pending`, a node of at most `stopAt` cells is left whole and listed there. Returns the
+    // nodes of each level.
+    std::vector<std::vector<std::uint32_t>> subdivide(std::vector<Work>& nodes,
+                                                      std::uint64_t stopAt,
+                                                      std::vector<std::uint32_t>* pending) const {
+        std::vector<std::vector<std::uint32_t>> levels;
         std::vector<std::uint32_t> level = {0};
         while (!level.empty()) {
-            std::vector<char> leaf(level.size());
-            parallelFor(level.size(), [&](std::size_t k) {
-                Work& w = m_work[level[k]];
-                leaf[k] = w.rect.childCount() == 0 || uniform(w.rect);
-                if (leaf[k]) {
-                    auto s = m_grid.stack(cell(w.rect.x0, w.rect.y0)).material;
-                    w.seq.assign(s.begin(), s.end());
-                }
-            });
             std::vector<std::uint32_t> next;
-            for (std::size_t k = 0; k < level.size(); ++k) {
-                if (leaf[k]) continue;
-                const std::uint32_t n = level[k], count = m_work[n].rect.childCount();
-                const auto first = std::uint32_t(m_work.size());
-                m_work[n].firstChild = first;
-                m_work[n].childCount = count;
+            for (const std::uint32_t n : level) {
+                const CellRect r = nodes[n].rect;
+                if (pending && area(r) <= stopAt) {
+                    pending->push_back(n);
+                    continue;
+                }
+                if (r.childCount() == 0 || uniform(r)) {
+                    auto s = m_grid.stack(cell(r.x0, r.y0)).material;
+                    nodes[n].seq.assign(s.begin(), s.end());
+                    continue;
+                }
+                const std::uint32_t count = r.childCount();
+                const auto first = std::uint32_t(nodes.size());
+                nodes[n].firstChild = first;
+                nodes[n].childCount = count;
                 for (std::uint32_t c = 0; c < count; ++c) {
-                    m_work.push_back({});
-                    m_work.back().rect = m_work[n].rect.child(c);
+                    nodes.push_back({});
+                    nodes.back().rect = r.child(c);
                     next.push_back(first + c);
                 }
             }
-            m_levels.push_back(std::move(level));
+            levels.push_back(std::move(level));
             level = std::move(next);
         }
+        return levels;
     }
 
-    MergeCounts merge(std::uint32_t n) {
+    static MergeCounts merge(std::vector<Work>& nodes, std::uint32_t n) {
         MergeCounts counts;
-        Work& w = m_work[n];
+        Work& w = nodes[n];
         w.propagated.assign(w.seq.size(), 0);
         if (w.childCount == 0) {
             counts.leaf = 1;
@@ -239,12 +296,12 @@ class Builder {
         }
         const std::uint32_t kc = w.childCount;
         std::array<std::span<const Symbol>, kMaxSiblings> seqs;
-        for (std::uint32_t c = 0; c < kc; ++c) seqs[c] = m_work[w.firstChild + c].seq;
+        for (std::uint32_t c = 0; c < kc; ++c) seqs[c] = nodes[w.firstChild + c].seq;
         CommonMapping m = matchGstacks(std::span(seqs.data(), kc));
         counts.matched = 1;
         counts.heuristic = m.method == MatchMethod::Progressive;
         auto childSize = [&](std::uint32_t c) {
-            return std::int32_t(m_work[w.firstChild + c].seq.size());
+            return std::int32_t(nodes[w.firstChild + c].seq.size());
         };
         if (m.size() == 0) {
             w.routing = true;
@@ -276,7 +333,7 @@ class Builder {
             addGroup(at);
             w.seq.push_back(seqs[0][p[0]]);
             w.top.push_back(at);
-            for (std::uint32_t c = 0; c < kc; ++c) m_work[w.firstChild + c].propagated[p[c]] = 1;
+            for (std::uint32_t c = 0; c < kc; ++c) nodes[w.firstChild + c].propagated[p[c]] = 1;
             below = at;
         }
         std::array<std::int32_t, kMaxSiblings> end{};
@@ -288,46 +345,156 @@ class Builder {
         return counts;
     }
 
-    // Heights of entry k of node n (k = -1: the base) into `out`, a row-major rectangle
-    // starting at cell (ox, oy) with `stride` columns.
-    void fill(std::uint32_t n, std::int32_t k, float* out, std::uint32_t stride, std::uint32_t ox,
-              std::uint32_t oy) const {
-        const Work& w = m_work[n];
+    // Node of each owned heightfield and its entry there.
+    struct Owned {
+        std::uint32_t node;
+        std::int32_t entry;
+    };
+
+    // A heightfield being filled on the way down: where its owner's rectangle (origin ox, oy,
+    // `stride` columns) is stored, and the entry of the current node whose top it is (-1: the
+    // base, height 0).
+    struct Active {
+        float* out;
+        std::uint32_t stride, ox, oy;
+        std::int32_t idx;
+    };
+
+    // A subtree to fill and the heightfields active at its root (at `begin` in the task list).
+    struct FillTask {
+        std::uint32_t node;
+        std::size_t begin, count;
+    };
+
+    // Subtrees of at most this many cells are one task; the few nodes above are split serially.
+    static constexpr std::uint64_t kTaskCells = 16384;
+
+    // The list of child c of node m: the parent's entries mapped to the child's (the base
+    // stays the base), then the heightfields the child owns.
+    void childList(std::uint32_t m, std::uint32_t c, std::span<const Active> parent,
+                   std::vector<Active>& out) const {
+        const Work& w = m_work[m];
+        for (const Active& a : parent) {
+            Active b = a;
+            if (b.idx >= 0) b.idx = w.top[std::size_t(b.idx)][c];
+            out.push_back(b);
+        }
+        const std::uint32_t child = w.firstChild + c;
+        const CellRect& r = m_work[child].rect;
+        for (std::uint32_t h = m_ownedRange[child][0]; h < m_ownedRange[child][1]; ++h)
+            out.push_back({m_heights.get() + m_heightBegin[h], r.width, r.x0, r.y0,
+                           m_owned[h].entry});
+    }
+
+    // Fill node m's rectangle of the heightfields at [begin, end) of `list` (a per-thread
+    // stack: the children's lists go on top). One visit per node and one read of each leaf
+    // stack for all the heightfields that need it, whichever ancestor owns them.
+    void fill(std::uint32_t m, std::size_t begin, std::vector<Active>& list,
+              std::vector<float*>& rows) const {
+        const Work& w = m_work[m];
         const CellRect& r = w.rect;
-        if (k < 0) {
-            for (std::uint32_t j = 0; j < r.height; ++j)
-                std::fill_n(out + std::size_t(r.y0 + j - oy) * stride + (r.x0 - ox), r.width, 0.0f);
-            return;
-        }
-        if (w.childCount == 0) {
+        // The base: zeros, and nothing below.
+        std::size_t end = begin;
+        for (std::size_t a = begin; a < list.size(); ++a) {
+            if (list[a].idx >= 0) {
+                list[end++] = list[a];
+                continue;
+            }
             for (std::uint32_t j = r.y0; j < r.y0 + r.height; ++j)
-                for (std::uint32_t i = r.x0; i < r.x0 + r.width; ++i)
-                    out[std::size_t(j - oy) * stride + (i - ox)] =
-                        m_grid.stack(cell(i, j)).top[std::size_t(k)];
+                std::fill_n(row(list[a], j, r.x0), r.width, 0.0f);
+        }
+        list.resize(end);
+        if (w.childCount == 0) {
+            fillLeaf(r, std::span(list).subspan(begin), rows);
             return;
         }
-        for (std::uint32_t c = 0; c < w.childCount; ++c)
-            fill(w.firstChild + c, w.top[std::size_t(k)][c], out, stride, ox, oy);
+        for (std::uint32_t c = 0; c < w.childCount; ++c) {
+            childList(m, c, std::span(list).subspan(begin, end - begin), list);
+            fill(w.firstChild + c, end, list, rows);
+            list.resize(end);
+        }
+    }
+
+    // Where heightfield `a` stores cell (i, j).
+    static float* row(const Active& a, std::uint32_t j, std::uint32_t i) {
+        return a.out + (std::size_t(j - a.oy) * a.stride + (i - a.ox));
+    }
+
+    // A leaf: every cell's stack read once, its tops written to each heightfield.
+    void fillLeaf(const CellRect& r, std::span<const Active> list, std::vector<float*>& rows) const {
+        const auto& offsets = m_grid.offsets();
+        const float* tops = m_grid.tops().data();
+        rows.resize(list.size());
+        for (std::uint32_t j = r.y0; j < r.y0 + r.height; ++j) {
+            for (std::size_t a = 0; a < list.size(); ++a) rows[a] = row(list[a], j, r.x0);
+            const std::uint64_t first = cell(r.x0, j);
+            for (std::uint32_t i = 0; i < r.width; ++i) {
+                const float* stack = tops + offsets[first + i];
+                for (std::size_t a = 0; a < list.size(); ++a) rows[a][i] = stack[list[a].idx];
+            }
+        }
+    }
+
+    // Tasks for the subtree of m whose list is `list`: m itself if small, else its children.
+    void splitFill(std::uint32_t m, std::vector<Active> list, std::vector<FillTask>& tasks,
+                   std::vector<Active>& taskLists) const {
+        const Work& w = m_work[m];
+        if (w.childCount == 0 || std::uint64_t(w.rect.width) * w.rect.height <= kTaskCells) {
+            tasks.push_back({m, taskLists.size(), list.size()});
+            taskLists.insert(taskLists.end(), list.begin(), list.end());
+            return;
+        }
+        for (std::uint32_t c = 0; c < w.childCount; ++c) {
+            std::vector<Active> child;
+            childList(m, c, list, child);
+            splitFill(w.firstChild + c, std::move(child), tasks, taskLists);
+        }
+    }
+
+    // The heights of every owned heightfield into m_heights, one after the other
+    // (m_heightBegin: where each starts), filled on all threads.
+    void fillAll() {
+        const std::size_t n = m_owned.size();
+        m_heightBegin.assign(n + 1, 0);
+        for (std::size_t h = 0; h < n; ++h)
+            m_heightBegin[h + 1] = m_heightBegin[h] + area(m_work[m_owned[h].node].rect);
+        // Not value-initialised: every height is written once, by the task of its cell.
+        m_heights.reset(new float[m_heightBegin.back()]);
+        std::vector<Active> root;
+        const CellRect& r = m_work[0].rect;
+        for (std::uint32_t h = m_ownedRange[0][0]; h < m_ownedRange[0][1]; ++h)
+            root.push_back({m_heights.get() + m_heightBegin[h], r.width, r.x0, r.y0,
+                            m_owned[h].entry});
+        std::vector<FillTask> tasks;
+        std::vector<Active> taskLists;
+        splitFill(0, std::move(root), tasks, taskLists);
+        parallelFor(tasks.size(), [&](std::size_t t) {
+            thread_local std::vector<Active> list;
+            thread_local std::vector<float*> rows;
+            const auto first = taskLists.begin() + std::ptrdiff_t(tasks[t].begin);
+            list.assign(first, first + std::ptrdiff_t(tasks[t].count));
+            fill(tasks[t].node, 0, list, rows);
+        }, 1);
     }
 
     QuadStack assemble() {
         // First the references (parents before children, so a child can share its parent's
         // heightfield), then the heightfields each entry owns, encoded in parallel.
-        struct Owned {
-            std::uint32_t node;
-            std::int32_t entry;
-        };
-        std::vector<Owned> owned;
+        std::vector<Owned>& owned = m_owned;
         std::vector<Node> nodes;
         std::vector<MaterialId> entryMaterial;
         std::vector<std::uint32_t> entryHeightfield, owner;
         nodes.reserve(m_work.size());
         for (auto& w : m_work) w.sharedHeightfield.assign(w.seq.size(), UINT32_MAX);
-        for (std::uint32_t n = 0; n < m_work.size(); ++n) {
+        m_ownedRange.assign(m_work.size(), {0, 0});
+        std::vector<std::uint32_t> id;
+        const auto order = breadthFirst(id);
+        for (const std::uint32_t n : order) {
             Work& w = m_work[n];
             Node node;
-            node.firstChild = w.firstChild;
+            node.firstChild = w.childCount ? id[w.firstChild] : 0;
             node.entryBegin = std::uint32_t(entryMaterial.size());
+            m_ownedRange[n][0] = std::uint32_t(owned.size());
             if (!w.routing) {
                 for (std::size_t e = 0; e < w.seq.size(); ++e) {
                     if (w.propagated[e]) continue;
@@ -335,7 +502,7 @@ class Builder {
                     if (hf == UINT32_MAX) {
                         hf = std::uint32_t(owned.size());
                         owned.push_back({n, std::int32_t(e)});
-                        owner.push_back(n);
+                        owner.push_back(id[n]);
                     }
                     entryMaterial.push_back(w.seq[e] == kWildcard ? kStar : MaterialId(w.seq[e]));
                     entryHeightfield.push_back(hf);
@@ -343,17 +510,20 @@ class Builder {
                 }
             }
             node.entryCount = std::uint32_t(entryMaterial.size()) - node.entryBegin;
+            m_ownedRange[n][1] = std::uint32_t(owned.size());
             nodes.push_back(node);
         }
         HeightfieldPool pool(chooseStep(m_grid, m_options), m_options.blockSize);
+        fillAll();
         std::vector<std::vector<std::uint32_t>> encoded(owned.size());
+        // One heightfield at a time: the first ones, the root's, are the largest.
         parallelFor(owned.size(), [&](std::size_t h) {
-            thread_local std::vector<float> buffer;
             const CellRect& r = m_work[owned[h].node].rect;
-            buffer.resize(std::size_t(r.width) * r.height);
-            fill(owned[h].node, owned[h].entry, buffer.data(), r.width, r.x0, r.y0);
-            encoded[h] = pool.encode(r.width, r.height, buffer);
-        });
+            encoded[h] = pool.encode(r.width, r.height,
+                                     std::span(m_heights.get() + m_heightBegin[h],
+                                               m_heightBegin[h + 1] - m_heightBegin[h]));
+        }, 1);
+        m_heights.reset();
         for (auto& words : encoded) {
             pool.append(words);
             std::vector<std::uint32_t>().swap(words);
@@ -365,6 +535,21 @@ class Builder {
                                                   m_grid.cellFlags().end()));
         qs.setVoxelSource(m_grid.voxelSource());
         return qs;
+    }
+
+    // The stored nodes in breadth-first order (children consecutive, after their parent, as
+    // the original level-by-level numbering); `id` gets each stored node's number in it.
+    std::vector<std::uint32_t> breadthFirst(std::vector<std::uint32_t>& id) const {
+        std::vector<std::uint32_t> order;
+        order.reserve(m_work.size());
+        order.push_back(0);
+        for (std::size_t q = 0; q < order.size(); ++q) {
+            const Work& w = m_work[order[q]];
+            for (std::uint32_t c = 0; c < w.childCount; ++c) order.push_back(w.firstChild + c);
+        }
+        id.assign(m_work.size(), 0);
+        for (std::size_t q = 0; q < order.size(); ++q) id[order[q]] = std::uint32_t(q);
+        return order;
     }
 
     // A child's top interval of the group a *-interval stands for has the same heights on
@@ -384,7 +569,11 @@ class Builder {
     BuildOptions m_options;
     std::vector<std::uint64_t> m_hash;
     std::vector<Work> m_work;
-    std::vector<std::vector<std::uint32_t>> m_levels;
+    std::vector<Owned> m_owned;              // heightfield -> its owner node and entry
+    // Stored node -> its owned heightfields [first, end) (those of one node are consecutive).
+    std::vector<std::array<std::uint32_t, 2>> m_ownedRange;
+    std::vector<std::uint64_t> m_heightBegin; // heightfield -> its first height in m_heights
+    std::unique_ptr<float[]> m_heights;       // every owned heightfield, filled, to encode
 };
 
 } // namespace
