@@ -5,6 +5,7 @@
 #include "strata/quadstack/QuadStack.hpp"
 
 #include "strata/core/StackBuilder.hpp"
+#include "quadstack/Rounding.hpp"
 #include "strata/quadstack/GstackMatching.hpp"
 #include "strata/util/Error.hpp"
 #include "strata/util/Text.hpp"
@@ -55,55 +56,40 @@ template <class TopOf> StackGrid restack(const StackGrid& in, const TopOf& topOf
     return out;
 }
 
-// StackGrid::isCanonical for a grid without properties, on all threads (a serial scan of
-// every interval costs a tenth of the build).
-bool canonicalMaterials(const StackGrid& g) {
-    const auto& offsets = g.offsets();
-    const auto material = g.materialIds();
-    const auto tops = g.tops();
-    bool all = true;
-#pragma omp parallel for reduction(&& : all) schedule(static)
-    for (std::int64_t c = 0; c < std::int64_t(g.cellCount()); ++c) {
-        const auto b = offsets[std::size_t(c)], e = offsets[std::size_t(c) + 1];
-        bool ok = e == b || material[e - 1] != kUnknownMaterial;
-        float prev = 0.0f;
-        for (auto k = b; k < e && ok; ++k) {
-            ok = tops[k] > prev && (k == b || material[k] != material[k - 1]);
-            prev = tops[k];
-        }
-        all = all && ok;
+// True if a stack is canonical, properties aside (as StackGrid::isCanonical).
+bool canonicalStack(std::span<const MaterialId> material, std::span<const float> tops) {
+    if (!material.empty() && material.back() == kUnknownMaterial) return false;
+    float prev = 0.0f;
+    for (std::size_t k = 0; k < material.size(); ++k) {
+        if (!(tops[k] > prev) || (k > 0 && material[k] == material[k - 1])) return false;
+        prev = tops[k];
     }
-    return all;
-}
-
-// The grid with only materials, in canonical form: `in` itself if it already is (no copy),
-// else rebuilt into `storage`.
-const StackGrid& materialsOnly(const StackGrid& in, StackGrid& storage) {
-    if (in.properties().empty() && canonicalMaterials(in)) return in;
-    storage = restack(in, [](float t) { return t; });
-    return storage;
+    return true;
 }
 
 bool onGrid(float t, double step) {
-    return float(double(std::llround(double(t) / step)) * step) == t;
+    return float(double(roundHalfAway(double(t) / step)) * step) == t;
 }
 
-double chooseStep(const StackGrid& g, const BuildOptions& o) {
-    if (o.stepM > 0.0) return o.stepM;
-    if (o.quantumM > 0.0) return o.quantumM;
-    std::vector<double> candidates;
+// The vertical steps to try, in order of preference, when the options give none: the source
+// voxel height, then round steps.
+std::vector<double> stepCandidates(const StackGrid& g) {
+    std::vector<double> candidates, valid;
     if (g.voxelSource()) candidates.push_back(g.voxelSource()->dz);
     for (double c : {1.0, 0.5, 0.25, 0.1, 0.05, 0.01, 0.001}) candidates.push_back(c);
+    for (double c : candidates)
+        if (c > 0.0 && std::isfinite(c)) valid.push_back(c);
+    return valid;
+}
+
+// True if every top of `g` is on the grid of `step`.
+bool allOnGrid(const StackGrid& g, double step) {
     const auto tops = g.tops();
-    for (double c : candidates) {
-        if (!(c > 0.0) || !std::isfinite(c)) continue;
-        bool all = true;
+    bool all = true;
 #pragma omp parallel for reduction(&& : all) schedule(static)
-        for (std::int64_t k = 0; k < std::int64_t(tops.size()); ++k)
-            all = all && onGrid(tops[std::size_t(k)], c);
-        if (all) return c;
-    }
-    return 0.0;
+    for (std::int64_t k = 0; k < std::int64_t(tops.size()); ++k)
+        all = all && onGrid(tops[std::size_t(k)], step);
+    return all;
 }
 
 // The nearest multiple of q as a float; below float resolution at this height that float may
@@ -137,15 +123,20 @@ template <class Body> void parallelFor(std::size_t n, Body body, int chunk = 8) 
 
 class Builder {
   public:
-    Builder(const StackGrid& g, const BuildOptions& o) : m_grid(g), m_options(o) {}
+    Builder(const StackGrid& g, const BuildOptions& o) : m_in(&g), m_options(o) {}
 
     QuadStack run(BuildStats& stats) {
-        const Grid2D& grid = m_grid.grid();
+        const Grid2D& grid = m_in->grid();
         if (grid.cellCount() == 0) {
-            return QuadStack(grid, m_grid.zBase(), m_grid.materials(), {}, {}, {}, {},
+            return QuadStack(grid, m_in->zBase(), m_in->materials(), {}, {}, {}, {},
                              HeightfieldPool(0.0, m_options.blockSize));
         }
-        hashCells();
+        // Materials only, in canonical form: the grid itself if it already is (no copy).
+        if (!prepare()) {
+            m_restacked = restack(*m_in, [](float t) { return t; });
+            m_in = &m_restacked;
+            prepare();
+        }
         const MergeCounts c = buildTree();
         stats.leaves += c.leaf, stats.propagated += c.propagated, stats.matches += c.matched;
         stats.heuristicMatches += c.heuristic;
@@ -161,16 +152,38 @@ class Builder {
         }
     };
 
-    void hashCells() {
-        const auto n = std::int64_t(m_grid.cellCount());
+    // One pass over the grid, on all threads: whether it is canonical without properties
+    // (false: it must be restacked, and nothing else is done), the hash of every stack's
+    // sequence, and the vertical step (the first candidate checked in the same pass).
+    bool prepare() {
+        const StackGrid& g = *m_in;
+        if (!g.properties().empty()) return false;
+        const auto candidates = stepCandidates(g);
+        const bool given = m_options.stepM > 0.0 || m_options.quantumM > 0.0;
+        const double first = given || candidates.empty() ? 0.0 : candidates[0];
+        const auto n = std::int64_t(g.cellCount());
         m_hash.resize(std::size_t(n));
-#pragma omp parallel for schedule(static)
-        for (std::int64_t c = 0; c < n; ++c)
-            m_hash[std::size_t(c)] = sequenceHash(m_grid.stack(std::uint64_t(c)).material);
+        bool canonical = true, onFirst = first > 0.0;
+#pragma omp parallel for reduction(&& : canonical, onFirst) schedule(static)
+        for (std::int64_t c = 0; c < n; ++c) {
+            const StackView s = g.stack(std::uint64_t(c));
+            canonical = canonical && canonicalStack(s.material, s.top);
+            m_hash[std::size_t(c)] = sequenceHash(s.material);
+            for (std::size_t k = 0; k < s.size() && onFirst; ++k) onFirst = onGrid(s.top[k], first);
+        }
+        if (!canonical) return false;
+        m_step = m_options.stepM > 0.0 ? m_options.stepM : m_options.quantumM;
+        if (!given && onFirst) m_step = first;
+        for (std::size_t k = 1; !given && !onFirst && k < candidates.size(); ++k)
+            if (allOnGrid(g, candidates[k])) {
+                m_step = candidates[k];
+                break;
+            }
+        return true;
     }
 
     std::uint64_t cell(std::uint32_t i, std::uint32_t j) const {
-        return i + std::uint64_t(m_grid.grid().nx) * j;
+        return i + std::uint64_t(m_in->grid().nx) * j;
     }
 
     bool uniform(const CellRect& r) const {
@@ -180,10 +193,10 @@ class Builder {
             for (std::uint32_t i = r.x0; i < r.x0 + r.width; ++i)
                 if (m_hash[cell(i, j)] != h0) return false;
         // Equal hashes: confirm, so that a collision can never merge different stacks.
-        const auto a = m_grid.stack(first).material;
+        const auto a = m_in->stack(first).material;
         for (std::uint32_t j = r.y0; j < r.y0 + r.height; ++j)
             for (std::uint32_t i = r.x0; i < r.x0 + r.width; ++i) {
-                auto b = m_grid.stack(cell(i, j)).material;
+                auto b = m_in->stack(cell(i, j)).material;
                 if (!std::equal(a.begin(), a.end(), b.begin(), b.end())) return false;
             }
         return true;
@@ -201,7 +214,7 @@ class Builder {
     // breadth first, as the file and every reader expect).
     MergeCounts buildTree() {
         m_work.assign(1, {});
-        m_work[0].rect = {0, 0, m_grid.grid().nx, m_grid.grid().ny};
+        m_work[0].rect = {0, 0, m_in->grid().nx, m_in->grid().ny};
         std::vector<std::uint32_t> pending;
         const auto top = subdivide(m_work, kTreeTaskCells, &pending);
         std::vector<char> isPending(m_work.size(), 0);
@@ -266,7 +279,7 @@ class Builder {
                     continue;
                 }
                 if (r.childCount() == 0 || uniform(r)) {
-                    auto s = m_grid.stack(cell(r.x0, r.y0)).material;
+                    auto s = m_in->stack(cell(r.x0, r.y0)).material;
                     nodes[n].seq.assign(s.begin(), s.end());
                     continue;
                 }
@@ -422,8 +435,8 @@ class Builder {
 
     // A leaf: every cell's stack read once, its tops written to each heightfield.
     void fillLeaf(const CellRect& r, std::span<const Active> list, std::vector<float*>& rows) const {
-        const auto& offsets = m_grid.offsets();
-        const float* tops = m_grid.tops().data();
+        const auto& offsets = m_in->offsets();
+        const float* tops = m_in->tops().data();
         rows.resize(list.size());
         for (std::uint32_t j = r.y0; j < r.y0 + r.height; ++j) {
             for (std::size_t a = 0; a < list.size(); ++a) rows[a] = row(list[a], j, r.x0);
@@ -513,7 +526,7 @@ class Builder {
             m_ownedRange[n][1] = std::uint32_t(owned.size());
             nodes.push_back(node);
         }
-        HeightfieldPool pool(chooseStep(m_grid, m_options), m_options.blockSize);
+        HeightfieldPool pool(m_step, m_options.blockSize);
         fillAll();
         std::vector<std::vector<std::uint32_t>> encoded(owned.size());
         // One heightfield at a time: the first ones, the root's, are the largest.
@@ -528,12 +541,12 @@ class Builder {
             pool.append(words);
             std::vector<std::uint32_t>().swap(words);
         }
-        QuadStack qs(m_grid.grid(), m_grid.zBase(), m_grid.materials(), std::move(nodes),
+        QuadStack qs(m_in->grid(), m_in->zBase(), m_in->materials(), std::move(nodes),
                      std::move(entryMaterial), std::move(entryHeightfield), std::move(owner),
                      std::move(pool));
-        qs.setCellFlags(std::vector<std::uint8_t>(m_grid.cellFlags().begin(),
-                                                  m_grid.cellFlags().end()));
-        qs.setVoxelSource(m_grid.voxelSource());
+        qs.setCellFlags(std::vector<std::uint8_t>(m_in->cellFlags().begin(),
+                                                  m_in->cellFlags().end()));
+        qs.setVoxelSource(m_in->voxelSource());
         return qs;
     }
 
@@ -565,8 +578,10 @@ class Builder {
         }
     }
 
-    const StackGrid& m_grid;
+    const StackGrid* m_in;  // the grid built from: the caller's, or m_restacked
+    StackGrid m_restacked;  // the caller's grid, materials only and canonical, if it was not
     BuildOptions m_options;
+    double m_step = 0.0;    // the heightfield pool's vertical step
     std::vector<std::uint64_t> m_hash;
     std::vector<Work> m_work;
     std::vector<Owned> m_owned;              // heightfield -> its owner node and entry
@@ -613,9 +628,7 @@ QuadStack buildQuadStack(const StackGrid& grid, const BuildOptions& options, Bui
     s = {};
     StackGrid source = options.quantumM > 0.0 ? quantizeHeights(grid, options.quantumM, &s)
                                               : StackGrid{};
-    StackGrid restacked;
-    const StackGrid& canonical = materialsOnly(options.quantumM > 0.0 ? source : grid, restacked);
-    QuadStack qs = Builder(canonical, options).run(s);
+    QuadStack qs = Builder(options.quantumM > 0.0 ? source : grid, options).run(s);
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return qs;
 }
