@@ -1,11 +1,13 @@
 #include "strata/quadstack/HeightfieldCodec.hpp"
 
+#include "quadstack/Rounding.hpp"
 #include "strata/util/Error.hpp"
 
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace strata::quadstack {
@@ -132,16 +134,18 @@ struct Layout {
 
 /// Grid-mode integers of `heights`, or nothing if one height is off the grid (bitwise: -0.0
 /// and heights whose nearest multiple rounds to another float are off it) or the range
-/// exceeds 32 bits.
-bool gridIntegers(std::span<const float> heights, double step, std::vector<std::int64_t>& n) {
+/// exceeds 32 bits. `lo` gets the smallest.
+bool gridIntegers(std::span<const float> heights, double step, std::int64_t* n,
+                  std::int64_t& lo) {
     if (!(step > 0.0))
         return false;
-    std::int64_t lo = INT64_MAX, hi = INT64_MIN;
+    std::int64_t hi = INT64_MIN;
+    lo = INT64_MAX;
     for (std::size_t i = 0; i < heights.size(); ++i) {
         const double q = double(heights[i]) / step;
         if (!(std::fabs(q) < 0x1p62))
             return false; // llround would overflow
-        const std::int64_t k = std::llround(q);
+        const std::int64_t k = roundHalfAway(q);
         if (std::bit_cast<std::uint32_t>(float(double(k) * step)) !=
             std::bit_cast<std::uint32_t>(heights[i]))
             return false;
@@ -190,67 +194,97 @@ std::vector<std::uint32_t> HeightfieldPool::encode(std::uint32_t width, std::uin
             throw ValueError(hfName(id) + "height at (" + std::to_string(i % width) + ", " +
                              std::to_string(i / width) + ") is not finite");
 
-    std::vector<std::int64_t> n(heights.size());
+    // Scratch per thread: many threads encode for one pool, one heightfield after another.
+    thread_local std::vector<std::int64_t> n;
+    thread_local std::optional<Layout> cached;
+    thread_local std::vector<std::uint64_t> blockAt; // row-major block numbers by rank
+    thread_local std::vector<std::int64_t> blockLo;
+    thread_local std::vector<std::uint32_t> blockBits;
+    n.resize(heights.size());
     HeightMode mode = HeightMode::Grid;
-    if (!gridIntegers(heights, m_step, n)) {
+    std::int64_t hfMin = 0;
+    if (!gridIntegers(heights, m_step, n.data(), hfMin)) {
         mode = HeightMode::FloatBits;
         for (std::size_t i = 0; i < heights.size(); ++i)
             n[i] = floatToOrdered(heights[i]);
+        hfMin = *std::min_element(n.begin(), n.end());
     }
-    const std::int64_t hfMin = *std::min_element(n.begin(), n.end());
 
-    const Layout lay(width, height, m_block);
-    std::vector<std::uint64_t> blockAt(lay.blocks()); // row-major block numbers by rank
+    // The heightfields of one node come one after the other, all of one size.
+    if (!cached || cached->w != width || cached->h != height || cached->b != m_block)
+        cached.emplace(width, height, m_block);
+    const Layout& lay = *cached;
+    blockAt.resize(lay.blocks());
     for (std::uint32_t by = 0; by < lay.nby; ++by)
         for (std::uint32_t bx = 0; bx < lay.nbx; ++bx)
             blockAt[mortonRank(lay.nbx, lay.nby, bx, by)] = std::uint64_t(by) * lay.nbx + bx;
 
-    // Build in a local buffer: a throw leaves the pool as it was.
-    std::vector<std::uint32_t> out(kHeaderWords + kDescriptorWords * lay.blocks());
-    out[0] = width;
-    out[1] = height;
-    out[2] = static_cast<std::uint32_t>(mode);
-    out[3] = std::uint32_t(std::uint64_t(hfMin));
-    out[4] = std::uint32_t(std::uint64_t(hfMin) >> 32);
+    // First each block's base and bit width, so that the words are allocated once.
+    blockLo.resize(blockAt.size());
+    blockBits.resize(blockAt.size());
     std::uint64_t dataWords = 0;
     for (std::uint64_t r = 0; r < blockAt.size(); ++r) {
         const auto bx = std::uint32_t(blockAt[r] % lay.nbx),
                    by = std::uint32_t(blockAt[r] / lay.nbx);
         const auto& order = lay.orderOf(bx, by);
-        const std::uint64_t x0 = std::uint64_t(bx) * m_block, y0 = std::uint64_t(by) * m_block;
-        const auto valueAt = [&](std::uint16_t local) {
-            return n[(y0 + local / kMaxBlock) * width + x0 + local % kMaxBlock];
-        };
+        const std::int64_t* origin = n.data() + (std::uint64_t(by) * m_block * width +
+                                                 std::uint64_t(bx) * m_block);
         std::int64_t lo = INT64_MAX, hi = INT64_MIN;
         for (auto local : order) {
-            lo = std::min(lo, valueAt(local));
-            hi = std::max(hi, valueAt(local));
+            const std::int64_t v = origin[(local / kMaxBlock) * std::uint64_t(width) + local % kMaxBlock];
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
         }
-        const auto bits = std::uint32_t(std::bit_width(std::uint64_t(hi - lo)));
+        blockLo[r] = lo;
+        blockBits[r] = std::uint32_t(std::bit_width(std::uint64_t(hi - lo)));
+        if (blockBits[r]) dataWords += dataWordsOf(order.size(), blockBits[r]);
+    }
+    if (dataWords > kMaxDataWords)
+        throw ValueError(hfName(id) + "packed data exceed 2^26 words; use smaller heightfields");
+
+    // Build in a local buffer: a throw leaves the pool as it was.
+    const std::uint64_t dataStart = kHeaderWords + kDescriptorWords * lay.blocks();
+    std::vector<std::uint32_t> out(dataStart + dataWords);
+    out[0] = width;
+    out[1] = height;
+    out[2] = static_cast<std::uint32_t>(mode);
+    out[3] = std::uint32_t(std::uint64_t(hfMin));
+    out[4] = std::uint32_t(std::uint64_t(hfMin) >> 32);
+    std::uint32_t* data = out.data() + dataStart;
+    std::uint64_t offset = 0;
+    for (std::uint64_t r = 0; r < blockAt.size(); ++r) {
+        const std::uint32_t bits = blockBits[r];
+        const std::int64_t lo = blockLo[r];
         std::uint32_t* desc = out.data() + kHeaderWords + kDescriptorWords * r;
         desc[0] = std::uint32_t(lo - hfMin);
         // A block without data words points at 0: only blocks with data need the 26 bits.
-        desc[1] = (bits << kOffsetBits) | (bits ? std::uint32_t(dataWords) : 0u);
+        desc[1] = (bits << kOffsetBits) | (bits ? std::uint32_t(offset) : 0u);
         if (bits == 0)
             continue;
+        const auto bx = std::uint32_t(blockAt[r] % lay.nbx),
+                   by = std::uint32_t(blockAt[r] / lay.nbx);
+        const auto& order = lay.orderOf(bx, by);
+        const std::int64_t* origin = n.data() + (std::uint64_t(by) * m_block * width +
+                                                 std::uint64_t(bx) * m_block);
         std::uint64_t acc = 0;
         std::uint32_t have = 0;
+        std::uint32_t* p = data + offset;
         for (auto local : order) {
-            acc |= std::uint64_t(valueAt(local) - lo) << have;
+            const std::int64_t v = origin[(local / kMaxBlock) * std::uint64_t(width) + local % kMaxBlock];
+            acc |= std::uint64_t(v - lo) << have;
             have += bits;
             if (have >= 32) {
-                out.push_back(std::uint32_t(acc));
+                *p++ = std::uint32_t(acc);
                 acc >>= 32;
                 have -= 32;
             }
         }
         if (have > 0)
-            out.push_back(std::uint32_t(acc));
-        dataWords += dataWordsOf(order.size(), bits);
-        if (dataWords > kMaxDataWords)
-            throw ValueError(hfName(id) +
-                             "packed data exceed 2^26 words; use smaller heightfields");
+            *p++ = std::uint32_t(acc);
+        offset += dataWordsOf(order.size(), bits);
     }
+    // A thread keeps small scratch for the next heightfield, not the root's of a large model.
+    if (n.capacity() > (std::size_t(1) << 18)) std::vector<std::int64_t>().swap(n);
     return out;
 }
 
