@@ -34,7 +34,6 @@ struct Work {
     std::vector<std::array<std::int32_t, kMaxSiblings>> top;
     std::vector<std::uint8_t> propagated;
     bool routing = false; // no interval common to the children: the node stores nothing
-    std::vector<std::uint32_t> sharedHeightfield; // per entry: the parent's, or UINT32_MAX
 };
 
 // The grid rebuilt with only materials (properties left out), every top through `topOf`
@@ -71,6 +70,10 @@ bool onGrid(float t, double step) {
     return float(double(roundHalfAway(double(t) / step)) * step) == t;
 }
 
+// Below this many values (tops, heights) a loop runs on one thread: waking the others costs
+// more, and far more on a loaded machine, where a woken thread may wait for a core.
+constexpr std::size_t kParallelValues = 32768;
+
 // The vertical steps to try, in order of preference, when the options give none: the source
 // voxel height, then round steps.
 std::vector<double> stepCandidates(const StackGrid& g) {
@@ -86,7 +89,7 @@ std::vector<double> stepCandidates(const StackGrid& g) {
 bool allOnGrid(const StackGrid& g, double step) {
     const auto tops = g.tops();
     bool all = true;
-#pragma omp parallel for reduction(&& : all) schedule(static)
+#pragma omp parallel for reduction(&& : all) schedule(static) if (tops.size() >= kParallelValues)
     for (std::int64_t k = 0; k < std::int64_t(tops.size()); ++k)
         all = all && onGrid(tops[std::size_t(k)], step);
     return all;
@@ -107,9 +110,10 @@ std::uint64_t sequenceHash(std::span<const MaterialId> m) {
 
 // Runs `body(k)` for k in [0, n) on all threads; the first exception is rethrown after all
 // threads finished (exceptions must not leave an OpenMP region).
-template <class Body> void parallelFor(std::size_t n, Body body, int chunk = 8) {
+template <class Body> void parallelFor(std::size_t n, Body body, int chunk = 8,
+                                       bool parallel = true) {
     std::exception_ptr error;
-#pragma omp parallel for schedule(dynamic, chunk)
+#pragma omp parallel for schedule(dynamic, chunk) if (parallel && n > 1)
     for (std::int64_t k = 0; k < std::int64_t(n); ++k) {
         try {
             body(std::size_t(k));
@@ -164,7 +168,8 @@ class Builder {
         const auto n = std::int64_t(g.cellCount());
         m_hash.resize(std::size_t(n));
         bool canonical = true, onFirst = first > 0.0;
-#pragma omp parallel for reduction(&& : canonical, onFirst) schedule(static)
+#pragma omp parallel for reduction(&& : canonical, onFirst) schedule(static) \
+    if (g.intervalCount() >= kParallelValues)
         for (std::int64_t c = 0; c < n; ++c) {
             const StackView s = g.stack(std::uint64_t(c));
             canonical = canonical && canonicalStack(s.material, s.top);
@@ -222,7 +227,7 @@ class Builder {
         std::vector<Subtree> sub(pending.size());
         parallelFor(pending.size(), [&](std::size_t k) {
             sub[k] = buildSubtree(m_work[pending[k]].rect);
-        }, 1);
+        }, 1, m_in->intervalCount() >= kParallelValues);
         MergeCounts total;
         for (std::size_t k = 0; k < pending.size(); ++k) {
             graft(pending[k], std::move(sub[k].nodes));
@@ -382,15 +387,18 @@ class Builder {
     // Subtrees of at most this many cells are one task; the few nodes above are split serially.
     static constexpr std::uint64_t kTaskCells = 16384;
 
-    // The list of child c of node m: the parent's entries mapped to the child's (the base
-    // stays the base), then the heightfields the child owns.
-    void childList(std::uint32_t m, std::uint32_t c, std::span<const Active> parent,
-                   std::vector<Active>& out) const {
+    // The list of child c of node m, appended to `out`: the entries [begin, begin + count) of
+    // the parent's list `from` mapped to the child's (the base stays the base), then the
+    // heightfields the child owns. `from` may be `out` (read by index: appending moves it).
+    void childList(std::uint32_t m, std::uint32_t c, const std::vector<Active>& from,
+                   std::size_t begin, std::size_t count, std::vector<Active>& out) const {
         const Work& w = m_work[m];
-        for (const Active& a : parent) {
-            Active b = a;
-            if (b.idx >= 0) b.idx = w.top[std::size_t(b.idx)][c];
-            out.push_back(b);
+        const std::size_t at = out.size();
+        out.resize(at + count);
+        for (std::size_t k = 0; k < count; ++k) {
+            const Active& a = from[begin + k];
+            out[at + k] = {a.out, a.stride, a.ox, a.oy,
+                           a.idx >= 0 ? w.top[std::size_t(a.idx)][c] : -1};
         }
         const std::uint32_t child = w.firstChild + c;
         const CellRect& r = m_work[child].rect;
@@ -422,7 +430,7 @@ class Builder {
             return;
         }
         for (std::uint32_t c = 0; c < w.childCount; ++c) {
-            childList(m, c, std::span(list).subspan(begin, end - begin), list);
+            childList(m, c, list, begin, end - begin, list);
             fill(w.firstChild + c, end, list, rows);
             list.resize(end);
         }
@@ -459,7 +467,7 @@ class Builder {
         }
         for (std::uint32_t c = 0; c < w.childCount; ++c) {
             std::vector<Active> child;
-            childList(m, c, list, child);
+            childList(m, c, list, 0, list.size(), child);
             splitFill(w.firstChild + c, std::move(child), tasks, taskLists);
         }
     }
@@ -487,7 +495,7 @@ class Builder {
             const auto first = taskLists.begin() + std::ptrdiff_t(tasks[t].begin);
             list.assign(first, first + std::ptrdiff_t(tasks[t].count));
             fill(tasks[t].node, 0, list, rows);
-        }, 1);
+        }, 1, m_heightBegin.back() >= kParallelValues);
     }
 
     QuadStack assemble() {
@@ -498,7 +506,12 @@ class Builder {
         std::vector<MaterialId> entryMaterial;
         std::vector<std::uint32_t> entryHeightfield, owner;
         nodes.reserve(m_work.size());
-        for (auto& w : m_work) w.sharedHeightfield.assign(w.seq.size(), UINT32_MAX);
+        // Per entry of every node, the parent's heightfield it reads, or UINT32_MAX: one
+        // array (a vector per node costs an allocation per node in this serial pass).
+        m_sharedBegin.assign(m_work.size() + 1, 0);
+        for (std::size_t n = 0; n < m_work.size(); ++n)
+            m_sharedBegin[n + 1] = m_sharedBegin[n] + m_work[n].seq.size();
+        m_shared.assign(m_sharedBegin.back(), UINT32_MAX);
         m_ownedRange.assign(m_work.size(), {0, 0});
         std::vector<std::uint32_t> id;
         const auto order = breadthFirst(id);
@@ -511,7 +524,7 @@ class Builder {
             if (!w.routing) {
                 for (std::size_t e = 0; e < w.seq.size(); ++e) {
                     if (w.propagated[e]) continue;
-                    std::uint32_t hf = w.sharedHeightfield[e];
+                    std::uint32_t hf = m_shared[m_sharedBegin[n] + e];
                     if (hf == UINT32_MAX) {
                         hf = std::uint32_t(owned.size());
                         owned.push_back({n, std::int32_t(e)});
@@ -535,7 +548,7 @@ class Builder {
             encoded[h] = pool.encode(r.width, r.height,
                                      std::span(m_heights.get() + m_heightBegin[h],
                                                m_heightBegin[h + 1] - m_heightBegin[h]));
-        }, 1);
+        }, 1, m_heightBegin.back() >= kParallelValues);
         m_heights.reset();
         for (auto& words : encoded) {
             pool.append(words);
@@ -572,8 +585,8 @@ class Builder {
             const std::int32_t t = w.top[e][c];
             const std::int32_t under = e == 0 ? -1 : w.top[e - 1][c];
             if (t > under) {
-                Work& child = m_work[w.firstChild + c];
-                if (!child.routing) child.sharedHeightfield[std::size_t(t)] = hf;
+                const std::uint32_t child = w.firstChild + c;
+                if (!m_work[child].routing) m_shared[m_sharedBegin[child] + std::size_t(t)] = hf;
             }
         }
     }
@@ -585,6 +598,8 @@ class Builder {
     std::vector<std::uint64_t> m_hash;
     std::vector<Work> m_work;
     std::vector<Owned> m_owned;              // heightfield -> its owner node and entry
+    std::vector<std::uint32_t> m_shared;     // entry -> the parent's heightfield it reads
+    std::vector<std::uint64_t> m_sharedBegin; // node -> its first entry in m_shared
     // Stored node -> its owned heightfields [first, end) (those of one node are consecutive).
     std::vector<std::array<std::uint32_t, 2>> m_ownedRange;
     std::vector<std::uint64_t> m_heightBegin; // heightfield -> its first height in m_heights
