@@ -229,6 +229,9 @@ class Builder {
             sub[k] = buildSubtree(m_work[pending[k]].rect);
         }, 1, m_in->intervalCount() >= kParallelValues);
         MergeCounts total;
+        std::size_t count = m_work.size();
+        for (const Subtree& t : sub) count += t.nodes.size() - 1;
+        m_work.reserve(count); // one move per node, not one per doubling
         for (std::size_t k = 0; k < pending.size(); ++k) {
             graft(pending[k], std::move(sub[k].nodes));
             total.add(sub[k].counts);
@@ -550,10 +553,8 @@ class Builder {
                                                m_heightBegin[h + 1] - m_heightBegin[h]));
         }, 1, m_heightBegin.back() >= kParallelValues);
         m_heights.reset();
-        for (auto& words : encoded) {
-            pool.append(words);
-            std::vector<std::uint32_t>().swap(words);
-        }
+        pool = gather(std::move(encoded));
+        release();
         QuadStack qs(m_in->grid(), m_in->zBase(), m_in->materials(), std::move(nodes),
                      std::move(entryMaterial), std::move(entryHeightfield), std::move(owner),
                      std::move(pool));
@@ -561,6 +562,30 @@ class Builder {
                                                   m_in->cellFlags().end()));
         qs.setVoxelSource(m_in->voxelSource());
         return qs;
+    }
+
+    // The pool of the encoded heightfields, in order: one allocation and a parallel copy
+    // (appending one by one reallocates and copies the pool as it doubles); fromStorage checks
+    // the headers and descriptors, not the data, so it costs far less than the copy.
+    HeightfieldPool gather(std::vector<std::vector<std::uint32_t>> encoded) const {
+        std::vector<std::uint64_t> index(encoded.size() + 1, 0);
+        for (std::size_t h = 0; h < encoded.size(); ++h)
+            index[h + 1] = index[h] + encoded[h].size();
+        std::vector<std::uint32_t> words(index.back());
+        parallelFor(encoded.size(), [&](std::size_t h) {
+            std::copy(encoded[h].begin(), encoded[h].end(),
+                      words.begin() + std::ptrdiff_t(index[h]));
+            std::vector<std::uint32_t>().swap(encoded[h]);
+        }, 64, words.size() >= kParallelValues);
+        index.pop_back();
+        return HeightfieldPool::fromStorage(m_step, m_options.blockSize, std::move(index),
+                                            std::move(words));
+    }
+
+    // Free the per-node vectors on all threads (tens of thousands of small blocks).
+    void release() {
+        parallelFor(m_work.size(), [&](std::size_t n) { m_work[n] = Work{}; }, 256,
+                    m_work.size() >= 4096);
     }
 
     // The stored nodes in breadth-first order (children consecutive, after their parent, as
