@@ -310,8 +310,8 @@ class Builder {
     static MergeCounts merge(std::vector<Work>& nodes, std::uint32_t n) {
         MergeCounts counts;
         Work& w = nodes[n];
-        w.propagated.assign(w.seq.size(), 0);
         if (w.childCount == 0) {
+            w.propagated.assign(w.seq.size(), 0);
             counts.leaf = 1;
             return counts;
         }
@@ -347,7 +347,10 @@ class Builder {
             w.seq.push_back(kWildcard);
             w.top.push_back(t);
         };
+        // At most a group before each match and one above: sized once, not grown.
         w.seq.clear();
+        w.seq.reserve(2 * m.size() + 1);
+        w.top.reserve(2 * m.size() + 1);
         for (const auto& p : m.positions) {
             std::array<std::int32_t, kMaxSiblings> at{};
             for (std::uint32_t c = 0; c < kc; ++c) at[c] = std::int32_t(p[c]);
