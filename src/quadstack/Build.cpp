@@ -504,47 +504,109 @@ class Builder {
         }, 1, m_heightBegin.back() >= kParallelValues);
     }
 
-    QuadStack assemble() {
-        // First the references (parents before children, so a child can share its parent's
-        // heightfield), then the heightfields each entry owns, encoded in parallel.
-        std::vector<Owned>& owned = m_owned;
+    // The output references of every node, on all threads: per node, which entries it
+    // stores and which of them read the parent's heightfield (known from the parent alone),
+    // then the numbering breadth first (a prefix sum), then the entries written in place.
+    // The same entries and heightfield numbers as one pass in breadth-first order.
+    struct References {
         std::vector<Node> nodes;
         std::vector<MaterialId> entryMaterial;
         std::vector<std::uint32_t> entryHeightfield, owner;
-        nodes.reserve(m_work.size());
-        // Per entry of every node, the parent's heightfield it reads, or UINT32_MAX: one
-        // array (a vector per node costs an allocation per node in this serial pass).
-        m_sharedBegin.assign(m_work.size() + 1, 0);
-        for (std::size_t n = 0; n < m_work.size(); ++n)
-            m_sharedBegin[n + 1] = m_sharedBegin[n] + m_work[n].seq.size();
+    };
+
+    References references() {
+        const std::size_t count = m_work.size();
+        const bool parallel = count >= 4096;
+        std::vector<std::uint32_t> parent(count, 0), slot(count, 0);
+        m_sharedBegin.assign(count + 1, 0);
+        for (std::uint32_t n = 0; n < count; ++n) {
+            const Work& w = m_work[n];
+            m_sharedBegin[n + 1] = m_sharedBegin[n] + w.seq.size();
+            for (std::uint32_t c = 0; c < w.childCount; ++c)
+                parent[w.firstChild + c] = n, slot[w.firstChild + c] = c;
+        }
+        // m_shared: per entry, the entry of the parent whose heightfield it reads, or none.
         m_shared.assign(m_sharedBegin.back(), UINT32_MAX);
-        m_ownedRange.assign(m_work.size(), {0, 0});
+        std::vector<std::uint32_t> stored(count, 0), owns(count, 0);
+        parallelFor(count, [&](std::size_t n) {
+            const Work& w = m_work[n];
+            if (w.routing) return;
+            if (n > 0) markShared(std::uint32_t(n), parent[n], slot[n]);
+            for (std::size_t e = 0; e < w.seq.size(); ++e) {
+                if (w.propagated[e]) continue;
+                ++stored[n];
+                owns[n] += m_shared[m_sharedBegin[n] + e] == UINT32_MAX;
+            }
+        }, 256, parallel);
         std::vector<std::uint32_t> id;
         const auto order = breadthFirst(id);
+        std::vector<std::uint32_t> entryBegin(count), hfBegin(count);
+        std::uint32_t entries = 0, heightfields = 0;
         for (const std::uint32_t n : order) {
-            Work& w = m_work[n];
-            Node node;
-            node.firstChild = w.childCount ? id[w.firstChild] : 0;
-            node.entryBegin = std::uint32_t(entryMaterial.size());
-            m_ownedRange[n][0] = std::uint32_t(owned.size());
-            if (!w.routing) {
-                for (std::size_t e = 0; e < w.seq.size(); ++e) {
-                    if (w.propagated[e]) continue;
-                    std::uint32_t hf = m_shared[m_sharedBegin[n] + e];
-                    if (hf == UINT32_MAX) {
-                        hf = std::uint32_t(owned.size());
-                        owned.push_back({n, std::int32_t(e)});
-                        owner.push_back(id[n]);
-                    }
-                    entryMaterial.push_back(w.seq[e] == kWildcard ? kStar : MaterialId(w.seq[e]));
-                    entryHeightfield.push_back(hf);
-                    if (w.seq[e] == kWildcard) shareWithChildren(w, e, hf);
-                }
-            }
-            node.entryCount = std::uint32_t(entryMaterial.size()) - node.entryBegin;
-            m_ownedRange[n][1] = std::uint32_t(owned.size());
-            nodes.push_back(node);
+            entryBegin[n] = entries, hfBegin[n] = heightfields;
+            entries += stored[n], heightfields += owns[n];
         }
+        References out;
+        out.nodes.resize(count);
+        out.entryMaterial.resize(entries);
+        out.entryHeightfield.resize(entries);
+        out.owner.resize(heightfields);
+        m_owned.resize(heightfields);
+        m_ownedRange.resize(count);
+        parallelFor(count, [&](std::size_t n) {
+            const Work& w = m_work[n];
+            out.nodes[id[n]] = {w.childCount ? id[w.firstChild] : 0, entryBegin[n], stored[n]};
+            m_ownedRange[n] = {hfBegin[n], hfBegin[n] + owns[n]};
+            if (w.routing) return;
+            std::uint32_t k = entryBegin[n], h = hfBegin[n];
+            for (std::size_t e = 0; e < w.seq.size(); ++e) {
+                if (w.propagated[e]) continue;
+                const std::uint32_t from = m_shared[m_sharedBegin[n] + e];
+                std::uint32_t hf = h;
+                if (from == UINT32_MAX) {
+                    m_owned[h] = {std::uint32_t(n), std::int32_t(e)};
+                    out.owner[h++] = id[n];
+                } else {
+                    hf = heightfieldOf(parent[n], from, parent, hfBegin);
+                }
+                out.entryMaterial[k] = w.seq[e] == kWildcard ? kStar : MaterialId(w.seq[e]);
+                out.entryHeightfield[k++] = hf;
+            }
+        }, 256, parallel);
+        return out;
+    }
+
+    // Mark the entries of node n (child `c` of p) that read p's heightfield: the top interval
+    // of the group each stored *-interval of p stands for, if the group is not empty here.
+    void markShared(std::uint32_t n, std::uint32_t p, std::uint32_t c) {
+        const Work& w = m_work[p];
+        if (w.routing) return;
+        for (std::size_t e = 0; e < w.seq.size(); ++e) {
+            if (w.seq[e] != kWildcard || w.propagated[e]) continue;
+            const std::int32_t t = w.top[e][c];
+            const std::int32_t under = e == 0 ? -1 : w.top[e - 1][c];
+            if (t > under) m_shared[m_sharedBegin[n] + std::size_t(t)] = std::uint32_t(e);
+        }
+    }
+
+    // The heightfield of stored entry e of node n: its own, or the one it reads from above.
+    std::uint32_t heightfieldOf(std::uint32_t n, std::uint32_t e,
+                                const std::vector<std::uint32_t>& parent,
+                                const std::vector<std::uint32_t>& hfBegin) const {
+        const std::uint32_t from = m_shared[m_sharedBegin[n] + e];
+        if (from != UINT32_MAX) return heightfieldOf(parent[n], from, parent, hfBegin);
+        const Work& w = m_work[n];
+        std::uint32_t h = hfBegin[n];
+        for (std::uint32_t k = 0; k < e; ++k)
+            h += !w.propagated[k] && m_shared[m_sharedBegin[n] + k] == UINT32_MAX;
+        return h;
+    }
+
+    QuadStack assemble() {
+        // First the references, then the heightfields each entry owns, encoded in parallel.
+        std::vector<Owned>& owned = m_owned;
+        References refs = references();
+        auto& [nodes, entryMaterial, entryHeightfield, owner] = refs;
         HeightfieldPool pool(m_step, m_options.blockSize);
         fillAll();
         std::vector<std::vector<std::uint32_t>> encoded(owned.size());
@@ -606,19 +668,6 @@ class Builder {
         return order;
     }
 
-    // A child's top interval of the group a *-interval stands for has the same heights on
-    // the child's rectangle: it reads the parent's heightfield instead of storing its own.
-    void shareWithChildren(const Work& w, std::size_t e, std::uint32_t hf) {
-        for (std::uint32_t c = 0; c < w.childCount; ++c) {
-            const std::int32_t t = w.top[e][c];
-            const std::int32_t under = e == 0 ? -1 : w.top[e - 1][c];
-            if (t > under) {
-                const std::uint32_t child = w.firstChild + c;
-                if (!m_work[child].routing) m_shared[m_sharedBegin[child] + std::size_t(t)] = hf;
-            }
-        }
-    }
-
     const StackGrid* m_in;  // the grid built from: the caller's, or m_restacked
     StackGrid m_restacked;  // the caller's grid, materials only and canonical, if it was not
     BuildOptions m_options;
@@ -626,7 +675,8 @@ class Builder {
     std::vector<std::uint64_t> m_hash;
     std::vector<Work> m_work;
     std::vector<Owned> m_owned;              // heightfield -> its owner node and entry
-    std::vector<std::uint32_t> m_shared;     // entry -> the parent's heightfield it reads
+    std::vector<std::uint32_t> m_shared;     // entry -> the parent's entry whose heightfield
+                                              // it reads (UINT32_MAX: its own)
     std::vector<std::uint64_t> m_sharedBegin; // node -> its first entry in m_shared
     // Stored node -> its owned heightfields [first, end) (those of one node are consecutive).
     std::vector<std::array<std::uint32_t, 2>> m_ownedRange;
