@@ -1,11 +1,16 @@
 // QuadStack construction (thesis 5.2.3): top-down subdivision by equal attribute sequence,
 // bottom-up propagation of the intervals common to all children, then heightfields assigned
 // top-down, each stored once at the highest node that needs it.
+//
+// Few synchronisation points, as each waits for every thread: one pass over the grid
+// (canonical check, hashes, vertical step), the tree as subtrees built by independent tasks,
+// the references, every heightfield filled in one descent, then encoded one per step.
 
 #include "strata/quadstack/QuadStack.hpp"
 
-#include "strata/core/StackBuilder.hpp"
 #include "quadstack/Rounding.hpp"
+
+#include "strata/core/StackBuilder.hpp"
 #include "strata/quadstack/GstackMatching.hpp"
 #include "strata/util/Error.hpp"
 #include "strata/util/Text.hpp"
@@ -413,8 +418,8 @@ class Builder {
                            m_owned[h].entry});
     }
 
-    // Fill node m's rectangle of the heightfields at [begin, end) of `list` (a per-thread
-    // stack: the children's lists go on top). One visit per node and one read of each leaf
+    // Fill node m's rectangle of the heightfields listed from `begin` to the end of `list` (a
+    // per-thread stack: the children's lists go on top). One visit per node and one read of each leaf
     // stack for all the heightfields that need it, whichever ancestor owns them.
     void fill(std::uint32_t m, std::size_t begin, std::vector<Active>& list,
               std::vector<float*>& rows) const {
@@ -428,7 +433,7 @@ class Builder {
                 continue;
             }
             for (std::uint32_t j = r.y0; j < r.y0 + r.height; ++j)
-                std::fill_n(row(list[a], j, r.x0), r.width, 0.0f);
+                std::fill_n(at(list[a], r.x0, j), r.width, 0.0f);
         }
         list.resize(end);
         if (w.childCount == 0) {
@@ -443,7 +448,7 @@ class Builder {
     }
 
     // Where heightfield `a` stores cell (i, j).
-    static float* row(const Active& a, std::uint32_t j, std::uint32_t i) {
+    static float* at(const Active& a, std::uint32_t i, std::uint32_t j) {
         return a.out + (std::size_t(j - a.oy) * a.stride + (i - a.ox));
     }
 
@@ -453,7 +458,7 @@ class Builder {
         const float* tops = m_in->tops().data();
         rows.resize(list.size());
         for (std::uint32_t j = r.y0; j < r.y0 + r.height; ++j) {
-            for (std::size_t a = 0; a < list.size(); ++a) rows[a] = row(list[a], j, r.x0);
+            for (std::size_t a = 0; a < list.size(); ++a) rows[a] = at(list[a], r.x0, j);
             const std::uint64_t first = cell(r.x0, j);
             for (std::uint32_t i = 0; i < r.width; ++i) {
                 const float* stack = tops + offsets[first + i];

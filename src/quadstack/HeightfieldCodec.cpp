@@ -1,6 +1,7 @@
 #include "strata/quadstack/HeightfieldCodec.hpp"
 
 #include "quadstack/Rounding.hpp"
+
 #include "strata/util/Error.hpp"
 
 #include <algorithm>
