@@ -615,16 +615,19 @@ class Builder {
         HeightfieldPool pool(m_step, m_options.blockSize);
         fillAll();
         std::vector<std::vector<std::uint32_t>> encoded(owned.size());
-        // One heightfield at a time: the first ones, the root's, are the largest.
-        parallelFor(owned.size(), [&](std::size_t h) {
-            const CellRect& r = m_work[owned[h].node].rect;
-            encoded[h] = pool.encode(r.width, r.height,
-                                     std::span(m_heights.get() + m_heightBegin[h],
-                                               m_heightBegin[h + 1] - m_heightBegin[h]));
+        // One heightfield at a time (the first ones, the root's, are the largest), then the
+        // per-node vectors freed in blocks: encoding reads only the nodes' rectangles.
+        constexpr std::size_t kFreeBlock = 256;
+        const std::size_t blocks = (m_work.size() + kFreeBlock - 1) / kFreeBlock;
+        parallelFor(owned.size() + blocks, [&](std::size_t k) {
+            if (k >= owned.size()) return release((k - owned.size()) * kFreeBlock, kFreeBlock);
+            const CellRect& r = m_work[owned[k].node].rect;
+            encoded[k] = pool.encode(r.width, r.height,
+                                     std::span(m_heights.get() + m_heightBegin[k],
+                                               m_heightBegin[k + 1] - m_heightBegin[k]));
         }, 1, m_heightBegin.back() >= kParallelValues);
         m_heights.reset();
         pool = gather(std::move(encoded));
-        release();
         QuadStack qs(m_in->grid(), m_in->zBase(), m_in->materials(), std::move(nodes),
                      std::move(entryMaterial), std::move(entryHeightfield), std::move(owner),
                      std::move(pool));
@@ -652,10 +655,15 @@ class Builder {
                                             std::move(words));
     }
 
-    // Free the per-node vectors on all threads (tens of thousands of small blocks).
-    void release() {
-        parallelFor(m_work.size(), [&](std::size_t n) { m_work[n] = Work{}; }, 256,
-                    m_work.size() >= 4096);
+    // Free the vectors of nodes [first, first + count) (of tens of thousands of small blocks),
+    // keeping their rectangles.
+    void release(std::size_t first, std::size_t count) {
+        for (std::size_t n = first; n < std::min(first + count, m_work.size()); ++n) {
+            Work& w = m_work[n];
+            std::vector<Symbol>().swap(w.seq);
+            std::vector<std::array<std::int32_t, kMaxSiblings>>().swap(w.top);
+            std::vector<std::uint8_t>().swap(w.propagated);
+        }
     }
 
     // The stored nodes in breadth-first order (children consecutive, after their parent, as
