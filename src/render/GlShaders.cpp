@@ -408,8 +408,8 @@ void traverse(vec3 o, vec3 d, float t0, float t1, float realPerT) {
 
 // The quadtree level of the QuadStack traversal (CpuTraversal.cpp's QuadStackTracer without
 // recursion, which GLSL lacks): down to the node that holds the ray's next piece, which is
-// skipped when it lies above the node's highest top, composited at once when it stays inside
-// one interval of the node's effective gstack, or crossed cell by cell in a leaf; then back
+// skipped when it lies above the node's highest top, or in a leaf composited at once when it
+// stays inside one interval of the leaf's effective gstack, else crossed cell by cell; then back
 // up the path to the deepest node the ray has not left, and down again. Pieces end where the
 // ray crosses a node's split lines, so every step moves forward.
 const char* kQuadTraversal = R"(
@@ -473,7 +473,9 @@ void traverse(vec3 o, vec3 d, float t0, float t1, float realPerT) {
             float zlo = min(za, zb), zhi = max(za, zb);
             done = zlo >= uintBitsToFloat(nd.w) * zScale; // empty space above the node
 #if !defined(STRATA_DRAPE) && !defined(STRATA_BOREHOLES)
-            if (!done) done = wholeInterval(nd, zlo, zhi, t, e, realPerT, o, d);
+            // Only at leaves: on llvmpipe the test at every internal node on the way down
+            // cost more than it saved (ray pass 1.3-1.6x slower on A, B and the sample).
+            if (!done && nd.x == 0u) done = wholeInterval(nd, zlo, zhi, t, e, realPerT, o, d);
 #endif
             if (!done && nd.x == 0u) {
                 leafFirst = nd.y;
