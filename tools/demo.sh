@@ -58,6 +58,9 @@ echo "   layer hidden"
 "$strata" render "$out/sample_stacks.nc" "$out/sample_render.png" --z-scale 30
 "$strata" render "$out/sample_stacks.nc" "$out/sample_render_section.png" --z-scale 30 \
   --section-line 106000,489000,98000,489000 --hide antropogeen
+echo "   and the QuadStack ray cast as it is (thesis 7.3: quadtree, intervals, compressed"
+echo "   heightfields decoded in the shader): the same image as the first"
+"$strata" render "$out/sample.qs.nc" "$out/sample_qs_render.png" --z-scale 30
 echo
 echo "Outputs in $out:"
 ls -l "$out" "$out/calc"
