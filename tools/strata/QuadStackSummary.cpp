@@ -94,8 +94,8 @@ void printQuadStackSummary(const nlohmann::ordered_json& q, std::ostream& out) {
     row("tree + attributes", q["tree_and_attributes"]);
     row("heightfields", q["heightfields_bytes"]);
     row("min-max mipmaps", q["mipmaps"]);
-    out << "  (the mipmaps: per-entry height bounds and effective gstacks, built only when "
-           "rendering the QuadStack directly)\n";
+    out << "  (the mipmaps: per-cell tops, per-entry height bounds and effective gstacks, built "
+           "only when rendering the QuadStack directly)\n";
 }
 
 } // namespace strata::cli
