@@ -122,7 +122,7 @@ class Tracer {
     virtual void exact(const glm::dvec3& o, const glm::dvec3& d, double t0, double t1,
                        double realPerT, Accum& acc) const {
         cells(o, d, t0, t1, realPerT, {0, 0, m_s.nx, m_s.ny}, m_up->cellTop, acc,
-              [&](std::uint64_t c) { return Column{m_grid->stack(c), double(m_up->cellTop[c])}; });
+              [&](std::uint64_t c) { return m_grid->stack(c); });
     }
 
     double cellFactor(std::uint64_t c) const {
@@ -153,22 +153,16 @@ class Tracer {
         acc.add(m, factor, ta, tb, realPerT);
     }
 
-    /// One cell's stack and its top, metres above z_base.
-    struct Column {
-        StackView stack;
-        double top;
-    };
-
-    // The intervals of cell c crossed by the ray over [t, tEnd].
-    void column(std::uint64_t c, const Column& col, const glm::dvec3& o, const glm::dvec3& d,
+    // The intervals of cell c's stack `st` crossed by the ray over [t, tEnd]; the caller has
+    // checked that the ray passes below the cell's top there.
+    void column(std::uint64_t c, const StackView& st, const glm::dvec3& o, const glm::dvec3& d,
                 double t, double tEnd, double realPerT, Accum& acc) const {
         const double zs = m_s.zScale;
-        const double za = o.z + d.z * t, zb = o.z + d.z * tEnd;
-        if (std::min(za, zb) >= col.top * zs) return;
+        const double za = o.z + d.z * t;
         const double factor = cellFactor(c);
         if (factor == 0.0) return;
-        const auto& st = col.stack;
         const std::size_t n = st.size();
+        if (n == 0) return; // rounding can put a ray a hair below a top of 0
         const auto topAt = [&](std::size_t k) { return double(st.top[k]) * zs; };
         // First interval whose top is at or above za.
         std::size_t k = std::size_t(
@@ -351,7 +345,7 @@ class QuadStackTracer : public Tracer {
                         material.push_back(mats[e]);
                         top.push_back(m_qs.entryHeight(e, i, j));
                     }
-                return Column{StackView{material, top}, top.empty() ? 0.0 : double(top.back())};
+                return StackView{material, top};
             };
             cells(o, d, a, b, realPerT, r, m_b.cellTop, acc, columnOf);
             return;

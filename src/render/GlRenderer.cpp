@@ -95,13 +95,15 @@ GLuint link(const std::string& vs, const std::string& fs, const char* what) {
     return prog;
 }
 
+// The hash of an array's bytes.
+template <class Span> std::size_t bytes(const Span& span) {
+    return std::hash<std::string_view>{}(std::string_view(
+        reinterpret_cast<const char*>(span.data()), span.size() * sizeof(span[0])));
+}
+
 // What identifies a model's content: a hash of its arrays and grid (a few ms for ten million
 // intervals, much less than an upload), so a new model at a reused address is uploaded anew.
 std::size_t fingerprint(const StackGrid& g) {
-    const auto bytes = [](const auto& span) {
-        return std::hash<std::string_view>{}(std::string_view(
-            reinterpret_cast<const char*>(span.data()), span.size() * sizeof(span[0])));
-    };
     std::size_t h = bytes(g.tops());
     h = h * 1000003u ^ bytes(g.materialIds());
     h = h * 1000003u ^ bytes(g.cellFlags());
@@ -115,10 +117,6 @@ std::size_t fingerprint(const StackGrid& g) {
 
 // The same for a QuadStack: its tree, entries, heightfield words, flags and grid.
 std::size_t fingerprint(const quadstack::QuadStack& qs) {
-    const auto bytes = [](const auto& span) {
-        return std::hash<std::string_view>{}(std::string_view(
-            reinterpret_cast<const char*>(span.data()), span.size() * sizeof(span[0])));
-    };
     std::size_t h = 0x51u; // a QuadStack and a grid of equal bytes are different models
     h = h * 1000003u ^ bytes(qs.nodes());
     h = h * 1000003u ^ bytes(qs.entryMaterials());
@@ -517,9 +515,7 @@ RenderedImage GlRenderer::render(const quadstack::QuadStack& qs,
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, m.cellTopBuf);
     for (unsigned k = 0; k < m.qsBufs.size(); ++k)
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3 + k, m.qsBufs[k]);
-    defines.push_back("STRATA_QUADSTACK");
-    std::sort(defines.begin(), defines.end());
-    st.defines = defines;
+    st.defines = detail::quadStackDefines(std::move(defines));
     return m.frame(scene, ray, st);
 }
 

@@ -3,6 +3,7 @@
 
 #include "GlShaders.hpp"
 
+#include <algorithm>
 #include <bit>
 
 namespace strata::render::detail {
@@ -668,8 +669,14 @@ std::string rayPassShader(const std::vector<std::string>& defines, unsigned tile
            tileAccess(tileCount) + kRayCommon + kGridStacks + kTraversal + kRayMain;
 }
 
-std::string quadStackRayPassShader(std::vector<std::string> defines, unsigned blockSize) {
+std::vector<std::string> quadStackDefines(std::vector<std::string> defines) {
     defines.push_back("STRATA_QUADSTACK");
+    std::sort(defines.begin(), defines.end());
+    return defines;
+}
+
+std::string quadStackRayPassShader(std::vector<std::string> defines, unsigned blockSize) {
+    defines = quadStackDefines(std::move(defines));
     std::string block;
     if (std::has_single_bit(blockSize))
         block = "#define QS_BLOCK_SHIFT " + std::to_string(std::countr_zero(blockSize)) + "u\n";

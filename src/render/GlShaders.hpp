@@ -15,8 +15,11 @@ std::string fullScreenVertexShader();
 /// The ray pass: exact or stepped traversal of `tileCount` tile buffers into colour + depth.
 std::string rayPassShader(const std::vector<std::string>& defines, unsigned tileCount);
 
-/// The ray pass of a QuadStack read as it is (exact mode; STRATA_QUADSTACK added to `defines`)
-/// whose heightfields have blocks of `blockSize` values a side.
+/// A scene's defines with the QuadStack ray pass's own (STRATA_QUADSTACK), sorted.
+std::vector<std::string> quadStackDefines(std::vector<std::string> defines);
+
+/// The ray pass of a QuadStack read as it is (exact mode; defines from quadStackDefines) whose
+/// heightfields have blocks of `blockSize` values a side.
 std::string quadStackRayPassShader(std::vector<std::string> defines, unsigned blockSize);
 
 /// The compose pass: deferred shading (with STRATA_SHADING; normals from `kernelRadius`

@@ -31,7 +31,7 @@ class GlQuadStackTest : public ::testing::Test {
                                 const quadstack::BuildOptions& build = {}) {
         const auto qs = quadstack::buildQuadStack(g, build);
         const auto bounds = quadstack::computeRayBounds(qs);
-        const Scene qsScene = makeScene(qs, o);
+        const Scene qsScene = makeScene(qs, bounds, o);
         const auto direct = gl->render(qs, bounds, qsScene);
         const auto defines = gl->stats().defines;
         EXPECT_NE(std::find(defines.begin(), defines.end(), "STRATA_QUADSTACK"), defines.end());
@@ -110,7 +110,7 @@ TEST_F(GlQuadStackTest, BuffersAreTheQuadStacksOwnAndFlagsOnlyForBoreholes) {
     const auto qs = quadstack::buildQuadStack(g);
     const auto bounds = quadstack::computeRayBounds(qs);
     auto o = test::smallImage(1.0);
-    gl->render(qs, bounds, makeScene(qs, o));
+    gl->render(qs, bounds, makeScene(qs, bounds, o));
     const std::vector<std::string> own{"cell_top",          "effective_gstacks",
                                        "gstack_entries",    "heightfield_index",
                                        "heightfields",      "material_shades",
@@ -126,7 +126,7 @@ TEST_F(GlQuadStackTest, BuffersAreTheQuadStacksOwnAndFlagsOnlyForBoreholes) {
     o.boreholes = true;
     o.contextOpacity = 0.2;
     expectSameImage(g, o, "borehole display");
-    gl->render(qs, bounds, makeScene(qs, o));
+    gl->render(qs, bounds, makeScene(qs, bounds, o));
     auto withFlags = own;
     withFlags.insert(withFlags.begin(), "cell_flags");
     EXPECT_EQ(gl->stats().buffers, withFlags);
@@ -140,7 +140,7 @@ TEST_F(GlQuadStackTest, AGridAndItsQuadStackInTurnAreEachUploaded) {
     const auto bounds = quadstack::computeRayBounds(qs);
     const auto o = test::smallImage(1.0);
     const auto first = gl->render(g, makeScene(g, o));
-    const auto direct = gl->render(qs, bounds, makeScene(qs, o));
+    const auto direct = gl->render(qs, bounds, makeScene(qs, bounds, o));
     const auto again = gl->render(g, makeScene(g, o));
     EXPECT_EQ(first.rgba, again.rgba);
     EXPECT_GT(compareImages(first, direct).psnrDb, 50.0);
