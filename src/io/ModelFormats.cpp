@@ -7,6 +7,7 @@
 #include "strata/io/netcdf/QuadStackNetcdf.hpp"
 #include "strata/io/netcdf/StackNetcdf.hpp"
 #include "strata/util/Error.hpp"
+#include "voxel/ClassicHeader.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -153,11 +154,20 @@ std::string modelFormatsHelp() {
     return text;
 }
 
+namespace {
+// A classic (CDF) header that Strata's own walk finds damaged: libnetcdf's parser would
+// allocate whatever it declares, so the voxel reader reports it instead.
+bool damagedClassicHeader(const std::filesystem::path& path) {
+    return detail::inspectClassicHeader(path).status == detail::ClassicHeader::Status::Invalid;
+}
+} // namespace
+
 ModelFormat detectReadFormat(const std::filesystem::path& path,
                              const std::optional<std::string>& format) {
     const auto e = lowerExtension(path);
     auto f = format                 ? parseModelFormat(*format)
-             : isNetcdfExtension(e) ? (isStackNetcdf(path)        ? ModelFormat::StackNetcdf
+             : isNetcdfExtension(e) ? (damagedClassicHeader(path) ? ModelFormat::VoxelNetcdf
+                                       : isStackNetcdf(path)      ? ModelFormat::StackNetcdf
                                        : isQuadStackNetcdf(path)  ? ModelFormat::QuadStack
                                        : isLayerModelNetcdf(path) ? ModelFormat::LayerModel
                                                                   : ModelFormat::VoxelNetcdf)

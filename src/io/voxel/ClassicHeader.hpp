@@ -1,5 +1,5 @@
 #pragma once
-// Private to io/voxel: a check of classic (CDF-1, CDF-2, CDF-5) NetCDF headers. The netCDF
+// Private to io (the voxel reader and format detection): a check of classic (CDF-1, CDF-2, CDF-5) NetCDF headers. The netCDF
 // library trusts them too much: it reads a truncated classic file without error (zero-filling
 // past the end) and allocates whatever name length a forged header declares, so the reader
 // walks the header itself first.

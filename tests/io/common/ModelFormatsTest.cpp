@@ -9,6 +9,7 @@
 #include "support/TempDir.hpp"
 
 #include <gtest/gtest.h>
+#include <netcdf.h>
 
 #include <set>
 
@@ -110,6 +111,40 @@ TEST(ModelFormatsTest, inputFormatFollowsExtensionAndContent) {
     EXPECT_EQ(detectReadFormat("model.raw"), ModelFormat::RawVoxels);
     EXPECT_THROW(detectReadFormat("model.vtu"), UnsupportedError);
     EXPECT_THROW(readModel("logs.csv"), UnsupportedError); // the caller builds borehole models
+}
+
+TEST(ModelFormatsTest, aForgedClassicHeaderIsWalkedBeforeLibnetcdfSeesIt) {
+    // Detection asks libnetcdf for the strata_format attribute; libnetcdf's classic header
+    // parser allocates what a forged header declares (here 2^30 variables: 8 GB of
+    // pointers), so detection walks a classic header first and leaves a damaged one to the
+    // voxel reader's error. The ASan test preset caps allocations (max_allocation_size_mb),
+    // so there this test dies if libnetcdf parses the header.
+    test::TempDir dir("formats_forged");
+    const auto ok = dir / "ok.nc";
+    int id = 0, dims[3], var = 0;
+    ASSERT_EQ(nc_create(ok.c_str(), NC_CLOBBER, &id), NC_NOERR);
+    nc_def_dim(id, "z", 2, &dims[0]);
+    nc_def_dim(id, "y", 2, &dims[1]);
+    nc_def_dim(id, "x", 2, &dims[2]);
+    nc_def_var(id, "v", NC_BYTE, 3, dims, &var);
+    ASSERT_EQ(nc_close(id), NC_NOERR);
+    auto bytes = test::readFile(ok);
+    // CDF-1: magic, numrecs, NC_DIMENSION, 3, three dimensions of 12 bytes, no global
+    // attributes (8 bytes), then NC_VARIABLE and the variable count at byte 64.
+    ASSERT_EQ(bytes.substr(0, 4), std::string("CDF\x01"));
+    ASSERT_EQ(bytes.substr(60, 8), std::string("\0\0\0\x0b\0\0\0\x01", 8));
+    bytes.replace(64, 4, std::string("\x3f\xff\xff\xff", 4));
+    test::writeFile(dir / "forged.nc", bytes);
+    EXPECT_EQ(detectReadFormat(dir / "forged.nc"), ModelFormat::VoxelNetcdf);
+    try {
+        (void)readModel(dir / "forged.nc");
+        ADD_FAILURE() << "a forged header was read";
+    } catch (const ParseError& e) {
+        EXPECT_NE(std::string(e.what()).find("forged.nc: the classic NetCDF header is damaged"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ(detectReadFormat(ok), ModelFormat::VoxelNetcdf); // a valid one is looked into
 }
 
 TEST(ModelFormatsTest, everyWritableFormatReadsBackTheSameModel) {
