@@ -110,7 +110,9 @@ StackGrid withIntervalColumn(const StackGrid& model, const field::PointField& va
                          "(e.g. \"distance\")");
     return detail::withColumn(
         model, {values.name, values.unit},
-        [&](std::uint64_t, std::uint64_t k) { return float(values.values[k]); },
+        [&](std::uint64_t, std::uint64_t first, std::span<float> out) {
+            for (std::size_t k = 0; k < out.size(); ++k) out[k] = float(values.values[first + k]);
+        },
         detail::threadCount(options.threads));
 }
 

@@ -48,75 +48,94 @@ struct Scratch {
 // below, by a two-pointer walk over both stacks without gathering and sorting boundaries.
 // A cluster opened by one input's boundary takes the other's next boundary when that comes
 // next in (height, input) order and lies within `sliver` of the opening one.
+//
+// Each input's boundaries are laid out first as world heights, base first and +inf after the
+// last, with the material over a piece after p boundaries (unknown below the base and above
+// the last top), so the walk keeps its two positions in registers and tests no stack's end.
 void sweepPair(const StackGrid* const* in, std::uint64_t cell, double zBase, double sliver,
                const OverlayRule& rule, std::size_t tableSize, const Grid2D& grid,
                StackSink& sink) {
-    const StackView st[2] = {in[0]->stack(cell), in[1]->stack(cell)};
-    const double zb[2] = {in[0]->zBase(), in[1]->zBase()};
-    const std::uint64_t first[2] = {in[0]->offsets()[cell], in[1]->offsets()[cell]};
-    std::int64_t next[2] = {-1, -1}; // next boundary of each input; -1 is its base
-    bool started[2] = {false, false}; // base passed in an earlier cluster
-    std::size_t cur[2] = {0, 0};      // interval of each input over the coming piece
+    thread_local std::vector<double> heights[2];
+    thread_local std::vector<MaterialId> over[2];
     thread_local std::vector<float> values[2];
+    std::uint64_t first[2];
+    std::size_t size[2];
+    bool hasProperties[2];
+    for (int j = 0; j < 2; ++j) {
+        const StackView st = in[j]->stack(cell);
+        const std::size_t n = st.size();
+        const double zb = in[j]->zBase();
+        auto& z = heights[j];
+        auto& m = over[j];
+        z.resize(n + 2);
+        m.resize(n + 2);
+        z[0] = zb;
+        m[0] = kUnknownMaterial;
+        for (std::size_t k = 0; k < n; ++k) {
+            z[k + 1] = zb + double(st.top[k]);
+            m[k + 1] = st.material[k];
+        }
+        z[n + 1] = INFINITY;
+        m[n + 1] = kUnknownMaterial;
+        first[j] = in[j]->offsets()[cell];
+        size[j] = n;
+        hasProperties[j] = !in[j]->properties().empty();
+    }
+    const double* const z0s = heights[0].data();
+    const double* const z1s = heights[1].data();
+    const MaterialId* const m0s = over[0].data();
+    const MaterialId* const m1s = over[1].data();
     MaterialId material[2];
     std::span<const float> spans[2];
     OverlayPiece piece;
     piece.cell = grid.cellIndex(cell);
     piece.material = material;
     piece.properties = spans;
-    auto has = [&](int i) { return next[i] < std::int64_t(st[i].size()); };
-    auto zOf = [&](int i) {
-        return zb[i] + (next[i] < 0 ? 0.0 : double(st[i].top[std::size_t(next[i])]));
-    };
-    double lo = 0.0;
-    bool haveLo = false;
-    while (has(0) || has(1)) {
-        const int i = !has(0) ? 1 : !has(1) ? 0 : (zOf(1) < zOf(0) ? 1 : 0);
-        const int o = 1 - i;
-        const double rep = zOf(i);
-        bool joins = false;
-        if (has(o)) {
-            const double zo = zOf(o);
-            const bool iHasNext = next[i] + 1 < std::int64_t(st[i].size());
-            const double zin =
-                iHasNext ? zb[i] + double(st[i].top[std::size_t(next[i] + 1)]) : INFINITY;
-            const bool otherIsNext = zo < zin || (zo == zin && o < i);
-            joins = otherIsNext && zo - rep <= sliver;
-        }
-        if (haveLo && rep > lo) {
+    // The piece [lo, hi] after p0 and p1 boundaries of the inputs.
+    const auto emit = [&](double lo, double hi, std::size_t p0, std::size_t p1) {
+        material[0] = m0s[p0];
+        material[1] = m1s[p1];
+        if (hasProperties[0] || hasProperties[1]) {
+            const std::size_t passed[2] = {p0, p1};
             for (int j = 0; j < 2; ++j) {
-                if (!started[j] || cur[j] >= st[j].size()) {
-                    material[j] = kUnknownMaterial;
-                    spans[j] = {};
-                    continue;
-                }
-                material[j] = st[j].material[cur[j]];
+                spans[j] = {};
+                if (!hasProperties[j] || passed[j] == 0 || passed[j] > size[j]) continue;
                 const auto& columns = in[j]->properties();
-                if (columns.empty()) {
-                    spans[j] = {};
-                    continue;
-                }
                 values[j].resize(columns.size());
                 for (std::size_t p = 0; p < columns.size(); ++p)
-                    values[j][p] = columns[p].values[first[j] + cur[j]];
+                    values[j][p] = columns[p].values[first[j] + passed[j] - 1];
                 spans[j] = values[j];
             }
-            piece.bottomM = lo;
-            piece.topM = rep;
-            const MaterialId m = rule(piece);
-            if (m >= tableSize) badRuleId(m, piece.cell, lo, tableSize);
-            sink.push(m, float(rep - zBase));
         }
-        for (int j : {i, o}) {
-            if (j == o && !joins) continue;
-            if (next[j] < 0)
-                started[j] = true;
-            else
-                ++cur[j];
-            ++next[j];
+        piece.bottomM = lo;
+        piece.topM = hi;
+        const MaterialId m = rule(piece);
+        if (m >= tableSize) badRuleId(m, piece.cell, lo, tableSize);
+        sink.push(m, float(hi - zBase));
+    };
+    std::size_t p0 = 0, p1 = 0; // boundaries of each input passed
+    double lo = -INFINITY;       // the last cluster's height (none yet)
+    for (;;) {
+        const double z0 = z0s[p0], z1 = z1s[p1];
+        double rep;
+        if (z1 < z0) {
+            // Input 1 opens the cluster; input 0's boundary joins it if it comes before input
+            // 1's next in (height, input) order (a tie goes to input 0) and is close enough.
+            rep = z1;
+            const bool joins = z0 <= z1s[p1 + 1] && z0 - rep <= sliver;
+            if (rep > lo && lo != -INFINITY) emit(lo, rep, p0, p1);
+            ++p1;
+            p0 += joins;
+        } else {
+            if (z0 == INFINITY) break; // both inputs have passed their last boundary
+            // z1 is +inf once input 1 is done, and inf - rep is never within the sliver.
+            rep = z0;
+            const bool joins = z1 < z0s[p0 + 1] && z1 - rep <= sliver;
+            if (rep > lo && lo != -INFINITY) emit(lo, rep, p0, p1);
+            ++p0;
+            p1 += joins;
         }
         lo = rep;
-        haveLo = true;
     }
 }
 

@@ -105,28 +105,29 @@ void requireMeasurable(const StackGrid& model, MaterialId material) {
     detail::requireMetricHorizontal(model.grid(), "zonal percentage");
 }
 
-/// Sweeps one cell's zone stack against its model stack, both in world heights.
+/// Sweeps one cell's zone stack against its model stack, both in world heights: one pass over
+/// the model's intervals, each read once or, where a zone boundary cuts it, twice.
 void sweepCell(StackView m, double mBase, StackView z, double zBase, MaterialId target,
                ZoneAccumulator& acc) {
-    std::size_t k = 0;
+    const std::size_t nm = m.size();
+    std::size_t k = 0;    // first model interval whose top is above the zone's bottom
+    double kLo = mBase;   // bottom of model interval k
     double zlo = zBase;
     for (std::size_t q = 0; q < z.size(); ++q) {
         const double zhi = zBase + double(z.top[q]);
         if (z.material[q] != kUnknownMaterial) {
-            while (k < m.size() && mBase + double(m.top[k]) <= zlo)
-                ++k;
-            double known = 0.0, mat = 0.0;
-            for (std::size_t t = k; t < m.size(); ++t) {
-                const double lo = t ? mBase + double(m.top[t - 1]) : mBase;
-                if (lo >= zhi)
-                    break;
-                if (m.material[t] == kUnknownMaterial)
-                    continue;
+            while (k < nm && mBase + double(m.top[k]) <= zlo)
+                kLo = mBase + double(m.top[k++]);
+            double known = 0.0, mat = 0.0, lo = kLo;
+            for (std::size_t t = k; t < nm && lo < zhi; ++t) {
                 const double hi = mBase + double(m.top[t]);
-                const double overlap = std::min(hi, zhi) - std::max(lo, zlo);
-                known += overlap;
-                if (m.material[t] == target)
-                    mat += overlap;
+                if (m.material[t] != kUnknownMaterial) {
+                    const double overlap = std::min(hi, zhi) - std::max(lo, zlo);
+                    known += overlap;
+                    if (m.material[t] == target)
+                        mat += overlap;
+                }
+                lo = hi;
             }
             acc.add(z.material[q], zhi - zlo, known, mat);
         }
@@ -175,7 +176,10 @@ ZonalResult zonalPercentage(const StackGrid& model, MaterialId material, const S
     }
     const auto ids = zones.materialIds();
     result.field = detail::withColumn(
-        zones, {"percent", "%"}, [&](std::uint64_t, std::uint64_t k) { return percent[ids[k]]; },
+        zones, {"percent", "%"},
+        [&](std::uint64_t, std::uint64_t first, std::span<float> out) {
+            for (std::size_t k = 0; k < out.size(); ++k) out[k] = percent[ids[first + k]];
+        },
         threads);
     return result;
 }
@@ -242,8 +246,8 @@ ZonalResult zonalPercentage(const StackGrid& model, MaterialId material,
     }
     result.field = detail::withColumn(
         model, {"percent", "%"},
-        [&](std::uint64_t c, std::uint64_t) {
-            return zoneOf[c] == kNoZone ? kNoValue : percent[zoneOf[c]];
+        [&](std::uint64_t c, std::uint64_t, std::span<float> out) {
+            std::fill(out.begin(), out.end(), zoneOf[c] == kNoZone ? kNoValue : percent[zoneOf[c]]);
         },
         threads);
     return result;

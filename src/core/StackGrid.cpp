@@ -119,19 +119,22 @@ void StackGrid::validate() const {
 }
 
 bool StackGrid::isCanonical() const {
-    for (std::uint64_t c = 0; c < cellCount(); ++c) {
-        auto b = m_offsets[c], e = m_offsets[c + 1];
-        if (e > b && m_material[e - 1] == kUnknownMaterial) return false;
-        float prev = 0.0f;
-        for (auto k = b; k < e; ++k) {
-            if (!(m_top[k] > prev)) return false;
-            prev = m_top[k];
-            if (k == b || m_material[k] != m_material[k - 1]) continue;
-            bool sameProps = std::all_of(m_properties.begin(), m_properties.end(), [&](auto& p) {
-                return p.values[k] == p.values[k - 1];
-            });
-            if (sameProps) return false;
-        }
+    for (std::uint64_t c = 0; c < cellCount(); ++c)
+        if (!isCanonicalStack(c)) return false;
+    return true;
+}
+
+bool StackGrid::isCanonicalStack(std::uint64_t cell) const {
+    const auto b = m_offsets[cell], e = m_offsets[cell + 1];
+    if (e > b && m_material[e - 1] == kUnknownMaterial) return false;
+    float prev = 0.0f;
+    for (auto k = b; k < e; ++k) {
+        if (!(m_top[k] > prev)) return false;
+        prev = m_top[k];
+        if (k == b || m_material[k] != m_material[k - 1]) continue;
+        bool sameProps = std::all_of(m_properties.begin(), m_properties.end(),
+                                     [&](auto& p) { return p.values[k] == p.values[k - 1]; });
+        if (sameProps) return false;
     }
     return true;
 }

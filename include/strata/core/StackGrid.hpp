@@ -144,6 +144,8 @@ class StackGrid {
     /// True if no interval has zero thickness and no two adjacent intervals of a stack have
     /// the same material and properties, and no stack ends with an unknown interval.
     bool isCanonical() const;
+    /// True if the stack of `cell` is canonical in the sense of isCanonical().
+    bool isCanonicalStack(std::uint64_t cell) const;
 
     friend bool operator==(const StackGrid&, const StackGrid&) = default;
 
