@@ -151,9 +151,11 @@ void stackOverlayBench(benchmark::State& state, char d, unsigned n) {
     auto rule = [&](const algebra::OverlayPiece& p) {
         return p.material[1] == waterId ? resultWater : p.material[0];
     };
+    algebra::OverlayOptions o;
+    o.ruleReadsMaterialsOnly = true; // as the voxel loop's rule
     StackGrid out;
     for (auto _ : state) {
-        out = algebra::overlay(inputs, table, rule);
+        out = algebra::overlay(inputs, table, rule, o);
         benchmark::DoNotOptimize(out.tops().data());
     }
     stackCounters(state, s, out);

@@ -7,6 +7,7 @@
 #include "strata/util/Text.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -44,6 +45,45 @@ struct Scratch {
                      std::to_string(tableSize - 1) + "; add the material to the result table");
 }
 
+// Results of a materials-only rule per pair of materials, for one overlay call on one thread.
+struct PairMemo {
+    static constexpr std::uint32_t kNone = UINT32_MAX;
+    std::uint64_t call = 0;            // the overlay call the results are for
+    std::size_t first = 0;             // materials of the first input
+    std::size_t second = 0;            // materials of the second input (the row length)
+    std::vector<std::uint32_t> result; // result id per (first, second) pair, or kNone
+};
+
+// The two-pointer walk over two inputs' laid-out boundary heights (see sweepPair), calling
+// emit(lo, hi, p0, p1) for every piece [lo, hi] after p0 and p1 boundaries.
+template <class Emit>
+void walkPair(const double* z0s, const double* z1s, double sliver, const Emit& emit) {
+    std::size_t p0 = 0, p1 = 0; // boundaries of each input passed
+    double lo = -INFINITY;       // the last cluster's height (none yet)
+    for (;;) {
+        const double z0 = z0s[p0], z1 = z1s[p1];
+        double rep;
+        if (z1 < z0) {
+            // Input 1 opens the cluster; input 0's boundary joins it if it comes before input
+            // 1's next in (height, input) order (a tie goes to input 0) and is close enough.
+            rep = z1;
+            const bool joins = z0 <= z1s[p1 + 1] && z0 - rep <= sliver;
+            if (rep > lo && lo != -INFINITY) emit(lo, rep, p0, p1);
+            ++p1;
+            p0 += joins;
+        } else {
+            if (z0 == INFINITY) break; // both inputs have passed their last boundary
+            // z1 is +inf once input 1 is done, and inf - rep is never within the sliver.
+            rep = z0;
+            const bool joins = z1 < z0s[p0 + 1] && z1 - rep <= sliver;
+            if (rep > lo && lo != -INFINITY) emit(lo, rep, p0, p1);
+            ++p0;
+            p1 += joins;
+        }
+        lo = rep;
+    }
+}
+
 // Two inputs, the common case: the same split, clusters and pieces as the general sweep
 // below, by a two-pointer walk over both stacks without gathering and sorting boundaries.
 // A cluster opened by one input's boundary takes the other's next boundary when that comes
@@ -54,7 +94,7 @@ struct Scratch {
 // the last top), so the walk keeps its two positions in registers and tests no stack's end.
 void sweepPair(const StackGrid* const* in, std::uint64_t cell, double zBase, double sliver,
                const OverlayRule& rule, std::size_t tableSize, const Grid2D& grid,
-               StackSink& sink) {
+               PairMemo* memo, StackSink& sink) {
     thread_local std::vector<double> heights[2];
     thread_local std::vector<MaterialId> over[2];
     thread_local std::vector<float> values[2];
@@ -67,8 +107,8 @@ void sweepPair(const StackGrid* const* in, std::uint64_t cell, double zBase, dou
         const double zb = in[j]->zBase();
         auto& z = heights[j];
         auto& m = over[j];
-        z.resize(n + 2);
-        m.resize(n + 2);
+        // Grown, never shrunk: resizing down and up again costs more than the copy below.
+        if (z.size() < n + 2) z.resize(2 * n + 2), m.resize(2 * n + 2);
         z[0] = zb;
         m[0] = kUnknownMaterial;
         for (std::size_t k = 0; k < n; ++k) {
@@ -113,30 +153,24 @@ void sweepPair(const StackGrid* const* in, std::uint64_t cell, double zBase, dou
         if (m >= tableSize) badRuleId(m, piece.cell, lo, tableSize);
         sink.push(m, float(hi - zBase));
     };
-    std::size_t p0 = 0, p1 = 0; // boundaries of each input passed
-    double lo = -INFINITY;       // the last cluster's height (none yet)
-    for (;;) {
-        const double z0 = z0s[p0], z1 = z1s[p1];
-        double rep;
-        if (z1 < z0) {
-            // Input 1 opens the cluster; input 0's boundary joins it if it comes before input
-            // 1's next in (height, input) order (a tie goes to input 0) and is close enough.
-            rep = z1;
-            const bool joins = z0 <= z1s[p1 + 1] && z0 - rep <= sliver;
-            if (rep > lo && lo != -INFINITY) emit(lo, rep, p0, p1);
-            ++p1;
-            p0 += joins;
-        } else {
-            if (z0 == INFINITY) break; // both inputs have passed their last boundary
-            // z1 is +inf once input 1 is done, and inf - rep is never within the sliver.
-            rep = z0;
-            const bool joins = z1 < z0s[p0 + 1] && z1 - rep <= sliver;
-            if (rep > lo && lo != -INFINITY) emit(lo, rep, p0, p1);
-            ++p0;
-            p1 += joins;
+    const auto emitRemembered = [&](double lo, double hi, std::size_t p0, std::size_t p1) {
+        const std::size_t a = m0s[p0], b = m1s[p1];
+        if (a >= memo->first || b >= memo->second) return emit(lo, hi, p0, p1); // not in a table
+        auto& m = memo->result[a * memo->second + b];
+        if (m == PairMemo::kNone) {
+            material[0] = m0s[p0];
+            material[1] = m1s[p1];
+            spans[0] = spans[1] = {};
+            piece.bottomM = lo;
+            piece.topM = hi;
+            const MaterialId r = rule(piece);
+            if (r >= tableSize) badRuleId(r, piece.cell, lo, tableSize);
+            m = r;
         }
-        lo = rep;
-    }
+        sink.push(MaterialId(m), float(hi - zBase));
+    };
+    if (memo) return walkPair(z0s, z1s, sliver, emitRemembered);
+    walkPair(z0s, z1s, sliver, emit);
 }
 
 } // namespace
@@ -167,9 +201,29 @@ StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable result
     for (auto* in : inputs) spec.intervalHint += in->intervalCount();
     const Grid2D& grid = spec.grid;
 
+    // A materials-only rule is remembered per pair of materials, in a table per thread for
+    // this call (unless the tables are too large to be worth filling).
+    static std::atomic<std::uint64_t> calls{0};
+    const std::uint64_t call = ++calls;
+    const bool remember = n == 2 && options.ruleReadsMaterialsOnly &&
+                          inputs[0]->materials().size() * inputs[1]->materials().size() <=
+                              (std::size_t(1) << 20);
     return buildStackGrid(spec, [&](std::uint64_t cell, StackSink& sink) {
-        if (n == 2 && !options.generalSweep)
-            return sweepPair(inputs.data(), cell, zBase, sliver, rule, tableSize, grid, sink);
+        if (n == 2 && !options.generalSweep) {
+            PairMemo* memo = nullptr;
+            if (remember) {
+                thread_local PairMemo table;
+                if (table.call != call) {
+                    table.call = call;
+                    table.first = inputs[0]->materials().size();
+                    table.second = inputs[1]->materials().size();
+                    table.result.assign(table.first * table.second, PairMemo::kNone);
+                }
+                memo = &table;
+            }
+            return sweepPair(inputs.data(), cell, zBase, sliver, rule, tableSize, grid, memo,
+                             sink);
+        }
         thread_local Scratch s;
         s.boundaries.clear();
         s.base.assign(n, 0.0);

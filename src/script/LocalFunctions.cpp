@@ -50,6 +50,7 @@ Value overlayImpl(const CallArgs& a) {
     CompiledRule rule(a["rule"].asRule(), std::move(operands), merged, *a.context().variables);
     algebra::OverlayOptions o;
     o.threads = a.context().threads;
+    o.ruleReadsMaterialsOnly = !rule.usesProperties();
     return Value::stacks(algebra::overlay(
         grids, merged.table,
         [&rule](const algebra::OverlayPiece& p) { return rule.evaluate(p.material, p.properties); },

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 
 using namespace strata;
@@ -265,4 +266,39 @@ TEST(OverlayTest, theTwoInputWalkAgreesWithTheGeneralSweep) {
         EXPECT_EQ(overlay(reversed, back.table, lastKnownWins(back)),
                   overlay(reversed, back.table, lastKnownWins(back), general));
     }
+}
+
+TEST(OverlayTest, aMaterialsOnlyRuleIsCalledOncePerPairOfMaterials) {
+    // Remembered per pair and thread: the same stacks as a call per piece, with the rule
+    // called at most once per pair of materials on each thread.
+    const auto a = buildStacks(randomRuns(40, 30, 60, 4, 3, 21, 0.5, -10.0));
+    const auto b = water(randomRuns(40, 30, 60, 2, 4, 22, 0.5, -10.0));
+    const NameMap names({&a, &b});
+    const StackGrid* inputs[] = {&a, &b};
+    const auto rule = lastKnownWins(names);
+    std::atomic<std::size_t> calls{0};
+    const OverlayRule counted = [&](const OverlayPiece& p) {
+        ++calls;
+        return rule(p);
+    };
+    for (unsigned threads : {1u, 2u}) {
+        OverlayOptions perPiece, remembered;
+        perPiece.threads = remembered.threads = threads;
+        remembered.ruleReadsMaterialsOnly = true;
+        calls = 0;
+        const auto x = overlay(inputs, names.table, counted, perPiece);
+        const std::size_t pieceCalls = calls.exchange(0);
+        const auto y = overlay(inputs, names.table, counted, remembered);
+        EXPECT_EQ(x, y) << threads << " threads";
+        const std::size_t pairs = a.materials().size() * b.materials().size();
+        EXPECT_LE(calls.load(), pairs * threads) << threads << " threads";
+        EXPECT_GT(pieceCalls, 10 * pairs * threads) << "the case is too small to tell";
+    }
+    // A rule's bad id is reported as without remembering.
+    OverlayOptions remembered;
+    remembered.ruleReadsMaterialsOnly = true;
+    EXPECT_THROW(overlay(inputs, names.table,
+                         [&](const OverlayPiece&) { return MaterialId(names.table.size()); },
+                         remembered),
+                 ValueError);
 }

@@ -40,6 +40,11 @@ struct OverlayOptions {
     /// equal heights.
     double sliverM = 1e-4;
     unsigned threads = 0; ///< threads, 0 = all cores
+    /// The rule's result depends on the pieces' materials only (not on the cell, the heights
+    /// or the properties), as for a rule over material names: two inputs are then combined
+    /// with the rule called once per pair of materials met (per thread) and no properties
+    /// gathered, instead of a call per piece.
+    bool ruleReadsMaterialsOnly = false;
     /// Use the n-input sweep even for two inputs (the two-input walk gives the same result
     /// faster; this exists so tests can compare the two).
     bool generalSweep = false;
