@@ -3,8 +3,9 @@
 #   TARGET: gml, ags, csv, bro, script, stacknc, voxelnc, qsnc or sidecar (the *_reader_fuzz /
 #   script_parser_fuzz binaries of the fuzz preset, built here if needed).
 # Runs from the checked-in seed corpus plus the build tree's working corpus, then merges the
-# inputs that add coverage into the checked-in corpus (minimised with -merge=1), so the short
-# runs of tools/test.sh start from them. Crashes are written to build/fuzz/crashes/TARGET/.
+# inputs that add coverage into the checked-in corpus (a set cover of their features,
+# -set_cover_merge=1: about half the files -merge=1 keeps), so the short runs of
+# tools/test.sh start from them. Crashes are written to build/fuzz/crashes/TARGET/.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -46,6 +47,6 @@ for f in /dev/shm/strata-fuzz-* /tmp/strata-fuzz-*; do
   if [[ "$pid" =~ ^[0-9]+$ ]] && ! kill -0 "$pid" 2>/dev/null; then rm -f "$f"; fi
 done
 # Keep a minimal set that covers everything seen: merge the new inputs into the seeds.
-"$exe" -merge=1 -max_len=65536 -timeout=10 -rss_limit_mb=2048 "$seeds" "$work"
+"$exe" -set_cover_merge=1 -max_len=65536 -timeout=10 -rss_limit_mb=2048 "$seeds" "$work"
 echo "tools/fuzz.sh: $target: corpus $(ls "$seeds" | wc -l) files in $seeds; crashes in $crashes"
 exit "$status"
