@@ -177,11 +177,11 @@ std::optional<CfGridMapping> mappingOf(const Srs& srs) {
     case detail::Method::Geocentric:
     case detail::Method::LocalEnu:
         return std::nullopt;
+    case detail::Method::RdNew:
+        return rdNew();
     case detail::Method::None:
         break;
     }
-    if (code == 28992 || code == 7415)
-        return rdNew();
     if (code == 27700)
         return transverseMercator(entry->name, code, kOsgb36, 49.0, -2.0, 0.9996012717, 400000.0,
                                   -100000.0);

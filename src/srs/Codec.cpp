@@ -1,6 +1,7 @@
 #include "Codec_detail.hpp"
 
 #include "Format_detail.hpp"
+#include "RdNew_detail.hpp"
 #include "strata/util/Error.hpp"
 
 #include <GeographicLib/Geocentric.hpp>
@@ -117,6 +118,20 @@ Geodetic Codec::toGeodetic(const Coord3& p) const {
         }
         return g;
     }
+    case Method::RdNew: {
+        requireNotInfinite(p.x, p.y, p.z, m_id);
+        if (std::isnan(p.x) || std::isnan(p.y)) {
+            return {kNaN, kNaN, p.z};
+        }
+        const LatLonDeg a = rdToAmersfoort(p.x, p.y);
+        if (!std::isfinite(a.latDeg) || !std::isfinite(a.lonDeg) || !nearRdOrigin(a)) {
+            throw ValueError("x " + formatNumber(p.x) + " m, y " + formatNumber(p.y) +
+                             " m in " + describe() +
+                             " is more than 90 degrees from its origin (Amersfoort)");
+        }
+        const LatLonDeg w = amersfoortToWgs84(a);
+        return {w.latDeg, w.lonDeg, p.z}; // a NAP height stays a NAP height
+    }
     case Method::None:
         break;
     }
@@ -150,6 +165,20 @@ Coord3 Codec::fromGeodetic(const Geodetic& g) const {
             m_enu->Forward(g.latDeg, g.lonDeg, g.heightM, p.x, p.y, p.z);
         }
         return p;
+    }
+    case Method::RdNew: {
+        requireGeographic(g.latDeg, g.lonDeg, "WGS 84 geodetic coordinates");
+        if (std::isnan(g.latDeg) || std::isnan(g.lonDeg)) {
+            return {kNaN, kNaN, g.heightM};
+        }
+        if (!nearRdOrigin({g.latDeg, g.lonDeg})) {
+            throw ValueError("point (lat " + formatNumber(g.latDeg) + " deg, lon " +
+                             formatNumber(g.lonDeg) + " deg) is more than 90 degrees from the "
+                             "origin of " + describe() + " (Amersfoort)");
+        }
+        double x = 0.0, y = 0.0;
+        amersfoortToRd(wgs84ToAmersfoort({g.latDeg, g.lonDeg}), x, y);
+        return {x, y, g.heightM};
     }
     case Method::None:
         break;

@@ -71,12 +71,17 @@ void addWgs84(std::map<int, CrsEntry>& t) {
     t[5042].north = false;
 }
 
+// The Dutch national grid, converted by RdNew.cpp (its heights pass through unchanged).
+void addRdNew(std::map<int, CrsEntry>& t) {
+    t[28992] = entry("Amersfoort / RD New", SrsKind::Projected, {gridX(), gridY()},
+                     Method::RdNew);
+    t[7415] = entry("Amersfoort / RD New + NAP height", SrsKind::Compound,
+                    {gridX(), gridY(), gravityH()}, Method::RdNew);
+}
+
 // Known but not convertible: other datums need a datum transformation (grids, Helmert
 // parameters) that GeographicLib does not provide, so Strata carries them untouched.
 void addCarriedOnly(std::map<int, CrsEntry>& t) {
-    t[28992] = entry("Amersfoort / RD New", SrsKind::Projected, {gridX(), gridY()});
-    t[7415] = entry("Amersfoort / RD New + NAP height", SrsKind::Compound,
-                    {gridX(), gridY(), gravityH()});
     t[5709] = entry("NAP height", SrsKind::Vertical, {gravityH()});
     t[27700] = entry("OSGB36 / British National Grid", SrsKind::Projected, {easting(), northing()});
     t[4258] = entry("ETRS89", SrsKind::Geographic2D, {lat(), lon()});
@@ -96,6 +101,7 @@ const std::map<int, CrsEntry>& epsgTable() {
     static const std::map<int, CrsEntry> table = [] {
         std::map<int, CrsEntry> t;
         addWgs84(t);
+        addRdNew(t);
         addCarriedOnly(t);
         return t;
     }();

@@ -20,6 +20,7 @@ enum class Method : std::uint8_t {
     UpsNorthingFirst, ///< GeographicLib::UTMUPS zone 0, (N, E) order: EPSG:32661, 32761
     UpsEastingFirst,  ///< GeographicLib::UTMUPS zone 0, (E, N) order: EPSG:5041, 5042
     LocalEnu,         ///< GeographicLib::LocalCartesian around the Srs's LocalFrame
+    RdNew,            ///< Amersfoort / RD New (RdNew_detail.hpp), (x, y[, H]) order
 };
 
 /// One row of the table.

@@ -309,7 +309,7 @@ TEST(ReprojectTest, allUnknownModelGivesEmptyStacks) {
 TEST(ReprojectTest, refusesWhatItCannotConvert) {
     auto in = utm31Model(3, 3, 6);
     EXPECT_THROW(reproject(in, srs::Srs::epsg(4978)), UnsupportedError);  // geocentric
-    EXPECT_THROW(reproject(in, srs::Srs::epsg(28992)), UnsupportedError); // RD New: datum
+    EXPECT_THROW(reproject(in, srs::Srs::epsg(27700)), UnsupportedError); // OSGB36: datum
     EXPECT_THROW(reproject(in, srs::Srs::utm(10, true)), ValueError);     // far outside zone 10
     EXPECT_THROW(reproject(in, srs::Srs::epsg(32632), {0.0, 0}), ValueError);
     EXPECT_THROW(reproject(in, srs::Srs::epsg(32632), {NAN, 0}), ValueError);
@@ -317,12 +317,12 @@ TEST(ReprojectTest, refusesWhatItCannotConvert) {
     auto r = richSpec(3, 3, 6);
     r.grid = Grid2D{0.0, 0.0, 1.0, 1.0, 3, 3, ""};
     EXPECT_THROW(reproject(randomStacks(r), srs::Srs::epsg(32632)), ValueError); // no SRS
-    r.grid->srs = "EPSG:28992";
+    r.grid->srs = "EPSG:27700";
     try {
         reproject(randomStacks(r), srs::Srs::epsg(32631));
-        FAIL() << "RD New is not convertible";
+        FAIL() << "OSGB36 is not convertible";
     } catch (const UnsupportedError& e) {
-        EXPECT_NE(std::string(e.what()).find("EPSG:28992"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("EPSG:27700"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("UTM"), std::string::npos) << e.what();
     }
 }

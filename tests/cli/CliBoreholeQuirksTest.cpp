@@ -215,13 +215,23 @@ TEST(CliBoreholeQuirks, demFillsMissingGroundLevelsAndReportsItsCoverage) {
 TEST(CliBoreholeQuirks, demInAnotherSrsOrElsewhereIsAnError) {
     TempDir dir("cli_dem_srs");
     writeFile(dir / "logs.csv", kRdLogs);
-    // Luxembourg in lat/long for boreholes in RD New: Strata cannot convert RD New.
-    writeDem(dir / "lux.asc", 6.0, 49.5, 10, 300.0, "EPSG:4326");
+    // Great Britain's national grid for boreholes in RD New: Strata cannot convert OSGB36.
+    writeDem(dir / "gb.asc", 400000, 100000, 10, 30.0, "EPSG:27700");
     auto r = strataCli("convert " + q(dir / "logs.csv") + " " + q(dir / "m.nc") +
-                       " --cell 10 --dem " + q(dir / "lux.asc"));
+                       " --cell 10 --dem " + q(dir / "gb.asc"));
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_NE(r.err.find("the DEM is in OGC:CRS84"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("the DEM is in EPSG:27700"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("the boreholes in EPSG:28992"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "m.nc"));
+    // Luxembourg in lat/long: converted from RD New, but it covers none of the model.
+    writeDem(dir / "lux.asc", 6.0, 49.5, 10, 300.0, "EPSG:4326");
+    auto lux = strataCli("convert " + q(dir / "logs.csv") + " " + q(dir / "m.nc") +
+                         " --cell 10 --dem " + q(dir / "lux.asc"));
+    EXPECT_EQ(lux.exitCode, 1);
+    EXPECT_NE(lux.err.find("sampled through the srs layer from the boreholes' EPSG:28992"),
+              std::string::npos)
+        << lux.err;
+    EXPECT_NE(lux.err.find("covers none of the model's 4 cells"), std::string::npos) << lux.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "m.nc"));
     // The right SRS, but 10 km away: no overlap at all.
     writeDem(dir / "far.asc", 160000, 460000, 10, 7.0, "EPSG:28992");

@@ -210,10 +210,18 @@ TEST(CliBoreholeTest, latLongCollarsAreReprojectedToTheGridSrs) {
     EXPECT_NEAR(g.grid().y0, 5774000.0, 3000.0);
     // About 140 m across: a handful of 25 m cells, not a degree-sized grid.
     EXPECT_LT(g.grid().nx, 20u);
+    // RD New, the Dutch grid: 5.1 E, 52.1 N is x 135321 m, y 456900 m (PROJ).
+    auto rd = strataCli("convert -q " + q(dir / "logs.csv") + " " + q(dir / "rd.nc") +
+                        " --cell 25 --grid-srs EPSG:28992");
+    ASSERT_EQ(rd.exitCode, 0) << rd.err;
+    auto h = io::readStackNetcdf(dir / "rd.nc");
+    EXPECT_EQ(h.grid().srs, "EPSG:28992");
+    EXPECT_NEAR(h.grid().x0, 135321.0, 100.0);
+    EXPECT_NEAR(h.grid().y0, 456900.0, 100.0);
     auto bad = strataCli("convert -q " + q(dir / "logs.csv") + " " + q(dir / "x.nc") +
-                         " --grid-srs EPSG:28992");
+                         " --grid-srs EPSG:27700");
     EXPECT_EQ(bad.exitCode, 1);
-    EXPECT_NE(bad.err.find("28992"), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find("27700"), std::string::npos) << bad.err;
 }
 
 TEST(CliBoreholeTest, demGivesTheTopSurfaceAwayFromTheHoles) {

@@ -123,6 +123,8 @@ TEST(SrsAxesTest, carriedCrsKnowTheirAxesButAreNotConvertible) {
         std::vector<D> dirs;
         const char* name;
     };
+    // RD New is convertible (RdNewTest); its axes are checked here with the carried ones.
+    for (int code : {28992, 7415}) EXPECT_TRUE(Srs::epsg(code).isConvertible()) << code;
     const std::vector<Case> cases = {
         {28992, "X Y", SrsKind::Projected, {D::East, D::North}, "Amersfoort / RD New"},
         {7415,
@@ -144,7 +146,9 @@ TEST(SrsAxesTest, carriedCrsKnowTheirAxesButAreNotConvertible) {
         EXPECT_EQ(s.dimension(), int(c.dirs.size())) << c.code;
         EXPECT_EQ(s.name(), c.name) << c.code;
         EXPECT_TRUE(s.isAxisOrderKnown()) << c.code;
-        EXPECT_FALSE(s.isConvertible()) << c.code;
+        if (c.code != 28992 && c.code != 7415) {
+            EXPECT_FALSE(s.isConvertible()) << c.code;
+        }
     }
     EXPECT_EQ(Srs::epsg(7415).uomLabels(), "m m m");
 }

@@ -217,7 +217,7 @@ TEST(DomainTest, infinityAndBadLatitudesAreValueErrors) {
 }
 
 TEST(UnsupportedTest, convertingAnUnsupportedCrsNamesItAndTheSupportedSet) {
-    for (int code : {28992, 7415, 27700, 5709, 2056}) {
+    for (int code : {27700, 5709, 2056, 31370}) {
         for (bool asSource : {true, false}) {
             Srs other = Srs::epsg(code);
             try {
@@ -232,10 +232,10 @@ TEST(UnsupportedTest, convertingAnUnsupportedCrsNamesItAndTheSupportedSet) {
         }
     }
     try {
-        (void)toGeodetic(Srs::epsg(28992), {155000.0, 463000.0, 0.0});
+        (void)toGeodetic(Srs::epsg(27700), {400000.0, 100000.0, 0.0});
         FAIL();
     } catch (const UnsupportedError& e) {
-        EXPECT_TRUE(contains(e.what(), "EPSG:28992 (Amersfoort / RD New)")) << e.what();
+        EXPECT_TRUE(contains(e.what(), "EPSG:27700 (OSGB36 / British National Grid)")) << e.what();
     }
     EXPECT_THROW(fromGeodetic(Srs::epsg(27700), {51.5, 0.0, 0.0}), UnsupportedError);
 }
