@@ -36,6 +36,7 @@ struct Scratch {
     std::vector<std::uint64_t> stamp; // cluster an input last joined, + 1
     std::vector<std::int64_t> next;   // next boundary of each input in the merge
     std::vector<StackView> stacks;    // each input's stack of the cell
+    std::vector<float> kept;          // the result's property row (keepProperties)
 };
 
 [[noreturn]] void badRuleId(MaterialId m, CellIndex cell, double lo, std::size_t tableSize) {
@@ -43,6 +44,23 @@ struct Scratch {
                      std::to_string(cell.i) + ", " + std::to_string(cell.j) + ") at " +
                      shortestDecimal(lo) + " m, but the result table has only ids 0 to " +
                      std::to_string(tableSize - 1) + "; add the material to the result table");
+}
+
+// The result's columns under keepProperties: every input's, in input order, named after the
+// operand (a.density) where two inputs share a name.
+std::vector<PropertySpec> keptColumns(std::span<const StackGrid* const> inputs) {
+    std::vector<PropertySpec> columns;
+    for (std::size_t i = 0; i < inputs.size(); ++i)
+        for (const auto& c : inputs[i]->properties()) {
+            bool shared = false;
+            for (std::size_t k = 0; k < inputs.size(); ++k)
+                if (k != i)
+                    for (const auto& other : inputs[k]->properties())
+                        shared = shared || other.name == c.name;
+            const std::string operand(1, char('a' + std::min<std::size_t>(i, 25)));
+            columns.push_back({shared ? operand + "." + c.name : c.name, c.unit});
+        }
+    return columns;
 }
 
 // Results of a materials-only rule per pair of materials, for one overlay call on one thread.
@@ -94,10 +112,11 @@ void walkPair(const double* z0s, const double* z1s, double sliver, const Emit& e
 // the last top), so the walk keeps its two positions in registers and tests no stack's end.
 void sweepPair(const StackGrid* const* in, std::uint64_t cell, double zBase, double sliver,
                const OverlayRule& rule, std::size_t tableSize, const Grid2D& grid,
-               PairMemo* memo, StackSink& sink) {
+               PairMemo* memo, bool keep, StackSink& sink) {
     thread_local std::vector<double> heights[2];
     thread_local std::vector<MaterialId> over[2];
     thread_local std::vector<float> values[2];
+    thread_local std::vector<float> kept; // the result's property row (keepProperties)
     std::uint64_t first[2];
     std::size_t size[2];
     bool hasProperties[2];
@@ -131,6 +150,19 @@ void sweepPair(const StackGrid* const* in, std::uint64_t cell, double zBase, dou
     piece.cell = grid.cellIndex(cell);
     piece.material = material;
     piece.properties = spans;
+    // The result's property row over a piece after p0 and p1 boundaries: each input's values
+    // there, NaN where it has no interval.
+    const auto keptRow = [&](std::size_t p0, std::size_t p1) -> std::span<const float> {
+        if (!keep) return {};
+        kept.clear();
+        const std::size_t passed[2] = {p0, p1};
+        for (int j = 0; j < 2; ++j) {
+            const bool inside = passed[j] > 0 && passed[j] <= size[j];
+            for (const auto& column : in[j]->properties())
+                kept.push_back(inside ? column.values[first[j] + passed[j] - 1] : NAN);
+        }
+        return kept;
+    };
     // The piece [lo, hi] after p0 and p1 boundaries of the inputs.
     const auto emit = [&](double lo, double hi, std::size_t p0, std::size_t p1) {
         material[0] = m0s[p0];
@@ -151,7 +183,7 @@ void sweepPair(const StackGrid* const* in, std::uint64_t cell, double zBase, dou
         piece.topM = hi;
         const MaterialId m = rule(piece);
         if (m >= tableSize) badRuleId(m, piece.cell, lo, tableSize);
-        sink.push(m, float(hi - zBase));
+        sink.push(m, float(hi - zBase), keptRow(p0, p1));
     };
     const auto emitRemembered = [&](double lo, double hi, std::size_t p0, std::size_t p1) {
         const std::size_t a = m0s[p0], b = m1s[p1];
@@ -167,7 +199,7 @@ void sweepPair(const StackGrid* const* in, std::uint64_t cell, double zBase, dou
             if (r >= tableSize) badRuleId(r, piece.cell, lo, tableSize);
             m = r;
         }
-        sink.push(MaterialId(m), float(hi - zBase));
+        sink.push(MaterialId(m), float(hi - zBase), keptRow(p0, p1));
     };
     if (memo) return walkPair(z0s, z1s, sliver, emitRemembered);
     walkPair(z0s, z1s, sliver, emit);
@@ -199,6 +231,7 @@ StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable result
     spec.materials = std::move(resultTable);
     spec.threads = options.threads;
     for (auto* in : inputs) spec.intervalHint += in->intervalCount();
+    if (options.keepProperties) spec.properties = keptColumns(inputs);
     const Grid2D& grid = spec.grid;
 
     // A materials-only rule is remembered per pair of materials, in a table per thread for
@@ -222,7 +255,7 @@ StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable result
                 memo = &table;
             }
             return sweepPair(inputs.data(), cell, zBase, sliver, rule, tableSize, grid, memo,
-                             sink);
+                             options.keepProperties, sink);
         }
         thread_local Scratch s;
         s.boundaries.clear();
@@ -301,7 +334,17 @@ StackGrid overlay(std::span<const StackGrid* const> inputs, MaterialTable result
             piece.topM = hi;
             const MaterialId m = rule(piece);
             if (m >= tableSize) badRuleId(m, piece.cell, lo, tableSize);
-            sink.push(m, float(hi - zBase));
+            if (!options.keepProperties) {
+                sink.push(m, float(hi - zBase));
+                continue;
+            }
+            s.kept.clear();
+            for (std::size_t i = 0; i < n; ++i) {
+                const bool inside = !s.spans[i].empty(); // the input has an interval here
+                for (std::size_t p = 0; p < inputs[i]->properties().size(); ++p)
+                    s.kept.push_back(inside ? s.values[i][p] : NAN);
+            }
+            sink.push(m, float(hi - zBase), s.kept);
         }
     });
 }

@@ -133,7 +133,7 @@ bool StackGrid::isCanonicalStack(std::uint64_t cell) const {
         prev = m_top[k];
         if (k == b || m_material[k] != m_material[k - 1]) continue;
         bool sameProps = std::all_of(m_properties.begin(), m_properties.end(),
-                                     [&](auto& p) { return p.values[k] == p.values[k - 1]; });
+                                     [&](auto& p) { return samePropertyValue(p.values[k], p.values[k - 1]); });
         if (sameProps) return false;
     }
     return true;

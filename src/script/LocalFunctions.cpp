@@ -51,6 +51,7 @@ Value overlayImpl(const CallArgs& a) {
     algebra::OverlayOptions o;
     o.threads = a.context().threads;
     o.ruleReadsMaterialsOnly = !rule.usesProperties();
+    o.keepProperties = a["properties"].asBool();
     return Value::stacks(algebra::overlay(
         grids, merged.table,
         [&rule](const algebra::OverlayPiece& p) { return rule.evaluate(p.material, p.properties); },
@@ -77,8 +78,12 @@ void addLocalFunctions(FunctionRegistry& r) {
         inputs.minCount = 2;
         r.add(declare(
             "overlay", group,
-            {inputs, ruleParam("rule", "inputs", kStringT | bit(Type::Material),
-                               "the material of each piece: a, b, ... or a name")},
+            {inputs,
+             ruleParam("rule", "inputs", kStringT | bit(Type::Material),
+                       "the material of each piece: a, b, ... or a name"),
+             option("properties", kBoolT, Value::boolean(false), "false",
+                    "carry every input's property columns onto the pieces (\"a.density\" where "
+                    "two inputs share a name; NaN where an input has no interval)")},
             kStacksT,
             "Overlay: the stacks split at the union of their boundaries and each piece given "
             "the rule's material (a, b, ...: the inputs' materials there; a.density: a "

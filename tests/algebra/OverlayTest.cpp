@@ -302,3 +302,103 @@ TEST(OverlayTest, aMaterialsOnlyRuleIsCalledOncePerPairOfMaterials) {
                          remembered),
                  ValueError);
 }
+
+namespace {
+// `g` with a column `name` whose value on interval k is k * scale (distinct per interval).
+StackGrid withColumn(StackGrid g, const std::string& name, float scale) {
+    std::vector<float> v(g.intervalCount());
+    for (std::size_t k = 0; k < v.size(); ++k) v[k] = float(k) * scale;
+    g.addProperty({name, "kg/m3", std::move(v)});
+    return g;
+}
+
+// The value of column `c` of `g` at height z (world metres) in cell `cell`: NaN outside the
+// stack.
+float valueAt(const StackGrid& g, std::size_t c, std::uint64_t cell, double z) {
+    const auto st = g.stack(cell);
+    double bottom = g.zBase();
+    for (std::size_t k = 0; k < st.size(); ++k) {
+        const double top = g.zBase() + double(st.top[k]);
+        if (z > bottom && z < top) return g.properties()[c].values[g.offsets()[cell] + k];
+        bottom = top;
+    }
+    return NAN;
+}
+} // namespace
+
+TEST(OverlayTest, keptPropertiesAreEachInputsValuesOverThePiece) {
+    Grid2D g{0, 0, 1, 1, 1, 1, ""};
+    const auto a = handGrid(g, 0.0, namedTable({"clay"}),
+                            {{{1, 1.0f, {5.0f}}, {1, 2.0f, {50.0f}}}}, {{"density", "kg/m3"}});
+    const auto b = handGrid(g, 0.0, namedTable({"x"}), {{{0, 0.5f, {1.0f, 0.1f}}, {1, 3.0f, {7.0f, 0.3f}}}},
+                            {{"density", "kg/m3"}, {"porosity", ""}});
+    const NameMap names({&a, &b});
+    const StackGrid* inputs[] = {&a, &b};
+    OverlayOptions o;
+    o.keepProperties = true;
+    for (bool general : {false, true}) {
+        o.generalSweep = general;
+        const auto r = overlay(inputs, names.table, lastKnownWins(names), o);
+        ASSERT_EQ(r.properties().size(), 3u);
+        EXPECT_EQ(r.properties()[0].name, "a.density"); // shared names are the operand's
+        EXPECT_EQ(r.properties()[1].name, "b.density");
+        EXPECT_EQ(r.properties()[2].name, "porosity"); // only b has it
+        EXPECT_EQ(r.properties()[0].unit, "kg/m3");
+        const auto st = r.stack(0);
+        ASSERT_EQ(st.size(), 4u) << "pieces equal in material stay apart where values differ";
+        const std::vector<float> tops{0.5f, 1.0f, 2.0f, 3.0f};
+        const std::vector<std::vector<float>> rows{
+            {5.0f, 1.0f, 0.1f}, {5.0f, 7.0f, 0.3f}, {50.0f, 7.0f, 0.3f}, {NAN, 7.0f, 0.3f}};
+        for (std::size_t k = 0; k < 4; ++k) {
+            EXPECT_EQ(st.top[k], tops[k]);
+            for (std::size_t c = 0; c < 3; ++c)
+                EXPECT_TRUE(samePropertyValue(r.properties()[c].values[k], rows[k][c]))
+                    << "piece " << k << " column " << c << ": " << r.properties()[c].values[k];
+        }
+        EXPECT_TRUE(r.isCanonical());
+    }
+    // Without the option the result has no columns, as before.
+    EXPECT_TRUE(overlay(inputs, names.table, lastKnownWins(names)).properties().empty());
+}
+
+TEST(OverlayTest, keptPropertiesMatchTheInputsAtEveryPieceAndBothSweeps) {
+    const auto a = withColumn(buildStacks(randomRuns(9, 7, 60, 4, 3, 31, 0.5, -10.0)), "density", 0.5f);
+    const auto b = withColumn(buildStacks(randomRuns(9, 7, 60, 2, 4, 32, 0.5, -9.75)), "porosity", 0.01f);
+    const NameMap names({&a, &b});
+    const StackGrid* inputs[] = {&a, &b};
+    OverlayOptions fast, general, remembered;
+    fast.keepProperties = general.keepProperties = remembered.keepProperties = true;
+    general.generalSweep = true;
+    remembered.ruleReadsMaterialsOnly = true;
+    const auto r = overlay(inputs, names.table, lastKnownWins(names), fast);
+    EXPECT_EQ(r, overlay(inputs, names.table, lastKnownWins(names), general));
+    EXPECT_EQ(r, overlay(inputs, names.table, lastKnownWins(names), remembered));
+    ASSERT_EQ(r.properties().size(), 2u);
+    EXPECT_TRUE(r.isCanonical());
+    std::size_t nan = 0;
+    for (std::uint64_t c = 0; c < r.cellCount(); ++c) {
+        const auto st = r.stack(c);
+        double bottom = r.zBase();
+        for (std::size_t k = 0; k < st.size(); ++k) {
+            const double top = r.zBase() + double(st.top[k]);
+            const double mid = 0.5 * (bottom + top);
+            const std::uint64_t at = r.offsets()[c] + k;
+            EXPECT_TRUE(samePropertyValue(r.properties()[0].values[at], valueAt(a, 0, c, mid)))
+                << "cell " << c << " piece " << k;
+            EXPECT_TRUE(samePropertyValue(r.properties()[1].values[at], valueAt(b, 0, c, mid)))
+                << "cell " << c << " piece " << k;
+            nan += std::isnan(r.properties()[1].values[at]);
+            bottom = top;
+        }
+    }
+    EXPECT_GT(nan, 0u) << "the case should have pieces outside b's stacks";
+    // Three inputs through the general sweep keep all three inputs' columns.
+    const auto c3 = withColumn(buildStacks(randomRuns(9, 7, 60, 3, 2, 33, 0.5, -10.0)), "density", 2.0f);
+    const NameMap three({&a, &b, &c3});
+    const StackGrid* all[] = {&a, &b, &c3};
+    const auto r3 = overlay(all, three.table, lastKnownWins(three), fast);
+    ASSERT_EQ(r3.properties().size(), 3u);
+    EXPECT_EQ(r3.properties()[0].name, "a.density");
+    EXPECT_EQ(r3.properties()[1].name, "porosity");
+    EXPECT_EQ(r3.properties()[2].name, "c.density");
+}

@@ -11,6 +11,7 @@
 #include "strata/algebra/Reclass.hpp"
 #include "strata/algebra/Subset.hpp"
 #include "strata/algebra/Zonal.hpp"
+#include "strata/core/StackBuilder.hpp"
 
 #include <gtest/gtest.h>
 
@@ -61,6 +62,32 @@ TEST(ScriptBindingsTest, overlayRuleAgreesWithTheVoxelOracle) {
         EXPECT_TRUE(w.isCanonical());
         EXPECT_EQ(fieldDifference(w, voxelOverlay(m, n)), "") << "zBase " << zBase;
     }
+}
+
+TEST(ScriptBindingsTest, overlayCarriesPropertiesWhenAsked) {
+    auto m = layered(1, {1, 2, 3, 4, 5});
+    std::vector<float> density(m.intervalCount());
+    for (std::size_t k = 0; k < density.size(); ++k) density[k] = 1500.0f + float(k);
+    m.addProperty({"density", "kg/m3", density});
+    auto n = layered(7, {3, 6, 2, 7});
+    auto r = runText("w = overlay(m, n, if(b == \"2\" or b == \"3\", b, a), properties = true)\n"
+                     "v = overlay(m, n, if(b == \"2\" or b == \"3\", b, a))",
+                     {{"m", Value::stacks(m)}, {"n", Value::stacks(n)}});
+    const auto& w = r.vars.at("w").asStacks();
+    ASSERT_EQ(w.properties().size(), 1u);
+    EXPECT_EQ(w.properties()[0].name, "density");
+    EXPECT_EQ(w.properties()[0].unit, "kg/m3");
+    EXPECT_TRUE(r.vars.at("v").asStacks().properties().empty());
+    // The voxels' materials: the densities split pieces, merged again without them.
+    StackBuildSpec spec = specLike(w);
+    spec.properties.clear();
+    const auto merged = buildStackGrid(spec, [&](std::uint64_t c, StackSink& sink) {
+        const auto st = w.stack(c);
+        for (std::size_t k = 0; k < st.size(); ++k) sink.push(st.material[k], st.top[k]);
+    });
+    EXPECT_EQ(fieldDifference(merged, voxelOverlay(m, n)), "");
+    EXPECT_EQ(merged, r.vars.at("v").asStacks());
+    EXPECT_GT(w.intervalCount(), merged.intervalCount()) << "the densities split pieces";
 }
 
 TEST(ScriptBindingsTest, edgeCaseGridsOverlay) {

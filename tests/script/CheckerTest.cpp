@@ -65,7 +65,7 @@ TEST(ScriptCheckerTest, missingAndSurplusArguments) {
               "stacks");
     EXPECT_EQ(checkError("w = overlay(m, if(a == \"1\", a, a))", vars),
               "t.sma:1:5: overlay() needs at least 2 values for 'inputs'; expected "
-              "overlay(inputs: stacks..., rule: rule) -> stacks");
+              "overlay(inputs: stacks..., rule: rule, properties: bool = false) -> stacks");
     EXPECT_EQ(checkError("r = remove(m, \"1\", material = \"2\")", vars),
               "t.sma:1:20: the argument 'material' of remove() is already given by position; "
               "expected it once");

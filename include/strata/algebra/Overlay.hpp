@@ -45,6 +45,12 @@ struct OverlayOptions {
     /// with the rule called once per pair of materials met (per thread) and no properties
     /// gathered, instead of a call per piece.
     bool ruleReadsMaterialsOnly = false;
+    /// The result carries every input's property columns: over each piece, the value of the
+    /// input's interval there, NaN (no value) where the input has none (below its base or
+    /// above its last top). A column keeps its name unless another input has a column of the
+    /// same name; then each is named after its operand: "a.density", "b.density". Pieces that
+    /// differ only in these values stay apart.
+    bool keepProperties = false;
     /// Use the n-input sweep even for two inputs (the two-input walk gives the same result
     /// faster; this exists so tests can compare the two).
     bool generalSweep = false;
@@ -52,7 +58,8 @@ struct OverlayOptions {
 
 /// Combine congruent grids: the result has the grid of inputs[0], z_base the lowest of the
 /// inputs' (heights are compared in double-precision world heights, so inputs may have
-/// different z_base), the materials `resultTable`, no property columns and no cell flags.
+/// different z_base), the materials `resultTable`, no cell flags, and no property columns
+/// unless options.keepProperties.
 /// Throws ValueError if there are no inputs, the grids are not congruent (same nx, ny, x0,
 /// y0, dx, dy; the message names the first difference), sliverM is negative or not finite,
 /// or the rule returns an id not in `resultTable`; an exception from the rule is rethrown.

@@ -42,7 +42,8 @@ StackBuildSpec specLike(const StackGrid& grid);
 
 /// The stacks of one range of cells, stored contiguously. Intervals are pushed bottom to top
 /// and canonicalised on push: a zero-thickness interval is dropped, an interval equal in
-/// material and properties to the one below extends it, and unknown intervals at the top of
+/// material and properties (samePropertyValue: NaN, no value, equals NaN) to the one below
+/// extends it, and unknown intervals at the top of
 /// a stack are dropped when the stack ends.
 class StackSink {
   public:
@@ -90,7 +91,8 @@ class StackSink {
     friend struct StackSinkAccess;
     bool sameProperties(std::span<const float> properties) const {
         for (std::size_t p = 0; p < m_values.size(); ++p)
-            if (m_values[p].back() != (p < properties.size() ? properties[p] : 0.0f)) return false;
+            if (!samePropertyValue(m_values[p].back(), p < properties.size() ? properties[p] : 0.0f))
+                return false;
         return true;
     }
     [[noreturn]] void throwBadTop(float top) const;

@@ -24,12 +24,22 @@ struct Point3 {
     friend bool operator==(const Point3&, const Point3&) = default;
 };
 
-/// A per-interval property column (e.g. density), one float per interval.
+/// Whether two property values are the same value: equal, or both NaN (no value).
+inline bool samePropertyValue(float a, float b) { return a == b || (a != a && b != b); }
+
+/// A per-interval property column (e.g. density), one float per interval; NaN is no value.
 struct PropertyColumn {
     std::string name;          ///< identifier, e.g. "density"
     std::string unit;          ///< UCUM unit, e.g. "kg/m3"; empty if dimensionless
     std::vector<float> values; ///< one value per interval, in interval order
-    friend bool operator==(const PropertyColumn&, const PropertyColumn&) = default;
+    /// Same name, unit and values (samePropertyValue: NaN equals NaN).
+    friend bool operator==(const PropertyColumn& a, const PropertyColumn& b) {
+        if (a.name != b.name || a.unit != b.unit || a.values.size() != b.values.size())
+            return false;
+        for (std::size_t k = 0; k < a.values.size(); ++k)
+            if (!samePropertyValue(a.values[k], b.values[k])) return false;
+        return true;
+    }
 };
 
 /// How a model was voxelised at its source, so it can be written back as the same voxels.
@@ -142,7 +152,8 @@ class StackGrid {
     /// problem (unsorted or non-finite top, unknown material id, offsets out of order, ...).
     void validate() const;
     /// True if no interval has zero thickness and no two adjacent intervals of a stack have
-    /// the same material and properties, and no stack ends with an unknown interval.
+    /// the same material and properties (samePropertyValue), and no stack ends with an unknown
+    /// interval.
     bool isCanonical() const;
     /// True if the stack of `cell` is canonical in the sense of isCanonical().
     bool isCanonicalStack(std::uint64_t cell) const;
