@@ -119,7 +119,9 @@ TEST(StackNetcdfRoundTrip, PropertiesFlagsAndColours) {
     const std::size_t n = grid.intervalCount();
     PropertyColumn density{"density", "kg/m3", {}}, perm{"k v", "", {}}, perm2{"k_v", "m/d", {}};
     for (std::size_t k = 0; k < n; ++k) {
-        density.values.push_back(1800.0f + 0.37f * float(k));
+        // NaN is no value (an overlay's piece outside an input): it must come back as NaN.
+        density.values.push_back(k % 7 == 3 ? std::numeric_limits<float>::quiet_NaN()
+                                            : 1800.0f + 0.37f * float(k));
         perm.values.push_back(k % 3 ? std::ldexp(1.0f, -int(k % 40)) : -0.0f);
         perm2.values.push_back(std::numeric_limits<float>::denorm_min() * float(k));
     }
