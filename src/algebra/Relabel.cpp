@@ -5,6 +5,8 @@
 #include "strata/util/Text.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,11 +38,84 @@ void markFill(const StackGrid& grid, const std::optional<Fill>& fill, std::vecto
         if (stackTopOf(grid, c) < fill->top) used[fill->material] = 1;
 }
 
+// Without property columns a relabelled stack is its runs of equal result material, less
+// the unknown runs at its top (the builder's canonical form): counted in one parallel pass
+// and written in a second straight into the result's arrays, without the builder's chunk
+// buffers and copies (on dataset B they cost as much as the relabelling). Empty if a top
+// does not rise from 0 or is not finite: the builder then names the interval.
+template <class IdOf>
+std::optional<StackGrid> relabelRuns(const StackGrid& grid, const MaterialTable& table, IdOf idOf,
+                                     const std::optional<Fill>& fill, MaterialId fillId) {
+    const auto& offsets = grid.offsets();
+    const auto tops = grid.tops();
+    const auto cells = std::int64_t(grid.cellCount());
+    // Calls fn(kind, material, top) for each pushed interval of cell c that has thickness,
+    // the fill last; false if a top is bad.
+    const auto walk = [&](std::uint64_t c, auto&& fn) {
+        float last = 0.0f;
+        for (auto k = offsets[c]; k < offsets[c + 1]; ++k) {
+            const float t = tops[k];
+            if (!(t >= last && t <= std::numeric_limits<float>::max())) return false;
+            if (t == last) continue; // zero thickness
+            last = t;
+            fn(idOf(k), t);
+        }
+        if (fill && stackTopOf(grid, std::uint64_t(c)) < fill->top) fn(fillId, fill->top);
+        return true;
+    };
+    std::vector<std::uint32_t> counts(std::size_t(cells), 0);
+    bool valid = true;
+#pragma omp parallel for schedule(static, 4096) if (cells > 16384) reduction(&& : valid)
+    for (std::int64_t c = 0; c < cells; ++c) {
+        std::uint32_t runs = 0, known = 0;
+        MaterialId previous = kUnknownMaterial;
+        valid = walk(std::uint64_t(c), [&](MaterialId m, float) {
+            if (runs == 0 || m != previous) ++runs, previous = m;
+            if (m != kUnknownMaterial) known = runs;
+        }) && valid;
+        counts[std::size_t(c)] = known;
+    }
+    if (!valid) return std::nullopt;
+    std::uint64_t total = 0;
+    for (auto n : counts) total += n;
+    OffsetArray out(std::size_t(cells) + 1, offsetWidthFor(total));
+    total = 0;
+    for (std::int64_t c = 0; c < cells; ++c) {
+        out.set(std::size_t(c), total);
+        total += counts[std::size_t(c)];
+    }
+    out.set(std::size_t(cells), total);
+    std::vector<MaterialId> material(total);
+    std::vector<float> top(total);
+#pragma omp parallel for schedule(static, 4096) if (cells > 16384)
+    for (std::int64_t c = 0; c < cells; ++c) {
+        const std::uint64_t first = out[std::size_t(c)], n = counts[std::size_t(c)];
+        std::uint64_t written = 0;
+        walk(std::uint64_t(c), [&](MaterialId m, float t) {
+            if (written == 0 || m != material[first + written - 1]) {
+                if (written == n) return; // the unknown runs at the top are left out
+                material[first + written++] = m;
+            }
+            top[first + written - 1] = t;
+        });
+    }
+    StackGrid result(grid.grid(), grid.zBase(), table, std::move(out), std::move(material),
+                     std::move(top));
+    const auto flags = grid.cellFlags();
+    result.setCellFlags({flags.begin(), flags.end()});
+    return result;
+}
+
 // Rebuilds the grid with result id `idOf(k)` for interval k (already compacted).
 template <class IdOf>
 StackGrid rebuild(const StackGrid& grid, MaterialTable table,
                   std::span<const std::size_t> keepColumns, IdOf idOf,
                   std::optional<Fill> fill, MaterialId fillId) {
+    if (keepColumns.empty())
+        if (auto runs = relabelRuns(grid, table, idOf, fill, fillId)) {
+            runs->setVoxelSource(grid.voxelSource());
+            return std::move(*runs);
+        }
     StackBuildSpec spec;
     spec.grid = grid.grid();
     spec.zBase = grid.zBase();

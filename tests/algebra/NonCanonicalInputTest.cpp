@@ -7,8 +7,11 @@
 #include "strata/algebra/Overlay.hpp"
 #include "strata/algebra/PropertyOps.hpp"
 #include "strata/algebra/Reclass.hpp"
+#include "strata/util/Error.hpp"
 
 #include <gtest/gtest.h>
+
+#include <limits>
 
 using namespace strata;
 using namespace strata::algebra;
@@ -66,4 +69,25 @@ TEST(NonCanonicalInputTest, resultsAreCanonicalAndKeepHairThinIntervals) {
     EXPECT_TRUE(o.isCanonical());
     EXPECT_EQ(fieldDifference(o, reclass(raw, {})), "");
     EXPECT_TRUE(o.cellFlags().empty());
+}
+
+TEST(NonCanonicalInputTest, topsThatFallOrAreNotFiniteAreNamedNotRelabelled) {
+    // The relabelling operators write runs straight into the result; a top below the one
+    // under it, or not finite, leaves that to the builder, whose error names the cell.
+    Grid2D g{0, 0, 1, 1, 2, 1, ""};
+    for (float bad : {0.5f, std::numeric_limits<float>::infinity(),
+                      std::numeric_limits<float>::quiet_NaN()}) {
+        OffsetArray offsets(3, OffsetWidth::Narrow32);
+        offsets.set(1, 1);
+        offsets.set(2, 3);
+        const StackGrid grid(g, 0.0, namedTable({"clay", "sand"}), offsets, {1, 1, 2},
+                             {1.0f, 2.0f, bad});
+        try {
+            (void)removeMaterial(grid, "clay");
+            ADD_FAILURE() << "top " << bad << " was relabelled";
+        } catch (const ValueError& e) {
+            EXPECT_NE(std::string(e.what()).find("cell (1, 0)"), std::string::npos) << e.what();
+        }
+        EXPECT_THROW((void)reclass(grid, {{"sand", "x"}}), ValueError) << bad;
+    }
 }
