@@ -49,8 +49,8 @@ std::optional<StackGrid> relabelRuns(const StackGrid& grid, const MaterialTable&
     const auto& offsets = grid.offsets();
     const auto tops = grid.tops();
     const auto cells = std::int64_t(grid.cellCount());
-    // Calls fn(kind, material, top) for each pushed interval of cell c that has thickness,
-    // the fill last; false if a top is bad.
+    // Calls fn(material, top) for each interval of cell c that has thickness, then for the
+    // fill if the stack ends below it; false if a top is bad.
     const auto walk = [&](std::uint64_t c, auto&& fn) {
         float last = 0.0f;
         for (auto k = offsets[c]; k < offsets[c + 1]; ++k) {
