@@ -185,10 +185,15 @@ void sweepPair(const StackGrid* const* in, std::uint64_t cell, double zBase, dou
         if (m >= tableSize) badRuleId(m, piece.cell, lo, tableSize);
         sink.push(m, float(hi - zBase), keptRow(p0, p1));
     };
-    const auto emitRemembered = [&](double lo, double hi, std::size_t p0, std::size_t p1) {
+    // Inlined into the walk, with the table's fields in registers: as a call, saving
+    // registers and reloading the fields cost as much as the walk itself.
+    const std::size_t memoFirst = memo ? memo->first : 0, memoSecond = memo ? memo->second : 0;
+    std::uint32_t* const memoResult = memo ? memo->result.data() : nullptr;
+    const auto emitRemembered = [&](double lo, double hi, std::size_t p0, std::size_t p1)
+                                    __attribute__((always_inline)) {
         const std::size_t a = m0s[p0], b = m1s[p1];
-        if (a >= memo->first || b >= memo->second) return emit(lo, hi, p0, p1); // not in a table
-        auto& m = memo->result[a * memo->second + b];
+        if (a >= memoFirst || b >= memoSecond) return emit(lo, hi, p0, p1); // not in a table
+        auto& m = memoResult[a * memoSecond + b];
         if (m == PairMemo::kNone) {
             material[0] = m0s[p0];
             material[1] = m1s[p1];
