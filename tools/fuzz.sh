@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Fuzz one reader for long and keep what it learns: tools/fuzz.sh TARGET MINUTES
-#   TARGET: gml, ags, csv, bro, script, stacknc, voxelnc, qsnc or sidecar (the *_reader_fuzz /
-#   script_parser_fuzz binaries of the fuzz preset, built here if needed).
+#   TARGET: gml, ags, csv, bro, script, stacknc, voxelnc, qsnc, sidecar, stacknc-classic or
+#   voxelnc-classic (the *_reader_fuzz / script_parser_fuzz binaries of the fuzz preset, built
+#   here if needed; the -classic ones read only classic NetCDF, see tests/fuzz/KNOWN.md).
 # Runs from the checked-in seed corpus plus the build tree's working corpus, then merges the
 # inputs that add coverage into the checked-in corpus (a set cover of their features,
 # -set_cover_merge=1: about half the files -merge=1 keeps), so the short runs of
@@ -10,7 +11,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 if [[ $# -ne 2 || ! "$2" =~ ^[0-9]+$ ]]; then
-  echo "usage: tools/fuzz.sh TARGET MINUTES (TARGET: gml ags csv bro script stacknc voxelnc qsnc sidecar)" >&2
+  echo "usage: tools/fuzz.sh TARGET MINUTES (TARGET: gml ags csv bro script stacknc voxelnc qsnc sidecar stacknc-classic voxelnc-classic)" >&2
   exit 2
 fi
 target="$1" minutes="$2"
@@ -18,7 +19,8 @@ case "$target" in
   gml) binary=gml_reader_fuzz seeds=tests/fuzz/corpus dict=tests/fuzz/gml.dict ;;
   script) binary=script_parser_fuzz seeds=tests/fuzz/corpus-script dict=tests/fuzz/script.dict ;;
   bro) binary=bro_reader_fuzz seeds=tests/fuzz/corpus-bro dict=tests/fuzz/bro.dict ;;
-  ags|csv|stacknc|voxelnc|qsnc|sidecar) binary=${target}_reader_fuzz seeds=tests/fuzz/corpus-$target dict= ;;
+  ags|csv|stacknc|voxelnc|qsnc|sidecar|stacknc-classic|voxelnc-classic)
+    binary=${target/-/_}_reader_fuzz seeds=tests/fuzz/corpus-$target dict= ;;
   *) echo "tools/fuzz.sh: unknown target '$target'" >&2; exit 2 ;;
 esac
 cmake --preset fuzz > /dev/null

@@ -2,9 +2,10 @@
 # Set up, build and run every test: Release (the tool and its CLI tests), then every test under
 # AddressSanitizer + UBSan (build/asan), then
 # the libFuzzer targets for a bounded time (clang, build/fuzz): the SBRT-GML reader 60 s, the
-# AGS, borehole CSV and BRO XML readers, the map-algebra script parser and the raw-voxel JSON
-# sidecar 10 s each. (The stack and voxel NetCDF targets find crashes inside libhdf5 within
-# seconds, tests/fuzz/KNOWN.md, so they run only through tools/fuzz.sh.)
+# AGS, borehole CSV and BRO XML readers, the map-algebra script parser, the raw-voxel JSON
+# sidecar and the stack and voxel NetCDF readers on classic NetCDF 10 s each. (On NetCDF-4 input
+# the NetCDF targets find crashes inside libhdf5 within seconds, tests/fuzz/KNOWN.md, so those
+# run only through tools/fuzz.sh.)
 # Exits non-zero on any failure.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -22,8 +23,9 @@ echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 cmake --preset asan
 cmake --build --preset asan -j"$jobs"
 ctest --preset asan -j"$jobs"
-echo "== libFuzzer on the SBRT-GML reader (60 s), the AGS, CSV and BRO XML readers, the script parser and the raw sidecar (10 s each) (clang, ASan + UBSan)"
+echo "== libFuzzer on the SBRT-GML reader (60 s), the AGS, CSV and BRO XML readers, the script parser, the raw sidecar and the classic NetCDF stack and voxel readers (10 s each) (clang, ASan + UBSan)"
 cmake --preset fuzz
 cmake --build --preset fuzz -j"$jobs" --target gml_reader_fuzz ags_reader_fuzz csv_reader_fuzz \
-  bro_reader_fuzz script_parser_fuzz sidecar_reader_fuzz
-ctest --preset fuzz -j"$jobs" -R "^(gml|ags|csv|bro|script|sidecar)_fuzz_[0-9]+s$"
+  bro_reader_fuzz script_parser_fuzz sidecar_reader_fuzz stacknc_classic_reader_fuzz \
+  voxelnc_classic_reader_fuzz
+ctest --preset fuzz -j"$jobs" -R "^(gml|ags|csv|bro|script|sidecar|stacknc_classic|voxelnc_classic)_fuzz_[0-9]+s$"

@@ -1,6 +1,6 @@
 # io/common: helpers shared by the NetCDF-based readers and writers (private to io).
 strata_add_layer(io_common SOURCES common/NetcdfFile.cpp common/NetcdfText.cpp common/InputLimits.cpp common/CfCrs.cpp
-  common/CfAxis.cpp
+  common/CfAxis.cpp common/ClassicHeader.cpp
   PUBLIC_DEPS strata::core netCDF::netcdf
   PRIVATE_DEPS strata::srs)
 # io/common XML input: libxml2 with DTDs, entities and the network off, shared by io/gml and the

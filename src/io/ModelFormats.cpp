@@ -7,7 +7,7 @@
 #include "strata/io/netcdf/QuadStackNetcdf.hpp"
 #include "strata/io/netcdf/StackNetcdf.hpp"
 #include "strata/util/Error.hpp"
-#include "voxel/ClassicHeader.hpp"
+#include "common/ClassicHeader.hpp"
 
 #include <algorithm>
 #include <cctype>

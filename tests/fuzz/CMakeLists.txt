@@ -77,12 +77,22 @@ target_link_libraries(qsnc_reader_fuzz PRIVATE strata::io_netcdf)
 add_executable(sidecar_reader_fuzz RawSidecarFuzz.cpp)
 target_include_directories(sidecar_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sidecar_reader_fuzz PRIVATE strata::io_voxel)
-foreach(reader stacknc voxelnc qsnc sidecar)
+# The stack and voxel readers once more on classic NetCDF only (CDF-1, CDF-2, CDF-5): the path
+# of Strata's header walk and checks that libhdf5's crashes do not stop (StackNetcdfFuzz.cpp).
+add_executable(stacknc_classic_reader_fuzz StackNetcdfFuzz.cpp)
+target_link_libraries(stacknc_classic_reader_fuzz PRIVATE strata::io_netcdf)
+add_executable(voxelnc_classic_reader_fuzz VoxelNetcdfFuzz.cpp)
+target_link_libraries(voxelnc_classic_reader_fuzz PRIVATE strata::io_voxel)
+foreach(reader stacknc_classic voxelnc_classic)
+  target_compile_definitions(${reader}_reader_fuzz PRIVATE STRATA_FUZZ_CLASSIC_ONLY)
+endforeach()
+foreach(reader stacknc voxelnc qsnc sidecar stacknc_classic voxelnc_classic)
   target_link_options(${reader}_reader_fuzz PRIVATE -fsanitize=fuzzer)
-  set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus-${reader})
+  string(REPLACE "_" "-" corpus corpus-${reader}) # corpus-stacknc-classic
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/${corpus})
   file(MAKE_DIRECTORY ${work})
   add_test(NAME ${reader}_fuzz_10s
     COMMAND ${reader}_reader_fuzz -max_total_time=10 -timeout=10 -rss_limit_mb=2048
-      -max_len=65536 ${work} ${CMAKE_CURRENT_SOURCE_DIR}/corpus-${reader})
+      -max_len=65536 ${work} ${CMAKE_CURRENT_SOURCE_DIR}/${corpus})
   set_tests_properties(${reader}_fuzz_10s PROPERTIES TIMEOUT 120)
 endforeach()

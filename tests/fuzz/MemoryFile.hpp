@@ -10,9 +10,17 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
 
 namespace strata::fuzz {
+
+/// True if the bytes start as a classic NetCDF file does ("CDF" and a version byte 1, 2 or
+/// 5), which libnetcdf reads with its own code, never libhdf5's.
+inline bool isClassicNetcdf(const std::uint8_t* data, std::size_t size) {
+    return size >= 4 && std::memcmp(data, "CDF", 3) == 0 &&
+           (data[3] == 1 || data[3] == 2 || data[3] == 5);
+}
 
 /// One input as a readable path; the file is removed by the destructor.
 class MemoryFile {

@@ -1,5 +1,7 @@
 #include "io/common/NetcdfFile.hpp"
 
+#include "io/common/ClassicHeader.hpp"
+
 #include "strata/util/Error.hpp"
 
 #include <system_error>
@@ -12,11 +14,18 @@ void ncCheck(int status, const std::filesystem::path& file, const std::string& w
 }
 
 NetcdfFile NetcdfFile::openRead(const std::filesystem::path& path) {
+    // A missing file or a directory is not classic NetCDF; the overload names it.
+    return openRead(path, detail::inspectClassicHeader(path));
+}
+
+NetcdfFile NetcdfFile::openRead(const std::filesystem::path& path,
+                                const detail::ClassicHeader& inspected) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec))
         throw IoError(path.string() + ": no such file");
     if (std::filesystem::is_directory(path, ec))
         throw IoError(path.string() + ": is a directory, expected a NetCDF file");
+    detail::refuseInvalidClassicHeader(path, inspected);
     int id = -1;
     int status = nc_open(path.c_str(), NC_NOWRITE, &id);
     if (status != NC_NOERR)

@@ -11,14 +11,23 @@
 
 namespace strata::io {
 
+namespace detail {
+struct ClassicHeader;
+}
+
 /// Throw strata::IoError ("<file>: <what>: <netCDF message>") unless status is NC_NOERR.
 void ncCheck(int status, const std::filesystem::path& file, const std::string& what);
 
 /// An open netCDF file (closed by the destructor).
 class NetcdfFile {
   public:
-    /// Open for reading (throws IoError naming the file if missing or not netCDF).
+    /// Open for reading (throws IoError naming the file if missing or not netCDF, ParseError
+    /// if it is classic NetCDF with a damaged or forged header: libnetcdf would allocate what
+    /// such a header declares, gigabytes for a few hundred bytes).
     static NetcdfFile openRead(const std::filesystem::path& path);
+    /// openRead of a file whose header inspectClassicHeader has walked already.
+    static NetcdfFile openRead(const std::filesystem::path& path,
+                               const detail::ClassicHeader& inspected);
     /// Create a NetCDF-4 file, clobbering (use an AtomicFile temp path).
     static NetcdfFile createNetcdf4(const std::filesystem::path& path,
                                     const std::filesystem::path& displayName);

@@ -277,11 +277,7 @@ Legend readFileLegend(const NetcdfFile& file, const LabelVariable& variable,
 
 NetcdfFile openVoxelFile(const std::filesystem::path& path, ClassicHeader& header) {
     header = inspectClassicHeader(path);
-    if (header.status == ClassicHeader::Status::Invalid)
-        throw ParseError(path.string() + ": the classic NetCDF header is damaged (" +
-                         header.problem + "): the file is " +
-                         (header.pastEnd ? "truncated or not NetCDF" : "damaged or forged"));
-    return NetcdfFile::openRead(path);
+    return NetcdfFile::openRead(path, header);
 }
 
 VoxelFileLayout inspectVoxelFile(const NetcdfFile& file, const ClassicHeader& header,

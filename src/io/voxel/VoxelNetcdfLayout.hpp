@@ -4,7 +4,7 @@
 // geometry, the nodata label and the legend.
 
 #include "io/common/NetcdfFile.hpp"
-#include "io/voxel/ClassicHeader.hpp"
+#include "io/common/ClassicHeader.hpp"
 #include "strata/io/voxel/VoxelNetcdf.hpp"
 
 #include <array>

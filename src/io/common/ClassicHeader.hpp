@@ -1,5 +1,6 @@
 #pragma once
-// Private to io (the voxel reader and format detection): a check of classic (CDF-1, CDF-2, CDF-5) NetCDF headers. The netCDF
+// Private to io (NetcdfFile::openRead, so every NetCDF reader, and format detection): a check of
+// classic (CDF-1, CDF-2, CDF-5) NetCDF headers. The netCDF
 // library trusts them too much: it reads a truncated classic file without error (zero-filling
 // past the end) and allocates whatever name length a forged header declares, so the reader
 // walks the header itself first.
@@ -29,5 +30,8 @@ struct ClassicHeader {
 
 /// Walk the header of a file (bounds-checked, no allocation beyond its first few megabytes).
 ClassicHeader inspectClassicHeader(const std::filesystem::path& path);
+
+/// Throw ParseError naming the file and the problem if the walk found the header Invalid.
+void refuseInvalidClassicHeader(const std::filesystem::path& path, const ClassicHeader& header);
 
 } // namespace strata::io::detail

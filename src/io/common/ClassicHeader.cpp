@@ -1,7 +1,9 @@
 // A bounds-checked walk over a classic NetCDF header (the CDF-1/2/5 grammar of the NetCDF
 // file format specification), computing where the variables' data end.
 
-#include "io/voxel/ClassicHeader.hpp"
+#include "io/common/ClassicHeader.hpp"
+
+#include "strata/util/Error.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -15,8 +17,8 @@ constexpr std::size_t kMaxHeaderBytes = std::size_t(4) << 20;
 constexpr std::uint32_t kDimensionTag = 0x0A, kVariableTag = 0x0B, kAttributeTag = 0x0C;
 
 /// Thrown inside the walk; `pastRead` = it ran past the bytes read (not a proof of damage
-/// unless they are the whole file); `forged` = no NetCDF file has this (libnetcdf refuses it
-/// too, but only after allocating what the rest of the header declares).
+/// unless they are the whole file); `forged` = no NetCDF file has this, e.g. a length past the
+/// end of the file (libnetcdf refuses it too, but only after allocating what it declares).
 struct BadHeader {
     bool pastRead = false;
     std::string problem;
@@ -25,8 +27,11 @@ struct BadHeader {
 
 class HeaderCursor {
   public:
-    HeaderCursor(std::vector<std::uint8_t> bytes, int version)
-        : m_bytes(std::move(bytes)), m_version(version) {}
+    /// A cursor over the first bytes of a header (after the magic) of a file that has
+    /// `fileRest` bytes after the magic.
+    HeaderCursor(std::vector<std::uint8_t> bytes, int version, std::uint64_t fileRest)
+        : m_bytes(std::move(bytes)), m_version(version),
+          m_fileRest(std::max<std::uint64_t>(fileRest, m_bytes.size())) {}
 
     std::uint64_t be(std::size_t n) {
         need(n);
@@ -44,7 +49,7 @@ class HeaderCursor {
     void skip(std::uint64_t n) {
         const std::uint64_t padded = (n + 3) / 4 * 4;
         if (padded < n)
-            throw BadHeader{false, "a length overflows"};
+            throw BadHeader{false, "a length overflows", true};
         need(padded);
         m_pos += std::size_t(padded);
     }
@@ -75,7 +80,7 @@ class HeaderCursor {
             const auto width = typeSize(u32());
             const auto values = count();
             if (values > UINT64_MAX / width)
-                throw BadHeader{false, "an attribute length overflows"};
+                throw BadHeader{false, "an attribute length overflows", true};
             skip(values * width);
         }
     }
@@ -97,15 +102,18 @@ class HeaderCursor {
         case 11:
             return 8; // double, int64, uint64
         default:
-            throw BadHeader{false, "unknown type " + std::to_string(type)};
+            throw BadHeader{false, "unknown type " + std::to_string(type), true};
         }
     }
 
     /// A list of `n` entries of at least `minBytes` each must fit in the rest of the header
     /// (netCDF allocates for `n` before reading them).
     void needItems(std::uint64_t n, std::uint64_t minBytes) const {
+        // Past the bytes read is proof of damage only if they are the whole file; past the
+        // end of the file is, whatever was read.
         if (n > (m_bytes.size() - m_pos) / minBytes)
-            throw BadHeader{true, "a list of " + std::to_string(n) + " entries runs past the end"};
+            throw BadHeader{true, "a list of " + std::to_string(n) + " entries runs past the end",
+                            n > (m_fileRest - m_pos) / minBytes};
     }
     /// Bytes of a NON_NEG count.
     std::uint64_t countBytes() const { return m_version == 5 ? 8 : 4; }
@@ -113,16 +121,17 @@ class HeaderCursor {
   private:
     void need(std::uint64_t n) const {
         if (n > m_bytes.size() - m_pos)
-            throw BadHeader{true, "the header ends early"};
+            throw BadHeader{true, "the header ends early", n > m_fileRest - m_pos};
     }
     std::vector<std::uint8_t> m_bytes;
     std::size_t m_pos = 0;
     int m_version = 1;
+    std::uint64_t m_fileRest = 0;
 };
 
 std::uint64_t times(std::uint64_t a, std::uint64_t b) {
     if (b != 0 && a > UINT64_MAX / b)
-        throw BadHeader{false, "a variable size overflows 64 bits"};
+        throw BadHeader{false, "a variable size overflows 64 bits", true};
     return a * b;
 }
 
@@ -196,7 +205,7 @@ std::uint64_t dataEnd(HeaderCursor& h) {
         else if (numrecs > 0)
             e = v.begin + times(numrecs - 1, recordSize) + v.size;
         if (e < v.begin)
-            throw BadHeader{false, "a variable ends past 2^64 bytes"};
+            throw BadHeader{false, "a variable ends past 2^64 bytes", true};
         end = std::max(end, e);
     }
     return end;
@@ -204,21 +213,36 @@ std::uint64_t dataEnd(HeaderCursor& h) {
 
 } // namespace
 
+void refuseInvalidClassicHeader(const std::filesystem::path& path, const ClassicHeader& header) {
+    if (header.status == ClassicHeader::Status::Invalid)
+        throw ParseError(path.string() + ": the classic NetCDF header is damaged (" +
+                         header.problem + "): the file is " +
+                         (header.pastEnd ? "truncated or not NetCDF" : "damaged or forged"));
+}
+
 ClassicHeader inspectClassicHeader(const std::filesystem::path& path) {
     ClassicHeader out;
     std::ifstream in(path, std::ios::binary);
     if (!in)
         return out;
-    std::vector<std::uint8_t> bytes(kMaxHeaderBytes);
-    in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(bytes.size()));
-    bytes.resize(std::size_t(in.gcount()));
-    const bool wholeFile = in.eof();
-    if (bytes.size() < 4 || bytes[0] != 'C' || bytes[1] != 'D' || bytes[2] != 'F')
+    // Every NetCDF file is opened through here: a NetCDF-4 file costs a read of 4 bytes.
+    char magic[4] = {};
+    in.read(magic, 4);
+    if (in.gcount() < 4 || magic[0] != 'C' || magic[1] != 'D' || magic[2] != 'F')
         return out;
-    const int version = bytes[3];
+    const int version = magic[3];
     if (version != 1 && version != 2 && version != 5)
         return out;
-    HeaderCursor h(std::vector<std::uint8_t>(bytes.begin() + 4, bytes.end()), version);
+    std::error_code ec;
+    const auto fileSize = std::filesystem::file_size(path, ec);
+    std::vector<std::uint8_t> bytes(4 + std::size_t(std::min<std::uintmax_t>(
+                                            ec ? kMaxHeaderBytes : fileSize, kMaxHeaderBytes)));
+    std::copy(magic, magic + 4, bytes.begin());
+    in.read(reinterpret_cast<char*>(bytes.data()) + 4, std::streamsize(bytes.size() - 4));
+    bytes.resize(4 + std::size_t(in.gcount()));
+    const bool wholeFile = in.peek() == std::char_traits<char>::eof();
+    HeaderCursor h(std::vector<std::uint8_t>(bytes.begin() + 4, bytes.end()), version,
+                   ec ? 0 : std::uint64_t(fileSize) - 4);
     try {
         out.dataEnd = dataEnd(h);
         out.status = ClassicHeader::Status::Valid;
