@@ -15,7 +15,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 /// Vrouwetoren in Amersfoort, scale 0.9999079, false origin (155 km, 463 km).
 struct Sterea {
     double e = 0.0, e2 = 0.0;       // eccentricity and its square
-    double lon0 = 0.0;              // longitude of origin, radians
+    double lat0 = 0.0, lon0 = 0.0;  // latitude and longitude of origin, radians
     double rk2 = 0.0;               // 2 R k0, metres (R: radius of the conformal sphere)
     double n = 0.0, c = 0.0;        // the conformal sphere's exponent and constant
     double sinChi0 = 0.0, cosChi0 = 0.0, chi0 = 0.0;
@@ -26,7 +26,7 @@ struct Sterea {
         const double f = 1.0 / kInvF;
         e2 = f * (2.0 - f);
         e = std::sqrt(e2);
-        const double lat0 = (52.0 + 9.0 / 60.0 + 22.178 / 3600.0) * kDeg;
+        lat0 = (52.0 + 9.0 / 60.0 + 22.178 / 3600.0) * kDeg;
         lon0 = (5.0 + 23.0 / 60.0 + 15.5 / 3600.0) * kDeg;
         const double s0 = std::sin(lat0);
         const double rho0 = kA * (1.0 - e2) / std::pow(1.0 - e2 * s0 * s0, 1.5);
@@ -130,9 +130,8 @@ void amersfoortToRd(const LatLonDeg& p, double& xM, double& yM) {
 
 bool nearRdOrigin(const LatLonDeg& p) {
     const Sterea& s = sterea();
-    const double lat0 = (52.0 + 9.0 / 60.0 + 22.178 / 3600.0) * kDeg;
-    const double cosArc = std::sin(p.latDeg * kDeg) * std::sin(lat0) +
-                          std::cos(p.latDeg * kDeg) * std::cos(lat0) *
+    const double cosArc = std::sin(p.latDeg * kDeg) * std::sin(s.lat0) +
+                          std::cos(p.latDeg * kDeg) * std::cos(s.lat0) *
                               std::cos(p.lonDeg * kDeg - s.lon0);
     return cosArc > 0.0;
 }
