@@ -537,8 +537,36 @@ field::BoreholeSet readCombinedCsv(const std::filesystem::path& path,
     return set;
 }
 
+CsvTableRole csvTableRole(const std::filesystem::path& path, const BoreholeReadOptions& options) {
+    CsvTable t;
+    t.path = path;
+    {
+        CsvReaderOptions o;
+        o.delimiter = options.delimiter;
+        CsvReader reader(path, o);
+        CsvRecord r;
+        if (!reader.next(r)) return CsvTableRole::Unknown;
+        t.delimiter = reader.delimiter();
+        t.header = std::move(r.fields);
+        t.headerLine = r.line;
+    }
+    // findColumns throws naming what is missing; here a missing role is only an answer.
+    const auto has = [&](bool collar, bool intervals) {
+        try {
+            (void)findColumns(t, options.columns, collar, intervals);
+            return true;
+        } catch (const ParseError&) {
+            return false;
+        }
+    };
+    if (has(true, true)) return CsvTableRole::Combined;
+    if (has(true, false)) return CsvTableRole::Collars;
+    if (has(false, true)) return CsvTableRole::Intervals;
+    return CsvTableRole::Unknown;
+}
+
 field::BoreholeSet readCsvPair(const std::filesystem::path& collarsPath,
-                               const std::filesystem::path& intervalsPath,
+                               const std::vector<std::filesystem::path>& intervalsPaths,
                                const BoreholeReadOptions& options) {
     const CsvTable ct = readTable(collarsPath, options.delimiter);
     const TableColumns cc = findColumns(ct, options.columns, true, false);
@@ -554,17 +582,20 @@ field::BoreholeSet readCsvPair(const std::filesystem::path& collarsPath,
         }
     out.setSrs(srs.result(cc.collar->geographic));
 
-    const CsvTable it = readTable(intervalsPath, options.delimiter);
-    const TableColumns ic = findColumns(it, options.columns, false, true);
-    if (!ic.unitChoice.empty())
-        out.note(field::ReadNoteKind::ColumnChoice, "", it.where(it.headerLine), ic.unitChoice);
-    RowReader rd(it);
-    for (const auto& r : it.rows) {
-        const std::string id = rd.id(r, ic.id);
-        if (leftOut.contains(id))
-            continue; // noted with its collar
-        if (auto v = readInterval(it, r, *ic.intervals, id, options, out))
-            out.addInterval(id, std::move(*v));
+    for (const auto& intervalsPath : intervalsPaths) {
+        const CsvTable it = readTable(intervalsPath, options.delimiter);
+        const TableColumns ic = findColumns(it, options.columns, false, true);
+        if (!ic.unitChoice.empty())
+            out.note(field::ReadNoteKind::ColumnChoice, "", it.where(it.headerLine),
+                     ic.unitChoice);
+        RowReader rd(it);
+        for (const auto& r : it.rows) {
+            const std::string id = rd.id(r, ic.id);
+            if (leftOut.contains(id))
+                continue; // noted with its collar
+            if (auto v = readInterval(it, r, *ic.intervals, id, options, out))
+                out.addInterval(id, std::move(*v));
+        }
     }
     auto set = out.finish(readLegends(options.legendCsvs), collarsPath.string());
     desurveyHoles(set, std::move(sections));

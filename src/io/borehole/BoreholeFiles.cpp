@@ -3,9 +3,11 @@
 
 #include "strata/io/borehole/BoreholeRead.hpp"
 
+#include "io/borehole/BoreholeReaders.hpp"
 #include "io/borehole/TextTable.hpp"
 
 #include "strata/srs/Srs.hpp"
+#include "strata/util/CsvReader.hpp"
 #include "strata/util/Error.hpp"
 #include "strata/util/Text.hpp"
 
@@ -55,6 +57,58 @@ std::string fileOf(const std::string& source) {
     return colon == std::string::npos ? source : source.substr(0, colon);
 }
 
+/// One read of readBoreholeFiles: a file alone, or a collars CSV and its intervals CSVs.
+struct FileRead {
+    std::filesystem::path file;                   ///< the file, or the collars table
+    std::vector<std::filesystem::path> intervals; ///< the intervals tables; none: a file alone
+};
+
+/// The reads of `files`: an export often splits boreholes into a table of collars and one or
+/// more tables of intervals, so a CSV of collars only is the collars of every CSV of intervals
+/// only among the files, when it is the one such table; with several, which belongs to which
+/// cannot be told, and the user names the pair with --intervals.
+std::vector<FileRead> pairCollarTables(const std::vector<std::filesystem::path>& files,
+                                       const BoreholeReadOptions& options) {
+    std::vector<FileRead> reads;
+    if (options.format && *options.format != BoreholeFormat::Csv) {
+        for (const auto& f : files) reads.push_back({f, {}});
+        return reads;
+    }
+    std::vector<detail::CsvTableRole> roles;
+    std::vector<std::filesystem::path> collars;
+    bool intervalTables = false;
+    for (const auto& f : files) {
+        auto role = detail::CsvTableRole::Unknown;
+        if (!options.format && detectBoreholeFormat(f) != BoreholeFormat::Csv)
+            role = detail::CsvTableRole::Combined; // AGS or BRO XML: read alone
+        else
+            role = detail::csvTableRole(f, options);
+        roles.push_back(role);
+        if (role == detail::CsvTableRole::Collars) collars.push_back(f);
+        intervalTables = intervalTables || role == detail::CsvTableRole::Intervals;
+    }
+    if (intervalTables && collars.size() > 1) {
+        std::vector<std::string> names;
+        for (const auto& c : collars) names.push_back(c.string());
+        throw ParseError("borehole files: " + joinCsvNames(names) +
+                         " all hold collars only; which are the collars of which intervals "
+                         "table cannot be told: read each pair with --intervals");
+    }
+    // The collars are read once, with every intervals table, where the first of those was.
+    for (std::size_t k = 0; k < files.size(); ++k) {
+        if (roles[k] == detail::CsvTableRole::Collars && intervalTables) continue;
+        if (roles[k] != detail::CsvTableRole::Intervals || collars.empty()) {
+            reads.push_back({files[k], {}});
+            continue;
+        }
+        auto pair = std::find_if(reads.begin(), reads.end(),
+                                 [&](const FileRead& r) { return r.file == collars.front(); });
+        if (pair == reads.end()) pair = reads.insert(reads.end(), {collars.front(), {}});
+        pair->intervals.push_back(files[k]);
+    }
+    return reads;
+}
+
 } // namespace
 
 std::vector<std::filesystem::path> boreholeFilesIn(const std::filesystem::path& directory) {
@@ -87,11 +141,14 @@ field::BoreholeSet readBoreholeFiles(const std::vector<std::filesystem::path>& p
     }
     if (files.empty())
         throw ValueError("borehole files: none given");
+    detail::checkReadOptions(options);
+    const auto jobs = pairCollarTables(files, options);
     field::BoreholeSet all;
     std::string srsFile;
     std::map<std::string, std::size_t> index;
-    for (const auto& file : files) {
-        auto set = readBoreholes(file, options);
+    for (const auto& [file, intervals] : jobs) {
+        auto set = intervals.empty() ? readBoreholes(file, options)
+                                     : detail::readCsvPair(file, intervals, options);
         if (!set.srs.empty()) {
             if (all.srs.empty()) {
                 all.srs = set.srs, srsFile = file.string();

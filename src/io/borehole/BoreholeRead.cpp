@@ -18,14 +18,6 @@ namespace {
 /// Bytes looked at to tell the formats apart: AGS files begin with their first group.
 constexpr std::size_t kSniffBytes = 64 * 1024;
 
-void checkOptions(const BoreholeReadOptions& o) {
-    if (!(o.verticalToleranceDeg >= 0.0) || !std::isfinite(o.verticalToleranceDeg))
-        throw ValueError(
-            "borehole options: verticalToleranceDeg = " + detail::fmt(o.verticalToleranceDeg) +
-            " degrees is not a tolerance (>= 0)");
-    if (o.delimiter == '"' || o.delimiter == '\n' || o.delimiter == '\r')
-        throw ValueError("borehole options: a quote or line break cannot be the CSV delimiter");
-}
 
 /// True if the first non-blank character (after a UTF-8 BOM) is '<': an XML document.
 bool startsWithMarkup(const std::filesystem::path& path) {
@@ -74,7 +66,7 @@ BoreholeFormat detectBoreholeFormat(const std::filesystem::path& path) {
 
 field::BoreholeSet readBoreholes(const std::filesystem::path& path,
                                  const BoreholeReadOptions& options) {
-    checkOptions(options);
+    detail::checkReadOptions(options);
     const BoreholeFormat format = options.format ? *options.format : detectBoreholeFormat(path);
     if (format == BoreholeFormat::Csv)
         return detail::readCombinedCsv(path, options);
@@ -86,11 +78,24 @@ field::BoreholeSet readBoreholes(const std::filesystem::path& path,
 field::BoreholeSet readBoreholes(const std::filesystem::path& collarsPath,
                                  const std::filesystem::path& intervalsPath,
                                  const BoreholeReadOptions& options) {
-    checkOptions(options);
+    detail::checkReadOptions(options);
     if (options.format && *options.format != BoreholeFormat::Csv)
         throw UnsupportedError("separate collars and intervals files must be CSV; an AGS file "
                                "holds both in one: read it alone");
-    return detail::readCsvPair(collarsPath, intervalsPath, options);
+    return detail::readCsvPair(collarsPath, {intervalsPath}, options);
 }
+
+namespace detail {
+
+void checkReadOptions(const BoreholeReadOptions& o) {
+    if (!(o.verticalToleranceDeg >= 0.0) || !std::isfinite(o.verticalToleranceDeg))
+        throw ValueError(
+            "borehole options: verticalToleranceDeg = " + detail::fmt(o.verticalToleranceDeg) +
+            " degrees is not a tolerance (>= 0)");
+    if (o.delimiter == '"' || o.delimiter == '\n' || o.delimiter == '\r')
+        throw ValueError("borehole options: a quote or line break cannot be the CSV delimiter");
+}
+
+} // namespace detail
 
 } // namespace strata::io

@@ -65,5 +65,48 @@ TEST(BoreholeFiles, FilesInDifferentSrsAreAnErrorNamingBoth) {
     EXPECT_THROW(readBoreholeFiles({dir / "empty"}), IoError);
 }
 
+TEST(BoreholeFiles, ACollarsTableIsTheCollarsOfTheIntervalTablesBesideIt) {
+    // The usual export: collars in one table, intervals in others (CRLF, BOM and all).
+    test::TempDir dir("bh_pair");
+    test::writeFile(dir / "collars.csv",
+                    "\xEF\xBB\xBFhole_id,easting,northing,ground_level_m\r\nA,0,0,1\r\nB,10,0,2\r\n"
+                    "C,20,0,3\r\n");
+    test::writeFile(dir / "intervals.csv", "hole_id,from,to,unit\nA,0,2,CLAY\nB,0,3,SAND\n");
+    test::writeFile(dir / "more_intervals.csv", "hole_id,top,bottom,lith\nC,0,4,PEAT\n");
+    auto set = readBoreholeFiles({dir.path()});
+    ASSERT_EQ(set.holes.size(), 3u);
+    const auto pair = readBoreholes(dir / "collars.csv", dir / "intervals.csv");
+    ASSERT_EQ(pair.holes.size(), 3u); // C: a collar without intervals in that pair
+    for (int k = 0; k < 2; ++k) {
+        EXPECT_EQ(set.holes[std::size_t(k)].id, pair.holes[std::size_t(k)].id);
+        EXPECT_EQ(set.holes[std::size_t(k)].collarZ, pair.holes[std::size_t(k)].collarZ);
+        ASSERT_EQ(set.holes[std::size_t(k)].intervals.size(), 1u);
+        EXPECT_EQ(set.holes[std::size_t(k)].intervals[0].unit,
+                  pair.holes[std::size_t(k)].intervals[0].unit);
+    }
+    const auto& c = hole(set, "C");
+    EXPECT_EQ(c.collarZ, 3.0);
+    ASSERT_EQ(c.intervals.size(), 1u);
+    EXPECT_EQ(c.intervals[0].unit, "PEAT");
+    EXPECT_EQ(c.intervals[0].baseDepthM, 4.0);
+}
+
+TEST(BoreholeFiles, TwoCollarsTablesForIntervalsAreAnErrorNamingThem) {
+    test::TempDir dir("bh_pair2");
+    test::writeFile(dir / "a.csv", "id,x,y,z\nA,0,0,1\n");
+    test::writeFile(dir / "b.csv", "id,x,y,z\nB,0,0,1\n");
+    test::writeFile(dir / "i.csv", "id,from,to,unit\nA,0,1,CLAY\n");
+    auto m = errorOf<ParseError>([&] { readBoreholeFiles({dir.path()}); });
+    EXPECT_NE(m.find((dir / "a.csv").string() + ", " + (dir / "b.csv").string() +
+                     " all hold collars only"),
+              std::string::npos)
+        << m;
+    EXPECT_NE(m.find("--intervals"), std::string::npos) << m;
+    // Collars alone are still not a borehole set.
+    std::filesystem::remove(dir / "i.csv");
+    m = errorOf<ParseError>([&] { readBoreholeFiles({dir.path()}); });
+    EXPECT_NE(m.find("no interval depth columns"), std::string::npos) << m;
+}
+
 } // namespace
 } // namespace strata::io
