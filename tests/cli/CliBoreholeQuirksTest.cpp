@@ -95,6 +95,18 @@ TEST(CliBoreholeQuirks, severalFilesAndADirectoryMakeOneModel) {
     EXPECT_NE(missing.err.find("nothere.csv"), std::string::npos) << missing.err;
 }
 
+TEST(CliBoreholeQuirks, theBundledCollarsAndIntervalsDirectoryConvertsAsThePair) {
+    // samples/boreholes: collars.csv and intervals.csv, as exports split them.
+    TempDir dir("cli_pair_dir");
+    const auto samples = sourceDir() / "samples" / "boreholes";
+    auto d = strataCli("convert " + q(samples) + " " + q(dir / "d.nc") + " --cell 200");
+    ASSERT_EQ(d.exitCode, 0) << d.err;
+    auto p = strataCli("convert " + q(samples / "collars.csv") + " " + q(dir / "p.nc") +
+                       " --intervals " + q(samples / "intervals.csv") + " --cell 200");
+    ASSERT_EQ(p.exitCode, 0) << p.err;
+    EXPECT_EQ(io::readStackNetcdf(dir / "d.nc"), io::readStackNetcdf(dir / "p.nc"));
+}
+
 TEST(CliBoreholeQuirks, geostTableWithFloatNoiseConvertsAsExported) {
     // geost's layout with a GeoTOP unit column; a depth written as 26.189999999999998.
     TempDir dir("cli_geost");
