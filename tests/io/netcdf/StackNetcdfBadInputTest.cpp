@@ -263,42 +263,40 @@ TEST(StackNetcdfBadInput, ForgedHugeIntervalDimensionInClassicFile) {
     expectReadError<ValueError>(path, "the file is truncated or its header is wrong");
 }
 
+/// A CDF-5 stack header with `intervals` intervals (written as fill values) whose
+/// strata_format attribute then declares `nelems` (8 big-endian bytes) values instead of its
+/// 11: a classic attribute is name (padded to 4 bytes), nc_type (4 bytes), then nelems.
+void writeForgedAttributeLength(const std::filesystem::path& path, std::size_t intervals,
+                                const std::string& nelems) {
+    int id = -1;
+    ncOk(nc_create(path.c_str(), NC_CLOBBER | NC_64BIT_DATA, &id), "create");
+    defineStackHeader(id, intervals, 2);
+    ncOk(nc_close(id), "close");
+    std::string bytes = test::readFile(path);
+    const auto at = bytes.find(std::string("strata_format\0\0\0", 16));
+    ASSERT_NE(at, std::string::npos);
+    ASSERT_EQ(bytes.substr(at + 16 + 4, 8), std::string("\0\0\0\0\0\0\0\x0b", 8));
+    bytes.replace(at + 16 + 4, 8, nelems);
+    test::writeFile(path, bytes);
+}
+
 TEST(StackNetcdfBadInput, ForgedAttributeLengthInClassicFileIsRefusedBeforeLibnetcdfAllocates) {
     // libnetcdf allocates the length a classic header declares for an attribute before it
     // reads the bytes (4 GB here, for a file of a few hundred bytes); found by the
     // classic-format fuzz target. The reader walks the header first.
     TempDir dir("stacknc_bad");
     auto path = dir / "forged-attribute.nc";
-    int id = -1;
-    ncOk(nc_create(path.c_str(), NC_CLOBBER | NC_64BIT_DATA, &id), "create");
-    defineStackHeader(id, 4, 2);
-    ncOk(nc_close(id), "close");
-    std::string bytes = test::readFile(path);
-    // CDF-5 attribute: name (padded to 4 bytes), nc_type (4 bytes), then nelems (8 bytes).
-    const std::string name("strata_format\0\0\0", 16);
-    const auto at = bytes.find(name);
-    ASSERT_NE(at, std::string::npos);
-    ASSERT_EQ(bytes.substr(at + 16 + 4, 8), std::string("\0\0\0\0\0\0\0\x0b", 8));
-    bytes.replace(at + 16 + 4, 8, std::string("\0\0\0\0\xff\xff\xff\xf0", 8));
-    test::writeFile(path, bytes);
+    writeForgedAttributeLength(path, 4, std::string("\0\0\0\0\xff\xff\xff\xf0", 8));
     expectReadError<ParseError>(path, "the classic NetCDF header is damaged");
 }
 
 TEST(StackNetcdfBadInput, ForgedAttributeLengthPastTheEndOfALargeClassicFile) {
     // A file larger than the part of the header walk reads (4 MB): a length inside that
-    // part proves nothing, one past the end of the file does.
+    // part proves nothing, one past the end of the file (256 MB here) does.
     TempDir dir("stacknc_bad");
     auto path = dir / "forged-large.nc";
-    int id = -1;
-    ncOk(nc_create(path.c_str(), NC_CLOBBER | NC_64BIT_DATA, &id), "create");
-    defineStackHeader(id, std::size_t(1) << 20, 2); // fill values: 6 MB of data
-    ncOk(nc_close(id), "close");
-    ASSERT_GT(std::filesystem::file_size(path), 5u << 20);
-    std::string bytes = test::readFile(path);
-    const auto at = bytes.find(std::string("strata_format\0\0\0", 16));
-    ASSERT_NE(at, std::string::npos);
-    bytes.replace(at + 16 + 4, 8, std::string("\0\0\0\0\x10\0\0\0", 8)); // 256 MB
-    test::writeFile(path, bytes);
+    writeForgedAttributeLength(path, std::size_t(1) << 20, std::string("\0\0\0\0\x10\0\0\0", 8));
+    ASSERT_GT(std::filesystem::file_size(path), 5u << 20); // 6 MB of fill values
     expectReadError<ParseError>(path, "the classic NetCDF header is damaged");
 }
 
