@@ -3,9 +3,13 @@
 #include "strata/util/Error.hpp"
 #include "strata/util/Text.hpp"
 
+#include <iconv.h>
+
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace strata {
@@ -15,6 +19,67 @@ namespace {
 constexpr int kEof = std::char_traits<char>::eof();
 
 bool blankOnly(std::string_view s) { return s.find_first_not_of(" \t") == std::string_view::npos; }
+
+constexpr std::size_t kSniffBytes = 4096;
+
+/// The UTF-16 encoding iconv should read `head` (the first bytes of a file) as: "UTF-16"
+/// after a byte-order mark (iconv consumes it), "UTF-16LE" / "UTF-16BE" for text without one
+/// whose every other byte is zero (ASCII headers: "i\0d\0" or "\0i\0d"); nothing for
+/// anything else.
+const char* utf16Encoding(std::string_view head) {
+    if (head.size() >= 2 && ((head[0] == '\xFF' && head[1] == '\xFE') ||
+                             (head[0] == '\xFE' && head[1] == '\xFF')))
+        return "UTF-16";
+    const std::size_t n = head.size() & ~std::size_t(1);
+    if (n < 4) return nullptr;
+    bool le = true, be = true;
+    for (std::size_t k = 0; k < n; k += 2) {
+        le = le && head[k] != '\0' && head[k + 1] == '\0';
+        be = be && head[k] == '\0' && head[k + 1] != '\0';
+    }
+    return le ? "UTF-16LE" : be ? "UTF-16BE" : nullptr;
+}
+
+/// `bytes` of encoding `from` as UTF-8; ParseError naming the file and the byte offset of
+/// the first byte that is not valid in `from`.
+std::string toUtf8(const std::string& name, const std::string& bytes, const char* from) {
+    iconv_t cd = iconv_open("UTF-8", from);
+    if (cd == iconv_t(-1))
+        throw IoError(name + ": cannot convert " + from + " text to UTF-8 (iconv)");
+    std::string out(bytes.size() * 3 / 2 + 16, '\0');
+    char* in = const_cast<char*>(bytes.data());
+    std::size_t inLeft = bytes.size(), outDone = 0;
+    while (inLeft > 0) {
+        char* o = out.data() + outDone;
+        std::size_t outLeft = out.size() - outDone;
+        const std::size_t r = iconv(cd, &in, &inLeft, &o, &outLeft);
+        outDone = out.size() - outLeft;
+        if (r != std::size_t(-1)) break;
+        if (errno == E2BIG) {
+            out.resize(out.size() * 2);
+            continue;
+        }
+        const auto offset = std::to_string(bytes.size() - inLeft);
+        iconv_close(cd);
+        throw ParseError(name + ": byte " + offset + " is not valid " + from +
+                         (errno == EINVAL ? " (the file ends inside a character)" : " text"));
+    }
+    iconv_close(cd);
+    out.resize(outDone);
+    return out;
+}
+
+/// What binary data that is not delimited text looks like, for the message; nothing for text.
+std::optional<std::string> binaryKind(std::string_view head) {
+    if (head.starts_with("PK\x03\x04"))
+        return "a ZIP archive (an Excel .xlsx or OpenDocument .ods workbook?)";
+    if (head.starts_with("\xD0\xCF\x11\xE0\xA1\xB1\x1A\xE1"))
+        return "an OLE2 compound file (an Excel 97-2003 .xls workbook?)";
+    if (const auto nul = head.find('\0'); nul != std::string_view::npos)
+        return "binary data (a NUL byte at byte " + std::to_string(nul) +
+               "; UTF-16 text other than ASCII needs its byte-order mark)";
+    return std::nullopt;
+}
 
 } // namespace
 
@@ -28,13 +93,40 @@ CsvReader::CsvReader(const std::filesystem::path& path, CsvReaderOptions options
     auto in = std::make_unique<std::ifstream>(path, std::ios::binary);
     if (!*in)
         throw IoError(m_name + ": cannot open the file");
+    std::string head(kSniffBytes, '\0');
+    in->read(head.data(), std::streamsize(head.size()));
+    head.resize(std::size_t(in->gcount()));
+    if (utf16Encoding(head)) {
+        // Read whole, as the conversion needs it; a table file, bounded by its size.
+        head.append(std::istreambuf_iterator<char>(*in), std::istreambuf_iterator<char>());
+        useText(std::move(head));
+        return;
+    }
+    in->clear();
+    in->seekg(0);
     m_in = std::move(in);
     m_buf = m_in->rdbuf();
+    if (auto kind = binaryKind(head))
+        throw ParseError(m_name + ": the file is " + *kind +
+                         ", not delimited text; save the table as CSV (UTF-8)");
 }
 
 CsvReader::CsvReader(std::string name, std::string text, CsvReaderOptions options)
-    : m_name(std::move(name)), m_in(std::make_unique<std::istringstream>(std::move(text))),
-      m_buf(m_in->rdbuf()), m_options(options) {}
+    : m_name(std::move(name)), m_options(options) {
+    useText(std::move(text));
+}
+
+void CsvReader::useText(std::string text) {
+    const std::string_view head(text.data(), std::min(text.size(), kSniffBytes));
+    if (const char* from = utf16Encoding(head)) {
+        text = toUtf8(m_name, text, from);
+    } else if (auto kind = binaryKind(head)) {
+        throw ParseError(m_name + ": the file is " + *kind +
+                         ", not delimited text; save the table as CSV (UTF-8)");
+    }
+    m_in = std::make_unique<std::istringstream>(std::move(text));
+    m_buf = m_in->rdbuf();
+}
 
 CsvReader::~CsvReader() = default;
 

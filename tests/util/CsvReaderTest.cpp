@@ -139,3 +139,77 @@ TEST(CsvReaderTest, fieldLocationsAreSourceLocations) {
     EXPECT_EQ(reader.where(row, 2), "t.csv:3:4");
     EXPECT_EQ(reader.where(5), "t.csv:5");
 }
+
+namespace {
+
+/// UTF-16 bytes of ASCII text, little or big endian, after the byte-order mark `bom`.
+std::string utf16(const std::string& ascii, bool bigEndian, const std::string& bom) {
+    std::string out = bom;
+    for (char c : ascii) {
+        out += bigEndian ? '\0' : c;
+        out += bigEndian ? c : '\0';
+    }
+    return out;
+}
+
+std::vector<std::vector<std::string>> fieldsOf(const std::vector<CsvRecord>& records) {
+    std::vector<std::vector<std::string>> out;
+    for (const auto& r : records) out.push_back(r.fields);
+    return out;
+}
+
+} // namespace
+
+TEST(CsvReaderTest, utf16TextWithOrWithoutByteOrderMarkReadsAsUtf8) {
+    // Excel's "Unicode text" export: UTF-16 little endian with a mark, tab separated.
+    const std::string text = "id\tx\tunit\r\nB1\t12,5\tklei\r\n";
+    const auto expected = fieldsOf(readText("id\tx\tunit\nB1\t12,5\tklei\n"));
+    for (bool be : {false, true})
+        for (const std::string& bom : {std::string(be ? "\xFE\xFF" : "\xFF\xFE"), std::string()}) {
+            SCOPED_TRACE(std::string(be ? "big" : "little") + " endian, " +
+                         (bom.empty() ? "no mark" : "mark"));
+            EXPECT_EQ(fieldsOf(readText(utf16(text, be, bom))), expected);
+        }
+    // Beyond ASCII: "é" (U+00E9) and a character outside the BMP (U+1F30D, a surrogate pair).
+    const std::string wide("\xFF\xFE" "a\0,\0\xE9\0\n\0" "\x3C\xD8\x0D\xDF", 14);
+    const auto rows = readText(wide);
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[0].fields[1], "\xC3\xA9");
+    EXPECT_EQ(rows[1].fields[0], "\xF0\x9F\x8C\x8D");
+    // A file, as users give them.
+    auto path = std::filesystem::temp_directory_path() / "strata_csvreader_utf16.csv";
+    { std::ofstream(path, std::ios::binary) << utf16(text, false, "\xFF\xFE"); }
+    CsvReader reader(path);
+    EXPECT_EQ(fieldsOf(readAll(reader)), expected);
+    std::filesystem::remove(path);
+}
+
+TEST(CsvReaderTest, brokenUtf16IsAnErrorAtItsByte) {
+    // A high surrogate with nothing after it, at byte 6 of the file.
+    const auto m = errorOf(std::string("\xFF\xFEi\0d\0\0\xD8", 8));
+    EXPECT_EQ(m, "t.csv: byte 6 is not valid UTF-16 (the file ends inside a character)");
+}
+
+TEST(CsvReaderTest, workbooksAndBinaryDataAreRefusedNamingWhatTheyLookLike) {
+    EXPECT_NE(errorOf(std::string("PK\x03\x04\x14\0\x06\0", 8))
+                  .find("t.csv: the file is a ZIP archive (an Excel .xlsx or OpenDocument .ods "
+                        "workbook?), not delimited text; save the table as CSV (UTF-8)"),
+              std::string::npos);
+    EXPECT_NE(errorOf(std::string("\xD0\xCF\x11\xE0\xA1\xB1\x1A\xE1\0\0", 10))
+                  .find("an Excel 97-2003 .xls workbook?"),
+              std::string::npos);
+    EXPECT_NE(errorOf(std::string("id,x\n1,\0\x01\x02", 10)).find("a NUL byte at byte 7"),
+              std::string::npos);
+    // Through a file too: refused when opened, before any record.
+    auto path = std::filesystem::temp_directory_path() / "strata_csvreader_zip.csv";
+    { std::ofstream(path, std::ios::binary) << std::string("PK\x03\x04rest", 8); }
+    try {
+        CsvReader reader(path);
+        FAIL() << "no error";
+    } catch (const ParseError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": the file is a ZIP archive", 0),
+                  0u)
+            << e.what();
+    }
+    std::filesystem::remove(path);
+}

@@ -29,6 +29,10 @@ bool startsWithMarkup(const std::filesystem::path& path) {
     head.resize(std::size_t(in.gcount()));
     if (head.starts_with("\xEF\xBB\xBF"))
         head.erase(0, 3);
+    // UTF-16 XML (libxml2 reads it): a byte-order mark, then '<' as a 16-bit unit.
+    if (head.starts_with(std::string_view("\xFF\xFE<\0", 4)) ||
+        head.starts_with(std::string_view("\xFE\xFF\0<", 4)))
+        return true;
     const auto first = head.find_first_not_of(" \t\r\n");
     return first != std::string::npos && head[first] == '<';
 }

@@ -72,6 +72,24 @@ TEST(BroXmlRead, EveryObjectInBothFormsReadsTheSameHole) {
     }
 }
 
+TEST(BroXmlRead, Utf16DocumentsAreDetectedAndRead) {
+    // A delivery saved as UTF-16 (little or big endian, with its byte-order mark).
+    std::string text = bro::dispatch(bro::gt(), {bro::Hole{}});
+    const std::string decl = "encoding=\"UTF-8\"";
+    ASSERT_NE(text.find(decl), std::string::npos);
+    text.replace(text.find(decl), decl.size(), "encoding=\"UTF-16\"");
+    for (bool be : {false, true}) {
+        std::string wide = be ? "\xFE\xFF" : "\xFF\xFE";
+        for (char c : text) { // the documents are ASCII
+            wide += be ? '\0' : c;
+            wide += be ? c : '\0';
+        }
+        Doc d("utf16.xml", wide);
+        EXPECT_EQ(detectBoreholeFormat(d.path), BoreholeFormat::BroXml);
+        expectDefaultHole(d.read(), "BHR000000000001");
+    }
+}
+
 TEST(BroXmlRead, PrefixesDoNotMatterOnlyNamespaces) {
     bro::Prefixes odd{"a", "z9", "q", "geo"};
     for (const auto& d : {bro::gt(), bro::g(), bro::p()}) {
