@@ -37,9 +37,27 @@ ModelFormat fromExtension(const std::filesystem::path& path) {
     for (const auto& f : modelFormats())
         if (std::find(f.extensions.begin(), f.extensions.end(), e) != f.extensions.end())
             return f.format;
+    // A spreadsheet is the usual near miss for borehole logs.
+    if (e == ".xlsx" || e == ".xls" || e == ".ods")
+        throw UnsupportedError(path.string() + ": a spreadsheet workbook is not read; save the "
+                               "sheet as CSV (UTF-8) and give that file");
+    // Every extension of the table once, with the formats that use it.
+    std::vector<std::pair<std::string, std::string>> uses; // extension, "name, name"
+    for (const auto& f : modelFormats())
+        for (const auto& x : f.extensions) {
+            auto it = std::find_if(uses.begin(), uses.end(),
+                                   [&](const auto& u) { return u.first == x; });
+            const std::string name =
+                std::string(f.name) + (!f.canRead ? " output" : !f.canWrite ? " input" : "");
+            if (it == uses.end())
+                uses.push_back({x, name});
+            else
+                it->second += ", " + name;
+        }
+    std::string list;
+    for (const auto& [x, names] : uses) list += (list.empty() ? "" : "; ") + x + " (" + names + ")";
     throw UnsupportedError(path.string() + ": cannot tell the format from the extension '" + e +
-                           "'; use .nc (NetCDF), .gml (SBRT-GML), .json/.raw (raw voxels), .vtu "
-                           "(VTK, output only) or give --format");
+                           "'; known: " + list + "; or give --format");
 }
 } // namespace
 

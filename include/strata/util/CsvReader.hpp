@@ -6,6 +6,10 @@
 /// - quoted fields holding separators, "" for a quote and line breaks (a record then spans
 ///   lines; CRLF inside quotes is kept as LF);
 /// - LF and CRLF line ends (every unquoted CR is dropped), a UTF-8 byte-order mark;
+/// - UTF-16 text (Excel's "Unicode text" export), little or big endian, with a byte-order
+///   mark or without one (told by its zero bytes), converted to UTF-8 as it is read (lines
+///   and columns then count the UTF-8 bytes); a workbook (.xlsx / .ods ZIP, .xls OLE2) or
+///   other binary data (a NUL byte in the first 4 KB) is refused naming what it looks like;
 /// - ',', ';' or tab as the separator, given or detected from the first non-blank line;
 ///   with ';' numbers may use a decimal comma (see parseCsvNumber);
 /// - unquoted fields are trimmed of blanks; text after a closing quote is kept, blanks not;
@@ -78,6 +82,7 @@ class CsvReader {
     std::string where(const CsvRecord& record, std::size_t index) const;
 
   private:
+    void useText(std::string text);
     int get();
     int peek();
     void detectDelimiter();

@@ -92,6 +92,19 @@ TEST(ModelFormatsTest, outputFormatFollowsExtensionAndInput) {
                       "model.tif: cannot tell the format from the extension '.tif'"),
                   std::string::npos)
             << e.what();
+        // The list comes from the table: every extension with what it is for.
+        EXPECT_NE(std::string(e.what()).find(".vtu (vtu output)"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(".ags (boreholes input)"), std::string::npos)
+            << e.what();
+    }
+    try {
+        detectReadFormat("logs.xlsx");
+        FAIL() << "no throw";
+    } catch (const UnsupportedError& e) {
+        EXPECT_NE(std::string(e.what()).find("logs.xlsx: a spreadsheet workbook is not read; save "
+                                             "the sheet as CSV (UTF-8)"),
+                  std::string::npos)
+            << e.what();
     }
 }
 
