@@ -22,6 +22,7 @@ const char* readNoteKindName(ReadNoteKind kind) {
     case ReadNoteKind::Duplicate: return "duplicate";
     case ReadNoteKind::Gap: return "gap";
     case ReadNoteKind::MissingDepth: return "missing-depth";
+    case ReadNoteKind::BadDepth: return "bad-depth";
     case ReadNoteKind::MissingPosition: return "missing-position";
     case ReadNoteKind::MissingGroundLevel: return "missing-ground-level";
     case ReadNoteKind::BadOrientation: return "bad-orientation";

@@ -43,6 +43,8 @@ enum class ReadNoteKind {
     Duplicate,         ///< a repeated interval (same range and unit) was dropped (repair)
     Gap,               ///< a gap between consecutive intervals was left as unknown (repair)
     MissingDepth,      ///< an interval without top or base was left out or closed (repair)
+    BadDepth,          ///< depths written negative were negated, or an interval whose base is above
+                       ///< its top (or top above the collar) was left out (repair)
     MissingPosition,   ///< a hole without coordinates was left out (repair)
     MissingGroundLevel,///< a hole without ground level was left out, or filled from a DEM (repair)
     BadOrientation,    ///< a filler or impossible inclination; the hole taken as vertical (repair)

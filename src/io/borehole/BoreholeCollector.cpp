@@ -35,16 +35,12 @@ const field::Borehole& BoreholeCollector::collar(const std::string& id) const {
 }
 
 void BoreholeCollector::addInterval(const std::string& holeId, field::LogInterval interval) {
-    const auto& s = interval.source;
-    if (interval.topDepthM < -kDepthTolM)
-        throw ParseError(s + ": borehole '" + holeId + "': top depth " + fmt(interval.topDepthM) +
-                         " m is above the collar; depths are measured downward from the "
-                         "collar and must be >= 0");
-    if (interval.baseDepthM < interval.topDepthM - kDepthTolM)
-        throw ParseError(s + ": borehole '" + holeId + "': base depth " + fmt(interval.baseDepthM) +
-                         " m is above the top depth " + fmt(interval.topDepthM) + " m");
-    interval.topDepthM = std::max(interval.topDepthM, 0.0);
-    interval.baseDepthM = std::max(interval.baseDepthM, interval.topDepthM);
+    if (!std::isfinite(interval.topDepthM) || !std::isfinite(interval.baseDepthM))
+        throw ParseError(interval.source + ": borehole '" + holeId + "': depths " +
+                         fmt(interval.topDepthM) + " and " + fmt(interval.baseDepthM) +
+                         " m must be finite numbers");
+    // Signs and order are checked per hole (checkDepths), where a log written with negative
+    // depths can be told from one bad row.
     auto [it, isNew] = m_intervals.try_emplace(holeId);
     if (isNew)
         m_intervalOrder.push_back(holeId);
@@ -63,6 +59,49 @@ std::string range(const field::LogInterval& v) {
 }
 
 } // namespace
+
+// Depths before the repairs below (documented in the README, "Repairs"): a log whose every
+// depth is at or above the collar, some above it, was written with depths as negative
+// numbers (elevations below the collar) and is negated; then an interval whose top is above
+// the collar, or whose base is above its top, is left out; what lies within kDepthTolM of
+// those bounds is clamped to them.
+void BoreholeCollector::checkDepths(const std::string& holeId,
+                                    std::vector<field::LogInterval>& log) {
+    using field::ReadNoteKind;
+    const std::string hole = "borehole '" + holeId + "': ";
+    bool allUp = true, someUp = false;
+    for (const auto& v : log) {
+        allUp = allUp && v.topDepthM <= kDepthTolM && v.baseDepthM <= kDepthTolM;
+        someUp = someUp || v.topDepthM < -kDepthTolM || v.baseDepthM < -kDepthTolM;
+    }
+    if (allUp && someUp) {
+        note(ReadNoteKind::BadDepth, holeId, log.front().source,
+             hole + "every depth is negative (" + fmt(log.front().topDepthM) + " to " +
+                 fmt(log.front().baseDepthM) + " m first): read as depths below the collar");
+        for (auto& v : log) v.topDepthM = -v.topDepthM, v.baseDepthM = -v.baseDepthM;
+    }
+    std::vector<field::LogInterval> kept;
+    kept.reserve(log.size());
+    for (auto& v : log) {
+        if (v.topDepthM < -kDepthTolM) {
+            note(ReadNoteKind::BadDepth, holeId, v.source,
+                 hole + "top depth " + fmt(v.topDepthM) +
+                     " m is above the collar (depths are measured downward from it): the "
+                     "interval is left out");
+            continue;
+        }
+        if (v.baseDepthM < v.topDepthM - kDepthTolM) {
+            note(ReadNoteKind::BadDepth, holeId, v.source,
+                 hole + "base depth " + fmt(v.baseDepthM) + " m is above the top depth " +
+                     fmt(v.topDepthM) + " m: the interval is left out");
+            continue;
+        }
+        v.topDepthM = std::max(v.topDepthM, 0.0);
+        v.baseDepthM = std::max(v.baseDepthM, v.topDepthM);
+        kept.push_back(std::move(v));
+    }
+    log = std::move(kept);
+}
 
 // The repair rules, in the order they apply to each interval against the one kept above it
 // (documented in the README, "Repairs"):
@@ -140,6 +179,7 @@ field::BoreholeSet BoreholeCollector::finish(const std::vector<UnitLegend>& lege
                      std::to_string(log.size()) + " interval(s) are left out");
             continue;
         }
+        checkDepths(id, log);
         repairLog(id, log);
         m_set.holes[at->second].intervals = std::move(log);
     }

@@ -50,18 +50,23 @@ class BoreholeCollector {
     /// The collar with this id (must exist).
     const field::Borehole& collar(const std::string& id) const;
     /// Add an interval of a hole (depths in metres, `source` "file:line"); ParseError for a
-    /// negative top or a base above the top. The hole must be added before finish().
+    /// depth that is not finite (signs and order are repaired per hole by finish()). The hole
+    /// must be added before finish().
     void addInterval(const std::string& holeId, field::LogInterval interval);
     /// Give a unit code a name, unless it already has one (the first name wins).
     void nameUnit(const std::string& code, const std::string& name);
 
-    /// Attach intervals to holes, sort them, repair overlaps and duplicates (see repairLog),
+    /// Attach intervals to holes, check their depths (checkDepths), sort them, repair overlaps
+    /// and duplicates (see repairLog),
     /// and name the units used (the legends first, then the names given, else the code).
     /// Intervals of a hole without a collar are left out with a note naming `collarFile`.
     field::BoreholeSet finish(const std::vector<UnitLegend>& legends,
                               const std::string& collarFile);
 
   private:
+    /// Negate a log written with negative depths; leave out intervals above the collar or
+    /// upside down (each a BadDepth note).
+    void checkDepths(const std::string& holeId, std::vector<field::LogInterval>& log);
     /// Sort a hole's log and apply the repair rules (noise, duplicates, overlaps, gaps).
     void repairLog(const std::string& holeId, std::vector<field::LogInterval>& log);
 

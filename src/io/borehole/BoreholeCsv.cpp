@@ -295,6 +295,17 @@ class RowReader {
 
     std::string text(const CsvRow& r, std::size_t c) const { return trim(r.fields[c]); }
 
+    /// The text of a numeric field, empty for a missing value: blank, or a word spreadsheets
+    /// and data frames write for one (NaN, NA, N/A, #N/A, null, None, any case).
+    std::string numberText(const CsvRow& r, std::size_t c) const {
+        std::string s = text(r, c);
+        std::string lower = s;
+        for (auto& ch : lower) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+        for (const char* word : {"nan", "na", "n/a", "#n/a", "null", "none"})
+            if (lower == word) return "";
+        return s;
+    }
+
     double number(const CsvRow& r, std::size_t c, const std::string& holeId) const {
         const std::string& s = r.fields[c];
         if (trim(s).empty())
@@ -412,13 +423,13 @@ CollarRow readCollar(const CsvTable& t, const CsvRow& r, std::size_t idColumn,
     field::Borehole& b = out.hole;
     b.id = rd.id(r, idColumn);
     b.source = t.where(r.line);
-    if (rd.text(r, c.x).empty() && rd.text(r, c.y).empty()) {
+    if (rd.numberText(r, c.x).empty() || rd.numberText(r, c.y).empty()) {
         out.position = false;
         return out;
     }
     b.x = rd.number(r, c.x, b.id);
     b.y = rd.number(r, c.y, b.id);
-    if (!rd.text(r, c.z).empty())
+    if (!rd.numberText(r, c.z).empty())
         b.collarZ = rd.number(r, c.z, b.id) * metres(o.elevationUnit);
     else if (o.keepMissingGroundLevel)
         b.collarZ = std::numeric_limits<double>::quiet_NaN(); // for the caller to fill
@@ -459,12 +470,13 @@ class LeftOut {
         m_ids.insert(b.id);
         if (!row.position)
             out.note(field::ReadNoteKind::MissingPosition, b.id, b.source,
-                     "borehole '" + b.id + "' has no position (" + t.header[c.x] + " and " +
-                         t.header[c.y] + " are empty): left out");
+                     "borehole '" + b.id + "' has no position (" + t.header[c.x] + " or " +
+                         t.header[c.y] + " is empty or not a value): left out");
         else
             out.note(field::ReadNoteKind::MissingGroundLevel, b.id, b.source,
                      "borehole '" + b.id + "' has no ground level (" + t.header[c.z] +
-                         " is empty; a DEM given with --dem fills it in): left out");
+                         " is empty or not a value; a DEM given with --dem fills it in): left "
+                         "out");
         return false;
     }
     /// True if the hole was left out.
@@ -481,8 +493,19 @@ std::optional<field::LogInterval> readInterval(const CsvTable& t, const CsvRow& 
                                                BoreholeCollector& out) {
     RowReader rd(t);
     const std::string unit = rd.text(r, c.unit);
-    if (rd.text(r, c.from).empty() && rd.text(r, c.to).empty() && unit.empty())
+    const bool noTop = rd.numberText(r, c.from).empty(), noBase = rd.numberText(r, c.to).empty();
+    if (noTop && noBase && unit.empty())
         return std::nullopt;
+    if (noTop || noBase) {
+        out.note(field::ReadNoteKind::MissingDepth, id, t.where(r.line),
+                 "borehole '" + id + "': interval without " +
+                     (noTop && noBase ? "depths (" + t.header[c.from] + " and " +
+                                            t.header[c.to] + " are"
+                      : noTop         ? "a top depth (" + t.header[c.from] + " is"
+                                      : "a base depth (" + t.header[c.to] + " is") +
+                     " empty or not a value): left out");
+        return std::nullopt;
+    }
     field::LogInterval v;
     v.topDepthM = rd.number(r, c.from, id) * metres(o.depthUnit);
     v.baseDepthM = rd.number(r, c.to, id) * metres(o.depthUnit);

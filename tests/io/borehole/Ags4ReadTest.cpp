@@ -123,8 +123,6 @@ TEST(Ags4Read, ErrorsNameFileLineHoleAndDepths) {
     const Case cases[] = {
         {replaced(kSite, "\"UNIT\",\"\",\"m\",\"m\",\"\"", "\"UNIT\",\"\",\"m\",\"cm\",\"\""),
          ":17: unit 'cm' of GEOL_BASE is not a length unit Strata reads (m or ft)"},
-        {replaced(kSite, "\"1.00\",\"4.50\"", "\"-1.00\",\"4.50\""),
-         ":19: borehole 'BH1': top depth -1 m is above the collar"},
         {replaced(kSite, "\"DATA\",\"BH2\",\"538590.00\"", "\"DATA\",\"BH1\",\"538590.00\""),
          ":30: borehole 'BH1' is already defined at " + file + ":29"},
         {replaced(kSite, "\"TYPE\",\"ID\",\"X\"", "\"KIND\",\"ID\",\"X\""),

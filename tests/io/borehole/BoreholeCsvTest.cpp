@@ -122,8 +122,6 @@ TEST(BoreholeCsv, ErrorsNameFileAndLine) {
     const Case cases[] = {
         {header + "A,1,2,3,0,1,c,\nA,1,2,4,1,3,d,\n",
          ":3: borehole 'A': collar (1, 2, 4) differs from the collar at " + path.string() + ":2"},
-        {header + "A,1,2,3,2,1,c,\n",
-         ":2: borehole 'A': base depth 1 m is above the top depth 2 m"},
         {header + "A,1,x,3,0,1,c,\n", ":2:5: borehole 'A': y = 'x' is not a number"},
         {header + ",1,2,3,0,1,c,\n", ":2:1: empty hole id (column id)"},
         {header + "A,1,2,3,0,1,c,,9\n", ":2:16: row has 9 fields but the header (line 1) has 8"},

@@ -72,6 +72,81 @@ TEST(BoreholeRepair, StrictReadingRefusesTheSameRepairAsAnError) {
     EXPECT_NE(m.find("--strict"), std::string::npos) << m;
 }
 
+TEST(BoreholeRepair, AnUpsideDownIntervalIsLeftOutNotTheFile) {
+    // One row with from and to swapped among good holes: that interval goes, with its line.
+    test::TempDir dir("repair_upside");
+    const std::string rows = "A,0,0,5,0,3,sand\nA,0,0,5,9,3,clay\nB,100,0,5,0,4,sand\n";
+    auto set = readLog(dir, rows);
+    ASSERT_EQ(set.holes.size(), 2u);
+    EXPECT_EQ(hole(set, "A").intervals.size(), 1u);
+    EXPECT_EQ(hole(set, "B").intervals.size(), 1u);
+    const auto& n = onlyNote(set, ReadNoteKind::BadDepth);
+    EXPECT_EQ(n.source, (dir / "log.csv").string() + ":3");
+    EXPECT_EQ(n.message,
+              "borehole 'A': base depth 3 m is above the top depth 9 m: the interval is left out");
+    EXPECT_TRUE(field::isRepair(n.kind));
+    BoreholeReadOptions strict;
+    strict.strict = true;
+    auto m = errorOf<ParseError>([&] { readLog(dir, rows, strict); });
+    EXPECT_NE(m.find(":3: borehole 'A': base depth 3 m is above the top depth 9 m"),
+              std::string::npos)
+        << m;
+}
+
+TEST(BoreholeRepair, ALogWrittenWithNegativeDepthsIsReadAsDepths) {
+    // Depths as negative numbers below the collar, as some exports write them; a hole with
+    // one interval above the collar among positive depths loses only that interval.
+    test::TempDir dir("repair_negative");
+    auto set = readLog(dir, "A,0,0,5,0,-3,sand\nA,0,0,5,-3,-9.5,clay\n"
+                            "B,100,0,5,-1,2,peat\nB,100,0,5,2,4,sand\n");
+    const auto& a = hole(set, "A");
+    ASSERT_EQ(a.intervals.size(), 2u);
+    EXPECT_EQ(a.intervals[0].topDepthM, 0.0);
+    EXPECT_EQ(a.intervals[0].baseDepthM, 3.0);
+    EXPECT_EQ(a.intervals[1].baseDepthM, 9.5);
+    EXPECT_EQ(a.intervals[1].unit, "clay");
+    const auto& b = hole(set, "B");
+    ASSERT_EQ(b.intervals.size(), 1u);
+    EXPECT_EQ(b.intervals[0].unit, "sand");
+    ASSERT_EQ(countOf(set, ReadNoteKind::BadDepth), 2u);
+    EXPECT_NE(set.notes[0].message.find("borehole 'A': every depth is negative"),
+              std::string::npos)
+        << set.notes[0].message;
+    bool aboveCollar = false;
+    for (const auto& n : set.notes)
+        aboveCollar = aboveCollar || n.message == "borehole 'B': top depth -1 m is above the "
+                                                  "collar (depths are measured downward from "
+                                                  "it): the interval is left out";
+    EXPECT_TRUE(aboveCollar);
+}
+
+TEST(BoreholeRepair, MissingValuesLeaveOutWhatTheyTouchNotTheFile) {
+    // A data frame's export: NaN and N/A for missing numbers, an empty base depth.
+    test::TempDir dir("repair_missing");
+    auto set = readLog(dir, "A,0,0,NaN,0,3,sand\n"   // no ground level: hole left out
+                            "B,N/A,5,2,0,4,sand\n"   // no position: hole left out
+                            "C,10,0,5,0,2,peat\nC,10,0,5,2,,clay\nC,10,0,5,nan,6,sand\n"
+                            "D,20,0,5,0,4,sand\n");
+    ASSERT_EQ(set.holes.size(), 2u);
+    const auto& c = hole(set, "C");
+    ASSERT_EQ(c.intervals.size(), 1u); // the rows without a base or a top are left out
+    EXPECT_EQ(c.intervals[0].unit, "peat");
+    EXPECT_EQ(hole(set, "D").intervals.size(), 1u);
+    EXPECT_EQ(countOf(set, ReadNoteKind::MissingGroundLevel), 1u);
+    EXPECT_EQ(countOf(set, ReadNoteKind::MissingPosition), 1u);
+    ASSERT_EQ(countOf(set, ReadNoteKind::MissingDepth), 2u);
+    const auto& n = onlyNote(set, ReadNoteKind::MissingDepth);
+    EXPECT_EQ(n.source, (dir / "log.csv").string() + ":5");
+    EXPECT_EQ(n.message, "borehole 'C': interval without a base depth (to is empty or not a "
+                         "value): left out");
+    // A unit code that reads like a missing value stays a unit.
+    set = readLog(dir, "E,0,0,1,0,2,NA\n");
+    EXPECT_EQ(hole(set, "E").intervals.at(0).unit, "NA");
+    BoreholeReadOptions strict;
+    strict.strict = true;
+    EXPECT_THROW(readLog(dir, "C,10,0,5,0,2,peat\nC,10,0,5,2,,clay\n", strict), ParseError);
+}
+
 TEST(BoreholeRepair, FloatNoiseIsSnappedWithoutAWord) {
     // 26.189999999999998 after 26.19: a depth written through a float64 round trip.
     test::TempDir dir("repair_noise");

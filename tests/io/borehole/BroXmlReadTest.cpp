@@ -205,14 +205,20 @@ TEST(BroXmlRead, HolesWithoutPositionOrSurfaceAreLeftOutWithNotes) {
     EXPECT_NE(errorOf<ParseError>([&] { doc.read(o); }).find("strict"), std::string::npos);
 }
 
-TEST(BroXmlRead, LowerBoundaryAboveUpperIsAnErrorWithTheLine) {
+TEST(BroXmlRead, LowerBoundaryAboveUpperIsLeftOutWithTheLine) {
     bro::Hole h;
     h.layers = {{0.0, 1.0, "zand"}, {2.5, 1.5, "klei"}};
     Doc doc("upside.xml", bro::dispatch(bro::gt(), {h}));
     const std::string text = test::readFile(doc.path);
     // The layer's start tag is the line before its upperBoundary 2.5.
     const long line = bro::lineOf(text, ">2.5<") - 1;
-    auto message = errorOf<ParseError>([&] { doc.read(); });
+    const auto set = doc.read();
+    ASSERT_EQ(set.holes.size(), 1u);
+    ASSERT_EQ(set.holes[0].intervals.size(), 1u); // the upside-down layer is left out
+    EXPECT_TRUE(hasNote(set, field::ReadNoteKind::BadDepth, "is left out"));
+    BoreholeReadOptions strict;
+    strict.strict = true;
+    auto message = errorOf<ParseError>([&] { doc.read(strict); });
     EXPECT_NE(message.find(doc.path.string() + ":" + std::to_string(line) + ":"), std::string::npos)
         << message;
     EXPECT_NE(message.find("base depth 1.5 m is above the top depth 2.5 m"), std::string::npos)
