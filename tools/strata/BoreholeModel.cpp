@@ -74,6 +74,8 @@ void declareBoreholeOptions(CLI::App& app, BoreholeArgs& a) {
                    "zone, EPSG:32631) before gridding")->group(group);
     app.add_option("--depth-unit", a.depthUnit, "unit of CSV depths")->check(CLI::IsMember({"m", "ft"}))
         ->group(group);
+    app.add_option("--elevation-unit", a.elevationUnit, "unit of CSV collar elevations")
+        ->check(CLI::IsMember({"m", "ft"}))->group(group);
     app.add_option("--dem", a.dem, "top surface raster (GeoTIFF, ESRI ASCII grid): the ground "
                    "between the holes, and the ground level of holes that give none")
         ->check(CLI::ExistingFile)->group(group);
@@ -111,6 +113,7 @@ field::BoreholeSet readSet(const std::vector<std::string>& inputs, const Borehol
     o.columns = csvColumns(a.columns);
     o.srs = a.srs;
     o.depthUnit = a.depthUnit == "ft" ? io::LengthUnit::Foot : io::LengthUnit::Metre;
+    o.elevationUnit = a.elevationUnit == "ft" ? io::LengthUnit::Foot : io::LengthUnit::Metre;
     o.strict = a.strict;
     o.depthToleranceM = a.depthToleranceM;
     o.keepMissingGroundLevel = a.dem.has_value();

@@ -38,6 +38,7 @@ struct BoreholeArgs {
     std::string srs;                        ///< SRS of the collars (override)
     std::optional<std::string> gridSrs;     ///< reproject collars to this SRS first
     std::string depthUnit = "m";            ///< CSV depth unit: m or ft
+    std::string elevationUnit = "m";        ///< CSV collar elevation unit: m or ft
     std::optional<std::string> dem;         ///< top surface raster
     std::vector<std::string> legends;       ///< unit legend CSVs
     ColumnMap columns;                      ///< --columns: CSV column names by role

@@ -335,6 +335,35 @@ class RowReader {
 
 double metres(LengthUnit u) { return u == LengthUnit::Foot ? kMetresPerFoot : 1.0; }
 
+/// Refuse a column whose header names a length unit (" (ft)", " [m NAP]") other than the one
+/// the options read it in: feet read as metres would put every depth 3.28 times too shallow.
+void checkHeaderUnit(const CsvTable& t, std::size_t column, LengthUnit read, const char* what,
+                     const char* option, const char* libraryOption) {
+    const std::string unit = headerUnit(t.header[column]);
+    const std::string first = unit.substr(0, unit.find(' '));
+    const bool feet = first == "ft" || first == "feet" || first == "foot";
+    const bool metres = first == "m" || first == "metre" || first == "metres" ||
+                        first == "meter" || first == "meters";
+    if (feet && read != LengthUnit::Foot)
+        throw ParseError(t.where(t.headerLine) + ": column '" + t.header[column] + "' gives " +
+                         what + " in feet; read them with " + option + " ft (library option " +
+                         libraryOption + ")");
+    if (metres && read != LengthUnit::Metre)
+        throw ParseError(t.where(t.headerLine) + ": column '" + t.header[column] + "' gives " +
+                         what + " in metres, but " + option + " ft was given");
+}
+
+/// checkHeaderUnit for the depth and elevation columns a table has.
+void checkHeaderUnits(const CsvTable& t, const TableColumns& cols, const BoreholeReadOptions& o) {
+    if (cols.intervals) {
+        checkHeaderUnit(t, cols.intervals->from, o.depthUnit, "depths", "--depth-unit", "depthUnit");
+        checkHeaderUnit(t, cols.intervals->to, o.depthUnit, "depths", "--depth-unit", "depthUnit");
+    }
+    if (cols.collar)
+        checkHeaderUnit(t, cols.collar->z, o.elevationUnit, "collar elevations",
+                        "--elevation-unit", "elevationUnit");
+}
+
 /// The one SRS of a set: the option, else the rows' srs column, else a default.
 class SrsResolver {
   public:
@@ -529,6 +558,7 @@ field::BoreholeSet readCombinedCsv(const std::filesystem::path& path,
                                    const BoreholeReadOptions& options) {
     const CsvTable t = readTable(path, options.delimiter);
     const TableColumns cols = findColumns(t, options.columns, true, true);
+    checkHeaderUnits(t, cols, options);
     SrsResolver srs(options.srs);
     BoreholeCollector out("", options);
     if (!cols.unitChoice.empty())
@@ -593,6 +623,7 @@ field::BoreholeSet readCsvPair(const std::filesystem::path& collarsPath,
                                const BoreholeReadOptions& options) {
     const CsvTable ct = readTable(collarsPath, options.delimiter);
     const TableColumns cc = findColumns(ct, options.columns, true, false);
+    checkHeaderUnits(ct, cc, options);
     SrsResolver srs(options.srs);
     BoreholeCollector out("", options);
     LeftOut leftOut;
@@ -608,6 +639,7 @@ field::BoreholeSet readCsvPair(const std::filesystem::path& collarsPath,
     for (const auto& intervalsPath : intervalsPaths) {
         const CsvTable it = readTable(intervalsPath, options.delimiter);
         const TableColumns ic = findColumns(it, options.columns, false, true);
+        checkHeaderUnits(it, ic, options);
         if (!ic.unitChoice.empty())
             out.note(field::ReadNoteKind::ColumnChoice, "", it.where(it.headerLine),
                      ic.unitChoice);

@@ -16,8 +16,13 @@ std::optional<double> parseNumber(std::string_view text, bool decimalComma = fal
 
 /// Copy without leading and trailing blanks (space, tab).
 std::string trim(std::string_view text);
-/// Header name in a comparable form: trimmed, lower case, blanks and '-' as '_'.
+/// Header name in a comparable form: a trailing unit in brackets dropped ("X (m)", "Z [m
+/// NAP]"), words split at blanks, '-' and lower-to-upper case changes ("BoreholeID"), then
+/// lower case joined by single '_' ("borehole_id").
 std::string normalName(std::string_view text);
+/// The unit a header gives in trailing brackets, lower case and trimmed ("m nap" for
+/// "Z [m NAP]"); empty if none.
+std::string headerUnit(std::string_view text);
 /// "<file>:<line>" for messages.
 std::string where(const std::filesystem::path& file, std::size_t line);
 /// A number for messages (%.10g).

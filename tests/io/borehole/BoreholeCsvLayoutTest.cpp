@@ -90,6 +90,51 @@ TEST(BoreholeCsvLayout, MoreDefaultNames) {
     }
 }
 
+TEST(BoreholeCsvLayout, HeadersWithUnitsSpacesAndCamelCaseAreFound) {
+    // Spreadsheet exports: "Hole ID", "X (m)", "Z [m NAP]", "Depth From (m)", "BoreholeID".
+    test::TempDir dir("bhcsv_headers");
+    test::writeFile(dir / "a.csv", "Hole ID,X (m),Y (m),Z [m NAP],Depth From (m),Depth To (m),"
+                                   "Lithology\nA,10,20,1.5,0,3,sand\n");
+    test::writeFile(dir / "b.csv", "BoreholeID;Easting;Northing;Elevation;Top;Bottom;Formation\n"
+                                   "A;10;20;1,5;0;3;sand\n");
+    for (const char* name : {"a.csv", "b.csv"}) {
+        SCOPED_TRACE(name);
+        const auto set = readBoreholes(dir / name);
+        const auto& h = hole(set, "A");
+        EXPECT_EQ(h.x, 10.0);
+        EXPECT_EQ(h.collarZ, 1.5);
+        ASSERT_EQ(h.intervals.size(), 1u);
+        EXPECT_EQ(h.intervals[0].baseDepthM, 3.0);
+        EXPECT_EQ(h.intervals[0].unit, "sand");
+    }
+}
+
+TEST(BoreholeCsvLayout, AHeaderUnitOtherThanTheOneReadIsAnError) {
+    // Feet read as metres would put every depth 3.28 times too shallow.
+    test::TempDir dir("bhcsv_header_units");
+    const auto path = dir / "ft.csv";
+    test::writeFile(path, "id,x,y,z (ft),from [ft],to [ft],unit\nA,0,0,10,0,10,sand\n");
+    auto m = errorOf<ParseError>([&] { readBoreholes(path); });
+    EXPECT_EQ(m, path.string() + ":1: column 'from [ft]' gives depths in feet; read them with "
+                                 "--depth-unit ft (library option depthUnit)");
+    BoreholeReadOptions o;
+    o.depthUnit = LengthUnit::Foot;
+    m = errorOf<ParseError>([&] { readBoreholes(path, o); });
+    EXPECT_NE(m.find("column 'z (ft)' gives collar elevations in feet"), std::string::npos) << m;
+    o.elevationUnit = LengthUnit::Foot;
+    const auto set = readBoreholes(path, o);
+    const auto& h = hole(set, "A");
+    EXPECT_NEAR(h.collarZ, 3.048, 1e-9);
+    EXPECT_NEAR(h.intervals.at(0).baseDepthM, 3.048, 1e-9);
+    m = errorOf<ParseError>([&] {
+        test::writeFile(path, "id,x,y,z,from (m),to (m),unit\nA,0,0,10,0,10,sand\n");
+        readBoreholes(path, o);
+    });
+    EXPECT_NE(m.find("column 'from (m)' gives depths in metres, but --depth-unit ft was given"),
+              std::string::npos)
+        << m;
+}
+
 TEST(BoreholeCsvLayout, MissingColumnNamesTheOptionAndTheColumns) {
     test::TempDir dir("bhcsv_missing");
     auto path = dir / "logs.csv";
