@@ -6,6 +6,7 @@ bool isRepair(ReadNoteKind kind) {
     switch (kind) {
     case ReadNoteKind::DepthNoise: // rounding noise, not a change of what was logged
     case ReadNoteKind::Desurveyed:
+    case ReadNoteKind::Reprojected:
     case ReadNoteKind::MergedGroups:
     case ReadNoteKind::AssumedSrs:
     case ReadNoteKind::ColumnChoice:
@@ -27,6 +28,7 @@ const char* readNoteKindName(ReadNoteKind kind) {
     case ReadNoteKind::MissingGroundLevel: return "missing-ground-level";
     case ReadNoteKind::BadOrientation: return "bad-orientation";
     case ReadNoteKind::Desurveyed: return "desurveyed";
+    case ReadNoteKind::Reprojected: return "reprojected";
     case ReadNoteKind::MergedGroups: return "merged-groups";
     case ReadNoteKind::AssumedSrs: return "assumed-srs";
     case ReadNoteKind::ColumnChoice: return "column-choice";

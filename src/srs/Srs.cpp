@@ -346,9 +346,10 @@ bool operator==(const Srs& a, const Srs& b) {
 std::string convertibleSrsList() {
     return "EPSG:4326, EPSG:4979, OGC:CRS84, OGC:CRS84h (WGS 84 geographic), EPSG:4978 "
            "(geocentric), EPSG:32601-32660 and EPSG:32701-32760 (UTM), EPSG:32661, EPSG:32761, "
-           "EPSG:5041, EPSG:5042 (UPS), local frames ENU:<lat>,<lon>,<h>, all on WGS 84, and "
-           "EPSG:28992, EPSG:7415 (Amersfoort / RD New, about 1 m horizontally; heights "
-           "pass unchanged)";
+           "EPSG:5041, EPSG:5042 (UPS), local frames ENU:<lat>,<lon>,<h>, all on WGS 84, "
+           "EPSG:4258, EPSG:4937, EPSG:25828-25838 (ETRS89 geographic and UTM, taken as WGS 84: "
+           "about 1 m) and EPSG:28992, EPSG:7415 (Amersfoort / RD New, about 1 m horizontally; "
+           "heights pass unchanged)";
 }
 
 } // namespace strata::srs

@@ -79,17 +79,27 @@ void addRdNew(std::map<int, CrsEntry>& t) {
                     {gridX(), gridY(), gravityH()}, Method::RdNew);
 }
 
+// ETRS89, converted as WGS 84: the two agree to about 1 m in Europe (they drift apart by
+// ~2.5 cm a year since 1989), the null transformation EPSG:1149 "ETRS89 to WGS 84 (1)" that
+// PROJ and GDAL apply too when no time-dependent one is asked for. GRS80 and WGS 84 differ
+// by 0.1 mm in the semi-minor axis, so UTM on either ellipsoid agrees to well under 1 mm.
+void addEtrs89(std::map<int, CrsEntry>& t) {
+    t[4258] = entry("ETRS89", SrsKind::Geographic2D, {lat(), lon()}, Method::LatLon);
+    t[4937] = entry("ETRS89", SrsKind::Geographic3D, {lat(), lon(), ellH()}, Method::LatLon);
+    for (int zone = 28; zone <= 38; ++zone) {
+        CrsEntry e = entry("ETRS89 / UTM zone " + std::to_string(zone) + "N",
+                           SrsKind::Projected, {easting(), northing()}, Method::Utm);
+        e.zone = zone;
+        e.north = true;
+        t[25800 + zone] = std::move(e);
+    }
+}
+
 // Known but not convertible: other datums need a datum transformation (grids, Helmert
 // parameters) that GeographicLib does not provide, so Strata carries them untouched.
 void addCarriedOnly(std::map<int, CrsEntry>& t) {
     t[5709] = entry("NAP height", SrsKind::Vertical, {gravityH()});
     t[27700] = entry("OSGB36 / British National Grid", SrsKind::Projected, {easting(), northing()});
-    t[4258] = entry("ETRS89", SrsKind::Geographic2D, {lat(), lon()});
-    t[4937] = entry("ETRS89", SrsKind::Geographic3D, {lat(), lon(), ellH()});
-    for (int zone = 28; zone <= 38; ++zone) {
-        t[25800 + zone] = entry("ETRS89 / UTM zone " + std::to_string(zone) + "N",
-                                SrsKind::Projected, {easting(), northing()});
-    }
     // LAEA Europe lists northing first.
     t[3035] = entry("ETRS89-extended / LAEA Europe", SrsKind::Projected, {gridY(), gridX()});
     t[3857] = entry("WGS 84 / Pseudo-Mercator", SrsKind::Projected, {gridX(), gridY()});
@@ -102,6 +112,7 @@ const std::map<int, CrsEntry>& epsgTable() {
         std::map<int, CrsEntry> t;
         addWgs84(t);
         addRdNew(t);
+        addEtrs89(t);
         addCarriedOnly(t);
         return t;
     }();

@@ -123,8 +123,10 @@ TEST(SrsAxesTest, carriedCrsKnowTheirAxesButAreNotConvertible) {
         std::vector<D> dirs;
         const char* name;
     };
-    // RD New is convertible (RdNewTest); its axes are checked here with the carried ones.
-    for (int code : {28992, 7415}) EXPECT_TRUE(Srs::epsg(code).isConvertible()) << code;
+    // RD New and ETRS89 are convertible (RdNewTest, Etrs89 below); their axes are checked
+    // here with the carried ones.
+    const std::vector<int> convertible = {28992, 7415, 4258, 25831};
+    for (int code : convertible) EXPECT_TRUE(Srs::epsg(code).isConvertible()) << code;
     const std::vector<Case> cases = {
         {28992, "X Y", SrsKind::Projected, {D::East, D::North}, "Amersfoort / RD New"},
         {7415,
@@ -146,7 +148,7 @@ TEST(SrsAxesTest, carriedCrsKnowTheirAxesButAreNotConvertible) {
         EXPECT_EQ(s.dimension(), int(c.dirs.size())) << c.code;
         EXPECT_EQ(s.name(), c.name) << c.code;
         EXPECT_TRUE(s.isAxisOrderKnown()) << c.code;
-        if (c.code != 28992 && c.code != 7415) {
+        if (std::find(convertible.begin(), convertible.end(), c.code) == convertible.end()) {
             EXPECT_FALSE(s.isConvertible()) << c.code;
         }
     }

@@ -132,19 +132,7 @@ field::BoreholeSet readSet(const std::vector<std::string>& inputs, const Borehol
     if (!a.gridSrs) return set;
     if (set.srs.empty())
         throw ValueError(input + ": the collars have no SRS; give --srs to reproject them");
-    srs::Transform t(srs::Srs::parse(set.srs), srs::Srs::parse(*a.gridSrs));
-    // Collars are (x, y) = (easting, northing) or (longitude, latitude): the CRS's own axis
-    // order is applied by the transform; lat/long CRSs store x = longitude in the reader.
-    const auto axes = t.source().axes();
-    const bool latFirst = !axes.empty() && axes.front().abbreviation == "Lat";
-    for (auto& h : set.holes) {
-        srs::Coord3 c = latFirst ? srs::Coord3{h.y, h.x, 0.0} : srs::Coord3{h.x, h.y, 0.0};
-        auto out = t.apply(c);
-        h.x = out.x;
-        h.y = out.y;
-    }
-    set.srs = t.target().shortId();
-    return set;
+    return io::reprojectBoreholes(std::move(set), *a.gridSrs);
 }
 
 /// The units of a stratigraphic column file, top to bottom: the first field of each record

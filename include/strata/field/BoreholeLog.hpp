@@ -49,6 +49,7 @@ enum class ReadNoteKind {
     MissingGroundLevel,///< a hole without ground level was left out, or filled from a DEM (repair)
     BadOrientation,    ///< a filler or impossible inclination; the hole taken as vertical (repair)
     Desurveyed,        ///< a straight inclined hole was desurveyed (assumption)
+    Reprojected,       ///< a file's collars were converted to the set's SRS (assumption)
     MergedGroups,      ///< a table split into several blocks was merged by its key (assumption)
     AssumedSrs,        ///< an SRS was assumed because the file gives none (assumption)
     ColumnChoice,      ///< which column of several candidates was taken (assumption)

@@ -7,6 +7,7 @@
 #include "io/borehole/TextTable.hpp"
 
 #include "strata/srs/Srs.hpp"
+#include "strata/srs/Transform.hpp"
 #include "strata/util/CsvReader.hpp"
 #include "strata/util/Error.hpp"
 #include "strata/util/Text.hpp"
@@ -111,6 +112,29 @@ std::vector<FileRead> pairCollarTables(const std::vector<std::filesystem::path>&
 
 } // namespace
 
+field::BoreholeSet reprojectBoreholes(field::BoreholeSet set, const std::string& srs) {
+    srs::Transform t(srs::Srs::parse(set.srs), srs::Srs::parse(srs));
+    // Collars are (x, y) = (easting, northing) or (longitude, latitude): the CRS's own axis
+    // order is applied by the transform; lat/long CRSs store x = longitude in the readers.
+    const auto axes = t.source().axes();
+    const bool latFirst = !axes.empty() && axes.front().abbreviation == "Lat";
+    const auto outAxes = t.target().axes();
+    const bool outLatFirst = !outAxes.empty() && outAxes.front().abbreviation == "Lat";
+    const auto convert = [&](double& x, double& y) {
+        const srs::Coord3 c = latFirst ? srs::Coord3{y, x, 0.0} : srs::Coord3{x, y, 0.0};
+        const auto out = t.apply(c);
+        x = outLatFirst ? out.y : out.x;
+        y = outLatFirst ? out.x : out.y;
+    };
+    for (auto& h : set.holes) {
+        convert(h.x, h.y);
+        for (auto& v : h.intervals)
+            if (!std::isnan(v.midX)) convert(v.midX, v.midY);
+    }
+    set.srs = t.target().shortId();
+    return set;
+}
+
 std::vector<std::filesystem::path> boreholeFilesIn(const std::filesystem::path& directory) {
     std::error_code ec;
     std::vector<std::filesystem::path> files;
@@ -153,10 +177,19 @@ field::BoreholeSet readBoreholeFiles(const std::vector<std::filesystem::path>& p
             if (all.srs.empty()) {
                 all.srs = set.srs, srsFile = file.string();
             } else if (!sameSrs(all.srs, set.srs)) {
-                throw ParseError(file.string() + ": SRS '" + set.srs + "' differs from '" +
-                                 all.srs + "' of " + srsFile +
-                                 "; one borehole set has one SRS (give --srs if the files "
-                                 "only differ in how they name it)");
+                const std::string from = set.srs;
+                try {
+                    set = reprojectBoreholes(std::move(set), all.srs);
+                } catch (const Error& e) {
+                    throw ParseError(file.string() + ": SRS '" + from + "' differs from '" +
+                                     all.srs + "' of " + srsFile +
+                                     " and cannot be converted to it (" + e.what() +
+                                     "); one borehole set has one SRS (give --srs if the files "
+                                     "only differ in how they name it)");
+                }
+                all.notes.push_back({field::ReadNoteKind::Reprojected, "", file.string(),
+                                     "the holes of this file, in " + from +
+                                         ", were converted to " + all.srs + " of " + srsFile});
             }
         }
         for (auto& hole : set.holes) {

@@ -65,6 +65,31 @@ TEST(BoreholeFiles, FilesInDifferentSrsAreAnErrorNamingBoth) {
     EXPECT_THROW(readBoreholeFiles({dir / "empty"}), IoError);
 }
 
+TEST(BoreholeFiles, AFileInAnotherConvertibleSrsIsConvertedToTheFirstFilesSrs) {
+    // A BRO delivery in ETRS89 (lat/lon) beside logs in RD New: the set stays in RD New.
+    test::TempDir dir("bh_reproject");
+    test::writeFile(dir / "a.csv", "id,x,y,z,from,to,unit,srs\nA,135000,456000,1,0,2,CLAY,EPSG:28992\n");
+    // ETRS89 lat/lon of RD (135321.218, 456900.429), as PROJ gives it (Etrs89Test).
+    test::writeFile(dir / "b.csv",
+                    "id,lat,lon,z,from,to,unit,srs\nB,52.1,5.1,1,0,3,SAND,EPSG:4258\n");
+    auto set = readBoreholeFiles({dir / "a.csv", dir / "b.csv"});
+    EXPECT_EQ(set.srs, "EPSG:28992");
+    const auto& b = hole(set, "B");
+    EXPECT_NEAR(b.x, 135321.218, 0.01);
+    EXPECT_NEAR(b.y, 456900.429, 0.01);
+    EXPECT_EQ(b.collarZ, 1.0); // heights pass unchanged
+    ASSERT_EQ(set.notes.size(), 1u);
+    EXPECT_EQ(set.notes[0].kind, field::ReadNoteKind::Reprojected);
+    EXPECT_FALSE(field::isRepair(set.notes[0].kind));
+    EXPECT_EQ(set.notes[0].message, "the holes of this file, in EPSG:4258, were converted to "
+                                    "EPSG:28992 of " + (dir / "a.csv").string());
+    // The other way round the set is in ETRS89, x = longitude as the readers keep it.
+    set = readBoreholeFiles({dir / "b.csv", dir / "a.csv"});
+    EXPECT_EQ(set.srs, "EPSG:4258");
+    EXPECT_NEAR(hole(set, "A").x, 5.1 - 321.218 / 68600.0, 1e-3); // ~68.6 km per degree here
+    EXPECT_NEAR(hole(set, "A").y, 52.1 - 900.429 / 111250.0, 1e-3);
+}
+
 TEST(BoreholeFiles, ACollarsTableIsTheCollarsOfTheIntervalTablesBesideIt) {
     // The usual export: collars in one table, intervals in others (CRLF, BOM and all).
     test::TempDir dir("bh_pair");

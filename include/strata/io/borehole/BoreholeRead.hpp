@@ -166,10 +166,17 @@ field::BoreholeSet readBoreholes(const std::filesystem::path& collarsPath,
 /// case), not recursing, sorted by name. Throws IoError if it cannot be listed or holds none.
 std::vector<std::filesystem::path> boreholeFilesIn(const std::filesystem::path& directory);
 
+/// The set with every collar and desurveyed interval position converted to `srs` (heights
+/// unchanged; x, y are easting, northing or longitude, latitude whatever the CRS's axis
+/// order). UnsupportedError if either SRS cannot be converted (see srs::Transform).
+field::BoreholeSet reprojectBoreholes(field::BoreholeSet set, const std::string& srs);
+
 /// Read several borehole files (each as readBoreholes(path) does; a directory stands for
 /// boreholeFilesIn(it)) into one set: holes in the order read, units and notes of all files.
-/// Every file must be in the same SRS (compared as identifiers, so EPSG:28992 equals its OGC
-/// URI; a file that gives none takes the others'), else ParseError naming both files. The
+/// The set is in the SRS of the first file that gives one (compared as identifiers, so
+/// EPSG:28992 equals its OGC URI; a file that gives none takes it); a file in another SRS is
+/// converted to it with a Reprojected note, or, if it cannot be, is a ParseError naming both
+/// files. The
 /// same hole id in two files is a ParseError naming both, unless the two logs are identical
 /// (then the second is dropped with a Duplicate note).
 field::BoreholeSet readBoreholeFiles(const std::vector<std::filesystem::path>& paths,
