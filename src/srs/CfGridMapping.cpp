@@ -158,6 +158,12 @@ std::optional<CfGridMapping> mappingOf(const Srs& srs) {
     if (!entry)
         return std::nullopt;
     auto code = srs.epsgCode().value_or(0);
+    // ETRS89 converts as WGS 84 (SrsCatalog.cpp) but is written as itself.
+    if (code == 4258 || code == 4937)
+        return geographic(kEtrs89);
+    if (code >= 25828 && code <= 25838)
+        return transverseMercator(entry->name, code, kEtrs89, 0.0, -183.0 + 6.0 * (code - 25800),
+                                  0.9996, 500000.0, 0.0);
     switch (entry->method) {
     case detail::Method::LatLon:
         return geographic(kWgs84);
@@ -185,8 +191,6 @@ std::optional<CfGridMapping> mappingOf(const Srs& srs) {
     if (code == 27700)
         return transverseMercator(entry->name, code, kOsgb36, 49.0, -2.0, 0.9996012717, 400000.0,
                                   -100000.0);
-    if (code == 4258 || code == 4937)
-        return geographic(kEtrs89);
     if (code == 3035) // LAEA Europe: EPSG lists northing first; x is the easting here
         return projected(entry->name, code, kEtrs89, "lambert_azimuthal_equal_area",
                          "Lambert_Azimuthal_Equal_Area",
@@ -199,9 +203,6 @@ std::optional<CfGridMapping> mappingOf(const Srs& srs) {
                             4.367486666666666, 150000.013, 5400088.438);
     if (code == 2154)
         return lambertConic(entry->name, code, kRgf93, 49.0, 44.0, 46.5, 3.0, 700000.0, 6600000.0);
-    if (code >= 25828 && code <= 25838)
-        return transverseMercator(entry->name, code, kEtrs89, 0.0, -183.0 + 6.0 * (code - 25800),
-                                  0.9996, 500000.0, 0.0);
     return std::nullopt;
 }
 
